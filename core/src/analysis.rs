@@ -1,0 +1,133 @@
+//! The passive analysis of one scenario: modes, PSDs with their peaks, mean squares (Lyapunov,
+//! or the PSD integral for exact delays), static deflections and dynamic load coefficients.
+
+use crate::covariance::covariance;
+use crate::error::Result;
+use crate::frequency::{psd_peaks_hz, FrequencyModel};
+use crate::inputs::{InputModel, RoadInput};
+use crate::integrate::integrate_psd;
+use crate::mechanics::Mechanics;
+use crate::modes::{modes, Mode};
+use crate::scenario::Scenario;
+use crate::state_space::StateSpace;
+use crate::statics::{static_state, StaticState};
+use crate::variables::{variable_index, PERFORMANCE_COUNT};
+use crate::vehicle::AXLES;
+
+/// Relative accuracy of exact-delay mean squares (MODEL.md asks for 0.1 %).
+pub const EXACT_REL_TOL: f64 = 1e-4;
+
+/// How the mean squares were obtained.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MeanSquareMethod {
+    /// Lyapunov covariance analysis of the state-space model.
+    Lyapunov,
+    /// Adaptive integration of the exact-delay PSD.
+    PsdIntegral,
+}
+
+/// Everything the passive analysis computes for a scenario.
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    pub scenario: Scenario,
+    pub mechanics: Mechanics,
+    pub input: RoadInput,
+    pub modes: Vec<Mode>,
+    pub frequency_hz: Vec<f64>,
+    /// PSD per Hz of every variable on `frequency_hz`: `psd[variable][point]`.
+    pub psd: Vec<Vec<f64>>,
+    pub psd_peaks_hz: Vec<Vec<f64>>,
+    /// E[z²] of every variable.
+    pub mean_squares: Vec<f64>,
+    pub mean_square_method: MeanSquareMethod,
+    /// Relative residual of the Lyapunov solution, or the largest relative error estimate of
+    /// the PSD integral.
+    pub mean_square_accuracy: f64,
+    pub statics: StaticState,
+    /// RMS dynamic tire force over static tire load, per axle.
+    pub dynamic_load_coefficient: [f64; AXLES],
+}
+
+/// Mean squares of `mech` under `input`: Lyapunov for finite realizations, else the integral.
+/// Returns (mean squares, method, accuracy).
+pub fn mean_squares(
+    mech: &Mechanics,
+    input: &RoadInput,
+) -> Result<(Vec<f64>, MeanSquareMethod, f64)> {
+    if input.model == InputModel::Exact {
+        let integral = integrate_psd(&FrequencyModel::new(mech, input), EXACT_REL_TOL)?;
+        let worst = integral
+            .values
+            .iter()
+            .zip(&integral.error_estimates)
+            .map(|(v, e)| e / v.abs().max(f64::MIN_POSITIVE))
+            .fold(0.0, f64::max);
+        Ok((integral.values, MeanSquareMethod::PsdIntegral, worst))
+    } else {
+        let cov = covariance(&StateSpace::new(mech, input)?)?;
+        Ok((
+            cov.mean_squares,
+            MeanSquareMethod::Lyapunov,
+            cov.relative_residual,
+        ))
+    }
+}
+
+/// RMS dynamic tire force / static tire load per axle, from the mean squares of all variables.
+pub fn dynamic_load_coefficients(mean_squares: &[f64], statics: &StaticState) -> [f64; AXLES] {
+    let first = variable_index("tire_1_force").expect("tire force variables exist");
+    std::array::from_fn(|i| mean_squares[first + i].sqrt() / statics.tire_load_n[i])
+}
+
+/// Runs the passive analysis of `scenario` (validated again here).
+pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
+    scenario.validate()?;
+    let vehicle = &scenario.vehicle;
+    let mechanics = Mechanics::new(vehicle);
+    let input = RoadInput::new(
+        scenario.inputs,
+        scenario.road.resolve()?,
+        scenario.speed_m_per_s(),
+        &vehicle.geometry_m,
+    );
+    // Modes come from the mechanical block, which does not depend on the road model.
+    let mech_input = RoadInput::new(
+        InputModel::Pade(1),
+        input.road,
+        input.speed_m_per_s,
+        &vehicle.geometry_m,
+    );
+    let modes = modes(
+        &mechanics,
+        &StateSpace::new(&mechanics, &mech_input)?.mechanical_block(),
+    )?;
+    let frequency_hz = scenario.frequency.frequencies_hz();
+    let psd = FrequencyModel::new(&mechanics, &input).psd(&frequency_hz)?;
+    let psd_peaks_hz = psd.iter().map(|s| psd_peaks_hz(&frequency_hz, s)).collect();
+    let (mean_squares, mean_square_method, mean_square_accuracy) =
+        mean_squares(&mechanics, &input)?;
+    let statics = static_state(vehicle, scenario.gravity_m_per_s2)?;
+    let dynamic_load_coefficient = dynamic_load_coefficients(&mean_squares, &statics);
+    Ok(Analysis {
+        scenario: scenario.clone(),
+        mechanics,
+        input,
+        modes,
+        frequency_hz,
+        psd,
+        psd_peaks_hz,
+        mean_squares,
+        mean_square_method,
+        mean_square_accuracy,
+        statics,
+        dynamic_load_coefficient,
+    })
+}
+
+impl Analysis {
+    /// The 14 performance mean squares (thesis Table 3.4 order).
+    pub fn performance_mean_squares(&self) -> &[f64] {
+        &self.mean_squares[..PERFORMANCE_COUNT]
+    }
+}

@@ -1,0 +1,37 @@
+//! Covariance analysis (MODEL.md §5, thesis Eq. 3.13, 3.18): the steady-state covariance X of
+//! the state from A X + X Aᵀ + W B Bᵀ = 0, and the mean squares E[z_i²] = (C_z X C_zᵀ)_ii.
+
+use nalgebra::DMatrix;
+
+use crate::error::Result;
+use crate::lyapunov::solve_lyapunov;
+use crate::state_space::StateSpace;
+
+/// Steady-state covariance and the mean squares of every variable.
+#[derive(Debug, Clone)]
+pub struct Covariance {
+    /// X, symmetric positive semidefinite (n × n).
+    pub state: DMatrix<f64>,
+    /// E[z_i²] of every variable, in the order of [`crate::variables::variable_infos`].
+    pub mean_squares: Vec<f64>,
+    /// Relative residual of the Lyapunov solution.
+    pub relative_residual: f64,
+}
+
+/// Mean squares of the rows of `c` for covariance `x`: diag(C X Cᵀ).
+pub fn output_mean_squares(c: &DMatrix<f64>, x: &DMatrix<f64>) -> Vec<f64> {
+    let cx = c * x;
+    (0..c.nrows())
+        .map(|i| cx.row(i).dot(&c.row(i)).max(0.0))
+        .collect()
+}
+
+/// Covariance of the open-loop (passive) system.
+pub fn covariance(ss: &StateSpace) -> Result<Covariance> {
+    let solution = solve_lyapunov(&ss.a, &ss.noise_covariance())?;
+    Ok(Covariance {
+        mean_squares: output_mean_squares(&ss.c, &solution.x),
+        state: solution.x,
+        relative_residual: solution.relative_residual,
+    })
+}

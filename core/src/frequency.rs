@@ -1,0 +1,427 @@
+//! Frequency response (MODEL.md §6, thesis Eq. 3.19–3.21): the transfer matrices from the
+//! wheel displacements and from the road white noise, and single-sided response PSDs per Hz.
+//!
+//! Instead of (jωI − A)⁻¹ on the 23-state system, each frequency solves the 9-DOF dynamic
+//! stiffness D(ω) r = K_q q with D = K − ω²M + jωC. The five axles couple only to their bodies,
+//! so the axle block of D is diagonal: eliminating it leaves a 4 × 4 complex system for the
+//! bodies (Schur complement), about twenty times cheaper than a dense solve. Where an axle
+//! pivot vanishes (an undamped axle exactly at its hop frequency) a dense pivoted LU is used.
+
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::inputs::RoadInput;
+use crate::mechanics::{Mechanics, BODY_DOF, DOF};
+use crate::variables::{output_maps, OutputMap, VARIABLE_COUNT};
+use crate::vehicle::AXLES;
+
+type C64 = Complex64;
+const ZERO: C64 = C64 { re: 0.0, im: 0.0 };
+
+/// Spacing of a frequency grid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Spacing {
+    Log,
+    Linear,
+}
+
+/// Largest number of grid points accepted.
+pub const MAX_GRID_POINTS: usize = 100_000;
+
+/// A frequency grid in Hz.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrequencyGrid {
+    #[serde(default = "default_min_hz")]
+    pub min_hz: f64,
+    #[serde(default = "default_max_hz")]
+    pub max_hz: f64,
+    #[serde(default = "default_points")]
+    pub points: usize,
+    #[serde(default = "default_spacing")]
+    pub spacing: Spacing,
+}
+
+fn default_min_hz() -> f64 {
+    0.1
+}
+fn default_max_hz() -> f64 {
+    30.0
+}
+fn default_points() -> usize {
+    2000
+}
+fn default_spacing() -> Spacing {
+    Spacing::Log
+}
+
+impl Default for FrequencyGrid {
+    fn default() -> Self {
+        FrequencyGrid {
+            min_hz: default_min_hz(),
+            max_hz: default_max_hz(),
+            points: default_points(),
+            spacing: default_spacing(),
+        }
+    }
+}
+
+impl FrequencyGrid {
+    /// Checks the range (0 ≤ min < max ≤ 10 kHz, min > 0 for log spacing) and 2..=100 000 points.
+    pub fn validate(&self, field: &str) -> Result<()> {
+        let lower = if self.spacing == Spacing::Log {
+            "0 (exclusive, log spacing)"
+        } else {
+            "0"
+        };
+        let min_ok = match self.spacing {
+            Spacing::Log => self.min_hz > 0.0,
+            Spacing::Linear => self.min_hz >= 0.0,
+        };
+        if !(self.min_hz.is_finite() && min_ok) {
+            return Err(Error::invalid(
+                format!("{field}.min_hz"),
+                format!("{} Hz must be at least {lower}", self.min_hz),
+            ));
+        }
+        if !(self.max_hz.is_finite() && self.max_hz > self.min_hz && self.max_hz <= 10_000.0) {
+            return Err(Error::invalid(
+                format!("{field}.max_hz"),
+                format!(
+                    "{} Hz must be greater than min_hz ({} Hz) and at most 10000 Hz",
+                    self.max_hz, self.min_hz
+                ),
+            ));
+        }
+        if !(2..=MAX_GRID_POINTS).contains(&self.points) {
+            return Err(Error::invalid(
+                format!("{field}.points"),
+                format!(
+                    "{} is outside the allowed range 2 to {MAX_GRID_POINTS}",
+                    self.points
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The grid frequencies in Hz.
+    pub fn frequencies_hz(&self) -> Vec<f64> {
+        let last = (self.points - 1) as f64;
+        (0..self.points)
+            .map(|i| {
+                let t = i as f64 / last;
+                match self.spacing {
+                    Spacing::Log => self.min_hz * (self.max_hz / self.min_hz).powf(t),
+                    Spacing::Linear => self.min_hz + (self.max_hz - self.min_hz) * t,
+                }
+            })
+            .collect()
+    }
+}
+
+/// The frequency-domain model of one vehicle on one road input.
+#[derive(Debug, Clone)]
+pub struct FrequencyModel {
+    mech: Mechanics,
+    maps: Vec<OutputMap>,
+    input: RoadInput,
+}
+
+/// D(ω) factored for repeated right-hand sides.
+enum Factored {
+    /// Axle pivots d_i, body Schur complement S (LU, row permutation), coupling D_ba.
+    Structured {
+        axle: [C64; AXLES],
+        coupling: [[C64; AXLES]; BODY_DOF],
+        lu: [[C64; BODY_DOF]; BODY_DOF],
+        perm: [usize; BODY_DOF],
+    },
+    Dense(nalgebra::LU<C64, nalgebra::Dyn, nalgebra::Dyn>),
+}
+
+impl FrequencyModel {
+    /// The model of `mech` under `input` (any input model, exact delays included).
+    pub fn new(mech: &Mechanics, input: &RoadInput) -> Self {
+        FrequencyModel {
+            mech: mech.clone(),
+            maps: output_maps(mech),
+            input: input.clone(),
+        }
+    }
+
+    /// The road input.
+    pub fn input(&self) -> &RoadInput {
+        &self.input
+    }
+
+    fn factor(&self, omega: f64) -> Result<Factored> {
+        let m = &self.mech;
+        let jw = C64::new(0.0, omega);
+        let entry = |r: usize, c: usize| {
+            C64::new(m.stiffness[(r, c)] - omega * omega * m.mass[(r, c)], 0.0)
+                + jw * m.damping[(r, c)]
+        };
+        let mut axle = [ZERO; AXLES];
+        let mut singular = false;
+        for (i, d) in axle.iter_mut().enumerate() {
+            let a = BODY_DOF + i;
+            *d = entry(a, a);
+            singular |= d.norm() <= 1e-12 * m.stiffness[(a, a)];
+        }
+        if singular {
+            let dense = DMatrix::from_fn(DOF, DOF, entry);
+            return Ok(Factored::Dense(dense.lu()));
+        }
+        let mut coupling = [[ZERO; AXLES]; BODY_DOF];
+        let mut s = [[ZERO; BODY_DOF]; BODY_DOF];
+        for r in 0..BODY_DOF {
+            for i in 0..AXLES {
+                coupling[r][i] = entry(r, BODY_DOF + i);
+            }
+        }
+        for r in 0..BODY_DOF {
+            for c in 0..BODY_DOF {
+                let mut v = entry(r, c);
+                for i in 0..AXLES {
+                    if coupling[r][i] != ZERO && coupling[c][i] != ZERO {
+                        v -= coupling[r][i] * coupling[c][i] / axle[i];
+                    }
+                }
+                s[r][c] = v;
+            }
+        }
+        let mut perm = [0, 1, 2, 3];
+        for col in 0..BODY_DOF {
+            let p = (col..BODY_DOF)
+                .max_by(|&x, &y| s[x][col].norm_sqr().total_cmp(&s[y][col].norm_sqr()))
+                .unwrap_or(col);
+            if s[p][col] == ZERO {
+                return Err(Error::Unstable {
+                    reason: format!("the dynamic stiffness is singular at {omega} rad/s"),
+                });
+            }
+            s.swap(col, p);
+            perm.swap(col, p);
+            for r in col + 1..BODY_DOF {
+                let f = s[r][col] / s[col][col];
+                s[r][col] = f;
+                for c in col + 1..BODY_DOF {
+                    let v = s[col][c];
+                    s[r][c] -= f * v;
+                }
+            }
+        }
+        Ok(Factored::Structured {
+            axle,
+            coupling,
+            lu: s,
+            perm,
+        })
+    }
+
+    /// Solves D(ω) r = f for a force acting only on the axles (f_a, the tire forces kt∘q).
+    fn solve(factored: &Factored, axle_force: &[C64; AXLES]) -> Result<[C64; DOF]> {
+        let mut r = [ZERO; DOF];
+        match factored {
+            Factored::Dense(lu) => {
+                let mut rhs = nalgebra::DVector::from_element(DOF, ZERO);
+                for i in 0..AXLES {
+                    rhs[BODY_DOF + i] = axle_force[i];
+                }
+                let x = lu.solve(&rhs).ok_or_else(|| Error::Unstable {
+                    reason: "the dynamic stiffness is singular".into(),
+                })?;
+                r.copy_from_slice(x.as_slice());
+            }
+            Factored::Structured {
+                axle,
+                coupling,
+                lu,
+                perm,
+            } => {
+                // Body right-hand side: −D_ba D_aa⁻¹ f_a.
+                let mut b = [ZERO; BODY_DOF];
+                for (row, bv) in b.iter_mut().enumerate() {
+                    for i in 0..AXLES {
+                        *bv -= coupling[row][i] * axle_force[i] / axle[i];
+                    }
+                }
+                let mut y = [ZERO; BODY_DOF];
+                for i in 0..BODY_DOF {
+                    let mut v = b[perm[i]];
+                    for k in 0..i {
+                        v -= lu[i][k] * y[k];
+                    }
+                    y[i] = v;
+                }
+                for i in (0..BODY_DOF).rev() {
+                    let mut v = y[i];
+                    for k in i + 1..BODY_DOF {
+                        v -= lu[i][k] * r[k];
+                    }
+                    r[i] = v / lu[i][i];
+                }
+                for i in 0..AXLES {
+                    let mut v = axle_force[i];
+                    for row in 0..BODY_DOF {
+                        v -= coupling[row][i] * r[row];
+                    }
+                    r[BODY_DOF + i] = v / axle[i];
+                }
+            }
+        }
+        Ok(r)
+    }
+
+    /// All variables for coordinates `r` and wheel elevations `q` at ω: z = −ω² a·r + d·r + e·q.
+    fn outputs(&self, omega: f64, r: &[C64; DOF], q: &[C64; AXLES], out: &mut [C64]) {
+        let w2 = omega * omega;
+        for (z, map) in out.iter_mut().zip(&self.maps) {
+            let mut v = ZERO;
+            for j in 0..DOF {
+                let coef = map.displacement[j] - w2 * map.acceleration[j];
+                if coef != 0.0 {
+                    v += r[j] * coef;
+                }
+            }
+            for n in 0..AXLES {
+                if map.road[n] != 0.0 {
+                    v += q[n] * map.road[n];
+                }
+            }
+            *z = v;
+        }
+    }
+
+    /// Responses of every variable to a given set of wheel displacements q at ω.
+    pub fn response_to_wheels(
+        &self,
+        omega: f64,
+        q: &[C64; AXLES],
+    ) -> Result<[C64; VARIABLE_COUNT]> {
+        let f = self.factor(omega)?;
+        let force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
+        let r = Self::solve(&f, &force)?;
+        let mut out = [ZERO; VARIABLE_COUNT];
+        self.outputs(omega, &r, q, &mut out);
+        Ok(out)
+    }
+
+    /// Transfer matrix from the five wheel displacements to every variable at ω
+    /// (variables × 5): accelerations −ω² R, deflections g·R, tire deflections R_u − I, …
+    pub fn wheel_transfer_matrix(&self, omega: f64) -> Result<DMatrix<C64>> {
+        let f = self.factor(omega)?;
+        let mut h = DMatrix::from_element(VARIABLE_COUNT, AXLES, ZERO);
+        let mut out = [ZERO; VARIABLE_COUNT];
+        for n in 0..AXLES {
+            let mut q = [ZERO; AXLES];
+            q[n] = C64::new(1.0, 0.0);
+            let force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
+            let r = Self::solve(&f, &force)?;
+            self.outputs(omega, &r, &q, &mut out);
+            h.set_column(n, &nalgebra::DVector::from_column_slice(&out));
+        }
+        Ok(h)
+    }
+
+    /// Transfer matrix from the road white noise(s) to every variable at ω (variables × noises):
+    /// the wheel transfer matrix times q(jω).
+    pub fn noise_transfer_matrix(&self, omega: f64) -> Result<DMatrix<C64>> {
+        let f = self.factor(omega)?;
+        let roads = self.input.road_vectors(omega);
+        let mut h = DMatrix::from_element(VARIABLE_COUNT, roads.len(), ZERO);
+        let mut out = [ZERO; VARIABLE_COUNT];
+        for (j, q) in roads.iter().enumerate() {
+            let force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
+            let r = Self::solve(&f, &force)?;
+            self.outputs(omega, &r, q, &mut out);
+            h.set_column(j, &nalgebra::DVector::from_column_slice(&out));
+        }
+        Ok(h)
+    }
+
+    /// Single-sided PSD per Hz of every variable at `f_hz`:
+    /// S(f) = 2π · (W/π) Σ_j |H_j(j2πf)|² = 2 W Σ_j |H_j|².
+    pub fn psd_at(&self, f_hz: f64, out: &mut [f64; VARIABLE_COUNT]) -> Result<()> {
+        let omega = std::f64::consts::TAU * f_hz;
+        let f = self.factor(omega)?;
+        let scale = 2.0 * self.input.noise_intensity();
+        out.fill(0.0);
+        let mut z = [ZERO; VARIABLE_COUNT];
+        for q in self.input.road_vectors(omega) {
+            let force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
+            let r = Self::solve(&f, &force)?;
+            self.outputs(omega, &r, &q, &mut z);
+            for (o, h) in out.iter_mut().zip(&z) {
+                *o += scale * h.norm_sqr();
+            }
+        }
+        Ok(())
+    }
+
+    /// PSDs per Hz of every variable on `frequencies_hz`: `psd[variable][point]`.
+    pub fn psd(&self, frequencies_hz: &[f64]) -> Result<Vec<Vec<f64>>> {
+        let mut psd = vec![Vec::with_capacity(frequencies_hz.len()); VARIABLE_COUNT];
+        let mut at = [0.0; VARIABLE_COUNT];
+        for &f in frequencies_hz {
+            self.psd_at(f, &mut at)?;
+            for (series, v) in psd.iter_mut().zip(at) {
+                series.push(v);
+            }
+        }
+        Ok(psd)
+    }
+}
+
+/// Peaks of a sampled PSD: local maxima at least 1 % of the largest value and standing at
+/// least 25 % above the deeper side's valley toward any higher point (their prominence), with
+/// the frequency refined by a parabola through the three samples in log–log coordinates.
+pub fn psd_peaks_hz(frequencies_hz: &[f64], psd: &[f64]) -> Vec<f64> {
+    let n = psd.len().min(frequencies_hz.len());
+    let global = psd.iter().take(n).cloned().fold(0.0f64, f64::max);
+    if n < 3 || global <= 0.0 {
+        return Vec::new();
+    }
+    let mut peaks = Vec::new();
+    for i in 1..n - 1 {
+        let p = psd[i];
+        if !(p > psd[i - 1] && p >= psd[i + 1] && p >= 0.01 * global) {
+            continue;
+        }
+        let valley = |range: &mut dyn Iterator<Item = usize>| {
+            let mut low = p;
+            for k in range {
+                if psd[k] > p {
+                    return low;
+                }
+                low = low.min(psd[k]);
+            }
+            0.0
+        };
+        let left = valley(&mut (0..i).rev());
+        let right = valley(&mut (i + 1..n));
+        if p < 1.25 * left.max(right) {
+            continue;
+        }
+        let (x0, x1, x2) = (
+            frequencies_hz[i - 1].ln(),
+            frequencies_hz[i].ln(),
+            frequencies_hz[i + 1].ln(),
+        );
+        let (y0, y1, y2) = (psd[i - 1].ln(), p.ln(), psd[i + 1].ln());
+        let denom = (x0 - x1) * (x0 - x2) * (x1 - x2);
+        let a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / denom;
+        let b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / denom;
+        let refined = if a < 0.0 && a.is_finite() && b.is_finite() {
+            (-b / (2.0 * a)).clamp(x0, x2).exp()
+        } else {
+            frequencies_hz[i]
+        };
+        peaks.push(refined);
+    }
+    peaks
+}

@@ -1,0 +1,204 @@
+//! Mean squares with exact delays, E[z_i²] = ∫₀^∞ S_i(f) df, by adaptive Gauss–Kronrod
+//! quadrature of the PSD of every variable at once.
+//!
+//! [0, F_tail] with F_tail = 256 Hz is first cut into panels no wider than 0.25 Hz below 8 Hz and
+//! a doubling sequence above, so that each panel holds well under one period of the
+//! wheelbase oscillations (period 1/(Δ5 − Δ1) Hz); the tail [F_tail, ∞) is mapped to t ∈ (0, 1]
+//! by f = F_tail/t, where every PSD (decaying at least as f⁻²) stays bounded. Each panel gets a
+//! 7-point Gauss / 15-point Kronrod pair; the panel with the largest error estimate, relative to
+//! the running total of each variable, is bisected until for every variable the sum of the
+//! estimates |K15 − G7| is at most `rel_tol` of its integral. That sum bounds the error of the
+//! Kronrod result from above for integrands smooth on the panel scale, as these are; the tests
+//! check the bound against the Lyapunov mean squares of Padé-1 inputs, integrated the same way.
+
+use std::collections::BinaryHeap;
+
+use crate::error::{Error, Result};
+use crate::frequency::FrequencyModel;
+use crate::variables::VARIABLE_COUNT;
+
+const XGK: [f64; 8] = [
+    0.991_455_371_120_812_6,
+    0.949_107_912_342_758_5,
+    0.864_864_423_359_769_1,
+    0.741_531_185_599_394_4,
+    0.586_087_235_467_691_1,
+    0.405_845_151_377_397_2,
+    0.207_784_955_007_898_5,
+    0.0,
+];
+const WGK: [f64; 8] = [
+    0.022_935_322_010_529_22,
+    0.063_092_092_629_978_55,
+    0.104_790_010_322_250_2,
+    0.140_653_259_715_525_9,
+    0.169_004_726_639_267_9,
+    0.190_350_578_064_785_4,
+    0.204_432_940_075_298_9,
+    0.209_482_141_084_727_8,
+];
+const WG: [f64; 4] = [
+    0.129_484_966_168_869_7,
+    0.279_705_391_489_276_7,
+    0.381_830_050_505_118_9,
+    0.417_959_183_673_469_4,
+];
+
+/// Start of the mapped tail, Hz.
+const TAIL_HZ: f64 = 256.0;
+/// Largest number of panels before giving up.
+const MAX_PANELS: usize = 20_000;
+
+/// Result of an adaptive integration.
+#[derive(Debug, Clone)]
+pub struct Integral {
+    /// ∫₀^∞ S_i df for every variable.
+    pub values: Vec<f64>,
+    /// Summed Gauss–Kronrod error estimate of each.
+    pub error_estimates: Vec<f64>,
+    /// Number of PSD evaluations used.
+    pub evaluations: usize,
+}
+
+/// A panel [a, b] in the integration variable; `tail` means t ∈ (0, 1] with f = F/t.
+#[derive(Clone)]
+struct Panel {
+    a: f64,
+    b: f64,
+    tail: bool,
+    value: [f64; VARIABLE_COUNT],
+    error: [f64; VARIABLE_COUNT],
+    priority: f64,
+}
+
+impl PartialEq for Panel {
+    fn eq(&self, other: &Self) -> bool {
+        self.priority == other.priority
+    }
+}
+impl Eq for Panel {}
+impl PartialOrd for Panel {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Panel {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.priority.total_cmp(&other.priority)
+    }
+}
+
+/// ∫₀^∞ PSD df of every variable of `model` to relative accuracy `rel_tol` (e.g. 1e-4).
+pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
+    let mut evaluations = 0usize;
+    let mut eval = |a: f64, b: f64, tail: bool| -> Result<Panel> {
+        let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+        let mut k15 = [0.0; VARIABLE_COUNT];
+        let mut g7 = [0.0; VARIABLE_COUNT];
+        let mut s = [0.0; VARIABLE_COUNT];
+        for (i, &x) in XGK.iter().enumerate() {
+            let signs: &[f64] = if x == 0.0 { &[1.0] } else { &[1.0, -1.0] };
+            for &sign in signs {
+                let t = mid + sign * half * x;
+                let (f, jac) = if tail {
+                    (TAIL_HZ / t, TAIL_HZ / (t * t))
+                } else {
+                    (t, 1.0)
+                };
+                model.psd_at(f, &mut s)?;
+                evaluations += 1;
+                for v in 0..VARIABLE_COUNT {
+                    let y = s[v] * jac;
+                    k15[v] += WGK[i] * y;
+                    if i % 2 == 1 {
+                        g7[v] += WG[i / 2] * y;
+                    }
+                }
+            }
+        }
+        let value = k15.map(|k| k * half);
+        let error = std::array::from_fn(|v| ((k15[v] - g7[v]) * half).abs());
+        Ok(Panel {
+            a,
+            b,
+            tail,
+            value,
+            error,
+            priority: 0.0,
+        })
+    };
+
+    let mut edges = Vec::new();
+    let mut f = 0.0;
+    while f < TAIL_HZ {
+        edges.push(f);
+        f += if f < 8.0 { 0.25 } else { f / 16.0 };
+    }
+    edges.push(TAIL_HZ);
+    let mut panels: Vec<Panel> = edges
+        .windows(2)
+        .map(|w| eval(w[0], w[1], false))
+        .collect::<Result<_>>()?;
+    // t ∈ (0, 1]: the Gauss–Kronrod nodes never touch t = 0.
+    panels.push(eval(0.0, 1.0, true)?);
+
+    let mut totals = [0.0; VARIABLE_COUNT];
+    let mut errors = [0.0; VARIABLE_COUNT];
+    for p in &panels {
+        for v in 0..VARIABLE_COUNT {
+            totals[v] += p.value[v];
+            errors[v] += p.error[v];
+        }
+    }
+    let priority = |p: &Panel, totals: &[f64; VARIABLE_COUNT]| {
+        (0..VARIABLE_COUNT)
+            .map(|v| p.error[v] / totals[v].abs().max(f64::MIN_POSITIVE))
+            .fold(0.0, f64::max)
+    };
+    let mut heap: BinaryHeap<Panel> = panels
+        .into_iter()
+        .map(|mut p| {
+            p.priority = priority(&p, &totals);
+            p
+        })
+        .collect();
+    let converged = |totals: &[f64; VARIABLE_COUNT], errors: &[f64; VARIABLE_COUNT]| {
+        (0..VARIABLE_COUNT).all(|v| errors[v] <= rel_tol * totals[v].abs())
+    };
+    while !converged(&totals, &errors) {
+        if heap.len() >= MAX_PANELS {
+            return Err(Error::numerical(
+                "exact-delay integration",
+                format!("no convergence to {rel_tol:.0e} within {MAX_PANELS} panels"),
+            ));
+        }
+        let worst = heap.pop().expect("at least one panel");
+        let mid = 0.5 * (worst.a + worst.b);
+        for (a, b) in [(worst.a, mid), (mid, worst.b)] {
+            let mut p = eval(a, b, worst.tail)?;
+            for v in 0..VARIABLE_COUNT {
+                totals[v] += p.value[v];
+                errors[v] += p.error[v];
+            }
+            p.priority = priority(&p, &totals);
+            heap.push(p);
+        }
+        for v in 0..VARIABLE_COUNT {
+            totals[v] -= worst.value[v];
+            errors[v] -= worst.error[v];
+        }
+    }
+    // Sum again from the panels to shed the rounding of the running updates.
+    let (mut values, mut error_estimates) = (vec![0.0; VARIABLE_COUNT], vec![0.0; VARIABLE_COUNT]);
+    for p in heap.iter() {
+        for v in 0..VARIABLE_COUNT {
+            values[v] += p.value[v];
+            error_estimates[v] += p.error[v];
+        }
+    }
+    Ok(Integral {
+        values,
+        error_estimates,
+        evaluations,
+    })
+}

@@ -1,0 +1,156 @@
+//! Modes (MODEL.md §7): eigenvalues of the 18 × 18 mechanical block of A, natural frequencies,
+//! damping ratios and mode shapes.
+//!
+//! For λ = −σ ± jω_d: ω_n = |λ|, f_n = ω_n/2π, ζ = σ/|λ|. The shape φ solves
+//! (λ²M + λC + K) φ = 0 (two steps of inverse iteration on the 9 × 9 quadratic pencil, as
+//! nalgebra offers no non-symmetric eigenvectors). Participation of coordinate j is its share of
+//! the mode's kinetic energy, p_j = M_jj |φ_j|² / Σ_k M_kk |φ_k|², which makes metres and
+//! radians comparable. The label names the coordinates holding at least half the largest share;
+//! a real (overdamped) mode in which the fifth wheel dissipates most of the energy is labelled
+//! `fifth wheel (overdamped)`.
+
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::mechanics::{Mechanics, COORDINATE_NAMES, DOF};
+
+/// One mode: a complex pair (reported once, with Im λ > 0) or a real eigenvalue.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mode {
+    /// λ as [re, im] in 1/s.
+    pub eigenvalue: [f64; 2],
+    /// f_n = |λ|/2π, Hz.
+    pub natural_frequency_hz: f64,
+    /// ζ = −Re λ / |λ| (1 for real eigenvalues).
+    pub damping_ratio: f64,
+    /// True for a real eigenvalue.
+    pub overdamped: bool,
+    /// Dominant coordinates, e.g. `tractor bounce`.
+    pub label: String,
+    /// Kinetic-energy share of each coordinate (sums to 1), thesis order.
+    pub participation: [f64; DOF],
+}
+
+/// Eigenvalues with |Im λ| below this fraction of |λ| count as real.
+const REAL_TOLERANCE: f64 = 1e-9;
+
+/// All modes of `mech` sorted by natural frequency; an error if any eigenvalue has Re λ ≥ 0.
+pub fn modes(mech: &Mechanics, mechanical_block: &DMatrix<f64>) -> Result<Vec<Mode>> {
+    let eig = eigenvalues(mechanical_block)?;
+    check_stable(&eig)?;
+    let mut modes: Vec<Mode> = eig
+        .iter()
+        .filter(|l| l.im >= -REAL_TOLERANCE * l.norm())
+        .map(|&l| describe(mech, l))
+        .collect();
+    modes.sort_by(|a, b| {
+        a.natural_frequency_hz
+            .total_cmp(&b.natural_frequency_hz)
+            .then(a.eigenvalue[0].total_cmp(&b.eigenvalue[0]).reverse())
+    });
+    Ok(modes)
+}
+
+/// Eigenvalues of a real square matrix.
+pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
+    let schur = nalgebra::Schur::try_new(a.clone(), f64::EPSILON, 10_000).ok_or_else(|| {
+        Error::numerical("eigenvalue solver", "the Schur iteration did not converge")
+    })?;
+    let eig = schur.complex_eigenvalues();
+    if eig.iter().any(|l| !l.re.is_finite() || !l.im.is_finite()) {
+        return Err(Error::numerical(
+            "eigenvalue solver",
+            "non-finite eigenvalue",
+        ));
+    }
+    Ok(eig.iter().copied().collect())
+}
+
+/// Errors with the offending eigenvalue unless every Re λ < 0.
+pub fn check_stable(eig: &[Complex64]) -> Result<()> {
+    let scale = eig.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    if let Some(l) = eig.iter().find(|l| l.re >= -1e-10 * scale) {
+        return Err(Error::Unstable {
+            reason: format!(
+                "eigenvalue {:.4} {:+.4}j has a non-negative real part (a suspension or the fifth wheel without stiffness or damping?)",
+                l.re, l.im
+            ),
+        });
+    }
+    Ok(())
+}
+
+fn describe(mech: &Mechanics, l: Complex64) -> Mode {
+    let overdamped = l.im.abs() <= REAL_TOLERANCE * l.norm();
+    let lambda = if overdamped {
+        Complex64::new(l.re, 0.0)
+    } else {
+        l
+    };
+    let shape = mode_shape(mech, lambda);
+    let energy: Vec<f64> = (0..DOF)
+        .map(|j| mech.mass[(j, j)] * shape[j].norm_sqr())
+        .collect();
+    let total: f64 = energy.iter().sum();
+    let participation: [f64; DOF] = std::array::from_fn(|j| energy[j] / total);
+    let largest = participation.iter().cloned().fold(0.0, f64::max);
+    let mut names: Vec<&str> = (0..DOF)
+        .filter(|&j| participation[j] >= 0.5 * largest)
+        .map(|j| COORDINATE_NAMES[j])
+        .collect();
+    let mut label = names.join(" + ");
+    if overdamped {
+        let dissipation = |g: &nalgebra::SVector<f64, DOF>| {
+            let d: Complex64 = (0..DOF).map(|j| shape[j] * g[j]).sum();
+            d.norm_sqr()
+        };
+        let fifth = mech.fifth_wheel_row;
+        let total_dissipation: f64 = (0..DOF)
+            .flat_map(|r| (0..DOF).map(move |c| (r, c)))
+            .map(|(r, c)| (shape[r].conj() * shape[c] * mech.damping[(r, c)]).re)
+            .sum();
+        let fifth_share = dissipation(&fifth) * mech.fifth_wheel_damping / total_dissipation;
+        if fifth_share > 0.5 {
+            names.clear();
+            label = "fifth wheel (overdamped)".into();
+        } else {
+            label = format!("{label} (overdamped)");
+        }
+    }
+    Mode {
+        eigenvalue: [l.re, if overdamped { 0.0 } else { l.im }],
+        natural_frequency_hz: l.norm() / std::f64::consts::TAU,
+        damping_ratio: if overdamped { 1.0 } else { -l.re / l.norm() },
+        overdamped,
+        label,
+        participation,
+    }
+}
+
+/// Displacement shape φ of eigenvalue λ, normalised to unit largest kinetic-energy component.
+pub fn mode_shape(mech: &Mechanics, lambda: Complex64) -> DVector<Complex64> {
+    // Shift λ slightly so that the pencil is invertible; two inverse iterations converge.
+    let shift = lambda * (1.0 + 1e-10) + Complex64::new(0.0, 1e-12 * lambda.norm());
+    let pencil = DMatrix::from_fn(DOF, DOF, |r, c| {
+        shift * shift * mech.mass[(r, c)] + shift * mech.damping[(r, c)] + mech.stiffness[(r, c)]
+    });
+    let lu = pencil.lu();
+    let mut v = DVector::from_element(DOF, Complex64::new(1.0, 0.0));
+    for _ in 0..2 {
+        if let Some(x) = lu.solve(&v) {
+            let norm = x.norm();
+            if norm.is_finite() && norm > 0.0 {
+                v = x / Complex64::new(norm, 0.0);
+            }
+        }
+    }
+    let k = (0..DOF)
+        .max_by(|&a, &b| {
+            (mech.mass[(a, a)] * v[a].norm_sqr()).total_cmp(&(mech.mass[(b, b)] * v[b].norm_sqr()))
+        })
+        .unwrap_or(0);
+    let pivot = v[k];
+    v.map(|x| x / pivot)
+}

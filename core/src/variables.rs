@@ -1,0 +1,177 @@
+//! The response variables: the 14 performance variables of thesis Eq. 3.8 (in its order) and
+//! the extras (axle accelerations, dynamic tire forces). Each is one linear map
+//! z = a·r̈ + d·r + e·q, used both for the state-space output matrix and for the frequency
+//! response, so that the two can never disagree.
+
+use serde::Serialize;
+
+use crate::mechanics::{Mechanics, Row9, BODY_DOF};
+use crate::vehicle::AXLES;
+
+/// Number of performance variables (thesis Eq. 3.8a–n).
+pub const PERFORMANCE_COUNT: usize = 14;
+/// Number of all response variables.
+pub const VARIABLE_COUNT: usize = PERFORMANCE_COUNT + 2 * AXLES;
+
+/// What a variable is called and measured in.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct VariableInfo {
+    /// Stable key, e.g. `tractor_bounce_acc`.
+    pub key: String,
+    /// Human name, e.g. `tractor bounce acceleration`.
+    pub name: String,
+    /// Unit of the variable, e.g. `m/s²`.
+    pub unit: &'static str,
+    /// Unit of its mean square, e.g. `(m/s²)²`.
+    pub mean_square_unit: &'static str,
+    /// Unit of its PSD per Hz, e.g. `(m/s²)²/Hz`.
+    pub psd_unit: &'static str,
+}
+
+/// z = a·r̈ + d·r + e·q.
+#[derive(Debug, Clone)]
+pub struct OutputMap {
+    pub acceleration: Row9,
+    pub displacement: Row9,
+    pub road: [f64; AXLES],
+}
+
+fn info(key: String, name: String, unit: &'static str) -> VariableInfo {
+    let (mean_square_unit, psd_unit) = match unit {
+        "m/s²" => ("(m/s²)²", "(m/s²)²/Hz"),
+        "rad/s²" => ("(rad/s²)²", "(rad/s²)²/Hz"),
+        "m" => ("m²", "m²/Hz"),
+        _ => ("N²", "N²/Hz"),
+    };
+    VariableInfo {
+        key,
+        name,
+        unit,
+        mean_square_unit,
+        psd_unit,
+    }
+}
+
+/// Names and units of all variables, performance variables first.
+pub fn variable_infos() -> Vec<VariableInfo> {
+    let mut v = vec![
+        info(
+            "tractor_bounce_acc".into(),
+            "tractor bounce acceleration".into(),
+            "m/s²",
+        ),
+        info(
+            "tractor_pitch_acc".into(),
+            "tractor pitch acceleration".into(),
+            "rad/s²",
+        ),
+        info(
+            "semitrailer_bounce_acc".into(),
+            "semitrailer bounce acceleration".into(),
+            "m/s²",
+        ),
+        info(
+            "semitrailer_pitch_acc".into(),
+            "semitrailer pitch acceleration".into(),
+            "rad/s²",
+        ),
+    ];
+    for i in 1..=AXLES {
+        v.push(info(
+            format!("suspension_{i}_deflection"),
+            format!("suspension {i} deflection (rattle space)"),
+            "m",
+        ));
+    }
+    for i in 1..=AXLES {
+        v.push(info(
+            format!("tire_{i}_deflection"),
+            format!("tire {i} deflection"),
+            "m",
+        ));
+    }
+    for i in 1..=AXLES {
+        v.push(info(
+            format!("axle_{i}_acc"),
+            format!("axle {i} acceleration"),
+            "m/s²",
+        ));
+    }
+    for i in 1..=AXLES {
+        v.push(info(
+            format!("tire_{i}_force"),
+            format!("tire {i} dynamic force"),
+            "N",
+        ));
+    }
+    v
+}
+
+/// Index of the variable with `key`, if any.
+pub fn variable_index(key: &str) -> Option<usize> {
+    variable_infos().iter().position(|v| v.key == key)
+}
+
+/// The output maps of all variables for `mech`, in the order of [`variable_infos`].
+pub fn output_maps(mech: &Mechanics) -> Vec<OutputMap> {
+    let unit = |i: usize| {
+        let mut r = Row9::zeros();
+        r[i] = 1.0;
+        r
+    };
+    let none = Row9::zeros();
+    let mut maps = Vec::with_capacity(VARIABLE_COUNT);
+    for i in 0..BODY_DOF {
+        maps.push(OutputMap {
+            acceleration: unit(i),
+            displacement: none,
+            road: [0.0; AXLES],
+        });
+    }
+    for g in &mech.suspension_rows {
+        maps.push(OutputMap {
+            acceleration: none,
+            displacement: *g,
+            road: [0.0; AXLES],
+        });
+    }
+    // Tire deflection e_i = u_i − q_i, scaled by `s` (1 for the deflection, kt_i for the force).
+    let tire = |i: usize, s: f64| {
+        let mut road = [0.0; AXLES];
+        road[i] = -s;
+        OutputMap {
+            acceleration: none,
+            displacement: unit(BODY_DOF + i) * s,
+            road,
+        }
+    };
+    maps.extend((0..AXLES).map(|i| tire(i, 1.0)));
+    maps.extend((0..AXLES).map(|i| OutputMap {
+        acceleration: unit(BODY_DOF + i),
+        displacement: none,
+        road: [0.0; AXLES],
+    }));
+    maps.extend((0..AXLES).map(|i| tire(i, mech.tire_stiffness[i])));
+    maps
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vehicle::Vehicle;
+
+    #[test]
+    fn infos_and_maps_line_up() {
+        let infos = variable_infos();
+        let maps = output_maps(&Mechanics::new(&Vehicle::thesis_optimum()));
+        assert_eq!(infos.len(), VARIABLE_COUNT);
+        assert_eq!(maps.len(), VARIABLE_COUNT);
+        assert_eq!(infos[13].key, "tire_5_deflection");
+        assert_eq!(maps[13].road[4], -1.0);
+        assert_eq!(infos[14].key, "axle_1_acc");
+        assert_eq!(maps[14].acceleration[4], 1.0);
+        assert_eq!(infos[23].key, "tire_5_force");
+        assert_eq!(maps[23].road[4], -1_576_000.0);
+        assert_eq!(variable_index("suspension_3_deflection"), Some(6));
+    }
+}

@@ -1,0 +1,284 @@
+//! Vehicle parameters: the serde form of `data/*-vehicle.json`, the two built-in presets and
+//! their validation (MODEL.md §2).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{check_above, check_range, Error, Result};
+use crate::validation::MeasuredResponse;
+
+/// Number of axles (and axle suspensions) of the model.
+pub const AXLES: usize = 5;
+
+/// A rigid body of the model: sprung mass and pitch inertia about its centre of gravity.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Body {
+    pub mass_kg: f64,
+    pub pitch_inertia_kgm2: f64,
+}
+
+/// One axle: its unsprung mass, tire, and the suspension joining it to its body.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Axle {
+    #[serde(default)]
+    pub name: String,
+    pub unsprung_mass_kg: f64,
+    pub tire_stiffness_n_per_m: f64,
+    pub suspension_stiffness_n_per_m: f64,
+    pub suspension_damping_ns_per_m: f64,
+}
+
+/// The fifth-wheel coupling, a stiff vertical spring-damper.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FifthWheel {
+    pub stiffness_n_per_m: f64,
+    pub damping_ns_per_m: f64,
+}
+
+/// Longitudinal distances in metres (MODEL.md §1): axle 1 is `A1` ahead of the tractor CG, axles
+/// 2, 3 are `B1`, `B2` behind it, the fifth wheel is `B5` behind the tractor CG and `A2` ahead of
+/// the semitrailer CG, axles 4, 5 are `B3`, `B4` behind the semitrailer CG.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct Geometry {
+    pub A1: f64,
+    pub B1: f64,
+    pub B2: f64,
+    pub B5: f64,
+    pub A2: f64,
+    pub B3: f64,
+    pub B4: f64,
+}
+
+impl Geometry {
+    /// Distance of each axle behind axle 1, `L_n` (MODEL.md §3), in metres; `L_1 = 0`.
+    pub fn wheel_distances_m(&self) -> [f64; AXLES] {
+        let tractor_to_trailer = self.A1 + self.B5 + self.A2;
+        [
+            0.0,
+            self.A1 + self.B1,
+            self.A1 + self.B2,
+            tractor_to_trailer + self.B3,
+            tractor_to_trailer + self.B4,
+        ]
+    }
+}
+
+/// Design range of the suspensions (thesis Table 2.2), used by sweeps and sliders.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SuspensionRanges {
+    /// `[min, max]` stiffness in N/m.
+    pub stiffness_n_per_m: [f64; 2],
+    /// `[min, max]` damping in N·s/m.
+    pub damping_ns_per_m: [f64; 2],
+}
+
+impl Default for SuspensionRanges {
+    fn default() -> Self {
+        SuspensionRanges {
+            stiffness_n_per_m: [10_000.0, 510_000.0],
+            damping_ns_per_m: [9_000.0, 59_000.0],
+        }
+    }
+}
+
+/// A tractor-semitrailer: the parameters of MODEL.md §2.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vehicle {
+    #[serde(default)]
+    pub name: String,
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub description: String,
+    pub tractor: Body,
+    pub semitrailer: Body,
+    pub axles: Vec<Axle>,
+    pub fifth_wheel: FifthWheel,
+    pub geometry_m: Geometry,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub suspension_ranges: Option<SuspensionRanges>,
+    /// Road-test measurements of this vehicle, where there are some (CONCAVE, MODEL.md §9).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub measured: Option<MeasuredResponse>,
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub source: String,
+}
+
+/// Names of the built-in presets.
+pub const PRESETS: [&str; 2] = ["thesis-optimum", "concave-test-vehicle"];
+
+const THESIS_JSON: &str = include_str!("../data/thesis-vehicle.json");
+const CONCAVE_JSON: &str = include_str!("../data/concave-vehicle.json");
+
+impl Vehicle {
+    /// The built-in preset `name` (one of [`PRESETS`]).
+    pub fn preset(name: &str) -> Result<Vehicle> {
+        let json = match name {
+            "thesis-optimum" => THESIS_JSON,
+            "concave-test-vehicle" => CONCAVE_JSON,
+            _ => {
+                return Err(Error::invalid(
+                    "vehicle",
+                    format!(
+                        "unknown preset \"{name}\"; the presets are {}",
+                        PRESETS.join(", ")
+                    ),
+                ))
+            }
+        };
+        serde_json::from_str(json).map_err(|e| Error::invalid("vehicle", e.to_string()))
+    }
+
+    /// The thesis baseline with its optimum passive suspension (Tables 2.2 and 3.3).
+    pub fn thesis_optimum() -> Vehicle {
+        Vehicle::preset("thesis-optimum").expect("the built-in preset parses")
+    }
+
+    /// The CONCAVE road-test vehicle (Table 3.1).
+    pub fn concave() -> Vehicle {
+        Vehicle::preset("concave-test-vehicle").expect("the built-in preset parses")
+    }
+
+    /// The suspension design ranges: the vehicle's own, or those of thesis Table 2.2.
+    pub fn ranges(&self) -> SuspensionRanges {
+        self.suspension_ranges.clone().unwrap_or_default()
+    }
+
+    /// Sets stiffness `k` (N/m) and damping `c` (N·s/m) of the suspensions whose indices
+    /// (0-based) are in `axles`.
+    pub fn set_suspension(&mut self, axles: &[usize], k: f64, c: f64) {
+        for &i in axles {
+            self.axles[i].suspension_stiffness_n_per_m = k;
+            self.axles[i].suspension_damping_ns_per_m = c;
+        }
+    }
+
+    /// Checks every parameter against its physical range; the error names the field.
+    /// Stability is checked separately, by the analysis ([`crate::modes`]).
+    pub fn validate(&self) -> Result<()> {
+        for (body, b) in [
+            ("tractor", &self.tractor),
+            ("semitrailer", &self.semitrailer),
+        ] {
+            check_above(&format!("{body}.mass_kg"), b.mass_kg, 0.0, 1e6, "kg")?;
+            check_above(
+                &format!("{body}.pitch_inertia_kgm2"),
+                b.pitch_inertia_kgm2,
+                0.0,
+                1e8,
+                "kg·m²",
+            )?;
+        }
+        if self.axles.len() != AXLES {
+            return Err(Error::invalid(
+                "axles",
+                format!(
+                    "the model has exactly {AXLES} axles (steer, two drive, two semitrailer); got {}",
+                    self.axles.len()
+                ),
+            ));
+        }
+        for (i, a) in self.axles.iter().enumerate() {
+            let f = |name: &str| format!("axles[{i}].{name}");
+            check_above(&f("unsprung_mass_kg"), a.unsprung_mass_kg, 0.0, 1e5, "kg")?;
+            check_above(
+                &f("tire_stiffness_n_per_m"),
+                a.tire_stiffness_n_per_m,
+                0.0,
+                1e9,
+                "N/m",
+            )?;
+            check_range(
+                &f("suspension_stiffness_n_per_m"),
+                a.suspension_stiffness_n_per_m,
+                0.0,
+                1e9,
+                "N/m",
+            )?;
+            check_range(
+                &f("suspension_damping_ns_per_m"),
+                a.suspension_damping_ns_per_m,
+                0.0,
+                1e8,
+                "N·s/m",
+            )?;
+        }
+        check_above(
+            "fifth_wheel.stiffness_n_per_m",
+            self.fifth_wheel.stiffness_n_per_m,
+            0.0,
+            1e10,
+            "N/m",
+        )?;
+        check_range(
+            "fifth_wheel.damping_ns_per_m",
+            self.fifth_wheel.damping_ns_per_m,
+            0.0,
+            1e9,
+            "N·s/m",
+        )?;
+        let g = &self.geometry_m;
+        check_above("geometry_m.A1", g.A1, 0.0, 50.0, "m")?;
+        for (name, v) in [
+            ("B1", g.B1),
+            ("B2", g.B2),
+            ("B5", g.B5),
+            ("A2", g.A2),
+            ("B3", g.B3),
+            ("B4", g.B4),
+        ] {
+            check_range(&format!("geometry_m.{name}"), v, 0.0, 50.0, "m")?;
+        }
+        if let Some(r) = &self.suspension_ranges {
+            for (name, [lo, hi]) in [
+                ("stiffness_n_per_m", r.stiffness_n_per_m),
+                ("damping_ns_per_m", r.damping_ns_per_m),
+            ] {
+                if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo < hi) {
+                    return Err(Error::invalid(
+                        format!("suspension_ranges.{name}"),
+                        format!("[{lo}, {hi}] must be finite with 0 <= min < max"),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_parse_and_validate() {
+        for name in PRESETS {
+            let v = Vehicle::preset(name).unwrap();
+            assert_eq!(v.name, name);
+            v.validate().unwrap();
+        }
+    }
+
+    #[test]
+    fn bad_values_name_the_field() {
+        let mut v = Vehicle::thesis_optimum();
+        v.axles[2].tire_stiffness_n_per_m = -1.0;
+        let e = v.validate().unwrap_err().to_string();
+        assert!(e.contains("axles[2].tire_stiffness_n_per_m"), "{e}");
+        assert!(e.contains("greater than 0"), "{e}");
+        let mut v = Vehicle::thesis_optimum();
+        v.axles.pop();
+        assert!(v.validate().unwrap_err().to_string().contains("exactly 5"));
+        assert!(Vehicle::preset("nope").is_err());
+    }
+
+    #[test]
+    fn wheel_distances() {
+        let d = Vehicle::thesis_optimum().geometry_m.wheel_distances_m();
+        assert_eq!(d, [0.0, 4.3, 6.0, 16.1, 17.3]);
+    }
+}

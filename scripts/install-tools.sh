@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs what building the dashboard and running the browser test need, idempotently:
+# the wasm32 target, trunk, wasm-bindgen-cli of the version in Cargo.lock, Debian's chromium,
+# and npm's playwright-core (in tests/browser). Each step is skipped when already present.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+TRUNK_VERSION=0.21.14
+
+if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+  rustup target add wasm32-unknown-unknown
+fi
+
+if [ "$(trunk --version 2>/dev/null | awk '{print $2}')" != "$TRUNK_VERSION" ]; then
+  cargo install --locked trunk --version "$TRUNK_VERSION"
+fi
+
+# wasm-bindgen-cli must match the wasm-bindgen library in Cargo.lock exactly.
+WB_VERSION=$(awk '/^name = "wasm-bindgen"$/ {getline; gsub(/"/, "", $3); print $3; exit}' Cargo.lock)
+if [ -z "$WB_VERSION" ]; then
+  echo "install-tools: no wasm-bindgen in Cargo.lock (run cargo generate-lockfile)" >&2
+  exit 1
+fi
+if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WB_VERSION" ]; then
+  # --locked fails for some releases (their lock pins a yanked dependency), so resolve afresh.
+  cargo install wasm-bindgen-cli --version "$WB_VERSION"
+fi
+
+if ! [ -x /usr/bin/chromium ]; then
+  apt-get update
+  DEBIAN_FRONTEND=noninteractive apt-get install -y chromium
+fi
+
+if ! [ -d tests/browser/node_modules/playwright-core ]; then
+  (cd tests/browser && npm ci --no-audit --no-fund)
+fi
