@@ -23,6 +23,7 @@ pub mod road;
 pub mod scenario;
 pub mod state_space;
 pub mod statics;
+pub mod sweep;
 pub mod validation;
 pub mod variables;
 pub mod vehicle;

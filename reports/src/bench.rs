@@ -1,1 +1,74 @@
-fn main() {}
+//! Standard workloads of BENCHMARKS.md: prints one JSON object of median seconds.
+//!
+//! `cargo run --release --bin bench [-- --repeats N]`
+
+use std::time::Instant;
+
+use truckride::analysis::{analyze, mean_squares, EXACT_REL_TOL};
+use truckride::frequency::FrequencyModel;
+use truckride::inputs::{InputModel, RoadInput};
+use truckride::integrate::integrate_psd;
+use truckride::mechanics::Mechanics;
+use truckride::road::Road;
+use truckride::scenario::Scenario;
+use truckride::sweep::{linspace, sweep_suspensions, SweepBase};
+use truckride::vehicle::Vehicle;
+
+/// Median wall time in seconds of `repeats` runs of `work` after one warm-up.
+fn median_seconds(repeats: usize, mut work: impl FnMut()) -> f64 {
+    work();
+    let mut times: Vec<f64> = (0..repeats)
+        .map(|_| {
+            let t = Instant::now();
+            work();
+            t.elapsed().as_secs_f64()
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let repeats = args
+        .iter()
+        .position(|a| a == "--repeats")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(7usize)
+        .max(1);
+    let scenario = Scenario::default();
+    let analyze_s = median_seconds(repeats, || {
+        std::hint::black_box(analyze(&scenario).expect("default scenario analyses"));
+    });
+    let base = SweepBase {
+        vehicle: Vehicle::thesis_optimum(),
+        road: Road::preset("smooth").expect("preset"),
+        speed_m_per_s: 25.0,
+        inputs: InputModel::Pade(1),
+    };
+    let k = linspace(10e3, 510e3, 41);
+    let c = linspace(9e3, 59e3, 41);
+    let sweep_s = median_seconds(repeats.min(5), || {
+        std::hint::black_box(sweep_suspensions(&base, &[0, 1, 2, 3, 4], &k, &c).expect("sweep"));
+    });
+    let vehicle = Vehicle::thesis_optimum();
+    let mech = Mechanics::new(&vehicle);
+    let exact = RoadInput::new(InputModel::Exact, base.road, 25.0, &vehicle.geometry_m);
+    let exact_s = median_seconds(repeats, || {
+        std::hint::black_box(mean_squares(&mech, &exact).expect("exact mean squares"));
+    });
+    let evaluations = integrate_psd(&FrequencyModel::new(&mech, &exact), EXACT_REL_TOL)
+        .expect("exact mean squares")
+        .evaluations;
+    println!(
+        "{}",
+        serde_json::json!({
+            "analyze": analyze_s,
+            "sweep41": sweep_s,
+            "exact_ms": exact_s,
+            "exact_ms_psd_evaluations": evaluations,
+            "repeats": repeats,
+        })
+    );
+}

@@ -1,0 +1,247 @@
+//! Parameter sweeps: mean squares over a (stiffness, damping) grid of chosen suspensions with the
+//! grid minimum of each variable (thesis Table 3.2, Fig. 3.3–3.7), over speed (with dynamic load
+//! coefficients), over roads, and the error of Padé-N delays against exact delays.
+
+use serde::Serialize;
+
+use crate::analysis::{dynamic_load_coefficients, mean_squares};
+use crate::error::{Error, Result};
+use crate::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
+use crate::mechanics::Mechanics;
+use crate::road::Road;
+use crate::statics::static_state;
+use crate::variables::{variable_infos, VARIABLE_COUNT};
+use crate::vehicle::{Vehicle, AXLES};
+
+/// `n` evenly spaced values from `start` to `end` inclusive.
+pub fn linspace(start: f64, end: f64, n: usize) -> Vec<f64> {
+    match n {
+        0 => Vec::new(),
+        1 => vec![start],
+        _ => (0..n)
+            .map(|i| start + (end - start) * i as f64 / (n - 1) as f64)
+            .collect(),
+    }
+}
+
+/// Where a variable's mean square is smallest on a grid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GridMinimum {
+    pub key: String,
+    pub mean_square: f64,
+    pub stiffness_n_per_m: f64,
+    pub damping_ns_per_m: f64,
+}
+
+/// Mean squares over a (k, c) grid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SuspensionGrid {
+    /// Suspensions set to each grid point's (k, c), 0-based.
+    pub axles: Vec<usize>,
+    pub stiffness_n_per_m: Vec<f64>,
+    pub damping_ns_per_m: Vec<f64>,
+    /// `mean_squares[variable][k index][c index]`.
+    pub mean_squares: Vec<Vec<Vec<f64>>>,
+    /// The grid minimum of every variable.
+    pub minima: Vec<GridMinimum>,
+}
+
+/// The vehicle and road of a sweep.
+#[derive(Debug, Clone)]
+pub struct SweepBase {
+    pub vehicle: Vehicle,
+    pub road: Road,
+    pub speed_m_per_s: f64,
+    pub inputs: InputModel,
+}
+
+impl SweepBase {
+    /// Mean squares of all variables of `vehicle` (a variant of the base vehicle).
+    pub fn mean_squares_of(&self, vehicle: &Vehicle) -> Result<Vec<f64>> {
+        let input = RoadInput::new(
+            self.inputs,
+            self.road,
+            self.speed_m_per_s,
+            &vehicle.geometry_m,
+        );
+        Ok(mean_squares(&Mechanics::new(vehicle), &input)?.0)
+    }
+
+    /// Mean squares with suspensions `axles` set to (k, c).
+    pub fn mean_squares_at(&self, axles: &[usize], k: f64, c: f64) -> Result<Vec<f64>> {
+        let mut v = self.vehicle.clone();
+        v.set_suspension(axles, k, c);
+        self.mean_squares_of(&v)
+    }
+}
+
+fn check_axles(axles: &[usize]) -> Result<()> {
+    if axles.is_empty() || axles.iter().any(|&i| i >= AXLES) {
+        return Err(Error::invalid(
+            "axles",
+            format!(
+                "choose one or more suspensions among 0 to {} (0-based)",
+                AXLES - 1
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Mean squares of every variable on the grid `k × c` for suspensions `axles`.
+pub fn sweep_suspensions(
+    base: &SweepBase,
+    axles: &[usize],
+    stiffness_n_per_m: &[f64],
+    damping_ns_per_m: &[f64],
+) -> Result<SuspensionGrid> {
+    check_axles(axles)?;
+    let mut ms =
+        vec![vec![vec![0.0; damping_ns_per_m.len()]; stiffness_n_per_m.len()]; VARIABLE_COUNT];
+    for (ik, &k) in stiffness_n_per_m.iter().enumerate() {
+        for (ic, &c) in damping_ns_per_m.iter().enumerate() {
+            let point = base.mean_squares_at(axles, k, c)?;
+            for (v, value) in point.into_iter().enumerate() {
+                ms[v][ik][ic] = value;
+            }
+        }
+    }
+    let minima = grid_minima(&ms, stiffness_n_per_m, damping_ns_per_m);
+    Ok(SuspensionGrid {
+        axles: axles.to_vec(),
+        stiffness_n_per_m: stiffness_n_per_m.to_vec(),
+        damping_ns_per_m: damping_ns_per_m.to_vec(),
+        mean_squares: ms,
+        minima,
+    })
+}
+
+/// The smallest value of each variable's grid and where it lies.
+pub fn grid_minima(ms: &[Vec<Vec<f64>>], k: &[f64], c: &[f64]) -> Vec<GridMinimum> {
+    variable_infos()
+        .into_iter()
+        .zip(ms)
+        .map(|(info, grid)| {
+            let mut best = (f64::INFINITY, 0, 0);
+            for (ik, row) in grid.iter().enumerate() {
+                for (ic, &v) in row.iter().enumerate() {
+                    if v < best.0 {
+                        best = (v, ik, ic);
+                    }
+                }
+            }
+            GridMinimum {
+                key: info.key,
+                mean_square: best.0,
+                stiffness_n_per_m: k.get(best.1).copied().unwrap_or(f64::NAN),
+                damping_ns_per_m: c.get(best.2).copied().unwrap_or(f64::NAN),
+            }
+        })
+        .collect()
+}
+
+/// Mean squares and dynamic load coefficients over speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SpeedSweep {
+    pub speed_kmh: Vec<f64>,
+    /// `mean_squares[variable][speed index]`.
+    pub mean_squares: Vec<Vec<f64>>,
+    /// `dynamic_load_coefficient[axle][speed index]`.
+    pub dynamic_load_coefficient: Vec<Vec<f64>>,
+}
+
+/// Sweeps speed (km/h) for `base` (its own speed is ignored), gravity `g` for the DLC.
+pub fn sweep_speed(
+    base: &SweepBase,
+    speeds_kmh: &[f64],
+    gravity_m_per_s2: f64,
+) -> Result<SpeedSweep> {
+    let statics = static_state(&base.vehicle, gravity_m_per_s2)?;
+    let mut ms = vec![Vec::with_capacity(speeds_kmh.len()); VARIABLE_COUNT];
+    let mut dlc = vec![Vec::with_capacity(speeds_kmh.len()); AXLES];
+    for &kmh in speeds_kmh {
+        if !(kmh.is_finite() && kmh > 0.0) {
+            return Err(Error::invalid(
+                "speed_kmh",
+                format!("{kmh} km/h must be positive"),
+            ));
+        }
+        let at = SweepBase {
+            speed_m_per_s: kmh / 3.6,
+            ..base.clone()
+        };
+        let point = at.mean_squares_of(&base.vehicle)?;
+        for (axle, d) in dynamic_load_coefficients(&point, &statics)
+            .into_iter()
+            .enumerate()
+        {
+            dlc[axle].push(d);
+        }
+        for (v, value) in point.into_iter().enumerate() {
+            ms[v].push(value);
+        }
+    }
+    Ok(SpeedSweep {
+        speed_kmh: speeds_kmh.to_vec(),
+        mean_squares: ms,
+        dynamic_load_coefficient: dlc,
+    })
+}
+
+/// Mean squares of every variable on each road: `result[road index][variable]`.
+pub fn sweep_roads(base: &SweepBase, roads: &[Road]) -> Result<Vec<Vec<f64>>> {
+    roads
+        .iter()
+        .map(|&road| {
+            SweepBase {
+                road,
+                ..base.clone()
+            }
+            .mean_squares_of(&base.vehicle)
+        })
+        .collect()
+}
+
+/// One input model's mean squares against the exact-delay ones.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InputModelRow {
+    /// `pade1` … `pade10`, `uncorrelated`.
+    pub inputs: String,
+    pub mean_squares: Vec<f64>,
+    /// (model − exact) / exact of every variable.
+    pub relative_error: Vec<f64>,
+}
+
+/// Mean squares under exact delays and the error of Padé-1..10 and uncorrelated inputs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PadeErrorTable {
+    pub exact: Vec<f64>,
+    pub rows: Vec<InputModelRow>,
+}
+
+/// The Padé error table of `base` (its input model is ignored). The error need not fall
+/// monotonically with N: it is a ratio of truncated series evaluated far beyond ωΔ ≈ 2N.
+pub fn pade_error_table(base: &SweepBase) -> Result<PadeErrorTable> {
+    let with = |inputs| {
+        SweepBase {
+            inputs,
+            ..base.clone()
+        }
+        .mean_squares_of(&base.vehicle)
+    };
+    let exact = with(InputModel::Exact)?;
+    let rows = (1..=MAX_PADE_ORDER)
+        .map(InputModel::Pade)
+        .chain([InputModel::Uncorrelated])
+        .map(|m| {
+            let ms = with(m)?;
+            let relative_error = ms.iter().zip(&exact).map(|(a, e)| (a - e) / e).collect();
+            Ok(InputModelRow {
+                inputs: m.label(),
+                mean_squares: ms,
+                relative_error,
+            })
+        })
+        .collect::<Result<_>>()?;
+    Ok(PadeErrorTable { exact, rows })
+}
