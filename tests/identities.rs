@@ -24,14 +24,25 @@ fn check_psd_integral(vehicle: &Vehicle, model: InputModel, speed: f64, tol: f64
     let input = RoadInput::new(model, smooth(), speed, &vehicle.geometry_m);
     let lyapunov = covariance(&StateSpace::new(&mech, &input).unwrap()).unwrap();
     let integral = integrate_psd(&FrequencyModel::new(&mech, &input), 1e-4).unwrap();
-    for (info, (l, i)) in variable_infos().iter().zip(lyapunov.mean_squares.iter().zip(&integral.values)) {
-        assert!((i / l - 1.0).abs() < tol, "{model:?} {}: ∫PSD {i:e} vs Lyapunov {l:e}", info.key);
+    for (info, (l, i)) in variable_infos()
+        .iter()
+        .zip(lyapunov.mean_squares.iter().zip(&integral.values))
+    {
+        assert!(
+            (i / l - 1.0).abs() < tol,
+            "{model:?} {}: ∫PSD {i:e} vs Lyapunov {l:e}",
+            info.key
+        );
     }
 }
 
 #[test]
 fn psd_integrates_to_lyapunov_for_the_thesis_vehicle() {
-    for model in [InputModel::Pade(1), InputModel::Pade(4), InputModel::Uncorrelated] {
+    for model in [
+        InputModel::Pade(1),
+        InputModel::Pade(4),
+        InputModel::Uncorrelated,
+    ] {
         // The integrator promises 1e-4; the test asks 1e-3 of every variable.
         check_psd_integral(&Vehicle::thesis_optimum(), model, 25.0, 1e-3);
     }
@@ -46,7 +57,11 @@ fn covariance_is_symmetric_positive_semidefinite() {
     let x = &cov.state;
     assert!((x - x.transpose()).norm() <= 1e-14 * x.norm());
     let eig = x.clone().symmetric_eigenvalues();
-    assert!(eig.min() >= -1e-10 * eig.max(), "min eigenvalue {}", eig.min());
+    assert!(
+        eig.min() >= -1e-10 * eig.max(),
+        "min eigenvalue {}",
+        eig.min()
+    );
     assert!(cov.relative_residual < 1e-12, "{}", cov.relative_residual);
 }
 
