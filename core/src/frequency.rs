@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 use crate::inputs::RoadInput;
 use crate::mechanics::{Mechanics, BODY_DOF, DOF};
-use crate::variables::{output_maps, OutputMap, VARIABLE_COUNT};
+use crate::variables::{output_maps, VARIABLE_COUNT};
 use crate::vehicle::AXLES;
 
 type C64 = Complex64;
@@ -123,19 +123,77 @@ impl FrequencyGrid {
     }
 }
 
+/// One non-zero term of an output map: z[var] += (d − ω² a) r[coord].
+#[derive(Debug, Clone, Copy)]
+struct CoordinateTerm {
+    var: usize,
+    coord: usize,
+    displacement: f64,
+    acceleration: f64,
+}
+
+/// One non-zero road term of an output map: z[var] += e q[wheel].
+#[derive(Debug, Clone, Copy)]
+struct RoadTerm {
+    var: usize,
+    wheel: usize,
+    coef: f64,
+}
+
 /// The frequency-domain model of one vehicle on one road input.
 #[derive(Debug, Clone)]
 pub struct FrequencyModel {
     mech: Mechanics,
-    maps: Vec<OutputMap>,
     input: RoadInput,
+    coordinate_terms: Vec<CoordinateTerm>,
+    road_terms: Vec<RoadTerm>,
+    blocks: Blocks,
 }
 
-/// D(ω) factored for repeated right-hand sides.
+/// K, C, M split into the body block, the body–axle coupling and the (diagonal) axle block.
+#[derive(Debug, Clone)]
+struct Blocks {
+    body_k: [[f64; BODY_DOF]; BODY_DOF],
+    body_c: [[f64; BODY_DOF]; BODY_DOF],
+    body_m: [[f64; BODY_DOF]; BODY_DOF],
+    coupling_k: [[f64; AXLES]; BODY_DOF],
+    coupling_c: [[f64; AXLES]; BODY_DOF],
+    axle_k: [f64; AXLES],
+    axle_c: [f64; AXLES],
+    axle_m: [f64; AXLES],
+}
+
+impl Blocks {
+    fn new(m: &Mechanics) -> Self {
+        let body = |x: &crate::mechanics::Mat9| {
+            std::array::from_fn(|r| std::array::from_fn(|c| x[(r, c)]))
+        };
+        let coupling = |x: &crate::mechanics::Mat9| {
+            std::array::from_fn(|r| std::array::from_fn(|i| x[(r, BODY_DOF + i)]))
+        };
+        let axle =
+            |x: &crate::mechanics::Mat9| std::array::from_fn(|i| x[(BODY_DOF + i, BODY_DOF + i)]);
+        Blocks {
+            body_k: body(&m.stiffness),
+            body_c: body(&m.damping),
+            body_m: body(&m.mass),
+            coupling_k: coupling(&m.stiffness),
+            coupling_c: coupling(&m.damping),
+            axle_k: axle(&m.stiffness),
+            axle_c: axle(&m.damping),
+            axle_m: axle(&m.mass),
+        }
+    }
+}
+
+/// D(ω) factored for repeated right-hand sides. The structured variant is the hot path and
+/// stays unboxed; the dense one is the rare fallback.
+#[allow(clippy::large_enum_variant)]
 enum Factored {
-    /// Axle pivots d_i, body Schur complement S (LU, row permutation), coupling D_ba.
+    /// Inverse axle pivots 1/d_i, body–axle coupling D_ba, LU of the body Schur complement
+    /// S = D_bb − D_ba D_aa⁻¹ D_ab with its row permutation.
     Structured {
-        axle: [C64; AXLES],
+        inv_axle: [C64; AXLES],
         coupling: [[C64; AXLES]; BODY_DOF],
         lu: [[C64; BODY_DOF]; BODY_DOF],
         perm: [usize; BODY_DOF],
@@ -146,10 +204,33 @@ enum Factored {
 impl FrequencyModel {
     /// The model of `mech` under `input` (any input model, exact delays included).
     pub fn new(mech: &Mechanics, input: &RoadInput) -> Self {
+        let mut coordinate_terms = Vec::new();
+        let mut road_terms = Vec::new();
+        for (var, map) in output_maps(mech).iter().enumerate() {
+            for coord in 0..DOF {
+                let (displacement, acceleration) =
+                    (map.displacement[coord], map.acceleration[coord]);
+                if displacement != 0.0 || acceleration != 0.0 {
+                    coordinate_terms.push(CoordinateTerm {
+                        var,
+                        coord,
+                        displacement,
+                        acceleration,
+                    });
+                }
+            }
+            for (wheel, &coef) in map.road.iter().enumerate() {
+                if coef != 0.0 {
+                    road_terms.push(RoadTerm { var, wheel, coef });
+                }
+            }
+        }
         FrequencyModel {
             mech: mech.clone(),
-            maps: output_maps(mech),
             input: input.clone(),
+            coordinate_terms,
+            road_terms,
+            blocks: Blocks::new(mech),
         }
     }
 
@@ -158,47 +239,52 @@ impl FrequencyModel {
         &self.input
     }
 
-    fn factor(&self, omega: f64) -> Result<Factored> {
+    /// D(ω)[r][c] = K − ω²M + jωC.
+    fn entry(&self, omega: f64, r: usize, c: usize) -> C64 {
         let m = &self.mech;
-        let jw = C64::new(0.0, omega);
-        let entry = |r: usize, c: usize| {
-            C64::new(m.stiffness[(r, c)] - omega * omega * m.mass[(r, c)], 0.0)
-                + jw * m.damping[(r, c)]
-        };
-        let mut axle = [ZERO; AXLES];
+        C64::new(
+            m.stiffness[(r, c)] - omega * omega * m.mass[(r, c)],
+            omega * m.damping[(r, c)],
+        )
+    }
+
+    fn factor(&self, omega: f64) -> Result<Factored> {
+        let b = &self.blocks;
+        let w2 = omega * omega;
+        let mut inv_axle = [ZERO; AXLES];
         let mut singular = false;
-        for (i, d) in axle.iter_mut().enumerate() {
-            let a = BODY_DOF + i;
-            *d = entry(a, a);
-            singular |= d.norm() <= 1e-12 * m.stiffness[(a, a)];
+        for (i, inv) in inv_axle.iter_mut().enumerate() {
+            let d = C64::new(b.axle_k[i] - w2 * b.axle_m[i], omega * b.axle_c[i]);
+            let tiny = 1e-12 * b.axle_k[i];
+            singular |= d.norm_sqr() <= tiny * tiny;
+            *inv = d.inv();
         }
         if singular {
-            let dense = DMatrix::from_fn(DOF, DOF, entry);
+            let dense = DMatrix::from_fn(DOF, DOF, |r, c| self.entry(omega, r, c));
             return Ok(Factored::Dense(dense.lu()));
         }
-        let mut coupling = [[ZERO; AXLES]; BODY_DOF];
-        let mut s = [[ZERO; BODY_DOF]; BODY_DOF];
-        for r in 0..BODY_DOF {
-            for i in 0..AXLES {
-                coupling[r][i] = entry(r, BODY_DOF + i);
-            }
-        }
-        for r in 0..BODY_DOF {
-            for c in 0..BODY_DOF {
-                let mut v = entry(r, c);
+        let coupling: [[C64; AXLES]; BODY_DOF] = std::array::from_fn(|r| {
+            std::array::from_fn(|i| C64::new(b.coupling_k[r][i], omega * b.coupling_c[r][i]))
+        });
+        let scaled: [[C64; AXLES]; BODY_DOF] =
+            std::array::from_fn(|r| std::array::from_fn(|i| coupling[r][i] * inv_axle[i]));
+        let mut s: [[C64; BODY_DOF]; BODY_DOF] = std::array::from_fn(|r| {
+            std::array::from_fn(|c| {
+                let mut v = C64::new(b.body_k[r][c] - w2 * b.body_m[r][c], omega * b.body_c[r][c]);
                 for i in 0..AXLES {
-                    if coupling[r][i] != ZERO && coupling[c][i] != ZERO {
-                        v -= coupling[r][i] * coupling[c][i] / axle[i];
-                    }
+                    v -= scaled[r][i] * coupling[c][i];
                 }
-                s[r][c] = v;
-            }
-        }
+                v
+            })
+        });
         let mut perm = [0, 1, 2, 3];
         for col in 0..BODY_DOF {
-            let p = (col..BODY_DOF)
-                .max_by(|&x, &y| s[x][col].norm_sqr().total_cmp(&s[y][col].norm_sqr()))
-                .unwrap_or(col);
+            let mut p = col;
+            for r in col + 1..BODY_DOF {
+                if s[r][col].norm_sqr() > s[p][col].norm_sqr() {
+                    p = r;
+                }
+            }
             if s[p][col] == ZERO {
                 return Err(Error::Unstable {
                     reason: format!("the dynamic stiffness is singular at {omega} rad/s"),
@@ -206,8 +292,9 @@ impl FrequencyModel {
             }
             s.swap(col, p);
             perm.swap(col, p);
+            let inv_pivot = s[col][col].inv();
             for r in col + 1..BODY_DOF {
-                let f = s[r][col] / s[col][col];
+                let f = s[r][col] * inv_pivot;
                 s[r][col] = f;
                 for c in col + 1..BODY_DOF {
                     let v = s[col][c];
@@ -216,15 +303,16 @@ impl FrequencyModel {
             }
         }
         Ok(Factored::Structured {
-            axle,
+            inv_axle,
             coupling,
             lu: s,
             perm,
         })
     }
 
-    /// Solves D(ω) r = f for a force acting only on the axles (f_a, the tire forces kt∘q).
-    fn solve(factored: &Factored, axle_force: &[C64; AXLES]) -> Result<[C64; DOF]> {
+    /// Solves D(ω) r = K_q q (the tire forces kt∘q act on the axles only).
+    fn solve(&self, factored: &Factored, q: &[C64; AXLES]) -> Result<[C64; DOF]> {
+        let axle_force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
         let mut r = [ZERO; DOF];
         match factored {
             Factored::Dense(lu) => {
@@ -238,18 +326,18 @@ impl FrequencyModel {
                 r.copy_from_slice(x.as_slice());
             }
             Factored::Structured {
-                axle,
+                inv_axle,
                 coupling,
                 lu,
                 perm,
             } => {
                 // Body right-hand side: −D_ba D_aa⁻¹ f_a.
-                let mut b = [ZERO; BODY_DOF];
-                for (row, bv) in b.iter_mut().enumerate() {
-                    for i in 0..AXLES {
-                        *bv -= coupling[row][i] * axle_force[i] / axle[i];
-                    }
-                }
+                let scaled: [C64; AXLES] = std::array::from_fn(|i| axle_force[i] * inv_axle[i]);
+                let b: [C64; BODY_DOF] = std::array::from_fn(|row| {
+                    -(0..AXLES)
+                        .map(|i| coupling[row][i] * scaled[i])
+                        .sum::<C64>()
+                });
                 let mut y = [ZERO; BODY_DOF];
                 for i in 0..BODY_DOF {
                     let mut v = b[perm[i]];
@@ -270,7 +358,7 @@ impl FrequencyModel {
                     for row in 0..BODY_DOF {
                         v -= coupling[row][i] * r[row];
                     }
-                    r[BODY_DOF + i] = v / axle[i];
+                    r[BODY_DOF + i] = v * inv_axle[i];
                 }
             }
         }
@@ -278,23 +366,16 @@ impl FrequencyModel {
     }
 
     /// All variables for coordinates `r` and wheel elevations `q` at ω: z = −ω² a·r + d·r + e·q.
-    fn outputs(&self, omega: f64, r: &[C64; DOF], q: &[C64; AXLES], out: &mut [C64]) {
+    fn outputs(&self, omega: f64, r: &[C64; DOF], q: &[C64; AXLES]) -> [C64; VARIABLE_COUNT] {
         let w2 = omega * omega;
-        for (z, map) in out.iter_mut().zip(&self.maps) {
-            let mut v = ZERO;
-            for j in 0..DOF {
-                let coef = map.displacement[j] - w2 * map.acceleration[j];
-                if coef != 0.0 {
-                    v += r[j] * coef;
-                }
-            }
-            for n in 0..AXLES {
-                if map.road[n] != 0.0 {
-                    v += q[n] * map.road[n];
-                }
-            }
-            *z = v;
+        let mut z = [ZERO; VARIABLE_COUNT];
+        for t in &self.coordinate_terms {
+            z[t.var] += r[t.coord] * (t.displacement - w2 * t.acceleration);
         }
+        for t in &self.road_terms {
+            z[t.var] += q[t.wheel] * t.coef;
+        }
+        z
     }
 
     /// Responses of every variable to a given set of wheel displacements q at ω.
@@ -304,11 +385,7 @@ impl FrequencyModel {
         q: &[C64; AXLES],
     ) -> Result<[C64; VARIABLE_COUNT]> {
         let f = self.factor(omega)?;
-        let force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
-        let r = Self::solve(&f, &force)?;
-        let mut out = [ZERO; VARIABLE_COUNT];
-        self.outputs(omega, &r, q, &mut out);
-        Ok(out)
+        Ok(self.outputs(omega, &self.solve(&f, q)?, q))
     }
 
     /// Transfer matrix from the five wheel displacements to every variable at ω
@@ -316,14 +393,11 @@ impl FrequencyModel {
     pub fn wheel_transfer_matrix(&self, omega: f64) -> Result<DMatrix<C64>> {
         let f = self.factor(omega)?;
         let mut h = DMatrix::from_element(VARIABLE_COUNT, AXLES, ZERO);
-        let mut out = [ZERO; VARIABLE_COUNT];
         for n in 0..AXLES {
             let mut q = [ZERO; AXLES];
             q[n] = C64::new(1.0, 0.0);
-            let force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
-            let r = Self::solve(&f, &force)?;
-            self.outputs(omega, &r, &q, &mut out);
-            h.set_column(n, &nalgebra::DVector::from_column_slice(&out));
+            let z = self.outputs(omega, &self.solve(&f, &q)?, &q);
+            h.set_column(n, &nalgebra::DVector::from_column_slice(&z));
         }
         Ok(h)
     }
@@ -333,13 +407,10 @@ impl FrequencyModel {
     pub fn noise_transfer_matrix(&self, omega: f64) -> Result<DMatrix<C64>> {
         let f = self.factor(omega)?;
         let roads = self.input.road_vectors(omega);
-        let mut h = DMatrix::from_element(VARIABLE_COUNT, roads.len(), ZERO);
-        let mut out = [ZERO; VARIABLE_COUNT];
-        for (j, q) in roads.iter().enumerate() {
-            let force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
-            let r = Self::solve(&f, &force)?;
-            self.outputs(omega, &r, q, &mut out);
-            h.set_column(j, &nalgebra::DVector::from_column_slice(&out));
+        let mut h = DMatrix::from_element(VARIABLE_COUNT, roads.as_slice().len(), ZERO);
+        for (j, q) in roads.as_slice().iter().enumerate() {
+            let z = self.outputs(omega, &self.solve(&f, q)?, q);
+            h.set_column(j, &nalgebra::DVector::from_column_slice(&z));
         }
         Ok(h)
     }
@@ -351,11 +422,8 @@ impl FrequencyModel {
         let f = self.factor(omega)?;
         let scale = 2.0 * self.input.noise_intensity();
         out.fill(0.0);
-        let mut z = [ZERO; VARIABLE_COUNT];
-        for q in self.input.road_vectors(omega) {
-            let force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
-            let r = Self::solve(&f, &force)?;
-            self.outputs(omega, &r, &q, &mut z);
+        for q in self.input.road_vectors(omega).as_slice() {
+            let z = self.outputs(omega, &self.solve(&f, q)?, q);
             for (o, h) in out.iter_mut().zip(&z) {
                 *o += scale * h.norm_sqr();
             }
@@ -365,7 +433,9 @@ impl FrequencyModel {
 
     /// PSDs per Hz of every variable on `frequencies_hz`: `psd[variable][point]`.
     pub fn psd(&self, frequencies_hz: &[f64]) -> Result<Vec<Vec<f64>>> {
-        let mut psd = vec![Vec::with_capacity(frequencies_hz.len()); VARIABLE_COUNT];
+        let mut psd: Vec<Vec<f64>> = (0..VARIABLE_COUNT)
+            .map(|_| Vec::with_capacity(frequencies_hz.len()))
+            .collect();
         let mut at = [0.0; VARIABLE_COUNT];
         for &f in frequencies_hz {
             self.psd_at(f, &mut at)?;

@@ -131,16 +131,30 @@ pub fn pade_coefficients(order: usize) -> Vec<f64> {
     c
 }
 
-/// The Padé-N approximant of e^{−sΔ} evaluated at s = jω.
-pub fn pade_delay(order: usize, delay_s: f64, omega: f64) -> Complex64 {
-    let c = pade_coefficients(order);
+/// The Padé approximant with coefficients `coef` (from [`pade_coefficients`]) of e^{−sΔ}
+/// evaluated at s = jω.
+pub fn pade_delay(coef: &[f64], delay_s: f64, omega: f64) -> Complex64 {
     let x = Complex64::new(0.0, omega * delay_s);
     let (mut num, mut den) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
-    for &ck in c.iter().rev() {
+    for &ck in coef.iter().rev() {
         num = num * (-x) + ck;
         den = den * x + ck;
     }
     num / den
+}
+
+/// The wheel elevations per unit white noise at one frequency: one column per noise.
+#[derive(Debug, Clone, Copy)]
+pub struct RoadVectors {
+    columns: [[Complex64; AXLES]; AXLES],
+    count: usize,
+}
+
+impl RoadVectors {
+    /// Column j holds q(jω) for noise j.
+    pub fn as_slice(&self) -> &[[Complex64; AXLES]] {
+        &self.columns[..self.count]
+    }
 }
 
 /// A state-space model of the road seen by the five wheels.
@@ -161,16 +175,23 @@ pub struct RoadInput {
     pub road: Road,
     pub speed_m_per_s: f64,
     pub delays_s: [f64; AXLES],
+    /// Padé coefficients of the model's order (empty for other models).
+    pade: Vec<f64>,
 }
 
 impl RoadInput {
     /// The road input of `road` at `speed_m_per_s` for a vehicle of geometry `geometry`.
     pub fn new(model: InputModel, road: Road, speed_m_per_s: f64, geometry: &Geometry) -> Self {
+        let pade = match model {
+            InputModel::Pade(n) => pade_coefficients(n),
+            _ => Vec::new(),
+        };
         RoadInput {
             model,
             road,
             speed_m_per_s,
             delays_s: wheel_delays_s(geometry, speed_m_per_s),
+            pade,
         }
     }
 
@@ -182,28 +203,35 @@ impl RoadInput {
     /// The wheel elevations per unit white noise at ω: column j (of `noise_count`) holds
     /// q(jω) for noise j. Correlated: q_n = D_n(jω) / (jω + α v) with D_n the delay model;
     /// uncorrelated: q = e_j / (jω + α v).
-    pub fn road_vectors(&self, omega: f64) -> Vec<[Complex64; AXLES]> {
+    pub fn road_vectors(&self, omega: f64) -> RoadVectors {
         let filter = Complex64::new(self.road.pole_rad_per_s(self.speed_m_per_s), omega).inv();
         let zero = Complex64::new(0.0, 0.0);
-        match self.model {
-            InputModel::Uncorrelated => (0..AXLES)
-                .map(|j| {
-                    let mut q = [zero; AXLES];
-                    q[j] = filter;
-                    q
-                })
-                .collect(),
-            InputModel::Exact => vec![self
-                .delays_s
-                .map(|d| Complex64::from_polar(1.0, -omega * d) * filter)],
-            InputModel::Pade(n) => vec![self.delays_s.map(|d| {
-                if d == 0.0 {
-                    filter
-                } else {
-                    pade_delay(n, d, omega) * filter
+        let mut columns = [[zero; AXLES]; AXLES];
+        let count = match self.model {
+            InputModel::Uncorrelated => {
+                for (j, column) in columns.iter_mut().enumerate() {
+                    column[j] = filter;
                 }
-            })],
-        }
+                AXLES
+            }
+            InputModel::Exact => {
+                columns[0] = self
+                    .delays_s
+                    .map(|d| Complex64::from_polar(1.0, -omega * d) * filter);
+                1
+            }
+            InputModel::Pade(_) => {
+                columns[0] = self.delays_s.map(|d| {
+                    if d == 0.0 {
+                        filter
+                    } else {
+                        pade_delay(&self.pade, d, omega) * filter
+                    }
+                });
+                1
+            }
+        };
+        RoadVectors { columns, count }
     }
 
     /// The state-space realization, or an error for exact delays (no finite realization).
@@ -299,7 +327,7 @@ mod tests {
                     - dynamics.a.map(Complex64::from);
                 let x = m.lu().solve(&dynamics.b.map(Complex64::from)).unwrap();
                 let q = dynamics.c.map(Complex64::from) * x;
-                for (j, column) in input.road_vectors(omega).iter().enumerate() {
+                for (j, column) in input.road_vectors(omega).as_slice().iter().enumerate() {
                     for n in 0..AXLES {
                         let err = (q[(n, j)] - column[n]).norm() / column[n].norm().max(1e-300);
                         assert!(err < 1e-9, "{model:?} ω {omega} wheel {n}: {err}");
@@ -312,9 +340,10 @@ mod tests {
     #[test]
     fn pade_magnitude_is_one_and_parses() {
         for n in 1..=MAX_PADE_ORDER {
-            assert!((pade_delay(n, 0.7, 20.0).norm() - 1.0).abs() < 1e-12);
+            assert!((pade_delay(&pade_coefficients(n), 0.7, 20.0).norm() - 1.0).abs() < 1e-12);
         }
-        assert!((pade_delay(10, 0.2, 10.0) - Complex64::from_polar(1.0, -2.0)).norm() < 1e-12);
+        let p10 = pade_delay(&pade_coefficients(10), 0.2, 10.0);
+        assert!((p10 - Complex64::from_polar(1.0, -2.0)).norm() < 1e-12);
         let m: InputModel = serde_json::from_str("{\"pade\": 6}").unwrap();
         assert_eq!(m, InputModel::Pade(6));
         assert!(serde_json::from_str::<InputModel>("{\"pade\": 11}").is_err());

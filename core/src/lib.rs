@@ -9,6 +9,9 @@
 //! assert!((a.mean_squares[0] / 1.976e-1 - 1.0).abs() < 1e-3); // thesis Table 3.4
 //! ```
 
+// Index loops mirror the subscripts of the equations they implement.
+#![allow(clippy::needless_range_loop)]
+
 pub mod analysis;
 pub mod covariance;
 pub mod error;

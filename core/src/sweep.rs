@@ -157,8 +157,8 @@ pub fn sweep_speed(
     gravity_m_per_s2: f64,
 ) -> Result<SpeedSweep> {
     let statics = static_state(&base.vehicle, gravity_m_per_s2)?;
-    let mut ms = vec![Vec::with_capacity(speeds_kmh.len()); VARIABLE_COUNT];
-    let mut dlc = vec![Vec::with_capacity(speeds_kmh.len()); AXLES];
+    let mut ms = vec![Vec::new(); VARIABLE_COUNT];
+    let mut dlc = vec![Vec::new(); AXLES];
     for &kmh in speeds_kmh {
         if !(kmh.is_finite() && kmh > 0.0) {
             return Err(Error::invalid(
