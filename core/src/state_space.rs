@@ -34,53 +34,55 @@ impl StateSpace {
         let road = input.dynamics()?;
         let nq = road.a.nrows();
         let n = MECHANICAL_STATES + nq;
-        let inv_mass = mech.mass.map_diagonal(|m| 1.0 / m);
-        let minv = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
-            DOF,
-            inv_mass.iter().copied(),
-        ));
-        let m_c = &minv * DMatrix::from_column_slice(DOF, DOF, mech.damping.as_slice());
-        let m_k = &minv * DMatrix::from_column_slice(DOF, DOF, mech.stiffness.as_slice());
-        let m_q = &minv * mech.road_stiffness() * &road.c;
-        let m_f = &minv * mech.actuator_matrix();
+        let inv_mass: [f64; DOF] = std::array::from_fn(|i| 1.0 / mech.mass[(i, i)]);
+        let actuators = mech.actuator_matrix();
+        let kq = mech.road_stiffness();
 
+        // Top block rows: r̈ = −M⁻¹C ṙ − M⁻¹K r + M⁻¹K_q C_q x_q (+ −M⁻¹F u).
         let mut a = DMatrix::zeros(n, n);
-        a.view_mut((0, 0), (DOF, DOF)).copy_from(&(-m_c));
-        a.view_mut((0, DOF), (DOF, DOF)).copy_from(&(-m_k));
-        a.view_mut((0, MECHANICAL_STATES), (DOF, nq))
-            .copy_from(&m_q);
+        let mut b_u = DMatrix::zeros(n, actuators.ncols());
         for i in 0..DOF {
+            for j in 0..DOF {
+                a[(i, j)] = -inv_mass[i] * mech.damping[(i, j)];
+                a[(i, DOF + j)] = -inv_mass[i] * mech.stiffness[(i, j)];
+            }
+            for j in 0..nq {
+                let force: f64 = (0..kq.ncols()).map(|w| kq[(i, w)] * road.c[(w, j)]).sum();
+                a[(i, MECHANICAL_STATES + j)] = inv_mass[i] * force;
+            }
+            for j in 0..actuators.ncols() {
+                b_u[(i, j)] = -inv_mass[i] * actuators[(i, j)];
+            }
             a[(DOF + i, i)] = 1.0;
         }
         a.view_mut((MECHANICAL_STATES, MECHANICAL_STATES), (nq, nq))
             .copy_from(&road.a);
-
         let mut b = DMatrix::zeros(n, road.b.ncols());
         b.view_mut((MECHANICAL_STATES, 0), road.b.shape())
             .copy_from(&road.b);
-        let mut b_u = DMatrix::zeros(n, m_f.ncols());
-        b_u.view_mut((0, 0), m_f.shape()).copy_from(&(-&m_f));
 
+        // Output rows: z = a·(top rows of A) + d·r + e·C_q x_q, D = a·(top rows of B_u).
         let maps = output_maps(mech);
         let mut c = DMatrix::zeros(maps.len(), n);
         let mut d = DMatrix::zeros(maps.len(), b_u.ncols());
-        let top = a.rows(0, DOF).into_owned();
-        let top_u = b_u.rows(0, DOF).into_owned();
         for (row, map) in maps.iter().enumerate() {
-            let acc = map.acceleration.transpose();
-            let mut r = DMatrix::from_row_slice(1, DOF, acc.as_slice()) * &top;
+            for k in (0..DOF).filter(|&k| map.acceleration[k] != 0.0) {
+                let w = map.acceleration[k];
+                for j in 0..n {
+                    c[(row, j)] += w * a[(k, j)];
+                }
+                for j in 0..b_u.ncols() {
+                    d[(row, j)] += w * b_u[(k, j)];
+                }
+            }
             for j in 0..DOF {
-                r[(0, DOF + j)] += map.displacement[j];
+                c[(row, DOF + j)] += map.displacement[j];
             }
-            let road_row = DMatrix::from_row_slice(1, map.road.len(), &map.road) * &road.c;
-            for j in 0..nq {
-                r[(0, MECHANICAL_STATES + j)] += road_row[(0, j)];
+            for (w, &e) in map.road.iter().enumerate().filter(|(_, e)| **e != 0.0) {
+                for j in 0..nq {
+                    c[(row, MECHANICAL_STATES + j)] += e * road.c[(w, j)];
+                }
             }
-            c.set_row(row, &r.row(0));
-            d.set_row(
-                row,
-                &(DMatrix::from_row_slice(1, DOF, acc.as_slice()) * &top_u).row(0),
-            );
         }
         Ok(StateSpace {
             a,

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Every check of the project, as CI runs it: installs what is missing, checks formatting and
+# lints, runs the workspace tests, builds the core for wasm32, and runs the browser test of the
+# dashboard in headless Chromium.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "install tools"
+bash scripts/install-tools.sh
+
+step "format"
+cargo fmt --all -- --check
+
+step "lint"
+cargo clippy --workspace --all-targets -- -D warnings
+
+step "core builds for wasm32"
+cargo build -p truckride-core --target wasm32-unknown-unknown
+
+step "workspace tests"
+cargo test --workspace
+
+step "browser test"
+bash scripts/browser-test.sh
