@@ -10,11 +10,11 @@ fi
 cargo build --release -q --bin bench
 ours=$(target/release/bench)
 peer=$(env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE python3 bench/peer.py 2>/dev/null)
-peer_control=""
+peer_control="{}"
 if [ -f bench/peer_control.py ]; then
   peer_control=$(env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE python3 bench/peer_control.py 2>/dev/null || echo '{}')
 fi
-python3 - "$ours" "$peer" "${peer_control:-{\}}" <<'PY'
+python3 - "$ours" "$peer" "$peer_control" <<'PY'
 import json, sys
 ours, peer, peer_control = (json.loads(a) for a in sys.argv[1:4])
 peer = {**{k: v for k, v in peer.items() if isinstance(v, (int, float))},
