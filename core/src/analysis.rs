@@ -1,6 +1,7 @@
 //! The passive analysis of one scenario: modes, PSDs with their peaks, mean squares (Lyapunov,
 //! or the PSD integral for exact delays), static deflections and dynamic load coefficients.
 
+use crate::control::{evaluate_control, ControlOutcome};
 use crate::covariance::covariance;
 use crate::error::Result;
 use crate::frequency::{psd_peaks_hz, FrequencyModel};
@@ -47,6 +48,9 @@ pub struct Analysis {
     pub statics: StaticState,
     /// RMS dynamic tire force over static tire load, per axle.
     pub dynamic_load_coefficient: [f64; AXLES],
+    /// With a `control` in the scenario: the active suspension and its closed loop (the fields
+    /// above stay those of the passive vehicle).
+    pub control: Option<ControlOutcome>,
 }
 
 /// Mean squares of `mech` under `input`: Lyapunov for finite realizations, else the integral.
@@ -109,6 +113,15 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
         mean_squares(&mechanics, &input)?;
     let statics = static_state(vehicle, scenario.gravity_m_per_s2)?;
     let dynamic_load_coefficient = dynamic_load_coefficients(&mean_squares, &statics);
+    let control = match &scenario.control {
+        Some(spec) => Some(evaluate_control(
+            spec,
+            &StateSpace::new(&mechanics, &input)?,
+            &mean_squares,
+            &frequency_hz,
+        )?),
+        None => None,
+    };
     Ok(Analysis {
         scenario: scenario.clone(),
         mechanics,
@@ -122,6 +135,7 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
         mean_square_accuracy,
         statics,
         dynamic_load_coefficient,
+        control,
     })
 }
 

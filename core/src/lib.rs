@@ -13,6 +13,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod analysis;
+pub mod control;
 pub mod covariance;
 pub mod error;
 pub mod frequency;

@@ -3,7 +3,8 @@
 
 use serde::Serialize;
 
-use crate::analysis::{Analysis, MeanSquareMethod};
+use crate::analysis::{dynamic_load_coefficients, Analysis, MeanSquareMethod};
+use crate::control::ControlOutcome;
 use crate::modes::Mode;
 use crate::scenario::Scenario;
 use crate::variables::variable_infos;
@@ -37,11 +38,23 @@ pub struct Results {
     pub static_deflection_m: [f64; AXLES],
     pub static_tire_load_n: [f64; AXLES],
     pub dynamic_load_coefficient: [f64; AXLES],
+    /// The active suspension, if the scenario has one; `variables` and
+    /// `dynamic_load_coefficient` are then the closed loop's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub control: Option<ControlOutcome>,
 }
 
 impl Results {
     /// The document for `analysis`.
     pub fn new(analysis: &Analysis) -> Self {
+        let (mean_squares, psd, psd_peaks_hz) = match &analysis.control {
+            Some(c) => (&c.mean_squares, &c.psd, &c.psd_peaks_hz),
+            None => (
+                &analysis.mean_squares,
+                &analysis.psd,
+                &analysis.psd_peaks_hz,
+            ),
+        };
         let variables = variable_infos()
             .into_iter()
             .enumerate()
@@ -51,10 +64,10 @@ impl Results {
                 unit: info.unit.into(),
                 mean_square_unit: info.mean_square_unit.into(),
                 psd_unit: info.psd_unit.into(),
-                mean_square: analysis.mean_squares[i],
-                rms: analysis.mean_squares[i].sqrt(),
-                psd: analysis.psd[i].clone(),
-                psd_peaks_hz: analysis.psd_peaks_hz[i].clone(),
+                mean_square: mean_squares[i],
+                rms: mean_squares[i].sqrt(),
+                psd: psd[i].clone(),
+                psd_peaks_hz: psd_peaks_hz[i].clone(),
             })
             .collect();
         Results {
@@ -66,7 +79,11 @@ impl Results {
             variables,
             static_deflection_m: analysis.statics.suspension_deflection_m,
             static_tire_load_n: analysis.statics.tire_load_n,
-            dynamic_load_coefficient: analysis.dynamic_load_coefficient,
+            dynamic_load_coefficient: match &analysis.control {
+                Some(c) => dynamic_load_coefficients(&c.mean_squares, &analysis.statics),
+                None => analysis.dynamic_load_coefficient,
+            },
+            control: analysis.control.clone(),
         }
     }
 }

@@ -10,6 +10,7 @@
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
+use crate::control::ControlSpec;
 use crate::error::{check_above, Error, Result};
 use crate::frequency::FrequencyGrid;
 use crate::inputs::InputModel;
@@ -70,6 +71,9 @@ pub struct Scenario {
     pub inputs: InputModel,
     pub frequency: FrequencyGrid,
     pub gravity_m_per_s2: f64,
+    /// Active suspension to design and evaluate (see [`crate::control::spec`]); none by default.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub control: Option<ControlSpec>,
 }
 
 impl Default for Scenario {
@@ -82,17 +86,19 @@ impl Default for Scenario {
             inputs: InputModel::default(),
             frequency: FrequencyGrid::default(),
             gravity_m_per_s2: DEFAULT_GRAVITY,
+            control: None,
         }
     }
 }
 
-const FIELDS: [&str; 6] = [
+const FIELDS: [&str; 7] = [
     "vehicle",
     "speed_kmh",
     "road",
     "inputs",
     "frequency",
     "gravity_m_per_s2",
+    "control",
 ];
 
 fn field<T: for<'de> Deserialize<'de>>(obj: &Map<String, Value>, name: &str) -> Result<Option<T>> {
@@ -146,6 +152,10 @@ impl Scenario {
             inputs: field(obj, "inputs")?.unwrap_or(defaults.inputs),
             frequency: field(obj, "frequency")?.unwrap_or(defaults.frequency),
             gravity_m_per_s2: field(obj, "gravity_m_per_s2")?.unwrap_or(defaults.gravity_m_per_s2),
+            control: match obj.get("control") {
+                None | Some(Value::Null) => None,
+                Some(v) => Some(ControlSpec::from_value(v)?),
+            },
         };
         scenario.validate()?;
         Ok(scenario)
@@ -164,7 +174,17 @@ impl Scenario {
             0.0,
             100.0,
             "m/s²",
-        )
+        )?;
+        if let Some(control) = &self.control {
+            control.validate()?;
+            if self.inputs == InputModel::Exact {
+                return Err(Error::invalid(
+                    "control",
+                    "needs a finite state-space model, which inputs \"exact\" has not; use \"pade1\" or {\"pade\": N}",
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// Speed in m/s.

@@ -1,0 +1,213 @@
+//! Limited-state H2 control with a Kalman filter (MODEL.md §11, thesis chapter 5).
+//!
+//! Measurements y = C_y x + D_y u + η with white sensor noise of intensity V = v I (5.2). The H2
+//! problem is set equal to the LQG one (5.20–5.27): u = −K x̂ with K of §10
+//! ([`super::lqg::lqg_gain`]) and the Kalman filter x̂̇ = A x̂ + B_u u + L (y − C_y x̂ − D_y u),
+//! L = P_o C_yᵀ V⁻¹, P_o from A P_o + P_o Aᵀ − P_o C_yᵀ V⁻¹ C_y P_o + W B Bᵀ = 0
+//! ([`super::riccati::solve_filter_riccati`]). D_y u enters y and is subtracted again in the
+//! filter, so it changes neither L nor the loop.
+//!
+//! Measurement sets, built from the state space alone:
+//! - `full`: C_y = I.
+//! - `lsm1`: ḋ_i and d_i across the five suspensions (10 signals): d_i is row 5 + i of C_z
+//!   (its g_i in the displacement block of x), ḋ_i the same g_i in the velocity block.
+//! - `lsm2`: the four body accelerations, rows 1..4 of A (with D_y = rows 1..4 of B_u).
+//!
+//! The closed loop (5.39–5.40) is written on [x; e] with the estimation error e = x − x̂ (the
+//! similarity transform [x; x̂] ↦ [x; x − x̂] of the thesis' form, which keeps the same
+//! covariance of x, variants and eigenvalues and makes A_c block triangular):
+//!
+//! ```text
+//! d/dt [x; e] = | A − B_u K    B_u K    | [x; e] + | B    0 | [ξ; η]
+//!               |   0        A − L C_y  |          | B   −L |
+//! ```
+//!
+//! ```text
+//! z = (C − D K) x + D K e,     u = −K x + K e.
+//! ```
+//!
+//! Its covariance is the 46-state Lyapunov equation (5.43); variants (5.44) and PSDs (5.47),
+//! which include the sensor noise's share, follow from [`ClosedLoop`].
+
+use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::mechanics::DOF;
+use crate::state_space::StateSpace;
+use crate::vehicle::AXLES;
+
+use super::closed_loop::{ClosedLoop, Performance};
+use super::lqg::lqg_gain;
+use super::riccati::{solve_filter_riccati, RiccatiReport, RiccatiSolution};
+use super::weights::ControlWeights;
+
+/// Smallest and largest accepted sensor-noise intensity v (the thesis' range).
+pub const SENSOR_NOISE_RANGE: (f64, f64) = (1e-10, 1e2);
+
+/// Which signals the filter measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Measurements {
+    /// Every state.
+    Full,
+    /// Suspension relative velocities and deflections.
+    Lsm1,
+    /// Tractor and semitrailer bounce and pitch accelerations.
+    Lsm2,
+}
+
+impl Measurements {
+    /// All three sets.
+    pub const ALL: [Measurements; 3] = [Measurements::Full, Measurements::Lsm1, Measurements::Lsm2];
+
+    /// `full`, `lsm1` or `lsm2`.
+    pub fn key(&self) -> &'static str {
+        match self {
+            Measurements::Full => "full",
+            Measurements::Lsm1 => "lsm1",
+            Measurements::Lsm2 => "lsm2",
+        }
+    }
+
+    /// The set called `key`, if any.
+    pub fn from_key(key: &str) -> Option<Measurements> {
+        Measurements::ALL.into_iter().find(|m| m.key() == key)
+    }
+}
+
+/// C_y of `set` for `ss` (module doc).
+pub fn measurement_matrix(ss: &StateSpace, set: Measurements) -> DMatrix<f64> {
+    let n = ss.states();
+    match set {
+        Measurements::Full => DMatrix::identity(n, n),
+        Measurements::Lsm1 => {
+            let mut c = DMatrix::zeros(2 * AXLES, n);
+            for i in 0..AXLES {
+                let deflection = ss.c.row(4 + i);
+                for j in 0..DOF {
+                    c[(i, j)] = deflection[DOF + j];
+                }
+                c.set_row(AXLES + i, &deflection);
+            }
+            c
+        }
+        Measurements::Lsm2 => ss.a.rows(0, 4).into_owned(),
+    }
+}
+
+/// An H2 problem: the LQG weights, the measurement set and the sensor noise intensity v.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct H2Spec {
+    pub weights: ControlWeights,
+    pub measurements: Measurements,
+    pub sensor_noise: f64,
+}
+
+/// An H2 design and its 46-state closed loop.
+#[derive(Debug, Clone)]
+pub struct H2Design {
+    pub spec: H2Spec,
+    /// K (5 × states): u = −K x̂.
+    pub gain: DMatrix<f64>,
+    /// L (states × measurements).
+    pub filter_gain: DMatrix<f64>,
+    pub control_riccati: RiccatiReport,
+    pub filter_riccati: RiccatiReport,
+    pub closed_loop: ClosedLoop,
+    pub performance: Performance,
+}
+
+/// Checks v against [`SENSOR_NOISE_RANGE`].
+pub fn validate_sensor_noise(field: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v >= SENSOR_NOISE_RANGE.0 && v <= SENSOR_NOISE_RANGE.1 {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            field,
+            format!(
+                "{v} is outside the allowed range {:e} to {:e} (sensor noise intensity must be positive)",
+                SENSOR_NOISE_RANGE.0, SENSOR_NOISE_RANGE.1
+            ),
+        ))
+    }
+}
+
+/// The steady-state Kalman filter of `set` with sensor noise intensity `v` (Eq. 5.27).
+pub fn kalman_filter(ss: &StateSpace, set: Measurements, v: f64) -> Result<RiccatiSolution> {
+    validate_sensor_noise("sensor_noise", v)?;
+    let c_y = measurement_matrix(ss, set);
+    let noise = DMatrix::identity(c_y.nrows(), c_y.nrows()) * v;
+    solve_filter_riccati(&ss.a, &c_y, &ss.noise_covariance(), &noise)
+}
+
+/// The 46-state loop of gain `gain`, measurements `c_y`, filter gain `filter_gain` and sensor
+/// noise `v` (module doc).
+pub fn h2_closed_loop(
+    ss: &StateSpace,
+    gain: &DMatrix<f64>,
+    c_y: &DMatrix<f64>,
+    filter_gain: &DMatrix<f64>,
+    v: f64,
+) -> ClosedLoop {
+    let n = ss.states();
+    let (noises, ny) = (ss.b.ncols(), c_y.nrows());
+    let bk = &ss.b_u * gain;
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    a.view_mut((0, 0), (n, n)).copy_from(&(&ss.a - &bk));
+    a.view_mut((0, n), (n, n)).copy_from(&bk);
+    a.view_mut((n, n), (n, n))
+        .copy_from(&(&ss.a - filter_gain * c_y));
+    let mut b = DMatrix::zeros(2 * n, noises + ny);
+    b.view_mut((0, 0), (n, noises)).copy_from(&ss.b);
+    b.view_mut((n, 0), (n, noises)).copy_from(&ss.b);
+    b.view_mut((n, noises), (n, ny)).copy_from(&(-filter_gain));
+    let dk = &ss.d * gain;
+    let mut c = DMatrix::zeros(ss.c.nrows(), 2 * n);
+    c.view_mut((0, 0), (ss.c.nrows(), n))
+        .copy_from(&(&ss.c - &dk));
+    c.view_mut((0, n), (ss.c.nrows(), n)).copy_from(&dk);
+    let mut actuator = DMatrix::zeros(gain.nrows(), 2 * n);
+    actuator.view_mut((0, 0), gain.shape()).copy_from(&(-gain));
+    actuator.view_mut((0, n), gain.shape()).copy_from(gain);
+    let mut intensities = vec![ss.noise_intensity; noises];
+    intensities.extend(std::iter::repeat_n(v, ny));
+    ClosedLoop {
+        a,
+        b,
+        intensities,
+        c,
+        actuator,
+    }
+}
+
+/// H2 design with a given full-state gain (K does not depend on the sensors, so sweeps over v
+/// and measurement sets reuse it).
+pub fn design_h2_with_gain(
+    ss: &StateSpace,
+    spec: &H2Spec,
+    gain: &DMatrix<f64>,
+    control_riccati: RiccatiReport,
+) -> Result<H2Design> {
+    spec.weights.validate("control")?;
+    let filter = kalman_filter(ss, spec.measurements, spec.sensor_noise)?;
+    let c_y = measurement_matrix(ss, spec.measurements);
+    let closed_loop = h2_closed_loop(ss, gain, &c_y, &filter.gain, spec.sensor_noise);
+    let performance = closed_loop.performance(&spec.weights)?;
+    Ok(H2Design {
+        spec: *spec,
+        gain: gain.clone(),
+        filter_riccati: filter.report(),
+        filter_gain: filter.gain,
+        control_riccati,
+        closed_loop,
+        performance,
+    })
+}
+
+/// The whole H2 design: both Riccati equations, the 46-state closed loop, its covariance and
+/// the variants (the `h2_full` / `h2_lsm2` benchmark workloads).
+pub fn design_h2(ss: &StateSpace, spec: &H2Spec) -> Result<H2Design> {
+    let control = lqg_gain(ss, &spec.weights)?;
+    design_h2_with_gain(ss, spec, &control.gain, control.report())
+}

@@ -1,0 +1,149 @@
+//! The thesis' iterative weighting procedure (§4.5.2), automated: starting from given weights,
+//! raise μ_i of every variant that is not better than passive and re-solve, until all 14
+//! improve or an iteration bound is reached.
+//!
+//! One step: μ_i ← f μ_i for every i with E[z_i²] ≥ E[z_i²]_passive (f = `factor`, default
+//! 1.5), then every μ is scaled by one number so that the passive weighted cost
+//! Σ μ_i E[z_i²]_passive keeps its starting value. Scaling all μ together is the same as
+//! dividing ρ by that number; without the rescaling the raised weights would make control ever
+//! cheaper, and with cheap control (table-4.1 weights, ρ = 1e-8) the worse set just moves from
+//! variant to variant. With it, the thesis-optimum preset reaches all 14 improved within about
+//! ten steps for ρ from 1e-12 to 1e-6. The result lists every step's weights and improvements,
+//! and says why it stopped.
+
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::variables::PERFORMANCE_COUNT;
+
+use super::weights::ControlWeights;
+
+/// Bounds and step of the procedure.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TuneSpec {
+    /// Most re-solves after the first design (1..=200).
+    pub max_iterations: usize,
+    /// Factor f > 1 (at most 10) applied to the weights of the variants not improved.
+    pub factor: f64,
+}
+
+impl Default for TuneSpec {
+    fn default() -> Self {
+        TuneSpec {
+            max_iterations: 30,
+            factor: 1.5,
+        }
+    }
+}
+
+impl TuneSpec {
+    /// Checks the bounds; `field` is e.g. `control.tune`.
+    pub fn validate(&self, field: &str) -> Result<()> {
+        if !(1..=200).contains(&self.max_iterations) {
+            return Err(Error::invalid(
+                format!("{field}.max_iterations"),
+                format!(
+                    "{} is outside the allowed range 1 to 200",
+                    self.max_iterations
+                ),
+            ));
+        }
+        if !(self.factor.is_finite() && self.factor > 1.0 && self.factor <= 10.0) {
+            return Err(Error::invalid(
+                format!("{field}.factor"),
+                format!("{} must be greater than 1 and at most 10", self.factor),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// One design of the procedure.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TuningStep {
+    /// μ used in this step.
+    pub weights: [f64; PERFORMANCE_COUNT],
+    /// 100 (1 − E[z_i²] / E[z_i²]_passive).
+    pub improvement_percent: [f64; PERFORMANCE_COUNT],
+}
+
+/// The procedure's record.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Tuning {
+    /// Every design, the starting weights first.
+    pub steps: Vec<TuningStep>,
+    /// True if the last step improves all 14 variants.
+    pub all_improved: bool,
+    /// Why the procedure stopped.
+    pub message: String,
+}
+
+impl Tuning {
+    /// The weights of the last step.
+    pub fn final_weights(&self) -> [f64; PERFORMANCE_COUNT] {
+        self.steps.last().map(|s| s.weights).unwrap_or_default()
+    }
+}
+
+/// 100 (1 − closed / passive) for each of the 14 performance variables.
+pub fn improvement_percent(closed: &[f64], passive: &[f64]) -> [f64; PERFORMANCE_COUNT] {
+    std::array::from_fn(|i| 100.0 * (1.0 - closed[i] / passive[i]))
+}
+
+/// Runs the procedure from `start`; `closed_loop_mean_squares` designs and evaluates the
+/// controller of given weights (its first 14 values are used), `passive` holds the passive
+/// mean squares.
+pub fn tune_weights(
+    start: &ControlWeights,
+    passive: &[f64],
+    spec: &TuneSpec,
+    mut closed_loop_mean_squares: impl FnMut(&ControlWeights) -> Result<Vec<f64>>,
+) -> Result<Tuning> {
+    spec.validate("control.tune")?;
+    let passive_cost =
+        |mu: &[f64; PERFORMANCE_COUNT]| -> f64 { mu.iter().zip(passive).map(|(m, p)| m * p).sum() };
+    let target = passive_cost(&start.mu);
+    let mut weights = *start;
+    let mut steps = Vec::new();
+    loop {
+        let closed = closed_loop_mean_squares(&weights)?;
+        let improvement = improvement_percent(&closed, passive);
+        steps.push(TuningStep {
+            weights: weights.mu,
+            improvement_percent: improvement,
+        });
+        let worse: Vec<usize> = (0..PERFORMANCE_COUNT)
+            .filter(|&i| improvement[i] <= 0.0)
+            .collect();
+        if worse.is_empty() {
+            let message = format!(
+                "all 14 variants improve after {} re-solves",
+                steps.len() - 1
+            );
+            return Ok(Tuning {
+                steps,
+                all_improved: true,
+                message,
+            });
+        }
+        if steps.len() > spec.max_iterations {
+            let names: Vec<String> = worse.iter().map(|i| format!("z{}", i + 1)).collect();
+            return Ok(Tuning {
+                steps,
+                all_improved: false,
+                message: format!(
+                    "stopped after {} re-solves (max_iterations) with {} still not better than passive",
+                    spec.max_iterations,
+                    names.join(", ")
+                ),
+            });
+        }
+        for &i in &worse {
+            weights.mu[i] *= spec.factor;
+        }
+        let scale = target / passive_cost(&weights.mu);
+        for m in &mut weights.mu {
+            *m *= scale;
+        }
+    }
+}

@@ -1,0 +1,68 @@
+//! Full-state LQG (MODEL.md §10, thesis chapter 4): actuator forces u in parallel with the
+//! five suspensions, ẋ = A x + B ξ + B_u u, z = C_z x + D u (4.10), cost
+//! J = E[zᵀ Q z + uᵀ R u]. With Q̃ = C_zᵀ Q C_z, N = C_zᵀ Q D, R̃ = R + Dᵀ Q D (4.16) the
+//! optimal u = −K x, K = R̃⁻¹ (Nᵀ + B_uᵀ P), P the stabilizing solution of the Riccati
+//! equation with cross term (4.20), solved by [`super::riccati::solve_control_riccati`].
+//! The closed loop is A − B_u K with outputs C − D K for every response variable (D is zero
+//! except on the acceleration rows) and actuator forces −K x.
+
+use nalgebra::DMatrix;
+
+use crate::error::Result;
+use crate::state_space::StateSpace;
+use crate::variables::PERFORMANCE_COUNT;
+
+use super::closed_loop::{ClosedLoop, Performance};
+use super::riccati::{solve_control_riccati, RiccatiReport, RiccatiSolution};
+use super::weights::ControlWeights;
+
+/// A full-state LQG design and its closed loop.
+#[derive(Debug, Clone)]
+pub struct LqgDesign {
+    pub weights: ControlWeights,
+    /// K (5 × states): u = −K x.
+    pub gain: DMatrix<f64>,
+    pub riccati: RiccatiReport,
+    pub closed_loop: ClosedLoop,
+    pub performance: Performance,
+}
+
+/// The optimal full-state gain K of `weights` for `ss` (Eq. 4.16–4.20).
+/// Errors name `control.weights[i]` / `control.rho[j]` for weights out of range.
+pub fn lqg_gain(ss: &StateSpace, weights: &ControlWeights) -> Result<RiccatiSolution> {
+    weights.validate("control")?;
+    let cz = ss.c.rows(0, PERFORMANCE_COUNT);
+    let d = ss.d.rows(0, PERFORMANCE_COUNT);
+    let q = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&weights.mu));
+    let qc = &q * cz;
+    let q_tilde = cz.transpose() * &qc;
+    let cross = qc.transpose() * d;
+    let r_tilde = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&weights.rho))
+        + d.transpose() * &q * d;
+    solve_control_riccati(&ss.a, &ss.b_u, &q_tilde, &cross, &r_tilde)
+}
+
+/// The closed loop of full-state feedback u = −K x: A − B_u K, driven by the road noise.
+pub fn lqg_closed_loop(ss: &StateSpace, gain: &DMatrix<f64>) -> ClosedLoop {
+    ClosedLoop {
+        a: &ss.a - &ss.b_u * gain,
+        b: ss.b.clone(),
+        intensities: vec![ss.noise_intensity; ss.b.ncols()],
+        c: &ss.c - &ss.d * gain,
+        actuator: -gain,
+    }
+}
+
+/// Designs the full-state LQG controller of `weights` and evaluates its closed loop.
+pub fn design_lqg(ss: &StateSpace, weights: &ControlWeights) -> Result<LqgDesign> {
+    let solution = lqg_gain(ss, weights)?;
+    let closed_loop = lqg_closed_loop(ss, &solution.gain);
+    let performance = closed_loop.performance(weights)?;
+    Ok(LqgDesign {
+        weights: *weights,
+        riccati: solution.report(),
+        gain: solution.gain,
+        closed_loop,
+        performance,
+    })
+}

@@ -1,0 +1,50 @@
+//! Active suspension (MODEL.md §10–§11, thesis chapters 4 and 5): an actuator force in parallel
+//! with each of the five suspensions, designed by full-state LQG or by limited-state H2 with a
+//! Kalman filter, and evaluated against the passive vehicle.
+//!
+//! - [`riccati`]: the control Riccati equation with cross term and the filter equation
+//!   (Newton–Kleinman with exact line search from K = 0; method, accuracy and limits there).
+//! - [`weights`]: μ, ρ and the presets `table-4.1`, `AS1` … `AS5`.
+//! - [`lqg`]: the full-state design (4.10–4.20) and its closed loop A − B_u K.
+//! - [`h2`]: measurement sets `full`, `lsm1`, `lsm2`, the Kalman filter and the 46-state loop.
+//! - [`closed_loop`]: covariance, mean squares, variants, actuator forces, PSDs and modes of a
+//!   closed loop.
+//! - [`iterate`]: the thesis' iterative weighting procedure (§4.5.2), automated.
+//! - [`sweeps`]: results over sensor noise and ρ for each measurement set (Figures 5.1–5.12).
+//! - [`spec`], [`outcome`]: the scenario's `control` field and what `results.json` reports.
+//!
+//! Control needs a finite state-space model: a scenario with `inputs: "exact"` and a `control`
+//! is rejected (use `{"pade": N}`).
+//!
+//! ```
+//! use truckride::control::{design_h2, ControlWeights, H2Spec, Measurements};
+//! use truckride::control::weights::preset_mu;
+//! use truckride::inputs::{InputModel, RoadInput};
+//! use truckride::{mechanics::Mechanics, road::Road, state_space::StateSpace, vehicle::Vehicle};
+//! let v = Vehicle::thesis_optimum();
+//! let input = RoadInput::new(InputModel::Pade(1), Road::preset("smooth").unwrap(), 25.0, &v.geometry_m);
+//! let ss = StateSpace::new(&Mechanics::new(&v), &input).unwrap();
+//! let weights = ControlWeights { mu: preset_mu("table-4.1", "weights").unwrap(), rho: [1e-8; 5] };
+//! let spec = H2Spec { weights, measurements: Measurements::Lsm2, sensor_noise: 1e-6 };
+//! let design = design_h2(&ss, &spec).unwrap();
+//! assert!(design.filter_riccati.relative_residual < 1e-10);
+//! assert_eq!(design.closed_loop.a.nrows(), 46);
+//! ```
+
+pub mod closed_loop;
+pub mod h2;
+pub mod iterate;
+pub mod lqg;
+pub mod outcome;
+pub mod riccati;
+pub mod spec;
+pub mod sweeps;
+pub mod weights;
+
+pub use closed_loop::{ClosedLoop, ClosedLoopMode, Performance};
+pub use h2::{design_h2, H2Design, H2Spec, Measurements};
+pub use iterate::{TuneSpec, Tuning};
+pub use lqg::{design_lqg, LqgDesign};
+pub use outcome::{evaluate_control, ControlOutcome};
+pub use spec::{ControlKind, ControlSpec, WeightSource};
+pub use weights::ControlWeights;

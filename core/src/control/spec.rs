@@ -1,0 +1,324 @@
+//! The `control` field of a scenario:
+//!
+//! ```json
+//! {"kind": "lqg", "weights": "table-4.1", "rho": 1e-8}
+//! {"kind": "h2", "measurements": "lsm2", "sensor_noise": 1e-6, "weights": "AS1", "rho": [1e-8, 1e-8, 1e-8, 1e-8, 1e-8]}
+//! {"kind": "lqg", "weights": [14 numbers], "rho": 1e-8, "tune": {"max_iterations": 30, "factor": 1.5}}
+//! ```
+//!
+//! `kind` is required. `weights` (default `"table-4.1"`) is a preset name of
+//! [`WEIGHT_PRESETS`] or 14 positive numbers μ_i; `rho` (default 1e-8) one number for all five
+//! actuators or five numbers, each within [`super::weights::RHO_RANGE`]. For `h2`, `measurements` (`full`,
+//! `lsm1`, `lsm2`; default `full`) and `sensor_noise` (the intensity v of V = v I, default 1e-6,
+//! within [`super::h2::SENSOR_NOISE_RANGE`]). `tune` (`true`, or an object with `max_iterations` and
+//! `factor`, see [`TuneSpec`]) runs the iterative weighting procedure from the given weights.
+//! Errors name the field, e.g. `control.weights[3]`, `control.rho`, `control.sensor_noise`.
+
+use serde::{Serialize, Serializer};
+use serde_json::{json, Map, Value};
+
+use crate::error::{Error, Result};
+use crate::variables::PERFORMANCE_COUNT;
+use crate::vehicle::AXLES;
+
+use super::h2::{validate_sensor_noise, Measurements};
+use super::iterate::TuneSpec;
+use super::weights::{preset_mu, ControlWeights, WEIGHT_PRESETS};
+
+/// Default actuator weight ρ.
+pub const DEFAULT_RHO: f64 = 1e-8;
+/// Default sensor noise intensity v.
+pub const DEFAULT_SENSOR_NOISE: f64 = 1e-6;
+
+/// Full-state LQG or limited-state H2.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ControlKind {
+    Lqg,
+    H2 {
+        measurements: Measurements,
+        sensor_noise: f64,
+    },
+}
+
+/// The weights μ as given: a preset name or the numbers.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WeightSource {
+    Preset(String),
+    Values([f64; PERFORMANCE_COUNT]),
+}
+
+/// A validated `control` field.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlSpec {
+    pub kind: ControlKind,
+    pub weights: WeightSource,
+    pub rho: [f64; AXLES],
+    /// Run the iterative weighting procedure.
+    pub tune: Option<TuneSpec>,
+}
+
+const FIELD: &str = "control";
+const LQG_FIELDS: [&str; 4] = ["kind", "weights", "rho", "tune"];
+const H2_FIELDS: [&str; 6] = [
+    "kind",
+    "weights",
+    "rho",
+    "tune",
+    "measurements",
+    "sensor_noise",
+];
+
+fn number(value: &Value, field: &str) -> Result<f64> {
+    value
+        .as_f64()
+        .ok_or_else(|| Error::invalid(field, format!("must be a number, not {value}")))
+}
+
+fn numbers<const N: usize>(value: &Value, field: &str, what: &str) -> Result<[f64; N]> {
+    let list = value
+        .as_array()
+        .ok_or_else(|| Error::invalid(field, format!("must be {what}")))?;
+    if list.len() != N {
+        return Err(Error::invalid(
+            field,
+            format!("has {} numbers; it needs {N} ({what})", list.len()),
+        ));
+    }
+    let mut out = [0.0; N];
+    for (i, v) in list.iter().enumerate() {
+        out[i] = number(v, &format!("{field}[{i}]"))?;
+    }
+    Ok(out)
+}
+
+impl ControlSpec {
+    /// Parses and validates the `control` field.
+    pub fn from_value(value: &Value) -> Result<ControlSpec> {
+        let obj: &Map<String, Value> = value.as_object().ok_or_else(|| {
+            Error::invalid(FIELD, "must be an object such as {\"kind\": \"lqg\", \"weights\": \"table-4.1\", \"rho\": 1e-8}")
+        })?;
+        let kind_name = match obj.get("kind") {
+            Some(Value::String(k)) => k.as_str(),
+            Some(other) => {
+                return Err(Error::invalid(
+                    "control.kind",
+                    format!("must be \"lqg\" or \"h2\", not {other}"),
+                ))
+            }
+            None => {
+                return Err(Error::invalid(
+                    "control.kind",
+                    "is required: \"lqg\" or \"h2\"",
+                ))
+            }
+        };
+        let allowed: &[&str] = match kind_name {
+            "lqg" => &LQG_FIELDS,
+            "h2" => &H2_FIELDS,
+            other => {
+                return Err(Error::invalid(
+                    "control.kind",
+                    format!("unknown kind \"{other}\"; the kinds are lqg, h2"),
+                ))
+            }
+        };
+        if let Some(unknown) = obj.keys().find(|k| !allowed.contains(&k.as_str())) {
+            return Err(Error::invalid(
+                format!("control.{unknown}"),
+                format!(
+                    "unknown field for kind \"{kind_name}\"; the fields are {}",
+                    allowed.join(", ")
+                ),
+            ));
+        }
+        let kind = if kind_name == "h2" {
+            let measurements = match obj.get("measurements") {
+                None => Measurements::Full,
+                Some(Value::String(m)) => Measurements::from_key(m).ok_or_else(|| {
+                    Error::invalid(
+                        "control.measurements",
+                        format!("unknown measurement set \"{m}\"; the sets are full, lsm1, lsm2"),
+                    )
+                })?,
+                Some(other) => {
+                    return Err(Error::invalid(
+                        "control.measurements",
+                        format!("must be \"full\", \"lsm1\" or \"lsm2\", not {other}"),
+                    ))
+                }
+            };
+            let sensor_noise = obj
+                .get("sensor_noise")
+                .map(|v| number(v, "control.sensor_noise"))
+                .transpose()?
+                .unwrap_or(DEFAULT_SENSOR_NOISE);
+            ControlKind::H2 {
+                measurements,
+                sensor_noise,
+            }
+        } else {
+            ControlKind::Lqg
+        };
+        let weights = match obj.get("weights") {
+            None => WeightSource::Preset("table-4.1".into()),
+            Some(Value::String(name)) => WeightSource::Preset(name.clone()),
+            Some(v @ Value::Array(_)) => WeightSource::Values(numbers(
+                v,
+                "control.weights",
+                "one weight μ_i per performance variable",
+            )?),
+            Some(other) => {
+                return Err(Error::invalid(
+                    "control.weights",
+                    format!(
+                        "must be a preset name ({}) or 14 numbers, not {other}",
+                        WEIGHT_PRESETS.join(", ")
+                    ),
+                ))
+            }
+        };
+        let rho = match obj.get("rho") {
+            None => [DEFAULT_RHO; AXLES],
+            Some(Value::Array(_)) => numbers(&obj["rho"], "control.rho", "one ρ per actuator")?,
+            Some(v) => {
+                [number(v, "control.rho").map_err(|_| {
+                    Error::invalid(
+                        "control.rho",
+                        format!("must be a number or 5 numbers, not {v}"),
+                    )
+                })?; AXLES]
+            }
+        };
+        let tune = match obj.get("tune") {
+            None | Some(Value::Bool(false)) => None,
+            Some(Value::Bool(true)) => Some(TuneSpec::default()),
+            Some(Value::Object(t)) => {
+                if let Some(unknown) = t
+                    .keys()
+                    .find(|k| !["max_iterations", "factor"].contains(&k.as_str()))
+                {
+                    return Err(Error::invalid(
+                        format!("control.tune.{unknown}"),
+                        "unknown field; the fields are max_iterations, factor",
+                    ));
+                }
+                let defaults = TuneSpec::default();
+                let max_iterations = match t.get("max_iterations") {
+                    None => defaults.max_iterations,
+                    Some(v) => v.as_u64().map(|n| n as usize).ok_or_else(|| {
+                        Error::invalid(
+                            "control.tune.max_iterations",
+                            format!("must be a whole number from 1 to 200, not {v}"),
+                        )
+                    })?,
+                };
+                let factor = t
+                    .get("factor")
+                    .map(|v| number(v, "control.tune.factor"))
+                    .transpose()?
+                    .unwrap_or(defaults.factor);
+                Some(TuneSpec {
+                    max_iterations,
+                    factor,
+                })
+            }
+            Some(other) => {
+                return Err(Error::invalid(
+                    "control.tune",
+                    format!(
+                    "must be true, false or {{\"max_iterations\": N, \"factor\": f}}, not {other}"
+                ),
+                ))
+            }
+        };
+        let spec = ControlSpec {
+            kind,
+            weights,
+            rho,
+            tune,
+        };
+        spec.validate()?;
+        Ok(spec)
+    }
+
+    /// Checks every value (weights, ρ, sensor noise, tuning bounds).
+    pub fn validate(&self) -> Result<()> {
+        self.weights()?;
+        if let ControlKind::H2 { sensor_noise, .. } = self.kind {
+            validate_sensor_noise("control.sensor_noise", sensor_noise)?;
+        }
+        if let Some(t) = &self.tune {
+            t.validate("control.tune")?;
+        }
+        Ok(())
+    }
+
+    /// The resolved, validated weights μ and ρ.
+    pub fn weights(&self) -> Result<ControlWeights> {
+        let mu = match &self.weights {
+            WeightSource::Preset(name) => preset_mu(name, "control.weights")?,
+            WeightSource::Values(v) => *v,
+        };
+        let w = ControlWeights { mu, rho: self.rho };
+        let single_rho = self.rho.iter().all(|&r| r == self.rho[0]);
+        match w.validate(FIELD) {
+            // A single ρ is reported as `control.rho`, not `control.rho[0]`.
+            Err(Error::Invalid { field, reason })
+                if single_rho && field.starts_with("control.rho") =>
+            {
+                Err(Error::invalid("control.rho", reason))
+            }
+            other => other.map(|()| w),
+        }
+    }
+
+    /// `lqg` or `h2`.
+    pub fn kind_key(&self) -> &'static str {
+        match self.kind {
+            ControlKind::Lqg => "lqg",
+            ControlKind::H2 { .. } => "h2",
+        }
+    }
+
+    /// The same JSON form as parsed, with every default filled in.
+    pub fn to_value(&self) -> Value {
+        let mut obj = Map::new();
+        obj.insert("kind".into(), json!(self.kind_key()));
+        if let ControlKind::H2 {
+            measurements,
+            sensor_noise,
+        } = self.kind
+        {
+            obj.insert("measurements".into(), json!(measurements.key()));
+            obj.insert("sensor_noise".into(), json!(sensor_noise));
+        }
+        obj.insert(
+            "weights".into(),
+            match &self.weights {
+                WeightSource::Preset(name) => json!(name),
+                WeightSource::Values(v) => json!(v),
+            },
+        );
+        obj.insert(
+            "rho".into(),
+            if self.rho.iter().all(|&r| r == self.rho[0]) {
+                json!(self.rho[0])
+            } else {
+                json!(self.rho)
+            },
+        );
+        if let Some(t) = &self.tune {
+            obj.insert(
+                "tune".into(),
+                json!({"max_iterations": t.max_iterations, "factor": t.factor}),
+            );
+        }
+        Value::Object(obj)
+    }
+}
+
+impl Serialize for ControlSpec {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        self.to_value().serialize(s)
+    }
+}

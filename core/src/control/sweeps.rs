@@ -1,0 +1,150 @@
+//! Sweeps of the active suspension over the sensor noise intensity v and the actuator weight ρ
+//! for each measurement set, with the full-state LQG alongside (the data of the thesis'
+//! Figures 5.1–5.12): at each value, the improvement over passive of the 14 variables and the
+//! actuator mean-square forces. At each point the control Riccati equation is solved once
+//! (K does not depend on the sensors) and one filter equation per set.
+
+use serde::Serialize;
+
+use crate::covariance::covariance;
+use crate::error::{Error, Result};
+use crate::state_space::StateSpace;
+use crate::variables::PERFORMANCE_COUNT;
+use crate::vehicle::AXLES;
+
+use super::closed_loop::Performance;
+use super::h2::{design_h2_with_gain, H2Spec, Measurements};
+use super::iterate::improvement_percent;
+use super::lqg::{lqg_closed_loop, lqg_gain};
+use super::weights::ControlWeights;
+
+/// One controller's results along a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepCurve {
+    /// `None` for the full-state LQG, else the H2 measurement set.
+    pub measurements: Option<Measurements>,
+    /// `improvement_percent[point][variable]`.
+    pub improvement_percent: Vec<[f64; PERFORMANCE_COUNT]>,
+    /// `actuator_mean_square_force_n2[point][actuator]`.
+    pub actuator_mean_square_force_n2: Vec<[f64; AXLES]>,
+}
+
+/// A sweep of one parameter.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ControlSweep {
+    /// `sensor_noise` or `rho`.
+    pub parameter: &'static str,
+    pub values: Vec<f64>,
+    /// The full-state LQG first, then one curve per measurement set.
+    pub curves: Vec<SweepCurve>,
+}
+
+/// `points` values from `min` to `max`, evenly spaced in log (min, max > 0, points ≥ 2).
+pub fn log_spaced(min: f64, max: f64, points: usize) -> Vec<f64> {
+    let last = (points.max(2) - 1) as f64;
+    (0..points.max(2))
+        .map(|i| min * (max / min).powf(i as f64 / last))
+        .collect()
+}
+
+fn check_values(field: &str, values: &[f64]) -> Result<()> {
+    if values.is_empty() {
+        return Err(Error::invalid(field, "needs at least one value"));
+    }
+    Ok(())
+}
+
+impl SweepCurve {
+    fn new(measurements: Option<Measurements>) -> Self {
+        SweepCurve {
+            measurements,
+            improvement_percent: Vec::new(),
+            actuator_mean_square_force_n2: Vec::new(),
+        }
+    }
+
+    fn push(&mut self, p: &Performance, passive: &[f64]) {
+        self.improvement_percent
+            .push(improvement_percent(&p.mean_squares, passive));
+        self.actuator_mean_square_force_n2
+            .push(p.actuator_mean_squares);
+    }
+}
+
+/// One sweep point: the full-state LQG of `weights` (curve 0) and H2 with each set of
+/// `sets` at sensor noise `v` (curves 1..), appended to `curves`.
+fn sweep_point(
+    ss: &StateSpace,
+    weights: &ControlWeights,
+    v: f64,
+    sets: &[Measurements],
+    passive: &[f64],
+    curves: &mut [SweepCurve],
+) -> Result<()> {
+    let control = lqg_gain(ss, weights)?;
+    let lqg = lqg_closed_loop(ss, &control.gain).performance(weights)?;
+    curves[0].push(&lqg, passive);
+    for (curve, &set) in curves[1..].iter_mut().zip(sets) {
+        let spec = H2Spec {
+            weights: *weights,
+            measurements: set,
+            sensor_noise: v,
+        };
+        let p = design_h2_with_gain(ss, &spec, &control.gain, control.report())?.performance;
+        curve.push(&p, passive);
+    }
+    Ok(())
+}
+
+fn curves(sets: &[Measurements]) -> Vec<SweepCurve> {
+    std::iter::once(None)
+        .chain(sets.iter().copied().map(Some))
+        .map(SweepCurve::new)
+        .collect()
+}
+
+/// H2 results of `weights` for every sensor noise intensity in `noises` and set in `sets`.
+pub fn sensor_noise_sweep(
+    ss: &StateSpace,
+    weights: &ControlWeights,
+    noises: &[f64],
+    sets: &[Measurements],
+) -> Result<ControlSweep> {
+    check_values("sensor_noise", noises)?;
+    let passive = covariance(ss)?.mean_squares;
+    let mut curves = curves(sets);
+    for &v in noises {
+        sweep_point(ss, weights, v, sets, &passive, &mut curves)?;
+    }
+    Ok(ControlSweep {
+        parameter: "sensor_noise",
+        values: noises.to_vec(),
+        curves,
+    })
+}
+
+/// LQG and H2 results for every ρ in `rhos` (the same for all five actuators), weights `mu`,
+/// sensor noise `sensor_noise`, sets `sets`.
+pub fn rho_sweep(
+    ss: &StateSpace,
+    mu: &[f64; PERFORMANCE_COUNT],
+    rhos: &[f64],
+    sensor_noise: f64,
+    sets: &[Measurements],
+) -> Result<ControlSweep> {
+    check_values("rho", rhos)?;
+    let passive = covariance(ss)?.mean_squares;
+    let mut curves = curves(sets);
+    for &rho in rhos {
+        let weights = ControlWeights {
+            mu: *mu,
+            rho: [rho; AXLES],
+        };
+        sweep_point(ss, &weights, sensor_noise, sets, &passive, &mut curves)?;
+    }
+    Ok(ControlSweep {
+        parameter: "rho",
+        values: rhos.to_vec(),
+        curves,
+    })
+}
