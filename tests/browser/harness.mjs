@@ -1,0 +1,64 @@
+// Shared by the end-to-end test and the update benchmark: Debian's Chromium driven by
+// playwright-core, with a fresh profile, and a page that records console errors.
+
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+
+export const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+
+/** The served dashboard, e.g. http://127.0.0.1:8123/ (scripts/browser-test.sh sets it). */
+export function baseUrl() {
+  const url = process.env.DASHBOARD_URL;
+  if (!url) throw new Error('DASHBOARD_URL is not set: run scripts/browser-test.sh, or serve dist/ and set it');
+  return url;
+}
+
+/**
+ * Launches headless Chromium on a fresh user-data directory (playwright passes it as
+ * --user-data-dir); `close()` removes the directory. Pages share the one browser context.
+ */
+export async function launch() {
+  const profile = mkdtempSync(join(tmpdir(), 'truckride-chromium-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: [
+      '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    ],
+    viewport: { width: 1400, height: 1000 },
+    acceptDownloads: true,
+  });
+  return {
+    context,
+    async close() {
+      await context.close();
+      rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+/** Opens `url` in a new page and waits for the dashboard's data-ready; `errors` collects console errors. */
+export async function openDashboard(context, url) {
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="1"]', { timeout: 30_000 });
+  return { page, errors };
+}
+
+/** Waits until the page has finished the update after `count` and its deferred work. */
+export async function settled(page, count) {
+  await page.waitForFunction((n) => Number(document.body.dataset.updateCount) > n
+    && document.body.dataset.urlUpdate === document.body.dataset.updateCount, count, { timeout: 30_000 });
+}
+
+/** The page's update counter. */
+export function updateCount(page) {
+  return page.evaluate(() => Number(document.body.dataset.updateCount ?? 0));
+}

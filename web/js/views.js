@@ -1,0 +1,164 @@
+// The tables of the dashboard. Rows are built once and then only their text changes; every cell
+// with a number also carries it unrounded in data-value (for tests and copy-paste).
+
+import { clear, html } from './dom.js';
+import { change, eigenvalue, exp3, fixed, sig4 } from './format.js';
+
+function cell(row, cls, text, value) {
+  const td = html('td', { class: cls }, text, row);
+  if (value !== undefined) td.dataset.value = String(value);
+  return td;
+}
+
+function setCell(td, text, value) {
+  td.textContent = text;
+  if (value !== undefined) td.dataset.value = String(value);
+}
+
+/** Mean squares, RMS and change against the baseline of every variable. */
+export class MeanSquareTable {
+  constructor(table, variables, performanceCount) {
+    this.body = table.tBodies[0];
+    clear(this.body);
+    this.rows = variables.map((v, i) => {
+      const tr = html('tr', { 'data-key': v.key, class: i === performanceCount ? 'group-start' : '' }, null, this.body);
+      html('th', { scope: 'row' }, v.name, tr);
+      return {
+        ms: cell(tr, 'ms num', ''),
+        msUnit: cell(tr, 'unit', v.mean_square_unit),
+        rms: cell(tr, 'rms num', ''),
+        unit: cell(tr, 'unit', v.unit),
+        base: cell(tr, 'base num', ''),
+        change: cell(tr, 'change num', ''),
+      };
+    });
+  }
+
+  update(summary, baseline) {
+    summary.variables.forEach((v, i) => {
+      const r = this.rows[i];
+      const b = baseline.variables[i].mean_square;
+      setCell(r.ms, exp3(v.mean_square), v.mean_square);
+      setCell(r.rms, sig4(v.rms), v.rms);
+      setCell(r.base, exp3(b), b);
+      setCell(r.change, change(v.mean_square, b));
+      r.change.classList.toggle('better', v.mean_square < b * 0.9995);
+      r.change.classList.toggle('worse', v.mean_square > b * 1.0005);
+    });
+  }
+}
+
+/** The modes: eigenvalue, natural frequency, damping ratio, the baseline frequency, participation. */
+export class ModesTable {
+  constructor(table, coordinates) {
+    this.body = table.tBodies[0];
+    this.coordinates = coordinates;
+    this.rows = [];
+  }
+
+  build(count) {
+    clear(this.body);
+    this.rows = Array.from({ length: count }, (_, i) => {
+      const tr = html('tr', {}, null, this.body);
+      html('td', { class: 'num' }, String(i + 1), tr);
+      return {
+        tr,
+        label: html('th', { scope: 'row' }, '', tr),
+        eig: cell(tr, 'eig num', ''),
+        fn: cell(tr, 'fn num', ''),
+        zeta: cell(tr, 'zeta num', ''),
+        base: cell(tr, 'base num', ''),
+        part: cell(tr, 'part', ''),
+      };
+    });
+  }
+
+  update(modes, baselineModes) {
+    if (this.rows.length !== modes.length) this.build(modes.length);
+    modes.forEach((m, i) => {
+      const r = this.rows[i];
+      const b = baselineModes[i];
+      r.label.textContent = m.label;
+      setCell(r.eig, eigenvalue(m.eigenvalue), m.eigenvalue.join(','));
+      setCell(r.fn, fixed(m.natural_frequency_hz, 3), m.natural_frequency_hz);
+      setCell(r.zeta, fixed(m.damping_ratio, 3), m.damping_ratio);
+      if (b) setCell(r.base, fixed(b.natural_frequency_hz, 3), b.natural_frequency_hz);
+      else setCell(r.base, '–');
+      const shares = m.participation
+        .map((p, j) => [p, this.coordinates[j]])
+        .sort((x, y) => y[0] - x[0]);
+      setCell(r.part, shares.filter(([p]) => p >= 0.1).map(([p, n]) => `${n} ${Math.round(p * 100)} %`).join(', '));
+      r.part.title = shares.map(([p, n]) => `${n}: ${(p * 100).toFixed(1)} %`).join('\n');
+    });
+  }
+}
+
+/** Static deflections, static tire loads and dynamic load coefficients per axle. */
+export class StaticsTable {
+  constructor(table, axleNames) {
+    this.body = table.tBodies[0];
+    this.table = table;
+    this.rows = [];
+    this.names = [];
+    this.setNames(axleNames);
+  }
+
+  setNames(axleNames) {
+    if (JSON.stringify(axleNames) === JSON.stringify(this.names)) return;
+    this.names = axleNames;
+    clear(this.body);
+    this.rows = axleNames.map((name, i) => {
+      const tr = html('tr', {}, null, this.body);
+      html('th', { scope: 'row' }, name ? `${i + 1} (${name})` : String(i + 1), tr);
+      return { defl: cell(tr, 'num', ''), load: cell(tr, 'num', ''), dlc: cell(tr, 'num', '') };
+    });
+  }
+
+  update(summary) {
+    this.rows.forEach((r, i) => {
+      setCell(r.defl, fixed(summary.static_deflection_m[i], 4), summary.static_deflection_m[i]);
+      setCell(r.load, sig4(summary.static_tire_load_n[i]), summary.static_tire_load_n[i]);
+      setCell(r.dlc, fixed(summary.dynamic_load_coefficient[i], 4), summary.dynamic_load_coefficient[i]);
+    });
+  }
+}
+
+const hz = (list) => (list.length ? list.map((f) => f.toFixed(2)).join(', ') : 'none');
+
+/** The measured resonances of a road-tested vehicle beside the thesis' and this model's PSD peaks. */
+export function concaveRows(tbody, measured, summary, index) {
+  clear(tbody);
+  const peaks = (key) => summary.variables[index[key]].psd_peaks_hz;
+  const rows = [
+    ['tractor bounce (cab floor / tractor CG)', String(measured.tractor_cab_floor_bounce_hz), String(measured.thesis_model_tractor_bounce_hz), hz(peaks('tractor_bounce_acc'))],
+    ['tractor pitch', String(measured.tractor_cab_floor_pitch_hz), String(measured.thesis_model_tractor_pitch_hz), hz(peaks('tractor_pitch_acc'))],
+    ['front axle', `${measured.front_axle_resonance_band_hz[0]}–${measured.front_axle_resonance_band_hz[1]}`, String(measured.thesis_model_front_axle_hz), hz(peaks('axle_1_acc'))],
+    ['other cab-floor peaks (frame bending, axles)', measured.other_cab_floor_peaks_hz.join(', '), '–', '–'],
+  ];
+  for (const r of rows) {
+    const tr = html('tr', {}, null, tbody);
+    html('th', { scope: 'row' }, r[0], tr);
+    for (const t of r.slice(1)) html('td', { class: 'num' }, t, tr);
+  }
+}
+
+/** The Padé error table: relative error of each input model against exact delays, in percent. */
+export function padeTable(table, data, variables, shown) {
+  const head = table.tHead;
+  clear(head);
+  clear(table.tBodies[0]);
+  const hr = html('tr', {}, null, head);
+  html('th', { scope: 'col' }, 'wheel inputs', hr);
+  for (const i of shown) html('th', { scope: 'col' }, `${variables[i].name}, error %`, hr);
+  const er = html('tr', { class: 'exact' }, null, table.tBodies[0]);
+  html('th', { scope: 'row' }, 'exact delays: mean square', er);
+  for (const i of shown) cell(er, 'num', `${exp3(data.exact[i])} ${variables[i].mean_square_unit}`, data.exact[i]);
+  for (const row of data.rows) {
+    const tr = html('tr', { 'data-inputs': row.inputs }, null, table.tBodies[0]);
+    html('th', { scope: 'row' }, row.inputs, tr);
+    for (const i of shown) {
+      const e = row.relative_error[i] * 100;
+      cell(tr, 'num', `${e >= 0 ? '+' : '−'}${Math.abs(e).toFixed(2)}`, row.relative_error[i]);
+    }
+  }
+}

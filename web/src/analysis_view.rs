@@ -1,0 +1,157 @@
+//! One passive analysis held on the WASM side: the page reads its small summary as JSON and
+//! only the PSDs it plots as `Float64Array`s, so a slider step moves no large JSON.
+
+use serde::Serialize;
+use truckride::analysis::{analyze, Analysis, MeanSquareMethod};
+use truckride::modes::Mode;
+use truckride::results::Results;
+use truckride::variables::variable_infos;
+use truckride::vehicle::AXLES;
+use wasm_bindgen::prelude::*;
+
+use crate::{csv, js_error, parse_scenario, scenario_json};
+
+/// One variable's scalar results (its PSD is fetched separately).
+#[derive(Serialize)]
+struct VariableSummary<'a> {
+    key: &'a str,
+    mean_square: f64,
+    rms: f64,
+    psd_peaks_hz: &'a [f64],
+}
+
+/// Everything of `results.json` except the frequency grid and the PSD arrays.
+#[derive(Serialize)]
+struct Summary<'a> {
+    modes: &'a [Mode],
+    mean_square_method: MeanSquareMethod,
+    mean_square_accuracy: f64,
+    variables: Vec<VariableSummary<'a>>,
+    static_deflection_m: [f64; AXLES],
+    static_tire_load_n: [f64; AXLES],
+    dynamic_load_coefficient: [f64; AXLES],
+}
+
+/// The passive analysis of one scenario.
+#[wasm_bindgen]
+pub struct AnalysisView {
+    analysis: Analysis,
+}
+
+impl AnalysisView {
+    /// Analyzes scenario JSON (validated as by the `report` binary).
+    pub fn from_json(scenario_json: &str) -> truckride::Result<AnalysisView> {
+        let scenario = parse_scenario(scenario_json)?;
+        Ok(AnalysisView {
+            analysis: analyze(&scenario)?,
+        })
+    }
+
+    /// The summary JSON (see [`AnalysisView::summary`]).
+    pub fn summary_json(&self) -> String {
+        let infos = variable_infos();
+        let a = &self.analysis;
+        let keys: Vec<&str> = infos.iter().map(|i| i.key.as_str()).collect();
+        let summary = Summary {
+            modes: &a.modes,
+            mean_square_method: a.mean_square_method,
+            mean_square_accuracy: a.mean_square_accuracy,
+            variables: keys
+                .iter()
+                .enumerate()
+                .map(|(i, key)| VariableSummary {
+                    key,
+                    mean_square: a.mean_squares[i],
+                    rms: a.mean_squares[i].sqrt(),
+                    psd_peaks_hz: &a.psd_peaks_hz[i],
+                })
+                .collect(),
+            static_deflection_m: a.statics.suspension_deflection_m,
+            static_tire_load_n: a.statics.tire_load_n,
+            dynamic_load_coefficient: a.dynamic_load_coefficient,
+        };
+        serde_json::to_string(&summary).expect("the summary serializes")
+    }
+}
+
+#[wasm_bindgen]
+impl AnalysisView {
+    /// Runs the passive analysis of `scenario_json`; throws the core's message on invalid input
+    /// or an unstable vehicle.
+    #[wasm_bindgen(constructor)]
+    pub fn new(scenario_json: &str) -> Result<AnalysisView, JsError> {
+        AnalysisView::from_json(scenario_json).map_err(js_error)
+    }
+
+    /// Modes, mean squares, RMS, PSD peaks, statics and dynamic load coefficients as JSON: the
+    /// fields of `results.json` without `frequency_hz` and the PSD arrays.
+    pub fn summary(&self) -> String {
+        self.summary_json()
+    }
+
+    /// The analysis frequency grid, Hz.
+    pub fn frequency_hz(&self) -> Vec<f64> {
+        self.analysis.frequency_hz.clone()
+    }
+
+    /// PSD per Hz of variable `index` (order of the catalog's variables) on the grid; empty
+    /// for an index out of range.
+    pub fn psd(&self, index: usize) -> Vec<f64> {
+        self.analysis.psd.get(index).cloned().unwrap_or_default()
+    }
+
+    /// The analysed scenario, in the format the `report` binary reads.
+    pub fn scenario_json(&self) -> String {
+        scenario_json(&self.analysis.scenario)
+    }
+
+    /// The full `results.json` document, as the `report` binary writes it.
+    pub fn results_json(&self) -> String {
+        serde_json::to_string_pretty(&Results::new(&self.analysis)).expect("results serialize")
+    }
+
+    /// The PSDs of every variable as CSV: one row per frequency, units in the header.
+    pub fn psd_csv(&self) -> String {
+        csv::psd_csv(&self.analysis.frequency_hz, &self.analysis.psd)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use truckride::scenario::Scenario;
+
+    #[test]
+    fn summary_matches_results_document() {
+        let view = AnalysisView::from_json(r#"{"vehicle": "thesis-optimum"}"#).unwrap();
+        let summary: serde_json::Value = serde_json::from_str(&view.summary_json()).unwrap();
+        // Both documents go through JSON text, as they reach the page and the report's reader.
+        let results_text =
+            serde_json::to_string(&Results::new(&analyze(&Scenario::default()).unwrap())).unwrap();
+        let results: serde_json::Value = serde_json::from_str(&results_text).unwrap();
+        for i in 0..24 {
+            assert_eq!(
+                summary["variables"][i]["key"],
+                results["variables"][i]["key"]
+            );
+            assert_eq!(
+                summary["variables"][i]["mean_square"],
+                results["variables"][i]["mean_square"]
+            );
+        }
+        assert_eq!(summary["modes"], results["modes"]);
+        // Thesis Table 3.4: tractor bounce acceleration 1.976e-1 (m/s²)².
+        let ms = summary["variables"][0]["mean_square"].as_f64().unwrap();
+        assert!((ms / 1.976e-1 - 1.0).abs() < 1e-3);
+        assert_eq!(view.psd(0).len(), 2000);
+        assert!(view.psd(24).is_empty());
+    }
+
+    #[test]
+    fn invalid_scenarios_name_the_field() {
+        let e = AnalysisView::from_json(r#"{"vehicle": "thesis-optimum", "speed_kmh": -3}"#)
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains("speed_kmh"), "{e}");
+    }
+}

@@ -1,0 +1,108 @@
+//! What the page's controls offer, taken from core so that the page never hard-codes a preset,
+//! a range or a unit.
+
+use serde::Serialize;
+use truckride::inputs::{InputModel, MAX_PADE_ORDER};
+use truckride::mechanics::{COORDINATE_NAMES, DOF};
+use truckride::road::ROAD_PRESETS;
+use truckride::scenario::{Scenario, MAX_SPEED_KMH};
+use truckride::validation::{VALIDATION_ROAD, VALIDATION_SPEED_KMH};
+use truckride::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
+use truckride::vehicle::{SuspensionRanges, Vehicle, PRESETS};
+use wasm_bindgen::prelude::*;
+
+#[derive(Serialize)]
+struct RoadPreset {
+    key: &'static str,
+    description: &'static str,
+    alpha_per_m: f64,
+    sigma_m: f64,
+}
+
+/// Speed and road of the CONCAVE road test.
+#[derive(Serialize)]
+struct TestConditions {
+    speed_kmh: f64,
+    road: &'static str,
+}
+
+#[derive(Serialize)]
+struct Catalog {
+    /// Built-in vehicles by preset name, as full vehicle objects.
+    vehicles: Vec<Vehicle>,
+    roads: Vec<RoadPreset>,
+    variables: Vec<VariableInfo>,
+    performance_count: usize,
+    /// Input model labels offered by the input select.
+    inputs: Vec<String>,
+    max_pade_order: usize,
+    coordinates: [&'static str; DOF],
+    max_speed_kmh: f64,
+    /// The design ranges of a vehicle that gives none (thesis Table 2.2).
+    default_suspension_ranges: SuspensionRanges,
+    concave_test: TestConditions,
+    default_scenario: Scenario,
+}
+
+fn build() -> Catalog {
+    Catalog {
+        vehicles: PRESETS
+            .iter()
+            .map(|name| Vehicle::preset(name).expect("the built-in presets parse"))
+            .collect(),
+        roads: ROAD_PRESETS
+            .iter()
+            .map(|&(key, description, road)| RoadPreset {
+                key,
+                description,
+                alpha_per_m: road.alpha_per_m,
+                sigma_m: road.sigma_m,
+            })
+            .collect(),
+        variables: variable_infos(),
+        performance_count: PERFORMANCE_COUNT,
+        inputs: [
+            InputModel::Pade(1),
+            InputModel::Exact,
+            InputModel::Uncorrelated,
+        ]
+        .iter()
+        .map(InputModel::label)
+        .collect(),
+        max_pade_order: MAX_PADE_ORDER,
+        coordinates: COORDINATE_NAMES,
+        max_speed_kmh: MAX_SPEED_KMH,
+        default_suspension_ranges: SuspensionRanges::default(),
+        concave_test: TestConditions {
+            speed_kmh: VALIDATION_SPEED_KMH,
+            road: VALIDATION_ROAD,
+        },
+        default_scenario: Scenario::default(),
+    }
+}
+
+/// Presets, roads, variables (keys, names, units), input models, coordinate names and the
+/// default scenario, as JSON.
+#[wasm_bindgen]
+pub fn catalog() -> String {
+    serde_json::to_string(&build()).expect("the catalog serializes")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn catalog_lists_core_presets() {
+        let v: serde_json::Value = serde_json::from_str(&catalog()).unwrap();
+        assert_eq!(v["vehicles"][0]["name"], "thesis-optimum");
+        assert_eq!(v["vehicles"][1]["name"], "concave-test-vehicle");
+        assert_eq!(v["roads"][2]["key"], "rough");
+        assert_eq!(v["variables"].as_array().unwrap().len(), 24);
+        assert_eq!(
+            v["inputs"],
+            serde_json::json!(["pade1", "exact", "uncorrelated"])
+        );
+        assert_eq!(v["default_scenario"]["speed_kmh"], 90.0);
+    }
+}

@@ -1,0 +1,188 @@
+//! The (k, c) contour map computed in steps: each call of [`ContourJob::step`] evaluates one
+//! damping column of the grid with `truckride::sweep::sweep_suspensions`, so the page can draw
+//! progress and stay responsive between calls.
+
+use truckride::scenario::Scenario;
+use truckride::sweep::{grid_minima, linspace, sweep_suspensions, SweepBase};
+use truckride::variables::VARIABLE_COUNT;
+use wasm_bindgen::prelude::*;
+
+use crate::{js_error, parse_scenario};
+
+/// A suspension grid being computed column by column.
+#[wasm_bindgen]
+pub struct ContourJob {
+    base: SweepBase,
+    axles: Vec<usize>,
+    stiffness_n_per_m: Vec<f64>,
+    damping_ns_per_m: Vec<f64>,
+    /// `mean_squares[variable][k index][c index]` for the columns computed so far.
+    mean_squares: Vec<Vec<Vec<f64>>>,
+    columns_done: usize,
+}
+
+impl ContourJob {
+    /// A job over `nk` × `nc` evenly spaced points of [k_min, k_max] × [c_min, c_max] for the
+    /// 0-based suspensions `axles` of the scenario's vehicle.
+    #[allow(clippy::too_many_arguments)]
+    pub fn create(
+        scenario: &Scenario,
+        axles: &[usize],
+        k_range: [f64; 2],
+        nk: usize,
+        c_range: [f64; 2],
+        nc: usize,
+    ) -> truckride::Result<ContourJob> {
+        for (field, [lo, hi], n) in [("stiffness", k_range, nk), ("damping", c_range, nc)] {
+            if !(lo.is_finite() && hi.is_finite() && 0.0 < lo && lo < hi) {
+                return Err(truckride::Error::invalid(
+                    format!("contour.{field}"),
+                    format!("[{lo}, {hi}] must be finite with 0 < min < max"),
+                ));
+            }
+            if !(2..=201).contains(&n) {
+                return Err(truckride::Error::invalid(
+                    format!("contour.{field}_points"),
+                    format!("{n} is outside the allowed range 2 to 201"),
+                ));
+            }
+        }
+        let base = SweepBase {
+            vehicle: scenario.vehicle.clone(),
+            road: scenario.road.resolve()?,
+            speed_m_per_s: scenario.speed_m_per_s(),
+            inputs: scenario.inputs,
+        };
+        // An empty or out-of-range axle list is reported by the sweep itself, here at once.
+        sweep_suspensions(&base, axles, &[], &[])?;
+        Ok(ContourJob {
+            base,
+            axles: axles.to_vec(),
+            stiffness_n_per_m: linspace(k_range[0], k_range[1], nk),
+            damping_ns_per_m: linspace(c_range[0], c_range[1], nc),
+            mean_squares: vec![vec![Vec::with_capacity(nc); nk]; VARIABLE_COUNT],
+            columns_done: 0,
+        })
+    }
+
+    /// Computes the next damping column; `Ok(true)` while columns remain.
+    pub fn compute_column(&mut self) -> truckride::Result<bool> {
+        if let Some(&c) = self.damping_ns_per_m.get(self.columns_done) {
+            let column = sweep_suspensions(&self.base, &self.axles, &self.stiffness_n_per_m, &[c])?;
+            for (variable, grid) in column.mean_squares.into_iter().enumerate() {
+                for (ik, row) in grid.into_iter().enumerate() {
+                    self.mean_squares[variable][ik].extend(row);
+                }
+            }
+            self.columns_done += 1;
+        }
+        Ok(self.columns_done < self.damping_ns_per_m.len())
+    }
+}
+
+#[wasm_bindgen]
+impl ContourJob {
+    /// See [`ContourJob::create`]; `axles` are 0-based suspension indices.
+    #[wasm_bindgen(constructor)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        scenario_json: &str,
+        axles: Vec<u32>,
+        k_min: f64,
+        k_max: f64,
+        nk: usize,
+        c_min: f64,
+        c_max: f64,
+        nc: usize,
+    ) -> Result<ContourJob, JsError> {
+        let scenario = parse_scenario(scenario_json).map_err(js_error)?;
+        let axles: Vec<usize> = axles.into_iter().map(|a| a as usize).collect();
+        ContourJob::create(&scenario, &axles, [k_min, k_max], nk, [c_min, c_max], nc)
+            .map_err(js_error)
+    }
+
+    /// Computes the next damping column; returns true while columns remain.
+    pub fn step(&mut self) -> Result<bool, JsError> {
+        self.compute_column().map_err(js_error)
+    }
+
+    /// Number of damping columns computed so far.
+    pub fn columns_done(&self) -> usize {
+        self.columns_done
+    }
+
+    /// The grid stiffnesses, N/m.
+    pub fn stiffness_n_per_m(&self) -> Vec<f64> {
+        self.stiffness_n_per_m.clone()
+    }
+
+    /// The grid dampings, N·s/m.
+    pub fn damping_ns_per_m(&self) -> Vec<f64> {
+        self.damping_ns_per_m.clone()
+    }
+
+    /// Mean squares of `variable` on the computed columns, column after column:
+    /// element `ic * nk + ik` is at (k[ik], c[ic]); empty for an index out of range.
+    pub fn values(&self, variable: usize) -> Vec<f64> {
+        let Some(grid) = self.mean_squares.get(variable) else {
+            return Vec::new();
+        };
+        (0..self.columns_done)
+            .flat_map(|ic| grid.iter().map(move |row| row[ic]))
+            .collect()
+    }
+
+    /// The grid minimum of `variable` as JSON (`key`, `mean_square`, `stiffness_n_per_m`,
+    /// `damping_ns_per_m`) once every column is computed; `null` before.
+    pub fn minimum(&self, variable: usize) -> String {
+        if self.columns_done < self.damping_ns_per_m.len() {
+            return "null".into();
+        }
+        grid_minima(
+            &self.mean_squares,
+            &self.stiffness_n_per_m,
+            &self.damping_ns_per_m,
+        )
+        .get(variable)
+        .map(|m| serde_json::to_string(m).expect("a minimum serializes"))
+        .unwrap_or_else(|| "null".into())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use truckride::analysis::analyze;
+
+    #[test]
+    fn columns_match_single_analyses() {
+        let scenario = Scenario::default();
+        let mut job =
+            ContourJob::create(&scenario, &[0, 1, 2, 3, 4], [1e5, 3e5], 3, [1e4, 3e4], 2).unwrap();
+        assert_eq!(job.values(0), Vec::<f64>::new());
+        assert!(job.compute_column().unwrap());
+        assert!(!job.compute_column().unwrap());
+        assert!(!job.compute_column().unwrap());
+        let values = job.values(0);
+        assert_eq!(values.len(), 6);
+        // Element ic * nk + ik is at (k[ik], c[ic]): check (3e5, 3e4) against a full analysis.
+        let mut s = scenario.clone();
+        s.vehicle.set_suspension(&[0, 1, 2, 3, 4], 3e5, 3e4);
+        let direct = analyze(&s).unwrap().mean_squares[0];
+        assert!((values[5] / direct - 1.0).abs() < 1e-12);
+        let min: serde_json::Value = serde_json::from_str(&job.minimum(0)).unwrap();
+        let smallest = values.iter().cloned().fold(f64::INFINITY, f64::min);
+        assert_eq!(min["mean_square"].as_f64().unwrap(), smallest);
+    }
+
+    #[test]
+    fn bad_grids_are_errors() {
+        let s = Scenario::default();
+        assert!(ContourJob::create(&s, &[], [1e5, 3e5], 3, [1e4, 3e4], 2).is_err());
+        assert!(ContourJob::create(&s, &[5], [1e5, 3e5], 3, [1e4, 3e4], 2).is_err());
+        let e = ContourJob::create(&s, &[0], [3e5, 1e5], 3, [1e4, 3e4], 2)
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains("contour.stiffness"), "{e}");
+    }
+}

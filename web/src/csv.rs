@@ -1,0 +1,42 @@
+//! CSV of the PSDs: `frequency_hz` then one column per variable, named `key [psd unit]`.
+
+use std::fmt::Write;
+
+use truckride::variables::variable_infos;
+
+/// The CSV text of `psd[variable][point]` on `frequency_hz`; each value is written with the
+/// shortest digits that read back as the same f64.
+pub fn psd_csv(frequency_hz: &[f64], psd: &[Vec<f64>]) -> String {
+    let infos = variable_infos();
+    let mut out = String::from("frequency_hz");
+    for info in infos.iter().take(psd.len()) {
+        write!(out, ",{} [{}]", info.key, info.psd_unit).expect("writing to a String");
+    }
+    out.push('\n');
+    for (i, f) in frequency_hz.iter().enumerate() {
+        write!(out, "{f:e}").expect("writing to a String");
+        for series in psd {
+            write!(out, ",{:e}", series[i]).expect("writing to a String");
+        }
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn header_and_rows() {
+        let text = psd_csv(&[0.5, 1.0], &[vec![1.0, 2.0], vec![3.0, 4.0]]);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(
+            lines[0],
+            "frequency_hz,tractor_bounce_acc [(m/s²)²/Hz],tractor_pitch_acc [(rad/s²)²/Hz]"
+        );
+        assert_eq!(lines.len(), 3);
+        let row: Vec<f64> = lines[2].split(',').map(|v| v.parse().unwrap()).collect();
+        assert_eq!(row, vec![1.0, 2.0, 4.0]);
+    }
+}
