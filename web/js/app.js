@@ -31,6 +31,7 @@ let summary;
 let baseSummary;
 let frequency;
 let baselinePsd = new Map();
+let baselineGeneration = 0;
 let pending = 0;
 let frameRequested = false;
 let updateCount = 0;
@@ -355,12 +356,14 @@ function runUpdate() {
     baseSummary = JSON.parse(baseline.summary());
     frequency = baseline.frequency_hz();
     baselinePsd = new Map();
+    baselineGeneration += 1;
   }
   current?.free();
   current = next;
   summary = JSON.parse(current.summary());
   lastGood = clone(state);
   render();
+  void document.body.offsetHeight; // style and layout of the new views count too
   const ms = performance.now() - t0;
   updateCount += 1;
   document.body.dataset.updateMs = ms.toFixed(2);
@@ -414,7 +417,7 @@ function renderPsd() {
     const color = PALETTE[n % PALETTE.length];
     groups.get(info.psd_unit).push(
       { name: info.name, color, y: current.psd(i) },
-      { name: `${info.name}, baseline`, color, y: baselineSeries(i), faint: true },
+      { name: `${info.name}, baseline`, color, y: baselineSeries(i), faint: true, cacheKey: `baseline${baselineGeneration}:${i}` },
     );
   });
   const panels = [...groups].map(([unit, series]) => ({ yLabel: `PSD, ${unit}`, series }));

@@ -76,6 +76,18 @@ function linScale(lo, hi, a, b) {
   return (v) => a + (v - lo) * k;
 }
 
+// Paths of series that do not change between updates (the baseline), by cache key and axes.
+const pathCache = new Map();
+
+function cachedPath(key, make) {
+  if (key === undefined) return make();
+  if (!pathCache.has(key)) {
+    if (pathCache.size > 200) pathCache.clear();
+    pathCache.set(key, make());
+  }
+  return pathCache.get(key);
+}
+
 /** The path of (x[i], y[i]) with y > 0, clipped to [yLo, ∞). */
 function logPath(x, y, sx, sy, yLo) {
   let d = '';
@@ -95,8 +107,9 @@ function logPath(x, y, sx, sy, yLo) {
 
 /**
  * Log-log panels over a shared frequency axis.
- * spec = { title, x (Hz), panels: [{ yLabel, series: [{ name, color, y, faint, dash }] }],
+ * spec = { title, x (Hz), panels: [{ yLabel, series: [{ name, color, y, faint, dash, cacheKey }] }],
  *          markers: [{ x, label, color, dash }], bands: [{ x0, x1, label, color }] }
+ * A series with a `cacheKey` (unique to its data) reuses its path while the axes stay the same.
  */
 export function drawLogLog(el, spec) {
   const n = Math.max(spec.panels.length, 1);
@@ -144,7 +157,8 @@ export function drawLogLog(el, spec) {
     const curves = svg('g', { 'clip-path': `url(#${clip})` }, g);
     for (const s of panel.series) {
       svg('path', {
-        d: logPath(x, s.y, sx, sy, yLo), fill: 'none', stroke: s.color,
+        d: cachedPath(s.cacheKey && `${s.cacheKey}|${el.id}|${p}|${n}|${yLo}|${yHi}|${xLo}|${xHi}|${x.length}`, () => logPath(x, s.y, sx, sy, yLo)),
+        fill: 'none', stroke: s.color,
         'stroke-width': s.faint ? 1.2 : 1.8, opacity: s.faint ? 0.35 : 1,
         'stroke-dasharray': s.dash ?? 'none', 'data-series': s.name,
       }, curves);
@@ -159,12 +173,17 @@ export function drawLogLog(el, spec) {
   svgText(el, (left + right) / 2, height - 10, spec.xLabel ?? 'frequency, Hz', { 'text-anchor': 'middle' });
 }
 
-/** The eigenvalues of `modes` (filled) and `baseline` (hollow, faint) in the upper complex half-plane. */
+/**
+ * The eigenvalues of `modes` (filled) and `baseline` (hollow, faint) in the upper complex
+ * half-plane. The real axis spans the complex poles; real poles further left sit on the left
+ * edge as arrows with their value.
+ */
 export function drawPoles(el, modes, baseline) {
   const height = 300;
   begin(el, height, 'Pole map');
   const all = [...modes, ...(baseline ?? [])];
-  const reMin = Math.min(-1, ...all.map((m) => m.eigenvalue[0])) * 1.08;
+  const complex = all.filter((m) => m.eigenvalue[1] > 0);
+  const reMin = Math.min(-1, ...(complex.length ? complex : all).map((m) => m.eigenvalue[0])) * 1.15;
   const imMax = Math.max(1, ...all.map((m) => m.eigenvalue[1])) * 1.12;
   const [left, right, top, bottom] = [MARGIN.left, WIDTH - MARGIN.right, MARGIN.top, height - MARGIN.bottom];
   const sx = linScale(reMin, 0, left, right);
@@ -177,26 +196,38 @@ export function drawPoles(el, modes, baseline) {
     svg('line', { x1: left, x2: right, y1: sy(v), y2: sy(v), stroke: '#eee' }, el);
     svgText(el, left - 6, sy(v) + 4, String(v), { 'text-anchor': 'end' });
   }
-  // Lines of constant damping ratio ζ: Im/Re = −√(1 − ζ²)/ζ.
-  for (const zeta of [0.1, 0.3, 0.5, 0.7]) {
+  // Lines of constant damping ratio ζ: Im λ = −Re λ · √(1 − ζ²)/ζ.
+  for (const zeta of [0.1, 0.2, 0.4, 0.7]) {
     const slope = Math.sqrt(1 - zeta * zeta) / zeta;
     let re = reMin;
     let im = -re * slope;
     if (im > imMax) { im = imMax; re = -im / slope; }
     svg('line', { x1: sx(0), y1: sy(0), x2: sx(re), y2: sy(im), stroke: '#bbb', 'stroke-dasharray': '2 3' }, el);
-    svgText(el, sx(re) + 3, sy(im) + 12, `ζ = ${zeta}`, { 'font-size': 10, fill: '#888' });
+    const atTop = im >= imMax * 0.999;
+    svgText(el, sx(re) + (atTop ? 0 : 4), sy(im) + (atTop ? 12 : -4), `ζ ${zeta}`, { 'font-size': 10, fill: '#888', 'text-anchor': atTop ? 'middle' : 'start' });
   }
   svg('rect', { x: left, y: top, width: right - left, height: bottom - top, fill: 'none', stroke: '#888' }, el);
+  const offLeft = new Set();
+  const place = (m, draw) => {
+    const [re, im] = m.eigenvalue;
+    if (re >= reMin) return draw(sx(re), sy(im));
+    const key = re.toFixed(1);
+    if (offLeft.has(key)) return null;
+    offLeft.add(key);
+    const y = bottom - 8 - 14 * (offLeft.size - 1);
+    svg('path', { d: `M${left + 2} ${y}l8 -5v10z`, fill: '#555' }, el);
+    svgText(el, left + 13, y + 4, `λ = ${re.toFixed(1)}`, { 'font-size': 10, fill: '#555' });
+    return null;
+  };
   for (const m of baseline ?? []) {
-    svg('circle', { cx: sx(m.eigenvalue[0]), cy: sy(m.eigenvalue[1]), r: 5, fill: 'none', stroke: '#1f77b4', opacity: 0.4 }, el);
+    place(m, (x, y) => svg('circle', { cx: x, cy: y, r: 5, fill: 'none', stroke: '#1f77b4', opacity: 0.45 }, el));
   }
   for (const m of modes) {
-    const c = svg('circle', { cx: sx(m.eigenvalue[0]), cy: sy(m.eigenvalue[1]), r: 3.5, fill: '#d62728' }, el);
-    svg('title', {}, c).textContent = `${m.label}: ${sig4(m.natural_frequency_hz)} Hz, ζ = ${m.damping_ratio.toFixed(3)}`;
+    const c = place(m, (x, y) => svg('circle', { cx: x, cy: y, r: 3.5, fill: '#d62728' }, el));
+    if (c) svg('title', {}, c).textContent = `${m.label}: ${sig4(m.natural_frequency_hz)} Hz, ζ = ${m.damping_ratio.toFixed(3)}`;
   }
-  svgText(el, (left + right) / 2, height - 10, 'Re λ, 1/s', { 'text-anchor': 'middle' });
+  svgText(el, (left + right) / 2, height - 10, 'Re λ, 1/s (filled: current, hollow: baseline)', { 'text-anchor': 'middle' });
   svgText(el, 16, (top + bottom) / 2, 'Im λ, rad/s', { 'text-anchor': 'middle', transform: `rotate(-90 16 ${(top + bottom) / 2})` });
-  svgText(el, right - 6, top + 14, 'filled: current · hollow: baseline', { 'text-anchor': 'end', 'font-size': 11, fill: '#555' });
 }
 
 // Viridis at nine stops.
@@ -240,7 +271,7 @@ export function drawHeatMap(el, spec) {
   const span = hi > lo ? Math.log10(hi / lo) : 1;
   const w = (right - left) / nk + 0.5;
   const h = (bottom - top) / nc + 0.5;
-  const cells = svg('g', {}, el);
+  const cells = svg('g', { id: `${el.id}-cells` }, el);
   for (let i = 0; i < values.length; i++) {
     const ik = i % nk;
     const ic = Math.floor(i / nk);

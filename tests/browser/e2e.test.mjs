@@ -1,0 +1,304 @@
+// End-to-end test of the dashboard in headless Chromium: the page served from dist/ at
+// DASHBOARD_URL, its tables checked against the native `report` binary (REPORT_BIN, else
+// `cargo run --release -q --bin report`) for the same scenario. It builds nothing itself;
+// scripts/browser-test.sh builds dist/ and the report, serves dist/ and runs this file.
+
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join } from 'node:path';
+import { after, before, test } from 'node:test';
+import { fileURLToPath } from 'node:url';
+import { baseUrl, launch, openDashboard, settled, updateCount } from './harness.mjs';
+
+const HERE = dirname(fileURLToPath(import.meta.url));
+const ROOT = join(HERE, '..', '..');
+const OUT = join(HERE, 'out');
+const work = mkdtempSync(join(tmpdir(), 'truckride-e2e-'));
+/** Relative agreement asked of page and native numbers (see matchesNative). */
+const NUMERIC_REL = 1e-7;
+
+let session;
+let page;
+let errors;
+
+before(async () => {
+  session = await launch();
+  ({ page, errors } = await openDashboard(session.context, baseUrl()));
+  await settled(page, 0);
+});
+
+after(async () => {
+  await session?.close();
+  rmSync(work, { recursive: true, force: true });
+});
+
+// ---------- helpers ----------
+
+/** results.json of the native report for the scenario file `path`. */
+function nativeResults(path) {
+  const out = mkdtempSync(join(work, 'report-'));
+  const args = ['--scenario', path, '--out', out];
+  if (process.env.REPORT_BIN) {
+    execFileSync(process.env.REPORT_BIN, args, { stdio: 'pipe' });
+  } else {
+    execFileSync('cargo', ['run', '--release', '-q', '--bin', 'report', '--', ...args], { cwd: ROOT, stdio: 'pipe' });
+  }
+  return JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
+}
+
+/** Clicks `selector` and returns the text of the file it downloads. */
+async function downloadText(selector) {
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+  return readFileSync(await download.path(), 'utf8');
+}
+
+/** Runs `action`, then waits for the update it causes and for the deferred work after it. */
+async function andSettle(action) {
+  const before = await updateCount(page);
+  await action();
+  await settled(page, before);
+}
+
+/** The numbers of the page's tables (unrounded data-value and the text shown). */
+function tables(p = page) {
+  return p.evaluate(() => {
+    const num = (td) => ({ value: Number(td.dataset.value), text: td.textContent });
+    return {
+      ms: [...document.querySelectorAll('#ms-table tbody tr')].map((tr) => ({
+        key: tr.dataset.key, ms: num(tr.querySelector('td.ms')), rms: num(tr.querySelector('td.rms')),
+        change: tr.querySelector('td.change').textContent,
+      })),
+      modes: [...document.querySelectorAll('#modes-table tbody tr')].map((tr) => ({
+        label: tr.querySelector('th').textContent, fn: num(tr.querySelector('td.fn')), zeta: num(tr.querySelector('td.zeta')),
+      })),
+      statics: [...document.querySelectorAll('#statics-table tbody tr')].map((tr) => [...tr.querySelectorAll('td')].map(num)),
+    };
+  });
+}
+
+/** The values of every control with an id. */
+function controls(p = page) {
+  return p.evaluate(() => Object.fromEntries([...document.querySelectorAll('#controls input[id], #controls select[id]')]
+    .map((e) => [e.id, e.type === 'checkbox' ? e.checked : e.value])));
+}
+
+/** The PSD plot's curves. */
+function psdPaths(p = page) {
+  return p.evaluate(() => [...document.querySelectorAll('#psd-plot path[data-series]')].map((e) => e.getAttribute('d')).join('|'));
+}
+
+function close(actual, expected, rel, what) {
+  assert.ok(Math.abs(actual - expected) <= rel * Math.abs(expected), `${what}: page ${actual}, expected ${expected}`);
+}
+
+/** Exports the page's scenario, runs the native report on it and compares every table number. */
+async function matchesNative(label) {
+  const file = join(work, `${label}.json`);
+  writeFileSync(file, await downloadText('#export-scenario'));
+  const native = nativeResults(file);
+  const t = await tables();
+  assert.equal(t.ms.length, native.variables.length);
+  native.variables.forEach((v, i) => {
+    const row = t.ms[i];
+    assert.equal(row.key, v.key);
+    // The same text, and the same f64 up to rounding: wasm and native differ in the last bits of
+    // some libm functions, which the Lyapunov solve of the stiff CONCAVE suspensions amplifies
+    // to about 1e-9 (NUMERIC_REL).
+    close(row.ms.value, v.mean_square, NUMERIC_REL, `${label}: mean square of ${v.key}`);
+    assert.equal(row.ms.text, v.mean_square.toExponential(3), `${label}: shown mean square of ${v.key}`);
+    close(row.rms.value, v.rms, NUMERIC_REL, `${label}: RMS of ${v.key}`);
+  });
+  assert.equal(t.modes.length, native.modes.length, `${label}: number of modes`);
+  native.modes.forEach((m, i) => {
+    close(t.modes[i].fn.value, m.natural_frequency_hz, NUMERIC_REL, `${label}: f_n of mode ${i + 1}`);
+    assert.equal(t.modes[i].fn.text, m.natural_frequency_hz.toFixed(3));
+    close(t.modes[i].zeta.value, m.damping_ratio, NUMERIC_REL, `${label}: ζ of mode ${i + 1}`);
+    assert.equal(t.modes[i].label, m.label);
+  });
+  t.statics.forEach(([deflection, load, dlc], i) => {
+    close(deflection.value, native.static_deflection_m[i], 1e-12, `${label}: static deflection ${i + 1}`);
+    close(load.value, native.static_tire_load_n[i], 1e-12, `${label}: static tire load ${i + 1}`);
+    close(dlc.value, native.dynamic_load_coefficient[i], NUMERIC_REL, `${label}: DLC ${i + 1}`);
+  });
+  return native;
+}
+
+// ---------- tests ----------
+
+test('opens on the default scenario, with the numbers of MODEL.md and of the native report', async () => {
+  const c = await controls();
+  assert.equal(c.vehicle, 'thesis-optimum');
+  assert.equal(c.control, 'passive');
+  assert.equal(Number(c['speed-value']), 90);
+  assert.equal(c.road, 'smooth');
+  assert.equal(c.inputs, 'pade1');
+  assert.deepEqual([1, 2, 3, 4, 5].map((i) => Number(c[`k${i}-value`])), [180000, 300000, 300000, 300000, 300000]);
+  assert.deepEqual([1, 2, 3, 4, 5].map((i) => Number(c[`c${i}-value`])), [11000, 22000, 22000, 33000, 33000]);
+  const t = await tables();
+  // MODEL.md §5 (thesis Table 3.4) and §7, independently of the native report.
+  close(t.ms[0].ms.value, 1.976e-1, 1e-3, 'tractor bounce acceleration mean square');
+  close(t.ms[4].ms.value, 3.206e-6, 1e-3, 'suspension 1 deflection mean square');
+  close(t.modes[0].fn.value, 1.420, 1e-3, 'semitrailer bounce frequency');
+  assert.ok(t.ms.every((r) => r.change === '0.0 %'), 'no change against the baseline before any slider moves');
+  await matchesNative('default');
+});
+
+test('sliders, the typed values and "move all axles together" change the scenario and the views', async () => {
+  const psd0 = await psdPaths();
+  const ms0 = (await tables()).ms;
+  await andSettle(async () => {
+    await page.focus('#k1');
+    for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+  });
+  assert.equal(await page.inputValue('#k1-value'), '185000');
+  assert.notEqual(await psdPaths(), psd0, 'the PSD plot changed');
+  const ms1 = (await tables()).ms;
+  assert.notEqual(ms1[0].ms.value, ms0[0].ms.value, 'the tractor bounce mean square changed');
+  assert.notEqual(ms1[0].change, '0.0 %', 'the change against the baseline is shown');
+  await andSettle(() => page.fill('#c3', '25000'));
+  assert.equal(await page.inputValue('#c3-value'), '25000');
+  await andSettle(async () => {
+    await page.fill('#k2-value', '250000');
+    await page.press('#k2-value', 'Enter');
+  });
+  assert.equal(await page.inputValue('#k2'), '250000');
+  await page.check('#link-axles');
+  await andSettle(() => page.fill('#c5', '30000'));
+  for (let i = 1; i <= 5; i++) assert.equal(await page.inputValue(`#c${i}-value`), '30000', `c${i} moved with c5`);
+  await page.uncheck('#link-axles');
+  await matchesNative('sliders');
+});
+
+test('switching roads, input models and presets updates the views as the native report computes them', async () => {
+  let psd = await psdPaths();
+  await andSettle(() => page.selectOption('#road', 'rough'));
+  assert.notEqual(await psdPaths(), psd, 'the PSD plot changed with the road');
+  await andSettle(() => page.fill('#speed-value', '72').then(() => page.press('#speed-value', 'Enter')));
+  assert.equal(await page.inputValue('#speed'), '72');
+  await matchesNative('rough-72');
+
+  psd = await psdPaths();
+  await andSettle(() => page.selectOption('#vehicle', 'concave-test-vehicle'));
+  assert.notEqual(await psdPaths(), psd, 'the PSD plot changed with the preset');
+  assert.equal(await page.inputValue('#k1-value'), '465300');
+  assert.ok(await page.isVisible('#concave-panel'), 'the CONCAVE overlay is offered for the road-tested vehicle');
+  await andSettle(() => page.click('#concave-conditions'));
+  assert.equal(await page.inputValue('#road'), 'medium');
+  await matchesNative('concave');
+
+  await andSettle(() => page.selectOption('#inputs', 'exact'));
+  assert.match(await page.textContent('#ms-method'), /exact-delay PSD/);
+  await matchesNative('concave-exact');
+
+  await andSettle(() => page.selectOption('#vehicle', 'thesis-optimum'));
+  assert.ok(!(await page.isVisible('#concave-panel')));
+  await andSettle(() => page.selectOption('#inputs', 'uncorrelated'));
+  await matchesNative('uncorrelated');
+  await andSettle(() => page.selectOption('#inputs', 'pade1'));
+});
+
+test('the suspension map and the Padé comparison complete', async () => {
+  await page.waitForSelector('#contour-plot[data-state="done"]', { timeout: 120_000 });
+  assert.match(await page.textContent('#contour-status'), /Grid minimum .* at k = .* kN\/m, c = .* kN·s\/m/);
+  assert.equal(await page.locator('#contour-plot-cells rect').count(), 41 * 41);
+  await page.waitForSelector('#pade-plot[data-state="done"]');
+  assert.deepEqual(
+    await page.$$eval('#pade-table tbody tr[data-inputs]', (rows) => rows.map((r) => r.dataset.inputs)),
+    [...Array.from({ length: 10 }, (_, i) => `pade${i + 1}`), 'uncorrelated'],
+  );
+});
+
+test('a shared URL restores the state', async () => {
+  await andSettle(async () => {
+    await page.focus('#c1');
+    await page.keyboard.press('ArrowLeft');
+  });
+  await andSettle(() => page.selectOption('#road', 'medium'));
+  await page.click('#psd-vars-box summary');
+  await page.check('#psd-var-tire_1_force');
+  await page.waitForFunction(() => location.hash.includes('tire_1_force'));
+  const url = page.url();
+  const other = await openDashboard(session.context, url);
+  try {
+    await settled(other.page, 0);
+    assert.deepEqual(await controls(other.page), await controls());
+    assert.deepEqual(await tables(other.page), await tables());
+    assert.equal(await psdPaths(other.page), await psdPaths());
+    assert.deepEqual(other.errors, []);
+  } finally {
+    await other.page.close();
+  }
+});
+
+test('a bad imported scenario shows an error and changes nothing; a good one is applied', async () => {
+  const url = page.url();
+  const c0 = await controls();
+  const t0 = await tables();
+  const bad = [
+    ['negative-speed.json', '{"vehicle": "thesis-optimum", "speed_kmh": -5}', /speed_kmh/],
+    ['typo.json', '{"vehicle": "thesis-optimum", "sped_kmh": 80}', /sped_kmh.*unknown field/],
+    ['broken.json', '{"vehicle": ', /malformed JSON/],
+    ['axle.json', JSON.stringify({ vehicle: { ...JSON.parse(await downloadText('#export-scenario')).vehicle, axles: [] } }), /vehicle\.axles.*exactly 5/],
+  ];
+  for (const [name, text, message] of bad) {
+    await page.setInputFiles('#import-file', { name, mimeType: 'application/json', buffer: Buffer.from(text) });
+    await page.waitForSelector('#error-box:not([hidden])');
+    const shown = await page.textContent('#error-text');
+    assert.match(shown, message, `the error names the problem: ${shown}`);
+    assert.ok(shown.includes(name), 'the error names the file');
+    await page.waitForTimeout(400); // longer than the page's deferred work
+    assert.deepEqual(await controls(), c0, `${name} left the controls unchanged`);
+    assert.deepEqual(await tables(), t0, `${name} left the tables unchanged`);
+    assert.equal(page.url(), url, `${name} left the URL unchanged`);
+  }
+  await andSettle(() => page.setInputFiles('#import-file', {
+    name: 'good.json', mimeType: 'application/json',
+    buffer: Buffer.from('{"vehicle": "concave-test-vehicle", "speed_kmh": 60, "road": {"alpha_per_m": 0.3, "sigma_m": 0.008}}'),
+  }));
+  assert.ok(await page.isHidden('#error-box'));
+  assert.equal(await page.inputValue('#vehicle'), 'concave-test-vehicle');
+  assert.equal(await page.inputValue('#speed-value'), '60');
+  assert.equal(await page.inputValue('#road'), 'custom');
+  assert.equal(await page.inputValue('#road-alpha'), '0.3');
+  await matchesNative('imported');
+});
+
+test('exports: results JSON, PSD CSV and plot SVG', async () => {
+  const results = JSON.parse(await downloadText('#export-results'));
+  const t = await tables();
+  assert.equal(results.variables[0].mean_square, t.ms[0].ms.value);
+  assert.equal(results.variables[0].psd.length, results.frequency_hz.length);
+  const csv = (await downloadText('#export-csv')).trim().split('\n');
+  assert.match(csv[0], /^frequency_hz,tractor_bounce_acc \[\(m\/s²\)²\/Hz\],/);
+  assert.equal(csv.length, results.frequency_hz.length + 1);
+  assert.equal(Number(csv[1].split(',')[1]), results.variables[0].psd[0]);
+  await page.selectOption('#export-plot', 'psd-plot');
+  const svgText = await downloadText('#export-svg');
+  assert.match(svgText, /^<\?xml[^>]*>\n<svg [^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"/);
+  assert.match(svgText, /frequency, Hz/);
+});
+
+test('every control has a label and the sliders work from the keyboard', async () => {
+  const unlabelled = await page.$$eval('input, select', (els) => els.filter((e) => e.labels.length === 0).map((e) => e.id || e.outerHTML));
+  assert.deepEqual(unlabelled, []);
+  const before = await page.inputValue('#c2-value');
+  await andSettle(async () => {
+    await page.focus('#c2');
+    await page.keyboard.press('ArrowRight');
+  });
+  assert.equal(Number(await page.inputValue('#c2-value')), Number(before) + 100);
+  const ms = Number(await page.evaluate(() => document.body.dataset.updateMs));
+  assert.ok(Number.isFinite(ms) && ms > 0, 'data-update-ms is set');
+});
+
+test('no console errors, and a screenshot', async () => {
+  mkdirSync(OUT, { recursive: true });
+  // The road-tested vehicle under its test conditions, with the CONCAVE overlay.
+  await andSettle(() => page.click('#concave-conditions'));
+  await page.waitForSelector('#contour-plot[data-state="done"]', { timeout: 120_000 });
+  await page.waitForSelector('#pade-plot[data-state="done"]');
+  await page.screenshot({ path: join(OUT, 'dashboard.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+});
