@@ -81,9 +81,32 @@ impl ClosedLoop {
         solve_lyapunov(&self.a, &self.noise_covariance())
     }
 
+    /// Relative residual of a covariance `x`:
+    /// ‖A_c X + X A_cᵀ + B_c S B_cᵀ‖_F / (2 ‖A_c‖_F ‖X‖_F + ‖B_c S B_cᵀ‖_F), as in
+    /// [`crate::lyapunov`].
+    pub fn covariance_residual(&self, x: &DMatrix<f64>) -> f64 {
+        let q = self.noise_covariance();
+        let ax = &self.a * x;
+        let residual = (&ax + ax.transpose() + &q).norm();
+        let scale = 2.0 * self.a.norm() * x.norm() + q.norm();
+        if scale > 0.0 {
+            residual / scale
+        } else {
+            0.0
+        }
+    }
+
     /// Mean squares, variants and actuator forces under `weights`.
     pub fn performance(&self, weights: &ControlWeights) -> Result<Performance> {
-        let cov = self.covariance()?;
+        self.performance_with(&self.covariance()?, weights)
+    }
+
+    /// [`ClosedLoop::performance`] from a covariance already solved.
+    pub fn performance_with(
+        &self,
+        cov: &LyapunovSolution,
+        weights: &ControlWeights,
+    ) -> Result<Performance> {
         let mean_squares = output_mean_squares(&self.c, &cov.x);
         let forces = output_mean_squares(&self.actuator, &cov.x);
         let actuator_mean_squares: [f64; AXLES] = std::array::from_fn(|j| forces[j]);

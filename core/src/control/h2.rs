@@ -26,13 +26,22 @@
 //! z = (C − D K) x + D K e,     u = −K x + K e.
 //! ```
 //!
-//! Its covariance is the 46-state Lyapunov equation (5.43); variants (5.44) and PSDs (5.47),
-//! which include the sensor noise's share, follow from [`ClosedLoop`].
+//! Its covariance X solves the 46-state Lyapunov equation (5.43). L being the optimal (Kalman)
+//! gain, the error has covariance E[e eᵀ] = P_o and is uncorrelated with the estimate, so
+//! E[x eᵀ] = P_o and E[x xᵀ] = X̂ + P_o, where the estimate's covariance X̂ solves the 23-state
+//! equation (A − B_u K) X̂ + X̂ (A − B_u K)ᵀ + L V Lᵀ = 0 (the innovation is white of
+//! intensity V). The design assembles X that way, checks its residual in the 46-state equation
+//! (the bound of [`crate::lyapunov`]) and solves the 46-state equation densely if the check
+//! fails. Variants (5.44) and PSDs (5.47), which include the sensor noise's share, follow
+//! from [`ClosedLoop`].
 
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::lyapunov::{
+    solve_lyapunov, LyapunovSolution, MAX_RELATIVE_RESIDUAL as MAX_LYAPUNOV_RESIDUAL,
+};
 use crate::mechanics::DOF;
 use crate::state_space::StateSpace;
 use crate::vehicle::AXLES;
@@ -181,6 +190,38 @@ pub fn h2_closed_loop(
     }
 }
 
+/// Covariance of the 46-state loop (module doc): assembled from the filter solution and the
+/// estimate's 23-state equation, checked against the 46-state equation, and solved densely if
+/// the check fails.
+fn h2_covariance(
+    closed_loop: &ClosedLoop,
+    filter: &RiccatiSolution,
+    v: f64,
+) -> Result<LyapunovSolution> {
+    let p = &filter.x;
+    let n = p.nrows();
+    let estimate_noise = &filter.gain * filter.gain.transpose() * v;
+    let estimate = solve_lyapunov(
+        &closed_loop.a.view((0, 0), (n, n)).into_owned(),
+        &estimate_noise,
+    )?
+    .x;
+    let mut x = DMatrix::zeros(2 * n, 2 * n);
+    x.view_mut((0, 0), (n, n)).copy_from(&(estimate + p));
+    x.view_mut((0, n), (n, n)).copy_from(p);
+    x.view_mut((n, 0), (n, n)).copy_from(p);
+    x.view_mut((n, n), (n, n)).copy_from(p);
+    let relative_residual = closed_loop.covariance_residual(&x);
+    if relative_residual <= MAX_LYAPUNOV_RESIDUAL {
+        Ok(LyapunovSolution {
+            x,
+            relative_residual,
+        })
+    } else {
+        closed_loop.covariance()
+    }
+}
+
 /// H2 design with a given full-state gain (K does not depend on the sensors, so sweeps over v
 /// and measurement sets reuse it).
 pub fn design_h2_with_gain(
@@ -193,7 +234,8 @@ pub fn design_h2_with_gain(
     let filter = kalman_filter(ss, spec.measurements, spec.sensor_noise)?;
     let c_y = measurement_matrix(ss, spec.measurements);
     let closed_loop = h2_closed_loop(ss, gain, &c_y, &filter.gain, spec.sensor_noise);
-    let performance = closed_loop.performance(&spec.weights)?;
+    let cov = h2_covariance(&closed_loop, &filter, spec.sensor_noise)?;
+    let performance = closed_loop.performance_with(&cov, &spec.weights)?;
     Ok(H2Design {
         spec: *spec,
         gain: gain.clone(),

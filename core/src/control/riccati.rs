@@ -8,26 +8,33 @@
 //!
 //! # Method
 //!
-//! Newton–Kleinman iteration with exact line search (Kleinman 1968; Benner & Byers 1998),
-//! started from the gain K₀ = 0. The truck's open-loop A is asymptotically stable, so K₀ = 0 is
-//! stabilizing and the iteration converges globally to the stabilizing solution; it needs no
-//! controllability (the five road states are uncontrollable but stable) and no partition of X.
+//! The truck's open-loop A is asymptotically stable, so the gain K₀ = 0 is stabilizing, and
+//! Newton–Kleinman iteration from it converges globally to the stabilizing solution (Kleinman
+//! 1968); it needs no controllability (the five road states are uncontrollable but stable) and
+//! no partition of X. Newton alone, though, spends most of its steps halving a far-off gain
+//! when control is cheap (ρ = 1e-12) or sensors are precise (V = 1e-10). So:
 //!
-//! 1. X₁ is the cost of K₀ = 0: Aᵀ X₁ + X₁ A + Q = 0.
-//! 2. For k ≥ 1, with K_k = R⁻¹ (Bᵀ X_k + Nᵀ) and the residual R(X_k), the Newton correction
-//!    Δ solves the Lyapunov equation (A − B K_k)ᵀ Δ + Δ (A − B K_k) + R(X_k) = 0, and
-//!    X_{k+1} = X_k + t Δ with the step t ∈ (0, 2] that minimises ‖R(X_k + t Δ)‖_F, using the
-//!    exact identity R(X + t Δ) = (1 − t) R(X) − t² (Δ B) R⁻¹ (Δ B)ᵀ. The line search cuts the
-//!    many halving steps plain Newton takes from K₀ = 0 when control is cheap (ρ = 1e-12) or
-//!    sensors are precise (V = 1e-10).
+//! 1. Start: the structure-preserving doubling algorithm (SDA; Chu, Fan & Lin 2005) on the
+//!    equation with the cross term folded in, about ten steps of 23 × 23 LU solves and
+//!    products, quadratically convergent from its first step (formulas at the function `doubling`).
+//! 2. Polish: Newton–Kleinman steps with exact line search (Benner & Byers 1998) from that X:
+//!    with K_k = R⁻¹ (Bᵀ X_k + Nᵀ) and the residual R(X_k), the correction Δ solves the
+//!    Lyapunov equation (A − B K_k)ᵀ Δ + Δ (A − B K_k) + R(X_k) = 0, and
+//!    X_{k+1} = X_k + t Δ with the t ∈ (0, 2] that minimises ‖R(X_k + t Δ)‖_F, from the exact
+//!    identity R(X + t Δ) = (1 − t) R(X) − t² (Δ B) R⁻¹ (Δ B)ᵀ. SDA alone loses digits at the
+//!    ends of the ranges (residual 1e-5 for LSM2 sensors at V = 1e-10); one to three Newton
+//!    steps restore them.
+//! 3. Fallback: if the doubling fails (a singular matrix, no convergence) or its polished
+//!    gain is not stabilizing, Newton–Kleinman from K₀ = 0 (X₁ the cost of K₀:
+//!    Aᵀ X₁ + X₁ A + Q = 0), which converges globally.
 //!
-//! Each step is one Lyapunov solve ([`crate::lyapunov::solve_lyapunov`]). Two choices keep the
-//! accuracy over the whole range the toolkit meets (ρ from 1e-12 to 1e4, V from 1e-10 to 1e2):
-//! the iteration solves for the correction Δ (whose right-hand side, the residual, is small)
-//! rather than for X_{k+1} itself, and B R⁻¹ Bᵀ is never formed: every product goes through
-//! X B first and a Cholesky solve with R. (Forming it loses all digits when R⁻¹ is 1e10 and
-//! X tiny: with LSM2 sensors at V = 1e-10 the plain form stalls at a residual of 3e-7, the
-//! factored form reaches 3e-12.)
+//! Each Newton step is one Lyapunov solve ([`crate::lyapunov::solve_lyapunov`]). Two choices
+//! keep its accuracy over the whole range the toolkit meets (ρ from 1e-12 to 1e4, V from 1e-10
+//! to 1e2): the iteration solves for the correction Δ (whose right-hand side, the residual, is
+//! small) rather than for X_{k+1} itself, and B R⁻¹ Bᵀ is never formed there: every product
+//! goes through X B first and a Cholesky solve with R. (Forming it loses all digits when R⁻¹
+//! is 1e10 and X tiny: with LSM2 sensors at V = 1e-10 the plain form stalls at a residual of
+//! 3e-7, the factored form reaches 3e-12.)
 //!
 //! # Accuracy and limits
 //!
@@ -37,8 +44,8 @@
 //! ‖Aᵀ X + X A + Q − Fᵀ R⁻¹ F‖_F / (‖Q‖_F + 2 ‖Aᵀ X‖_F + ‖Fᵀ R⁻¹ F‖_F),   F = Bᵀ X + Nᵀ,
 //! ```
 //!
-//! the residual relative to the size of the terms that cancel in it. The iteration stops when it
-//! falls below 1e-14, or once below 1e-10 when a step no longer reduces it fourfold (rounding
+//! the residual relative to the size of the terms that cancel in it. The polish stops when it
+//! falls below 1e-12, or once below 1e-10 when a step no longer reduces it fourfold (rounding
 //! floor); the best iterate is returned. A result whose residual exceeds
 //! [`MAX_RELATIVE_RESIDUAL`], or whose closed loop A − B K is not asymptotically stable, is an
 //! [`Error::Numerical`], never a gain. Over the thesis' ranges the residuals measured are below
@@ -47,7 +54,7 @@
 //! semidefinite; a small residual bounds the backward error, not the forward error of an
 //! ill-conditioned equation.
 
-use nalgebra::DMatrix;
+use nalgebra::{Cholesky, DMatrix, Dyn};
 use serde::Serialize;
 
 use crate::error::{Error, Result};
@@ -57,7 +64,7 @@ use crate::modes::{check_stable, eigenvalues};
 /// Relative residual above which a Riccati solution is refused.
 pub const MAX_RELATIVE_RESIDUAL: f64 = 1e-10;
 /// Residual at which the iteration stops.
-const TARGET_RESIDUAL: f64 = 1e-14;
+const TARGET_RESIDUAL: f64 = 1e-12;
 /// Most Newton steps taken.
 pub const MAX_ITERATIONS: usize = 60;
 
@@ -70,8 +77,10 @@ pub struct RiccatiSolution {
     pub gain: DMatrix<f64>,
     /// Relative residual (module doc).
     pub relative_residual: f64,
-    /// Lyapunov solves used.
+    /// Lyapunov solves used (Newton steps, and the K₀ = 0 start if the doubling start failed).
     pub iterations: usize,
+    /// Doubling steps of the start (0 if it failed).
+    pub doubling_steps: usize,
 }
 
 /// How accurately a Riccati equation was solved, for reports.
@@ -79,6 +88,7 @@ pub struct RiccatiSolution {
 pub struct RiccatiReport {
     pub relative_residual: f64,
     pub iterations: usize,
+    pub doubling_steps: usize,
 }
 
 impl RiccatiSolution {
@@ -87,6 +97,7 @@ impl RiccatiSolution {
         RiccatiReport {
             relative_residual: self.relative_residual,
             iterations: self.iterations,
+            doubling_steps: self.doubling_steps,
         }
     }
 }
@@ -100,47 +111,87 @@ pub fn solve_control_riccati(
     n: &DMatrix<f64>,
     r: &DMatrix<f64>,
 ) -> Result<RiccatiSolution> {
-    let method = "Riccati solver (Newton–Kleinman)";
     let chol = r.clone().cholesky().ok_or_else(|| {
         Error::numerical(
-            method,
+            METHOD,
             "the input weight R is not symmetric positive definite",
         )
     })?;
-    let at = a.transpose();
-    // Residual R(X), gain K and relative residual of an iterate.
-    let evaluate = |x: &DMatrix<f64>| {
-        let f = b.transpose() * x + n.transpose();
-        let k = chol.solve(&f);
-        let atx = &at * x;
-        let fk = f.transpose() * &k;
-        let res = &atx + atx.transpose() + q - &fk;
-        let res = (&res + res.transpose()) * 0.5;
-        let scale = q.norm() + 2.0 * atx.norm() + fk.norm();
-        let rel = if scale > 0.0 { res.norm() / scale } else { 0.0 };
-        (res, k, rel)
+    let problem = Problem { a, b, q, n, chol };
+    let stabilizing = |s: &RiccatiSolution| {
+        eigenvalues(&(a - b * &s.gain)).is_ok_and(|eig| check_stable(&eig).is_ok())
     };
-    let start = solve_lyapunov(&at, q).map_err(|e| match e {
+    let from_doubling = doubling(&problem)
+        .and_then(|(x, steps)| {
+            newton(&problem, x, 0).ok().map(|s| RiccatiSolution {
+                doubling_steps: steps,
+                ..s
+            })
+        })
+        .filter(stabilizing);
+    if let Some(solution) = from_doubling {
+        return Ok(solution);
+    }
+    let start = solve_lyapunov(&a.transpose(), q).map_err(|e| match e {
         Error::Unstable { reason } => Error::Unstable {
             reason: format!("the Riccati solver starts from K = 0 and needs a stable A: {reason}"),
         },
         other => other,
     })?;
-    let mut x = start.x;
-    let mut iterations = 1;
-    let (mut res, mut k, mut rel) = evaluate(&x);
+    let solution = newton(&problem, start.x, 1)?;
+    if !stabilizing(&solution) {
+        return Err(Error::numerical(
+            METHOD,
+            "the iteration ended at a non-stabilizing solution",
+        ));
+    }
+    Ok(solution)
+}
+
+const METHOD: &str = "Riccati solver (doubling, Newton–Kleinman)";
+
+/// The data of one equation, R held as its Cholesky factor.
+struct Problem<'a> {
+    a: &'a DMatrix<f64>,
+    b: &'a DMatrix<f64>,
+    q: &'a DMatrix<f64>,
+    n: &'a DMatrix<f64>,
+    chol: Cholesky<f64, Dyn>,
+}
+
+impl Problem<'_> {
+    /// Residual R(X) (symmetrised), gain K and relative residual of an iterate, every product
+    /// through F = Bᵀ X + Nᵀ (module doc).
+    fn evaluate(&self, x: &DMatrix<f64>) -> (DMatrix<f64>, DMatrix<f64>, f64) {
+        let f = self.b.transpose() * x + self.n.transpose();
+        let k = self.chol.solve(&f);
+        let atx = self.a.transpose() * x;
+        let fk = f.transpose() * &k;
+        let res = &atx + atx.transpose() + self.q - &fk;
+        let res = (&res + res.transpose()) * 0.5;
+        let scale = self.q.norm() + 2.0 * atx.norm() + fk.norm();
+        let rel = if scale > 0.0 { res.norm() / scale } else { 0.0 };
+        (res, k, rel)
+    }
+}
+
+/// Newton–Kleinman steps with exact line search from `x` (module doc, step 2); `solves` counts
+/// the Lyapunov solves already spent. Returns the best iterate, or an error if its residual
+/// exceeds the bound.
+fn newton(p: &Problem, mut x: DMatrix<f64>, mut solves: usize) -> Result<RiccatiSolution> {
+    let (mut res, mut k, mut rel) = p.evaluate(&x);
     let mut best = (rel, x.clone(), k.clone());
-    while rel > TARGET_RESIDUAL && iterations <= MAX_ITERATIONS {
-        let closed = a - b * &k;
+    while rel > TARGET_RESIDUAL && solves < MAX_ITERATIONS {
+        let closed = p.a - p.b * &k;
         let delta = solve_lyapunov(&closed.transpose(), &res)?.x;
-        iterations += 1;
-        let db = &delta * b;
-        let curvature = &db * chol.solve(&db.transpose());
+        solves += 1;
+        let db = &delta * p.b;
+        let curvature = &db * p.chol.solve(&db.transpose());
         let t = exact_line_search(&res, &curvature);
         x += delta * t;
         x = (&x + x.transpose()) * 0.5;
         let previous = rel;
-        (res, k, rel) = evaluate(&x);
+        (res, k, rel) = p.evaluate(&x);
         if !rel.is_finite() {
             break;
         }
@@ -154,21 +205,76 @@ pub fn solve_control_riccati(
     let (relative_residual, x, gain) = best;
     if relative_residual.is_nan() || relative_residual > MAX_RELATIVE_RESIDUAL {
         return Err(Error::numerical(
-            method,
+            METHOD,
             format!(
-                "relative residual {relative_residual:.2e} after {iterations} Lyapunov solves exceeds {MAX_RELATIVE_RESIDUAL:.0e} (weights too extreme for double precision?)"
+                "relative residual {relative_residual:.2e} after {solves} Lyapunov solves exceeds {MAX_RELATIVE_RESIDUAL:.0e} (weights too extreme for double precision?)"
             ),
         ));
     }
-    check_stable(&eigenvalues(&(a - b * &gain))?).map_err(|_| {
-        Error::numerical(method, "the iteration ended at a non-stabilizing solution")
-    })?;
     Ok(RiccatiSolution {
         x,
         gain,
         relative_residual,
-        iterations,
+        iterations: solves,
+        doubling_steps: 0,
     })
+}
+
+/// Most doubling steps before the start falls back to K₀ = 0.
+const MAX_DOUBLING_STEPS: usize = 40;
+
+/// The structure-preserving doubling algorithm (Chu, Fan & Lin 2005) for the equation without
+/// cross term Āᵀ X + X Ā − X G X + Q̄ = 0, Ā = A − B R⁻¹ Nᵀ, Q̄ = Q − N R⁻¹ Nᵀ,
+/// G = B R⁻¹ Bᵀ, with the Cayley shift γ = (‖A‖_F / ‖A⁻¹‖_F)^{1/2}:
+///
+/// ```text
+/// A_γ = Ā − γI,  W = A_γᵀ + Q̄ A_γ⁻¹ G,
+/// E₀ = I + 2γ W⁻ᵀ,  G₀ = 2γ A_γ⁻¹ G W⁻¹,  H₀ = 2γ W⁻¹ Q̄ A_γ⁻¹,
+/// E' = E (I + G H)⁻¹ E,  G' = G + E (I + G H)⁻¹ G Eᵀ,  H' = H + Eᵀ H (I + G H)⁻¹ E.
+/// ```
+///
+/// H_k → X quadratically. Returns X and the steps taken, or `None` if a matrix is singular,
+/// a value is not finite or H has not settled after [`MAX_DOUBLING_STEPS`].
+fn doubling(p: &Problem) -> Option<(DMatrix<f64>, usize)> {
+    let size = p.a.nrows();
+    let eye = DMatrix::<f64>::identity(size, size);
+    let l = p.chol.l();
+    let lb = l.solve_lower_triangular(&p.b.transpose())?;
+    let ln = l.solve_lower_triangular(&p.n.transpose())?;
+    let g = lb.transpose() * &lb;
+    let abar = p.a - lb.transpose() * &ln;
+    let qbar = p.q - ln.transpose() * &ln;
+    let gamma = (p.a.norm() / p.a.clone().try_inverse()?.norm()).sqrt();
+    let a_gamma = &abar - &eye * gamma;
+    let lu = a_gamma.clone().lu();
+    let ai_g = lu.solve(&g)?;
+    let q_ai = a_gamma.transpose().lu().solve(&qbar)?.transpose();
+    let w_inv = (a_gamma.transpose() + &qbar * &ai_g).try_inverse()?;
+    let two_gamma = 2.0 * gamma;
+    let mut e = &eye + w_inv.transpose() * two_gamma;
+    let mut gk = symmetric(&ai_g * &w_inv * two_gamma);
+    let mut hk = symmetric(&w_inv * q_ai * two_gamma);
+    for step in 1..=MAX_DOUBLING_STEPS {
+        let m_inv = (&eye + &gk * &hk).try_inverse()?;
+        let e_m = &e * &m_inv;
+        let next = symmetric(&hk + (e.transpose() * &hk) * (&m_inv * &e));
+        gk = symmetric(&gk + &e_m * &gk * e.transpose());
+        e = e_m * &e;
+        let change = (&next - &hk).norm();
+        hk = next;
+        let size = hk.norm();
+        if !(change.is_finite() && size.is_finite()) {
+            return None;
+        }
+        if change <= 1e-9 * size {
+            return Some((hk, step));
+        }
+    }
+    None
+}
+
+fn symmetric(m: DMatrix<f64>) -> DMatrix<f64> {
+    (&m + m.transpose()) * 0.5
 }
 
 /// The filter Riccati equation A P + P Aᵀ − P Cᵀ V⁻¹ C P + Q = 0 by duality (Aᵀ, Cᵀ for A, B;
@@ -252,6 +358,19 @@ mod tests {
         );
         assert!((s.gain[(0, 0)] - (b * x + n) / r).abs() < 1e-12);
         assert!(s.relative_residual < 1e-14);
+    }
+
+    /// With Ā = A − B R⁻¹ Nᵀ equal to the Cayley shift γ the doubling start breaks down
+    /// (A_γ singular); the Newton–Kleinman fallback from K₀ = 0 still solves the equation.
+    #[test]
+    fn fallback_when_the_doubling_start_fails() {
+        // a = −1 gives γ = 1; n = −2 gives Ā = 1; q̄ = q − n² = 1.
+        let m = |v: f64| DMatrix::from_element(1, 1, v);
+        let s = solve_control_riccati(&m(-1.0), &m(1.0), &m(5.0), &m(-2.0), &m(1.0)).unwrap();
+        assert_eq!(s.doubling_steps, 0);
+        assert!(s.iterations > 1);
+        let x = 1.0 + 2f64.sqrt();
+        assert!((s.x[(0, 0)] - x).abs() < 1e-12, "{}", s.x[(0, 0)]);
     }
 
     /// An uncontrollable stable mode is left alone; the controllable part is solved.
