@@ -1,0 +1,478 @@
+//! Figure 8: the active suspension (MODEL.md §10–§11, thesis Fig. 4.10–4.13, 5.1–5.12): the
+//! passive vehicle against full-state LQG (Table 4.1 weights tuned by the iterative procedure of
+//! §4.5.2, and the AS1–AS5 presets) and against H2 with a Kalman filter measuring LSM1 (suspension
+//! deflections and their rates) or LSM2 (the four sprung-mass accelerations): closed-loop PSDs,
+//! improvements 100 (1 − E[z²]/E[z²]_passive), RMS actuator forces, and the sweeps over sensor
+//! noise V and actuator weight ρ.
+
+use plotters::prelude::*;
+use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
+use truckride::control::sweeps::{log_spaced, rho_sweep, sensor_noise_sweep, ControlSweep};
+use truckride::control::weights::WEIGHT_PRESETS;
+use truckride::control::{
+    evaluate_control, ControlKind, ControlOutcome, ControlSpec, Measurements, TuneSpec,
+    WeightSource,
+};
+use truckride::covariance::covariance;
+use truckride::frequency::FrequencyModel;
+use truckride::inputs::{InputModel, RoadInput};
+use truckride::state_space::StateSpace;
+use truckride::variables::{variable_infos, PERFORMANCE_COUNT};
+use truckride::vehicle::AXLES;
+
+use crate::error::ReportError;
+use crate::figures::psd_panel;
+use crate::figures::roads::logspace;
+use crate::format::{fixed, sci, signed_percent};
+use crate::html::Table;
+use crate::plot::{self, Axis, Figure, Key, PanelSpec};
+use crate::section::{Context, Section};
+
+/// Points of the closed-loop PSD grid (log-spaced over the scenario's frequency range).
+const PSD_POINTS: usize = 600;
+/// Sensor-noise intensities of the sweep: 1e-10 to 1e2 (the thesis' range), one per decade.
+const NOISE_RANGE: (f64, f64, usize) = (1e-10, 1e2, 13);
+/// Actuator weights ρ of the sweep: 1e-12 to 1e0, one per decade.
+const RHO_SWEEP: (f64, f64, usize) = (1e-12, 1.0, 13);
+/// The variables shown in the PSD overlay and the sweeps.
+const PSD_VARIABLES: [usize; 6] = [0, 1, 2, 3, 4, 9];
+const SWEEP_VARIABLES: [usize; 4] = [0, 2, 4, 9];
+
+/// A designed controller with its label.
+struct Controller {
+    label: String,
+    outcome: ControlOutcome,
+}
+
+fn spec(kind: ControlKind, weights: WeightSource, tune: Option<TuneSpec>) -> ControlSpec {
+    ControlSpec {
+        kind,
+        weights,
+        rho: [DEFAULT_RHO; AXLES],
+        tune,
+    }
+}
+
+fn h2(measurements: Measurements) -> ControlKind {
+    ControlKind::H2 {
+        measurements,
+        sensor_noise: DEFAULT_SENSOR_NOISE,
+    }
+}
+
+/// The state space the controllers are designed on: the scenario's, with Padé-1 delays in place
+/// of exact ones (control needs a finite realization).
+fn control_inputs(ctx: &Context) -> InputModel {
+    match ctx.analysis.scenario.inputs {
+        InputModel::Exact => InputModel::Pade(1),
+        other => other,
+    }
+}
+
+fn sweep_label(m: Option<Measurements>) -> String {
+    match m {
+        None => "full-state LQG".into(),
+        Some(Measurements::Full) => "H2, full measurements".into(),
+        Some(Measurements::Lsm1) => "H2, LSM1".into(),
+        Some(Measurements::Lsm2) => "H2, LSM2".into(),
+    }
+}
+
+fn psd_overlay(
+    ctx: &Context,
+    freqs: &[f64],
+    passive: &[Vec<f64>],
+    shown: &[&Controller],
+) -> Result<Figure, ReportError> {
+    let infos = variable_infos();
+    let rows = PSD_VARIABLES.len().div_ceil(2);
+    let kmh = ctx.speed_kmh();
+    let road = ctx.analysis.scenario.road.label();
+    let mut keys = vec![(Key::Line(BLACK.stroke_width(2)), "passive".to_string())];
+    keys.extend(
+        shown
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (Key::Line(plot::color(i).stroke_width(2)), c.label.clone())),
+    );
+    plot::render(
+        "fig8a-active-psd.svg",
+        &format!("Passive against active suspensions: PSDs, {road} road, {kmh} km/h"),
+        &format!(
+            "PSDs of the sprung-mass accelerations, the front suspension deflection and the front \
+             tire deflection of the passive vehicle and of the closed loops with full-state LQG and \
+             with H2 (Kalman filter, sensor noise V = {DEFAULT_SENSOR_NOISE:e}) measuring LSM1 or \
+             LSM2, all with the tuned Table 4.1 weights and ρ = {DEFAULT_RHO:e}. Where a \
+             controller's curve lies below the passive one (black) it improves that variable in \
+             that band; the actuators act between body and axle, so they have most authority \
+             around the body modes (1–3 Hz) and little near the axle hop frequencies. Where an H2 \
+             curve leaves the LQG one, its sensors do not see enough of the state."
+        ),
+        (1100, 40 + plot::key_strip_height(keys.len(), 4) + 340 * rows as u32),
+        |root| {
+            let panels = plot::with_key_strip(root, &keys, 4)?;
+            for (area, &v) in plot::grid(&panels, PSD_VARIABLES.len(), 2)
+                .iter()
+                .zip(&PSD_VARIABLES)
+            {
+                let mut chart = psd_panel(
+                    area,
+                    &infos[v],
+                    freqs,
+                    std::iter::once(passive[v].as_slice())
+                        .chain(shown.iter().map(|c| c.outcome.psd[v].as_slice())),
+                )?;
+                plot::line(
+                    &mut chart,
+                    &plot::xy(freqs, &passive[v]),
+                    BLACK.stroke_width(2),
+                    None,
+                )?;
+                for (i, c) in shown.iter().enumerate() {
+                    plot::line(
+                        &mut chart,
+                        &plot::xy(freqs, &c.outcome.psd[v]),
+                        plot::color(i).stroke_width(2),
+                        None,
+                    )?;
+                }
+            }
+            Ok(())
+        },
+    )
+}
+
+fn force_figure(shown: &[&Controller]) -> Result<Figure, ReportError> {
+    let rms: Vec<Vec<f64>> = shown
+        .iter()
+        .map(|c| {
+            c.outcome
+                .actuator_mean_square_force_n2
+                .iter()
+                .map(|m| m.sqrt() / 1e3)
+                .collect()
+        })
+        .collect();
+    plot::render(
+        "fig8b-active-forces.svg",
+        "RMS actuator forces",
+        "RMS force of the actuator in parallel with each suspension, for each controller (tuned \
+         Table 4.1 weights, ρ = 1e-8). These are the forces the actuators must deliver \
+         continuously on this road; the largest sets the actuator size. An estimating (H2) \
+         controller that reaches LQG's ride with smaller forces is reacting less to what its \
+         sensors cannot see.",
+        (900, 520),
+        |root| {
+            let (upper, lower) = root.split_vertically(420);
+            let y = Axis::linear_covering(rms.iter().flatten().copied(), true);
+            let mut chart = plot::panel(
+                &upper,
+                &PanelSpec {
+                    title: "RMS actuator force per suspension",
+                    x: Axis::linear(0.5, AXLES as f64 + 0.5),
+                    y,
+                    x_label: "actuator (suspension number)",
+                    y_label: "RMS force (kN)",
+                },
+            )?;
+            let width = 0.8 / shown.len().max(1) as f64;
+            for (i, forces) in rms.iter().enumerate() {
+                chart.draw_series(forces.iter().enumerate().map(|(j, &f)| {
+                    let x0 = (j + 1) as f64 - 0.4 + i as f64 * width;
+                    Rectangle::new([(x0, 0.0), (x0 + 0.9 * width, f)], plot::color(i).filled())
+                }))?;
+            }
+            let keys: Vec<(Key, String)> = shown
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (Key::Fill(plot::color(i)), c.label.clone()))
+                .collect();
+            plot::key_box(&lower.margin(0, 0, 70, 0), &keys, 3)
+        },
+    )
+}
+
+fn sweep_figure(
+    file: &str,
+    title: &str,
+    caption: &str,
+    x_label: &str,
+    sweep: &ControlSweep,
+) -> Result<Figure, ReportError> {
+    let infos = variable_infos();
+    let panels = SWEEP_VARIABLES.len() + 1;
+    let keys: Vec<(Key, String)> = sweep
+        .curves
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            (
+                Key::Line(plot::color(i).stroke_width(2)),
+                sweep_label(c.measurements),
+            )
+        })
+        .collect();
+    plot::render(
+        file,
+        title,
+        caption,
+        (
+            1100,
+            40 + plot::key_strip_height(keys.len(), 4) + 340 * panels.div_ceil(2) as u32,
+        ),
+        |root| {
+            let below = plot::with_key_strip(root, &keys, 4)?;
+            let areas = plot::grid(&below, panels, 2);
+            let x = Axis::log(sweep.values[0], sweep.values[sweep.values.len() - 1]);
+            let series = |values: Vec<f64>| plot::xy(&sweep.values, &values);
+            for (area, &v) in areas.iter().zip(&SWEEP_VARIABLES) {
+                let y = Axis::linear_covering(
+                    sweep
+                        .curves
+                        .iter()
+                        .flat_map(|c| c.improvement_percent.iter().map(move |p| p[v])),
+                    true,
+                );
+                let mut chart = plot::panel(
+                    area,
+                    &PanelSpec {
+                        title: &infos[v].name,
+                        x: x.clone(),
+                        y,
+                        x_label,
+                        y_label: "improvement over passive (%)",
+                    },
+                )?;
+                for (i, curve) in sweep.curves.iter().enumerate() {
+                    let points = series(curve.improvement_percent.iter().map(|p| p[v]).collect());
+                    plot::line(&mut chart, &points, plot::color(i).stroke_width(2), None)?;
+                    plot::markers(&mut chart, &points, plot::color(i).filled(), 3, None)?;
+                }
+            }
+            let forces: Vec<Vec<f64>> = sweep
+                .curves
+                .iter()
+                .map(|c| {
+                    c.actuator_mean_square_force_n2
+                        .iter()
+                        .map(|f| f.iter().map(|m| m.sqrt()).fold(0.0, f64::max) / 1e3)
+                        .collect()
+                })
+                .collect();
+            let y = Axis::log_covering(forces.iter().flatten().copied(), 6.0);
+            let mut chart = plot::panel(
+                &areas[panels - 1],
+                &PanelSpec {
+                    title: "largest RMS actuator force",
+                    x,
+                    y,
+                    x_label,
+                    y_label: "RMS force (kN)",
+                },
+            )?;
+            for (i, f) in forces.iter().enumerate() {
+                let points = series(f.clone());
+                plot::line(&mut chart, &points, plot::color(i).stroke_width(2), None)?;
+                plot::markers(&mut chart, &points, plot::color(i).filled(), 3, None)?;
+            }
+            Ok(())
+        },
+    )
+}
+
+fn improvement_table(
+    controllers: &[Controller],
+    passive: &[f64],
+    scenario: Option<&ControlOutcome>,
+) -> Table {
+    let infos = variable_infos();
+    let mut header = vec!["variable".to_string(), "passive mean square".into()];
+    header.extend(controllers.iter().map(|c| c.label.clone()));
+    if scenario.is_some() {
+        header.push("scenario's control".into());
+    }
+    let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Table::new(
+        "Improvement over passive, 100 (1 − E[z²]/E[z²]_passive), and RMS actuator forces",
+        &header_refs,
+    );
+    let all: Vec<&ControlOutcome> = controllers
+        .iter()
+        .map(|c| &c.outcome)
+        .chain(scenario)
+        .collect();
+    for (v, info) in infos.iter().enumerate().take(PERFORMANCE_COUNT) {
+        let mut row = vec![
+            info.name.clone(),
+            format!("{} {}", sci(passive[v], 3), info.mean_square_unit),
+        ];
+        row.extend(
+            all.iter()
+                .map(|o| signed_percent(o.improvement_percent[v] / 100.0, 1)),
+        );
+        t.row(row);
+    }
+    for j in 0..AXLES {
+        let mut row = vec![format!("RMS actuator force {} (N)", j + 1), String::new()];
+        row.extend(
+            all.iter()
+                .map(|o| fixed(o.actuator_mean_square_force_n2[j].sqrt(), 0)),
+        );
+        t.row(row);
+    }
+    t
+}
+
+/// Section 8.
+pub fn section(ctx: &Context) -> Result<Section, ReportError> {
+    let a = ctx.analysis;
+    let fail = ReportError::analysis;
+    let inputs = control_inputs(ctx);
+    let input = RoadInput::new(
+        inputs,
+        a.input.road,
+        a.input.speed_m_per_s,
+        &a.scenario.vehicle.geometry_m,
+    );
+    let ss = StateSpace::new(&a.mechanics, &input).map_err(fail("active suspension"))?;
+    let passive = covariance(&ss)
+        .map_err(fail("active suspension"))?
+        .mean_squares;
+    let grid = &a.frequency_hz;
+    let freqs = logspace(grid[0].max(1e-3), grid[grid.len() - 1], PSD_POINTS);
+    let passive_psd = FrequencyModel::new(&a.mechanics, &input)
+        .psd(&freqs)
+        .map_err(fail("active suspension"))?;
+    let design = |label: &str, s: ControlSpec| -> Result<Controller, ReportError> {
+        Ok(Controller {
+            label: label.to_string(),
+            outcome: evaluate_control(&s, &ss, &passive, &freqs)
+                .map_err(fail(&format!("active suspension: {label}")))?,
+        })
+    };
+    let lqg = design(
+        "LQG, Table 4.1 tuned",
+        spec(
+            ControlKind::Lqg,
+            WeightSource::Preset("table-4.1".into()),
+            Some(TuneSpec::default()),
+        ),
+    )?;
+    let tuned = lqg.outcome.weights;
+    let mut controllers = vec![lqg];
+    for set in [Measurements::Lsm1, Measurements::Lsm2] {
+        controllers.push(design(
+            &sweep_label(Some(set)),
+            spec(h2(set), WeightSource::Values(tuned), None),
+        )?);
+    }
+    controllers.push(design(
+        "LQG, Table 4.1",
+        spec(
+            ControlKind::Lqg,
+            WeightSource::Preset("table-4.1".into()),
+            None,
+        ),
+    )?);
+    for preset in WEIGHT_PRESETS.iter().filter(|p| p.starts_with("AS")) {
+        controllers.push(design(
+            &format!("LQG, {preset}"),
+            spec(
+                ControlKind::Lqg,
+                WeightSource::Preset(preset.to_string()),
+                None,
+            ),
+        )?);
+    }
+    let shown: Vec<&Controller> = controllers.iter().take(3).collect();
+    let mut figures = vec![
+        psd_overlay(ctx, &freqs, &passive_psd, &shown)?,
+        force_figure(&shown)?,
+    ];
+    let sets = [Measurements::Full, Measurements::Lsm1, Measurements::Lsm2];
+    let weights = truckride::control::ControlWeights {
+        mu: tuned,
+        rho: [DEFAULT_RHO; AXLES],
+    };
+    let noises = log_spaced(NOISE_RANGE.0, NOISE_RANGE.1, NOISE_RANGE.2);
+    let noise =
+        sensor_noise_sweep(&ss, &weights, &noises, &sets).map_err(fail("sensor-noise sweep"))?;
+    figures.push(sweep_figure(
+        "fig8c-active-noise-sweep.svg",
+        "Active suspension over sensor noise V (thesis Fig. 5.1–5.12)",
+        &format!(
+            "Improvement over passive of four performance variables, and the largest RMS actuator \
+             force, against the sensor noise intensity V (V = v I) of the H2 controllers, with \
+             the tuned Table 4.1 weights and ρ = {DEFAULT_RHO:e}; the full-state LQG, which \
+             needs no sensors, is flat. With little noise every H2 controller approaches LQG; as \
+             V grows the filter trusts its sensors less and the performance falls back toward \
+             the passive one (0 %). The set whose curve falls first needs the best sensors."
+        ),
+        "sensor noise intensity V",
+        &noise,
+    )?);
+    let rhos = log_spaced(RHO_SWEEP.0, RHO_SWEEP.1, RHO_SWEEP.2);
+    let rho = rho_sweep(&ss, &tuned, &rhos, DEFAULT_SENSOR_NOISE, &sets)
+        .map_err(fail("actuator-weight sweep"))?;
+    figures.push(sweep_figure(
+        "fig8d-active-rho-sweep.svg",
+        "Active suspension over the actuator weight ρ (thesis Fig. 4.10–4.13)",
+        &format!(
+            "Improvement over passive and the largest RMS actuator force against ρ (the same for \
+             all five actuators), tuned Table 4.1 weights, H2 sensor noise V = \
+             {DEFAULT_SENSOR_NOISE:e}. Cheap control (small ρ) buys the largest improvements \
+             with the largest forces; as ρ grows the actuators are penalised and the result \
+             returns to the passive one. Choose ρ where the improvement you need costs the \
+             least force."
+        ),
+        "actuator weight ρ",
+        &rho,
+    )?);
+    let mut tables = vec![improvement_table(
+        &controllers,
+        &passive,
+        a.control.as_ref(),
+    )];
+    let tuning_note = match &controllers[0].outcome.tuning {
+        Some(t) => format!(
+            "Iterative weighting (§4.5.2) from Table 4.1: {} ({} designs).",
+            t.message,
+            t.steps.len()
+        ),
+        None => String::new(),
+    };
+    tables[0].note = format!(
+        "All controllers: ρ = {DEFAULT_RHO:e} for every actuator; H2 with sensor noise V = \
+         {DEFAULT_SENSOR_NOISE:e} and the tuned Table 4.1 weights. AS1–AS5 are the thesis' Table \
+         4.2 weight sets, read from a damaged scan, so they are not expected to reproduce its \
+         Table 4.3. {tuning_note}"
+    );
+    let mut weights_table = Table::new(
+        "Weights μ: Table 4.1 and after the iterative procedure",
+        &["variable", "Table 4.1", "tuned"],
+    );
+    let start = controllers[0]
+        .outcome
+        .tuning
+        .as_ref()
+        .and_then(|t| t.steps.first())
+        .map(|s| s.weights)
+        .unwrap_or(tuned);
+    for (v, info) in variable_infos().iter().enumerate().take(PERFORMANCE_COUNT) {
+        weights_table.row(vec![info.name.clone(), sci(start[v], 4), sci(tuned[v], 4)]);
+    }
+    tables.push(weights_table);
+    Ok(Section {
+        id: "active".into(),
+        heading: "8. Active suspension".into(),
+        intro: format!(
+            "An actuator in parallel with each suspension, driven by full-state LQG (MODEL.md \
+             §10) or by H2 control with a Kalman filter on limited measurements (§11), designed \
+             for the scenario's vehicle, road and speed with {} inputs. Improvements are of the \
+             mean squares against the passive vehicle on the same road.",
+            inputs.label()
+        ),
+        figures,
+        tables,
+    })
+}

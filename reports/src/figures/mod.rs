@@ -1,0 +1,53 @@
+//! The report's sections, one module per figure family (thesis figure numbers in each).
+
+pub mod active;
+pub mod concave;
+pub mod contours;
+pub mod modes;
+pub mod pade;
+pub mod responses;
+pub mod roads;
+pub mod speed;
+pub mod statics;
+
+use truckride::variables::VariableInfo;
+
+use crate::error::ReportError;
+use crate::plot::{self, Area, Axis, Chart, PanelSpec};
+use crate::section::{Context, Section};
+
+/// A function building one section.
+pub type SectionFn = fn(&Context) -> Result<Section, ReportError>;
+
+/// Every section in page order, with the name used for its timing.
+pub const SECTIONS: &[(&str, SectionFn)] = &[
+    ("roads", roads::section),
+    ("responses", responses::section),
+    ("pade", pade::section),
+    ("modes", modes::section),
+    ("contours", contours::section),
+    ("speed", speed::section),
+    ("concave", concave::section),
+    ("active", active::section),
+    ("statics", statics::section),
+];
+
+/// A panel titled by variable `info` with a log frequency axis over `freqs` and a log PSD axis
+/// covering `curves` (down six decades from their maximum).
+pub fn psd_panel<'a, 'b, 'c>(
+    area: &'a Area<'b>,
+    info: &VariableInfo,
+    freqs: &[f64],
+    curves: impl IntoIterator<Item = &'c [f64]>,
+) -> Result<Chart<'a, 'b>, ReportError> {
+    plot::panel(
+        area,
+        &PanelSpec {
+            title: &info.name,
+            x: Axis::log(freqs[0], freqs[freqs.len() - 1]),
+            y: plot::psd_axis(curves, 6.0),
+            x_label: "frequency (Hz)",
+            y_label: &format!("PSD ({})", info.psd_unit),
+        },
+    )
+}

@@ -1,0 +1,210 @@
+//! Figure 2: PSDs of the 14 performance variables of the scenario's vehicle on the three roads
+//! (thesis Fig. 3.8), S_z(f) = 2W Σ|H(j2πf)|² (MODEL.md §6), with the natural frequencies marked;
+//! and the table of mean squares and RMS values of every variable.
+
+use plotters::prelude::*;
+use truckride::frequency::FrequencyModel;
+use truckride::inputs::RoadInput;
+use truckride::road::{Road, ROAD_PRESETS};
+use truckride::sweep::sweep_roads;
+use truckride::variables::{variable_infos, VariableInfo};
+
+use crate::error::ReportError;
+use crate::figures::psd_panel;
+use crate::figures::roads::roads_to_show;
+use crate::format::{hz_list, sci};
+use crate::html::Table;
+use crate::plot::{self, Figure, Key};
+use crate::section::{Context, Section};
+
+/// Natural frequencies (Hz) of the oscillatory modes.
+pub fn natural_frequencies(ctx: &Context) -> Vec<f64> {
+    ctx.analysis
+        .modes
+        .iter()
+        .filter(|m| !m.overdamped)
+        .map(|m| m.natural_frequency_hz)
+        .collect()
+}
+
+/// PSDs of every variable of the scenario's vehicle on `road` at the scenario's speed and inputs.
+pub fn psd_on(ctx: &Context, road: Road) -> Result<Vec<Vec<f64>>, ReportError> {
+    let a = ctx.analysis;
+    let input = RoadInput::new(
+        a.scenario.inputs,
+        road,
+        a.input.speed_m_per_s,
+        &a.scenario.vehicle.geometry_m,
+    );
+    FrequencyModel::new(&a.mechanics, &input)
+        .psd(&a.frequency_hz)
+        .map_err(ReportError::analysis("road PSDs"))
+}
+
+/// One panel per variable in `vars`: the PSD under each labelled curve set, natural frequencies
+/// dashed, and one key strip for all panels.
+#[allow(clippy::too_many_arguments)]
+pub fn psd_figure(
+    file: &str,
+    title: &str,
+    caption: &str,
+    freqs: &[f64],
+    infos: &[VariableInfo],
+    vars: &[usize],
+    curves: &[(String, &Vec<Vec<f64>>)],
+    marks_hz: &[f64],
+) -> Result<Figure, ReportError> {
+    let cols = 2;
+    let rows = vars.len().div_ceil(cols);
+    let grey = RGBColor(150, 150, 150).stroke_width(1);
+    let mut keys = vec![(Key::Dashed(grey), "natural frequencies".to_string())];
+    keys.extend(
+        curves
+            .iter()
+            .enumerate()
+            .map(|(i, (label, _))| (Key::Line(plot::color(i).stroke_width(2)), label.clone())),
+    );
+    let strip = plot::key_strip_height(keys.len(), 4);
+    plot::render(
+        file,
+        title,
+        caption,
+        (1100, 40 + strip + 340 * rows as u32),
+        |root| {
+            let panels = plot::with_key_strip(root, &keys, 4)?;
+            for (area, &v) in plot::grid(&panels, vars.len(), cols).iter().zip(vars) {
+                let mut chart = psd_panel(
+                    area,
+                    &infos[v],
+                    freqs,
+                    curves.iter().map(|(_, psd)| psd[v].as_slice()),
+                )?;
+                plot::vlines(&mut chart, marks_hz, grey, None)?;
+                for (i, (_, psd)) in curves.iter().enumerate() {
+                    plot::line(
+                        &mut chart,
+                        &plot::xy(freqs, &psd[v]),
+                        plot::color(i).stroke_width(2),
+                        None,
+                    )?;
+                }
+            }
+            Ok(())
+        },
+    )
+}
+
+/// Section 2.
+pub fn section(ctx: &Context) -> Result<Section, ReportError> {
+    let a = ctx.analysis;
+    let infos = variable_infos();
+    let roads = roads_to_show(ctx);
+    let psds = roads
+        .iter()
+        .map(|(_, road)| psd_on(ctx, *road))
+        .collect::<Result<Vec<_>, _>>()?;
+    let curves: Vec<(String, &Vec<Vec<f64>>)> = roads
+        .iter()
+        .map(|(label, _)| label.clone())
+        .zip(&psds)
+        .collect();
+    let marks = natural_frequencies(ctx);
+    let kmh = ctx.speed_kmh();
+    let inputs = a.scenario.inputs.label();
+    let groups: [(&str, &str, Vec<usize>, &str); 3] = [
+        (
+            "fig2a-psd-accelerations.svg",
+            "sprung-mass accelerations",
+            (0..4).collect(),
+            "Bounce responses peak near the body bounce modes (1–2 Hz) and again near the axle hop \
+             modes (9–12 Hz); the ratio of the peaks says how much of the ride discomfort comes \
+             from the body and how much from the axles. Dips between peaks are wheelbase \
+             filtering: at those frequencies the front and rear inputs cancel.",
+        ),
+        (
+            "fig2b-psd-suspension-deflections.svg",
+            "suspension deflections",
+            (4..9).collect(),
+            "The area under each curve is the mean-square rattle space of that suspension; a \
+             curve that stays high between the body and axle modes points to a soft or lightly \
+             damped suspension.",
+        ),
+        (
+            "fig2c-psd-tire-deflections.svg",
+            "tire deflections",
+            (9..14).collect(),
+            "Tire deflection times tire stiffness is the dynamic tire force that loads the road; \
+             its peaks at the axle hop modes dominate the dynamic load coefficients.",
+        ),
+    ];
+    let mut figures = Vec::new();
+    for (file, what, vars, reading) in groups {
+        let title =
+            format!("PSDs of the {what} on three roads, {kmh} km/h, {inputs} (thesis Fig. 3.8)");
+        let caption = format!(
+            "Single-sided PSD per Hz of the {what} of the scenario's vehicle at {kmh} km/h with \
+             {inputs} wheel inputs, on each preset road; dashed grey lines mark the natural \
+             frequencies of section 4. Rougher roads scale every curve up (by σ²α) and shift the \
+             input spectrum; the shape of each curve belongs to the vehicle. {reading}"
+        );
+        figures.push(psd_figure(
+            file,
+            &title,
+            &caption,
+            &a.frequency_hz,
+            &infos,
+            &vars,
+            &curves,
+            &marks,
+        )?);
+    }
+    let presets: Vec<Road> = ROAD_PRESETS.iter().map(|(_, _, r)| *r).collect();
+    let on_roads =
+        sweep_roads(&ctx.sweep_base(), &presets).map_err(ReportError::analysis("road sweep"))?;
+    let mut header = vec![
+        "variable".to_string(),
+        "unit".into(),
+        "RMS (scenario)".into(),
+    ];
+    header.extend(
+        ROAD_PRESETS
+            .iter()
+            .map(|(key, _, _)| format!("mean square, {key}")),
+    );
+    header.push("mean-square unit".into());
+    header.push("PSD peaks (Hz, scenario)".into());
+    let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut table = Table::new(
+        format!(
+            "Mean squares and RMS of every variable, {kmh} km/h, {inputs} (thesis Table 3.4: the \
+             smooth-road column)"
+        ),
+        &header_refs,
+    );
+    for (i, info) in infos.iter().enumerate() {
+        let mut row = vec![
+            info.name.clone(),
+            info.unit.to_string(),
+            sci(a.mean_squares[i].sqrt(), 4),
+        ];
+        row.extend(on_roads.iter().map(|ms| sci(ms[i], 4)));
+        row.push(info.mean_square_unit.to_string());
+        row.push(hz_list(&a.psd_peaks_hz[i]));
+        table.row(row);
+    }
+    table.note = format!(
+        "RMS and peaks on the scenario's road ({}); the first 14 rows are the performance \
+         variables of the thesis (Eq. 3.8), then axle accelerations and dynamic tire forces.",
+        a.scenario.road.label()
+    );
+    Ok(Section {
+        id: "responses".into(),
+        heading: "2. Response PSDs on three roads".into(),
+        intro:
+            "How the vehicle filters the road: the PSD of each performance variable, per Hz, on \
+                each preset road. The mean square of a variable is the area under its PSD."
+                .into(),
+        figures,
+        tables: vec![table],
+    })
+}

@@ -1,0 +1,132 @@
+//! Figure 1: the road elevation PSDs of the three preset roads (thesis Fig. 2.2–2.3), in
+//! temporal frequency at the scenario's speed, Φ(f) = 2π Φ(ω = 2πf) with
+//! Φ(ω) = (2αvσ²/π)/(α²v² + ω²), and in wavenumber, Φ(Ω) = (2ασ²/π)/(α² + Ω²).
+
+use plotters::prelude::*;
+use truckride::road::{Road, ROAD_PRESETS};
+use truckride::scenario::RoadSpec;
+use truckride::sweep::linspace;
+
+use crate::error::ReportError;
+use crate::format::{fixed, sci};
+use crate::html::Table;
+use crate::plot::{self, Axis, LegendAt, PanelSpec};
+use crate::section::{Context, Section};
+
+/// `n` log-spaced values from `lo` to `hi`.
+pub fn logspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    linspace(lo.ln(), hi.ln(), n)
+        .into_iter()
+        .map(f64::exp)
+        .collect()
+}
+
+/// The preset roads (by key) plus the scenario's own road if it is not a preset: (label, road).
+pub fn roads_to_show(ctx: &Context) -> Vec<(String, Road)> {
+    let mut roads: Vec<(String, Road)> = ROAD_PRESETS
+        .iter()
+        .map(|(key, _, road)| (key.to_string(), *road))
+        .collect();
+    if let RoadSpec::Custom(road) = ctx.analysis.scenario.road {
+        roads.push(("scenario road".into(), road));
+    }
+    roads
+}
+
+/// Section 1.
+pub fn section(ctx: &Context) -> Result<Section, ReportError> {
+    let v = ctx.analysis.input.speed_m_per_s;
+    let kmh = ctx.speed_kmh();
+    let roads = roads_to_show(ctx);
+    let grid = &ctx.analysis.frequency_hz;
+    let (f_lo, f_hi) = (grid[0].max(1e-3), grid[grid.len() - 1]);
+    let freqs = logspace(f_lo, f_hi, 400);
+    let wavenumbers = logspace(0.01, 10.0, 400);
+    let temporal: Vec<Vec<(f64, f64)>> = roads
+        .iter()
+        .map(|(_, r)| freqs.iter().map(|&f| (f, r.psd_per_hz(v, f))).collect())
+        .collect();
+    let spatial: Vec<Vec<(f64, f64)>> = roads
+        .iter()
+        .map(|(_, r)| {
+            wavenumbers
+                .iter()
+                .map(|&w| (w, r.spatial_psd_per_rad_per_m(w)))
+                .collect()
+        })
+        .collect();
+    let title = format!("Road elevation PSDs (thesis Fig. 2.2–2.3), {kmh} km/h");
+    let caption = format!(
+        "Left: single-sided PSD of the road elevation seen by the front wheel at {kmh} km/h, per Hz. \
+         Right: the same roads in wavenumber, independent of speed. Each spectrum is flat below its \
+         corner (αv/2π in time, α in space) and falls as 1/f² above it; rougher roads lie higher \
+         everywhere. The response PSDs of section 2 are these inputs filtered by the vehicle."
+    );
+    let temporal_title = format!("Temporal PSD at {kmh} km/h");
+    let panels = [
+        PanelSpec {
+            title: &temporal_title,
+            x: Axis::log(f_lo, f_hi),
+            y: Axis::log_covering(temporal.iter().flatten().map(|p| p.1), 8.0),
+            x_label: "frequency f (Hz)",
+            y_label: "elevation PSD (m²/Hz)",
+        },
+        PanelSpec {
+            title: "Spatial PSD",
+            x: Axis::log(0.01, 10.0),
+            y: Axis::log_covering(spatial.iter().flatten().map(|p| p.1), 8.0),
+            x_label: "wavenumber Ω (rad/m)",
+            y_label: "elevation PSD (m²/(rad/m))",
+        },
+    ];
+    let figure = plot::render("fig1-road-psd.svg", &title, &caption, (1100, 460), |root| {
+        let areas = plot::grid(root, 2, 2);
+        for ((area, spec), data) in areas.iter().zip(&panels).zip([&temporal, &spatial]) {
+            let mut chart = plot::panel(area, spec)?;
+            for (i, ((label, _), series)) in roads.iter().zip(data).enumerate() {
+                plot::line(
+                    &mut chart,
+                    series,
+                    plot::color(i).stroke_width(2),
+                    Some(label),
+                )?;
+            }
+            plot::legend(&mut chart, LegendAt::LowerLeft)?;
+        }
+        Ok(())
+    })?;
+    let mut table = Table::new(
+        format!("Road parameters (thesis Table 2.3) and their inputs at {kmh} km/h"),
+        &[
+            "road",
+            "α (1/m)",
+            "σ (m)",
+            "white-noise intensity 2αvσ² (m²/s)",
+            "corner frequency αv/2π (Hz)",
+        ],
+    );
+    for (label, r) in &roads {
+        let described = ROAD_PRESETS
+            .iter()
+            .find(|(key, _, _)| key == label)
+            .map(|(key, description, _)| format!("{key} ({description})"))
+            .unwrap_or_else(|| label.clone());
+        table.row(vec![
+            described,
+            fixed(r.alpha_per_m, 2),
+            sci(r.sigma_m, 3),
+            sci(r.noise_intensity(v), 3),
+            fixed(r.pole_rad_per_s(v) / std::f64::consts::TAU, 3),
+        ]);
+    }
+    Ok(Section {
+        id: "roads".into(),
+        heading: "1. Road elevation PSDs".into(),
+        intro: "The random road of MODEL.md §3: a first-order spectrum with roughness α and RMS \
+                elevation σ. Every later wheel sees the front wheel's profile delayed by its distance \
+                over the speed."
+            .into(),
+        figures: vec![figure],
+        tables: vec![table],
+    })
+}

@@ -1,0 +1,177 @@
+//! Figure 6: mean squares and dynamic load coefficients over speed, 10 to 120 km/h, for the
+//! scenario's vehicle on its road. The dynamic load coefficient of axle i is
+//! DLC_i = RMS(kt_i e_i) / static tire load_i.
+
+use plotters::prelude::*;
+use truckride::sweep::{sweep_speed, SpeedSweep};
+use truckride::variables::variable_infos;
+use truckride::vehicle::AXLES;
+
+use crate::error::ReportError;
+use crate::format::fixed;
+use crate::html::Table;
+use crate::plot::{self, Axis, LegendAt, PanelSpec};
+use crate::section::{Context, Section};
+
+/// The speeds of the sweep, km/h: 10 to 120 in steps of 5.
+pub fn speeds_kmh() -> Vec<f64> {
+    (2..=24).map(|i| 5.0 * i as f64).collect()
+}
+
+fn mean_square_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure, ReportError> {
+    let infos = variable_infos();
+    let road = ctx.analysis.scenario.road.label();
+    let groups: [(&str, Vec<usize>); 4] = [
+        ("bounce accelerations", vec![0, 2]),
+        ("pitch accelerations", vec![1, 3]),
+        ("suspension deflections", (4..9).collect()),
+        ("tire deflections", (9..14).collect()),
+    ];
+    let speed = ctx.speed_kmh();
+    plot::render(
+        "fig6a-speed-mean-squares.svg",
+        &format!("Mean squares over speed, {road} road"),
+        &format!(
+            "Mean square of each performance variable from 10 to 120 km/h on the {road} road \
+             (dashed: the scenario's {speed} km/h). The road input's intensity 2αvσ² grows with \
+             speed while its corner frequency αv/2π moves up, so mean squares rise with speed, \
+             fastest for the variables dominated by the axle modes; a bend in a curve marks a \
+             speed where the wheelbase filtering changes which modes are excited."
+        ),
+        (1100, 740),
+        |root| {
+            for (area, (what, vars)) in plot::grid(root, 4, 2).iter().zip(&groups) {
+                let unit = infos[vars[0]].mean_square_unit;
+                let y = Axis::log_covering(
+                    vars.iter()
+                        .flat_map(|&v| sweep.mean_squares[v].iter().copied()),
+                    6.0,
+                );
+                let mut chart = plot::panel(
+                    area,
+                    &PanelSpec {
+                        title: what,
+                        x: Axis::linear(0.0, 120.0),
+                        y,
+                        x_label: "speed (km/h)",
+                        y_label: &format!("mean square ({unit})"),
+                    },
+                )?;
+                plot::vlines(
+                    &mut chart,
+                    &[speed],
+                    RGBColor(120, 120, 120).stroke_width(1),
+                    Some("scenario speed"),
+                )?;
+                for (i, &v) in vars.iter().enumerate() {
+                    plot::line(
+                        &mut chart,
+                        &plot::xy(&sweep.speed_kmh, &sweep.mean_squares[v]),
+                        plot::color(i).stroke_width(2),
+                        Some(&infos[v].name),
+                    )?;
+                }
+                plot::legend(&mut chart, LegendAt::LowerRight)?;
+            }
+            Ok(())
+        },
+    )
+}
+
+fn dlc_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure, ReportError> {
+    let road = ctx.analysis.scenario.road.label();
+    let speed = ctx.speed_kmh();
+    plot::render(
+        "fig6b-speed-dlc.svg",
+        &format!("Dynamic load coefficients over speed, {road} road"),
+        &format!(
+            "RMS dynamic tire force over static tire load for each axle, 10 to 120 km/h, on the \
+             {road} road (dashed: the scenario's {speed} km/h). The DLC measures how hard each \
+             axle loads the pavement beyond its static load (lower is kinder to the road); \
+             compare the axles to see which suspension to improve, and the slopes to see how \
+             fast road damage grows with speed."
+        ),
+        (900, 500),
+        |root| {
+            let y = Axis::linear_covering(
+                sweep.dynamic_load_coefficient.iter().flatten().copied(),
+                true,
+            );
+            let mut chart = plot::panel(
+                root,
+                &PanelSpec {
+                    title: "dynamic load coefficient per axle",
+                    x: Axis::linear(0.0, 120.0),
+                    y,
+                    x_label: "speed (km/h)",
+                    y_label: "dynamic load coefficient (–)",
+                },
+            )?;
+            plot::vlines(
+                &mut chart,
+                &[speed],
+                RGBColor(120, 120, 120).stroke_width(1),
+                Some("scenario speed"),
+            )?;
+            for axle in 0..AXLES {
+                plot::line(
+                    &mut chart,
+                    &plot::xy(&sweep.speed_kmh, &sweep.dynamic_load_coefficient[axle]),
+                    plot::color(axle).stroke_width(2),
+                    Some(&format!("axle {}", axle + 1)),
+                )?;
+            }
+            plot::legend(&mut chart, LegendAt::UpperLeft)?;
+            Ok(())
+        },
+    )
+}
+
+/// Section 6.
+pub fn section(ctx: &Context) -> Result<Section, ReportError> {
+    let sweep = sweep_speed(
+        &ctx.sweep_base(),
+        &speeds_kmh(),
+        ctx.analysis.scenario.gravity_m_per_s2,
+    )
+    .map_err(ReportError::analysis("speed sweep"))?;
+    let figures = vec![mean_square_figure(ctx, &sweep)?, dlc_figure(ctx, &sweep)?];
+    let mut header = vec![
+        "speed (km/h)".to_string(),
+        "RMS cab acceleration (m/s²)".into(),
+        "worst RMS rattle space (mm)".into(),
+    ];
+    header.extend((1..=AXLES).map(|i| format!("DLC axle {i}")));
+    let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut table = Table::new(
+        "RMS cab acceleration, rattle space and DLC over speed",
+        &header_refs,
+    );
+    for (n, kmh) in sweep.speed_kmh.iter().enumerate() {
+        if (kmh.round() as i64) % 10 != 0 {
+            continue;
+        }
+        let (worst_axle, worst) = (4..9)
+            .map(|v| sweep.mean_squares[v][n].sqrt())
+            .enumerate()
+            .fold((0, 0.0), |b, (i, x)| if x > b.1 { (i, x) } else { b });
+        let mut row = vec![
+            fixed(*kmh, 0),
+            fixed(sweep.mean_squares[0][n].sqrt(), 3),
+            format!("{} (suspension {})", fixed(1e3 * worst, 2), worst_axle + 1),
+        ];
+        row.extend((0..AXLES).map(|a| fixed(sweep.dynamic_load_coefficient[a][n], 3)));
+        table.row(row);
+    }
+    Ok(Section {
+        id: "speed".into(),
+        heading: "6. Speed sweep".into(),
+        intro: format!(
+            "The scenario's vehicle on the {} road with {} inputs, from 10 to 120 km/h in steps of 5 km/h.",
+            ctx.analysis.scenario.road.label(),
+            ctx.analysis.scenario.inputs.label()
+        ),
+        figures,
+        tables: vec![table],
+    })
+}

@@ -1,0 +1,236 @@
+//! A measured PSD curve from a CSV file (`--measured FILE.csv`), overlaid on the CONCAVE
+//! validation figure.
+//!
+//! Format: the first line is a header naming the frequency column (in Hz) and the variable with
+//! its PSD unit, e.g. `frequency_hz,axle_1_acc (m/s²)²/Hz`; every further line holds a frequency
+//! in Hz (positive, strictly increasing) and the single-sided PSD per Hz (finite, ≥ 0). Blank
+//! lines and lines starting with `#` are skipped. `^2` may stand for `²` in the unit.
+
+use std::path::Path;
+
+use truckride::frequency::MAX_GRID_POINTS;
+use truckride::variables::variable_infos;
+
+use crate::error::ReportError;
+
+/// A measured PSD of one response variable.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeasuredCurve {
+    /// Index of the variable in [`variable_infos`].
+    pub variable: usize,
+    /// The variable's key, e.g. `axle_1_acc`.
+    pub key: String,
+    /// The PSD unit as the file wrote it.
+    pub unit: String,
+    pub frequency_hz: Vec<f64>,
+    /// PSD per Hz.
+    pub psd: Vec<f64>,
+}
+
+/// A parse failure: line number (1-based) and what is wrong.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CsvError {
+    pub line: usize,
+    pub message: String,
+}
+
+fn at(line: usize, message: impl Into<String>) -> CsvError {
+    CsvError {
+        line,
+        message: message.into(),
+    }
+}
+
+/// Units compared without spaces and with `^2` / `**2` written as `²`.
+fn normalize_unit(unit: &str) -> String {
+    unit.replace("**2", "²")
+        .replace("^2", "²")
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .collect()
+}
+
+/// The variable index, key and unit named by the header's second column.
+fn parse_variable(column: &str) -> Result<(usize, String, String), CsvError> {
+    let column = column.trim();
+    let split = column
+        .find(|c: char| c.is_whitespace() || c == '(' || c == '[')
+        .unwrap_or(column.len());
+    let (key, rest) = column.split_at(split);
+    let infos = variable_infos();
+    let Some(index) = infos.iter().position(|v| v.key == key) else {
+        let keys: Vec<&str> = infos.iter().map(|v| v.key.as_str()).collect();
+        return Err(at(
+            1,
+            format!(
+                "the second header column must start with a variable key, one of {}; got \"{key}\"",
+                keys.join(", ")
+            ),
+        ));
+    };
+    let unit = rest.trim();
+    let unit = unit
+        .strip_prefix('[')
+        .and_then(|u| u.strip_suffix(']'))
+        .unwrap_or(unit)
+        .trim();
+    let expected = infos[index].psd_unit;
+    if unit.is_empty() {
+        return Err(at(
+            1,
+            format!("name the PSD unit after the variable, e.g. \"{key} {expected}\""),
+        ));
+    }
+    if normalize_unit(unit) != normalize_unit(expected) {
+        return Err(at(
+            1,
+            format!("unit \"{unit}\" is not the PSD unit of {key}, which is {expected}"),
+        ));
+    }
+    Ok((index, key.to_string(), unit.to_string()))
+}
+
+/// Parses the CSV text of a measured PSD.
+pub fn parse(text: &str) -> Result<MeasuredCurve, CsvError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim()));
+    let header = lines.find(|(_, l)| !l.is_empty()).ok_or_else(|| {
+        at(
+            0,
+            "the file is empty; expected a header line and data lines",
+        )
+    })?;
+    let columns: Vec<&str> = header.1.split(',').collect();
+    if columns.len() != 2 {
+        return Err(at(
+            header.0,
+            format!(
+                "the header must have two comma-separated columns (frequency in Hz, PSD), e.g. \"frequency_hz,axle_1_acc (m/s²)²/Hz\"; found {}",
+                columns.len()
+            ),
+        ));
+    }
+    if !columns[0].to_lowercase().contains("hz") {
+        return Err(at(
+            header.0,
+            format!(
+                "the first column must be the frequency in Hz (e.g. \"frequency_hz\"); got \"{}\"",
+                columns[0].trim()
+            ),
+        ));
+    }
+    let (variable, key, unit) = parse_variable(columns[1]).map_err(|e| at(header.0, e.message))?;
+    let mut frequency_hz = Vec::new();
+    let mut psd = Vec::new();
+    for (n, line) in lines {
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if fields.len() != 2 {
+            return Err(at(
+                n,
+                format!("expected 2 comma-separated values, found {}", fields.len()),
+            ));
+        }
+        let number = |s: &str, what: &str| {
+            s.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| at(n, format!("{what} \"{s}\" is not a finite number")))
+        };
+        let f = number(fields[0], "frequency")?;
+        let p = number(fields[1], "PSD")?;
+        if f <= 0.0 {
+            return Err(at(n, format!("frequency {f} Hz must be positive")));
+        }
+        if let Some(&last) = frequency_hz.last() {
+            if f <= last {
+                return Err(at(
+                    n,
+                    format!("frequency {f} Hz must be greater than the previous one ({last} Hz)"),
+                ));
+            }
+        }
+        if p < 0.0 {
+            return Err(at(n, format!("PSD {p} must not be negative")));
+        }
+        if frequency_hz.len() == MAX_GRID_POINTS {
+            return Err(at(n, format!("more than {MAX_GRID_POINTS} data lines")));
+        }
+        frequency_hz.push(f);
+        psd.push(p);
+    }
+    if frequency_hz.len() < 2 {
+        return Err(at(
+            0,
+            format!(
+                "needs at least 2 data lines after the header, found {}",
+                frequency_hz.len()
+            ),
+        ));
+    }
+    Ok(MeasuredCurve {
+        variable,
+        key,
+        unit,
+        frequency_hz,
+        psd,
+    })
+}
+
+/// Reads and parses the measured PSD at `path`.
+pub fn read(path: &Path) -> Result<MeasuredCurve, ReportError> {
+    let shown = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| ReportError::Measured {
+        path: shown.clone(),
+        line: 0,
+        message: e.to_string(),
+    })?;
+    let text = String::from_utf8(bytes).map_err(|_| ReportError::Measured {
+        path: shown.clone(),
+        line: 0,
+        message: "is not UTF-8 text".into(),
+    })?;
+    parse(&text).map_err(|e| ReportError::Measured {
+        path: shown,
+        line: e.line,
+        message: e.message,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_a_curve() {
+        let c =
+            parse("frequency_hz,axle_1_acc (m/s^2)^2/Hz\n# comment\n1,0.5\r\n\n2,0.25\n").unwrap();
+        assert_eq!(c.key, "axle_1_acc");
+        assert_eq!(c.variable, 14);
+        assert_eq!(c.frequency_hz, vec![1.0, 2.0]);
+        assert_eq!(c.psd, vec![0.5, 0.25]);
+    }
+
+    #[test]
+    fn errors_name_the_line() {
+        let e = |t: &str| parse(t).unwrap_err();
+        assert_eq!(e("frequency_hz,axle_1_acc (m/s²)²/Hz\n1,2\n1,3\n").line, 3);
+        assert_eq!(e("frequency_hz,axle_1_acc (m/s²)²/Hz\n1,2\n2,x\n").line, 3);
+        assert_eq!(e("frequency_hz,axle_1_acc (m/s²)²/Hz\n1,2,3\n").line, 2);
+        assert_eq!(e("frequency_hz,axle_1_acc (m/s²)²/Hz\n-1,2\n").line, 2);
+        assert_eq!(e("frequency_hz,axle_1_acc (m/s²)²/Hz\n1,-2\n").line, 2);
+        assert_eq!(e("frequency_hz,nope (m/s²)²/Hz\n1,2\n").line, 1);
+        assert_eq!(e("frequency_hz,axle_1_acc m²/Hz\n1,2\n").line, 1);
+        assert_eq!(e("frequency_hz,axle_1_acc\n1,2\n").line, 1);
+        assert_eq!(e("time_s,axle_1_acc (m/s²)²/Hz\n1,2\n").line, 1);
+        assert!(e("").message.contains("empty"));
+        assert!(e("frequency_hz,axle_1_acc (m/s²)²/Hz\n1,2\n")
+            .message
+            .contains("at least 2"));
+        assert!(e("frequency_hz,axle_1_acc (m/s²)²/Hz\n1,inf\n2,1\n")
+            .message
+            .contains("finite"));
+    }
+}

@@ -1,0 +1,395 @@
+//! The report page `index.html`: the scenario, a summary of the numbers an engineer looks for
+//! first, then every section with its figures (as `<img>` of the SVG files beside the page) and
+//! tables. Self-contained: inline style, no scripts, no external resources.
+
+use truckride::analysis::{dynamic_load_coefficients, Analysis, MeanSquareMethod};
+use truckride::frequency::Spacing;
+use truckride::variables::{variable_index, variable_infos};
+use truckride::vehicle::AXLES;
+
+use crate::format::{fixed, sci};
+use crate::html::{escape, Table};
+use crate::section::Section;
+
+/// The headline numbers of an analysis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summary {
+    /// RMS tractor (cab) bounce acceleration, m/s².
+    pub rms_cab_acceleration: f64,
+    /// The suspension (0-based) with the largest RMS deflection, and that RMS in m.
+    pub worst_rattle_space: (usize, f64),
+    /// The axle (0-based) with the largest dynamic load coefficient, and that coefficient.
+    pub worst_dynamic_load: (usize, f64),
+}
+
+/// Index and value of the largest element.
+fn largest(values: impl IntoIterator<Item = f64>) -> (usize, f64) {
+    values
+        .into_iter()
+        .enumerate()
+        .fold((0, f64::NEG_INFINITY), |best, (i, v)| {
+            if v > best.1 {
+                (i, v)
+            } else {
+                best
+            }
+        })
+}
+
+impl Summary {
+    /// The summary of the mean squares of all variables and the dynamic load coefficients.
+    pub fn of(mean_squares: &[f64], dynamic_load_coefficient: [f64; AXLES]) -> Summary {
+        let rms = |key: &str| {
+            variable_index(key)
+                .map(|i| mean_squares[i].sqrt())
+                .unwrap_or(f64::NAN)
+        };
+        Summary {
+            rms_cab_acceleration: rms("tractor_bounce_acc"),
+            worst_rattle_space: largest(
+                (1..=AXLES).map(|i| rms(&format!("suspension_{i}_deflection"))),
+            ),
+            worst_dynamic_load: largest(dynamic_load_coefficient),
+        }
+    }
+
+    /// The summary of the passive vehicle of `a`.
+    pub fn passive(a: &Analysis) -> Summary {
+        Summary::of(&a.mean_squares, a.dynamic_load_coefficient)
+    }
+
+    /// The summary of the scenario's active suspension, if it has one.
+    pub fn active(a: &Analysis) -> Option<Summary> {
+        a.control.as_ref().map(|c| {
+            Summary::of(
+                &c.mean_squares,
+                dynamic_load_coefficients(&c.mean_squares, &a.statics),
+            )
+        })
+    }
+}
+
+const STYLE: &str = "
+body { font-family: sans-serif; color: #222; max-width: 1180px; margin: 0 auto; padding: 0 16px 40px; line-height: 1.45; }
+h1 { font-size: 1.7em; margin-bottom: 0.2em; }
+h2 { border-bottom: 1px solid #ccc; padding-bottom: 4px; margin-top: 2em; }
+nav ol { columns: 2; }
+figure { margin: 1.2em 0; }
+figure img { max-width: 100%; height: auto; border: 1px solid #ddd; }
+figcaption { font-size: 0.92em; color: #333; max-width: 1000px; }
+.grid { display: flex; flex-wrap: wrap; gap: 12px; }
+.grid figure { flex: 1 1 540px; margin: 0.4em 0; }
+table { border-collapse: collapse; margin: 1em 0 0.4em; font-size: 0.88em; }
+caption { text-align: left; font-weight: bold; padding: 4px 0; }
+th, td { border: 1px solid #ccc; padding: 3px 7px; }
+td { text-align: right; font-variant-numeric: tabular-nums; }
+thead th { background: #f0f0f0; }
+tbody th { text-align: left; font-weight: normal; background: #fafafa; }
+.note { font-size: 0.85em; color: #555; margin-top: 0; }
+.cards { display: flex; flex-wrap: wrap; gap: 12px; }
+.card { border: 1px solid #ccc; border-radius: 6px; padding: 8px 14px; min-width: 200px; }
+.card .v { font-size: 1.5em; font-weight: bold; }
+.card .k { font-size: 0.85em; color: #555; }
+pre { background: #f6f6f6; padding: 8px; overflow-x: auto; font-size: 0.8em; }
+";
+
+fn card(key: &str, value: &str, detail: &str) -> String {
+    format!(
+        "<div class=\"card\"><div class=\"k\">{}</div><div class=\"v\">{}</div><div class=\"k\">{}</div></div>\n",
+        escape(key),
+        escape(value),
+        escape(detail)
+    )
+}
+
+fn scenario_tables(a: &Analysis) -> Vec<Table> {
+    let s = &a.scenario;
+    let v = &s.vehicle;
+    let road = a.input.road;
+    let spacing = match s.frequency.spacing {
+        Spacing::Log => "log",
+        Spacing::Linear => "linear",
+    };
+    let method = match a.mean_square_method {
+        MeanSquareMethod::Lyapunov => "Lyapunov covariance (relative residual)",
+        MeanSquareMethod::PsdIntegral => "adaptive PSD integral (relative error estimate)",
+    };
+    let mut scenario = Table::new("Scenario", &["quantity", "value"]);
+    let vehicle = if v.description.is_empty() {
+        v.name.clone()
+    } else {
+        format!("{}: {}", v.name, v.description)
+    };
+    for (k, val) in [
+        ("vehicle", vehicle),
+        (
+            "speed",
+            format!("{} km/h ({} m/s)", s.speed_kmh, fixed(s.speed_m_per_s(), 3)),
+        ),
+        (
+            "road",
+            format!(
+                "{} (α = {} 1/m, σ = {} m)",
+                s.road.label(),
+                road.alpha_per_m,
+                road.sigma_m
+            ),
+        ),
+        ("wheel inputs", s.inputs.label()),
+        (
+            "frequency grid",
+            format!(
+                "{} to {} Hz, {} points, {spacing} spacing",
+                s.frequency.min_hz, s.frequency.max_hz, s.frequency.points
+            ),
+        ),
+        ("gravity", format!("{} m/s²", s.gravity_m_per_s2)),
+        (
+            "mean squares by",
+            format!("{method}: {}", sci(a.mean_square_accuracy, 2)),
+        ),
+    ] {
+        scenario.row(vec![k.to_string(), val]);
+    }
+    let mut bodies = Table::new(
+        "Vehicle: sprung bodies and fifth wheel",
+        &[
+            "part",
+            "mass (kg)",
+            "pitch inertia (kg·m²)",
+            "stiffness (N/m)",
+            "damping (N·s/m)",
+        ],
+    );
+    for (name, b) in [("tractor", &v.tractor), ("semitrailer", &v.semitrailer)] {
+        bodies.row(vec![
+            name.into(),
+            fixed(b.mass_kg, 0),
+            fixed(b.pitch_inertia_kgm2, 0),
+            String::new(),
+            String::new(),
+        ]);
+    }
+    bodies.row(vec![
+        "fifth wheel".into(),
+        String::new(),
+        String::new(),
+        fixed(v.fifth_wheel.stiffness_n_per_m, 0),
+        fixed(v.fifth_wheel.damping_ns_per_m, 0),
+    ]);
+    let g = &v.geometry_m;
+    bodies.note = format!(
+        "Geometry (m): A1 = {}, B1 = {}, B2 = {}, B5 = {}, A2 = {}, B3 = {}, B4 = {} (MODEL.md §1).",
+        g.A1, g.B1, g.B2, g.B5, g.A2, g.B3, g.B4
+    );
+    let mut axles = Table::new(
+        "Vehicle: axles",
+        &[
+            "axle",
+            "unsprung mass (kg)",
+            "tire stiffness (N/m)",
+            "suspension stiffness (N/m)",
+            "suspension damping (N·s/m)",
+        ],
+    );
+    for (i, x) in v.axles.iter().enumerate() {
+        let name = if x.name.is_empty() {
+            format!("{}", i + 1)
+        } else {
+            format!("{} ({})", i + 1, x.name)
+        };
+        axles.row(vec![
+            name,
+            fixed(x.unsprung_mass_kg, 0),
+            fixed(x.tire_stiffness_n_per_m, 0),
+            fixed(x.suspension_stiffness_n_per_m, 0),
+            fixed(x.suspension_damping_ns_per_m, 0),
+        ]);
+    }
+    vec![scenario, bodies, axles]
+}
+
+fn summary_html(a: &Analysis) -> String {
+    let s = Summary::passive(a);
+    let active = Summary::active(a);
+    let with_control = |f: &dyn Fn(&Summary) -> String| match (&active, &a.scenario.control) {
+        (Some(x), Some(c)) => format!("; with the scenario's {} control: {}", c.kind_key(), f(x)),
+        _ => String::new(),
+    };
+    let infos = variable_infos();
+    let cab = &infos[0];
+    let cab_rms = |x: &Summary| format!("{} {}", fixed(x.rms_cab_acceleration, 3), cab.unit);
+    let rattle = |x: &Summary| {
+        format!(
+            "{} mm (suspension {})",
+            fixed(1e3 * x.worst_rattle_space.1, 2),
+            x.worst_rattle_space.0 + 1
+        )
+    };
+    let dlc = |x: &Summary| {
+        format!(
+            "{} (axle {})",
+            fixed(x.worst_dynamic_load.1, 3),
+            x.worst_dynamic_load.0 + 1
+        )
+    };
+    let mut h = String::from("<div class=\"cards\">\n");
+    h += &card(
+        "RMS cab (tractor bounce) acceleration, passive",
+        &cab_rms(&s),
+        &format!(
+            "mean square {} {}{}",
+            sci(s.rms_cab_acceleration.powi(2), 4),
+            cab.mean_square_unit,
+            with_control(&cab_rms)
+        ),
+    );
+    h += &card(
+        "worst rattle space (RMS suspension deflection), passive",
+        &format!("{} mm", fixed(1e3 * s.worst_rattle_space.1, 2)),
+        &format!(
+            "suspension {}{}",
+            s.worst_rattle_space.0 + 1,
+            with_control(&rattle)
+        ),
+    );
+    h += &card(
+        "worst dynamic load coefficient, passive",
+        &fixed(s.worst_dynamic_load.1, 3),
+        &format!(
+            "axle {} (RMS dynamic tire force / static load){}",
+            s.worst_dynamic_load.0 + 1,
+            with_control(&dlc)
+        ),
+    );
+    let body_modes: Vec<_> = a
+        .modes
+        .iter()
+        .filter(|m| !m.overdamped && m.natural_frequency_hz < 5.0)
+        .collect();
+    h += &card(
+        "sprung-body modes",
+        &format!(
+            "{} Hz",
+            body_modes
+                .iter()
+                .map(|m| fixed(m.natural_frequency_hz, 2))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        &body_modes
+            .iter()
+            .map(|m| m.label.as_str())
+            .collect::<Vec<_>>()
+            .join("; "),
+    );
+    h += "</div>\n";
+    let mut modes = Table::new(
+        "Modes (all; details and participation in section 4)",
+        &["mode", "f_n (Hz)", "ζ", "label"],
+    );
+    for (i, m) in a.modes.iter().enumerate() {
+        modes.row(vec![
+            format!("{}", i + 1),
+            fixed(m.natural_frequency_hz, 3),
+            fixed(m.damping_ratio, 3),
+            m.label.clone(),
+        ]);
+    }
+    h += &modes.to_html();
+    h
+}
+
+fn section_html(s: &Section, first_figure: usize) -> String {
+    let mut h = format!(
+        "<section id=\"{}\">\n<h2>{}</h2>\n<p>{}</p>\n",
+        escape(&s.id),
+        escape(&s.heading),
+        escape(&s.intro)
+    );
+    let grid = s.figures.len() > 3;
+    if grid {
+        h += "<div class=\"grid\">\n";
+    }
+    for (i, f) in s.figures.iter().enumerate() {
+        h += &format!(
+            "<figure id=\"{}\"><img src=\"{}\" alt=\"{}\">\n<figcaption><b>Figure {}.</b> {}</figcaption></figure>\n",
+            escape(f.file.trim_end_matches(".svg")),
+            escape(&f.file),
+            escape(&f.title),
+            first_figure + i,
+            escape(&f.caption)
+        );
+    }
+    if grid {
+        h += "</div>\n";
+    }
+    for t in &s.tables {
+        h += &t.to_html();
+    }
+    h += "</section>\n";
+    h
+}
+
+/// The whole page for analysis `a`, its `sections` and the resolved scenario JSON.
+pub fn page(a: &Analysis, sections: &[Section], scenario_json: &str) -> String {
+    let mut h = String::from(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
+         <link rel=\"icon\" href=\"data:,\">\n",
+    );
+    let name = &a.scenario.vehicle.name;
+    h += &format!(
+        "<title>{}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n",
+        escape(&format!("truckride report: {name}"))
+    );
+    h += &format!(
+        "<h1>{}</h1>\n<p>{}</p>\n",
+        escape(&format!("Ride analysis of {name}")),
+        escape(&format!(
+            "{} km/h on the {} road, {} wheel inputs. Produced by truckride {}; the scenario's \
+             analysis (modes, PSDs, mean squares, statics) is also in results.json beside this \
+             page, described in docs/results.md of the source tree.",
+            a.scenario.speed_kmh,
+            a.scenario.road.label(),
+            a.scenario.inputs.label(),
+            env!("CARGO_PKG_VERSION")
+        ))
+    );
+    h += "<nav><ol>\n<li><a href=\"#scenario\">Scenario</a></li>\n<li><a href=\"#summary\">Summary</a></li>\n";
+    for s in sections {
+        h += &format!(
+            "<li><a href=\"#{}\">{}</a></li>\n",
+            escape(&s.id),
+            escape(&s.heading)
+        );
+    }
+    h += "</ol></nav>\n<section id=\"scenario\">\n<h2>Scenario</h2>\n";
+    for t in scenario_tables(a) {
+        h += &t.to_html();
+    }
+    h += &format!(
+        "<details><summary>Resolved scenario file (defaults filled in)</summary><pre>{}</pre></details>\n</section>\n",
+        escape(scenario_json)
+    );
+    h += "<section id=\"summary\">\n<h2>Summary</h2>\n";
+    h += &summary_html(a);
+    h += "</section>\n";
+    let mut figure = 1;
+    for s in sections {
+        h += &section_html(s, figure);
+        figure += s.figures.len();
+    }
+    h += "</body>\n</html>\n";
+    h
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn largest_picks_the_first_maximum() {
+        assert_eq!(largest([1.0, 3.0, 3.0, 2.0]), (1, 3.0));
+    }
+}

@@ -1,0 +1,659 @@
+//! Drawing helpers over plotters' SVG backend: axes with chosen ticks (decades on log axes and
+//! 1-2-5 steps on linear ones), panels with a title, unit labels and a legend, series that stay
+//! inside their axes, a colour map, and the finished SVG document with its `<title>`.
+//!
+//! Text is written as SVG `<text>` in the generic `sans-serif` family, so nothing depends on
+//! the fonts installed on the machine that renders the report.
+
+use std::ops::Range;
+
+use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+
+use crate::error::ReportError;
+
+/// The drawing area of a figure or of one of its panels.
+pub type Area<'b> = DrawingArea<SVGBackend<'b>, Shift>;
+/// A panel with two [`Axis`] coordinates.
+pub type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<Axis, Axis>>;
+
+/// Font family of every text.
+pub const FONT: &str = "sans-serif";
+
+/// Qualitative palette (colour-blind-safe order of the Tableau 10 colours).
+pub const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+];
+
+/// The colour of series `i`.
+pub fn color(i: usize) -> RGBColor {
+    PALETTE[i % PALETTE.len()]
+}
+
+/// A plotting axis: linear or logarithmic over `[lo, hi]`, with its major and minor ticks.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    lo: f64,
+    hi: f64,
+    log: bool,
+    major: Vec<f64>,
+    minor: Vec<f64>,
+}
+
+/// `m · 10^e` as the f64 nearest to that decimal, so that it prints without rounding noise.
+fn decimal(m: i64, e: i32) -> f64 {
+    format!("{m}e{e}").parse().unwrap_or(0.0)
+}
+
+impl Axis {
+    /// A linear axis over `[lo, hi]` with about six 1-2-5 ticks.
+    pub fn linear(lo: f64, hi: f64) -> Axis {
+        let (lo, hi) = if hi > lo {
+            (lo, hi)
+        } else {
+            (lo - 1.0, lo + 1.0)
+        };
+        let raw = (hi - lo) / 6.0;
+        let e = raw.log10().floor() as i32;
+        let scale = 10f64.powi(e);
+        let m = [1, 2, 5, 10]
+            .into_iter()
+            .find(|&m| m as f64 * scale >= raw)
+            .unwrap_or(10);
+        let step = m as f64 * scale;
+        let first = (lo / step - 1e-9).ceil() as i64;
+        let last = (hi / step + 1e-9).floor() as i64;
+        let major = (first..=last).map(|i| decimal(i * m, e)).collect();
+        Axis {
+            lo,
+            hi,
+            log: false,
+            major,
+            minor: Vec::new(),
+        }
+    }
+
+    /// A linear axis covering `values` (and zero if `with_zero`), widened to whole ticks.
+    pub fn linear_covering(values: impl IntoIterator<Item = f64>, with_zero: bool) -> Axis {
+        let (mut lo, mut hi) = finite_bounds(values).unwrap_or((0.0, 1.0));
+        if with_zero {
+            lo = lo.min(0.0);
+            hi = hi.max(0.0);
+        }
+        let probe = Axis::linear(lo, hi);
+        let step = match probe.major.as_slice() {
+            [a, b, ..] => b - a,
+            _ => (hi - lo).abs().max(1.0),
+        };
+        let lo2 = (lo / step + 1e-9).floor() * step;
+        let hi2 = (hi / step - 1e-9).ceil() * step;
+        Axis::linear(lo2, hi2)
+    }
+
+    /// A logarithmic axis over `[lo, hi]` (both positive): ticks at decades, with 2 and 5 in
+    /// between when the range spans at most two decades, and at every digit within one decade.
+    pub fn log(lo: f64, hi: f64) -> Axis {
+        let lo = if lo > 0.0 && lo.is_finite() {
+            lo
+        } else {
+            1e-12
+        };
+        let hi = if hi > lo && hi.is_finite() {
+            hi
+        } else {
+            lo * 10.0
+        };
+        let first = lo.log10().floor() as i32 - 1;
+        let last = hi.log10().ceil() as i32 + 1;
+        let decades = hi.log10() - lo.log10();
+        let stride = if decades > 8.0 { 2 } else { 1 };
+        let mantissas: &[i64] = if decades <= 1.0 {
+            &[1, 2, 3, 4, 5, 6, 7, 8, 9]
+        } else if decades <= 2.0 {
+            &[1, 2, 5]
+        } else {
+            &[1]
+        };
+        let inside = |v: &f64| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9);
+        let mut major = Vec::new();
+        let mut minor = Vec::new();
+        for e in first..=last {
+            for m in 1..10 {
+                let v = decimal(m, e);
+                if !inside(&v) {
+                    continue;
+                }
+                if mantissas.contains(&m) && (m != 1 || e.rem_euclid(stride) == 0) {
+                    major.push(v);
+                } else if decades <= 8.0 {
+                    minor.push(v);
+                }
+            }
+        }
+        if major.len() < 2 {
+            // A narrow range: every 1..9 mantissa is a labelled tick, and the ends if need be.
+            major.append(&mut minor);
+            major.sort_by(f64::total_cmp);
+            if major.len() < 2 {
+                major.push(lo);
+                major.push(hi);
+                major.sort_by(f64::total_cmp);
+            }
+        }
+        Axis {
+            lo,
+            hi,
+            log: true,
+            major,
+            minor,
+        }
+    }
+
+    /// A logarithmic axis covering the positive `values`, from the decade below the smallest to
+    /// the decade above the largest, but spanning at most `max_decades`.
+    pub fn log_covering(values: impl IntoIterator<Item = f64>, max_decades: f64) -> Axis {
+        let positive = values.into_iter().filter(|v| *v > 0.0);
+        let (lo, hi) = finite_bounds(positive).unwrap_or((1e-3, 1.0));
+        let hi = 10f64.powf(hi.log10().ceil());
+        let lo = 10f64
+            .powf(lo.log10().floor())
+            .max(hi / 10f64.powf(max_decades.ceil()));
+        Axis::log(lo, if hi > lo { hi } else { lo * 10.0 })
+    }
+
+    /// The lower end.
+    pub fn lo(&self) -> f64 {
+        self.lo
+    }
+
+    /// The upper end.
+    pub fn hi(&self) -> f64 {
+        self.hi
+    }
+
+    /// Whether `v` lies on the axis.
+    pub fn contains(&self, v: f64) -> bool {
+        v.is_finite() && v >= self.lo && v <= self.hi
+    }
+
+    /// `v` moved onto the axis (non-finite values go to the lower end).
+    pub fn clamp(&self, v: f64) -> f64 {
+        if v.is_finite() {
+            v.clamp(self.lo, self.hi)
+        } else {
+            self.lo
+        }
+    }
+
+    /// Position of `v` along the axis, 0 at `lo` and 1 at `hi` (linear or in log).
+    pub fn fraction(&self, v: f64) -> f64 {
+        let v = self.clamp(v);
+        if self.log {
+            (v.ln() - self.lo.ln()) / (self.hi.ln() - self.lo.ln())
+        } else {
+            (v - self.lo) / (self.hi - self.lo)
+        }
+    }
+}
+
+fn finite_bounds(values: impl IntoIterator<Item = f64>) -> Option<(f64, f64)> {
+    values
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold(None, |acc, v| match acc {
+            None => Some((v, v)),
+            Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
+        })
+}
+
+/// A tick label with at most three significant digits: plain decimals from 0.001 to 99 999,
+/// else `2e-6` style.
+pub fn tick_label(v: f64) -> String {
+    let v: f64 = format!("{v:.2e}").parse().unwrap_or(v);
+    let a = v.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if (1e-3..1e5).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+impl Ranged for Axis {
+    type FormatOption = NoDefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        let t = self.fraction(*value);
+        limit.0 + (t * f64::from(limit.1 - limit.0)).round() as i32
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        let mut points = self.major.clone();
+        if hint.weight().allow_light_points() {
+            points.extend(&self.minor);
+        }
+        points
+    }
+
+    fn range(&self) -> Range<f64> {
+        self.lo..self.hi
+    }
+}
+
+impl ValueFormatter<f64> for Axis {
+    fn format_ext(&self, value: &f64) -> String {
+        tick_label(*value)
+    }
+}
+
+/// What a panel shows: its title, axes and the axis labels (with units).
+pub struct PanelSpec<'s> {
+    pub title: &'s str,
+    pub x: Axis,
+    pub y: Axis,
+    pub x_label: &'s str,
+    pub y_label: &'s str,
+}
+
+/// Draws a panel's frame, grid, tick labels, axis labels and title; returns it for series.
+pub fn panel<'a, 'b>(area: &'a Area<'b>, spec: &PanelSpec) -> Result<Chart<'a, 'b>, ReportError> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(spec.title, (FONT, 17))
+        .margin(8)
+        .margin_right(18)
+        .x_label_area_size(42)
+        .y_label_area_size(68)
+        .build_cartesian_2d(spec.x.clone(), spec.y.clone())?;
+    chart
+        .configure_mesh()
+        .x_desc(spec.x_label)
+        .y_desc(spec.y_label)
+        .label_style((FONT, 14))
+        .axis_desc_style((FONT, 15))
+        .bold_line_style(RGBColor(205, 205, 205))
+        .light_line_style(RGBColor(238, 238, 238))
+        .draw()?;
+    Ok(chart)
+}
+
+/// Where a legend goes.
+pub use plotters::chart::SeriesLabelPosition as LegendAt;
+
+/// Draws the legend of the labelled series of `chart`.
+pub fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, at: LegendAt) -> Result<(), ReportError> {
+    chart
+        .configure_series_labels()
+        .position(at)
+        .label_font((FONT, 14))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(160, 160, 160))
+        .draw()?;
+    Ok(())
+}
+
+/// The sample drawn before a legend entry that lies outside a chart.
+#[derive(Debug, Clone, Copy)]
+pub enum Key {
+    Line(ShapeStyle),
+    Dashed(ShapeStyle),
+    Dot(ShapeStyle, i32),
+    /// A white dot with a black outline.
+    OpenDot(i32),
+    Cross(ShapeStyle),
+    /// A light (translucent) rectangle, as drawn by [`vband`].
+    Band(RGBColor),
+    /// A solid rectangle.
+    Fill(RGBColor),
+}
+
+/// A legend drawn on its own `area` (beside or under a chart): `entries` in `columns` columns,
+/// row by row, from the area's top left corner.
+pub fn key_box(area: &Area, entries: &[(Key, String)], columns: usize) -> Result<(), ReportError> {
+    let columns = columns.max(1);
+    let width = area.dim_in_pixel().0 as i32 / columns as i32;
+    let font = TextStyle::from((FONT, 14).into_font()).pos(plotters::style::text_anchor::Pos::new(
+        plotters::style::text_anchor::HPos::Left,
+        plotters::style::text_anchor::VPos::Center,
+    ));
+    for (n, (key, label)) in entries.iter().enumerate() {
+        let x = 10 + (n % columns) as i32 * width;
+        let y = 14 + (n / columns) as i32 * 22;
+        match *key {
+            Key::Line(style) => area.draw(&PathElement::new(vec![(x, y), (x + 24, y)], style))?,
+            Key::Dashed(style) => area.draw(&DashedPathElement::new(
+                vec![(x, y), (x + 24, y)],
+                6,
+                4,
+                style,
+            ))?,
+            Key::Dot(style, size) => area.draw(&Circle::new((x + 12, y), size, style))?,
+            Key::OpenDot(size) => {
+                area.draw(&Circle::new((x + 12, y), size, WHITE.filled()))?;
+                area.draw(&Circle::new((x + 12, y), size, BLACK.stroke_width(1)))?;
+            }
+            Key::Cross(style) => area.draw(&Cross::new((x + 12, y), 6, style))?,
+            Key::Band(color) => area.draw(&Rectangle::new(
+                [(x, y - 6), (x + 24, y + 6)],
+                color.mix(0.18).filled(),
+            ))?,
+            Key::Fill(color) => area.draw(&Rectangle::new(
+                [(x, y - 6), (x + 24, y + 6)],
+                color.filled(),
+            ))?,
+        }
+        area.draw(&Text::new(label.clone(), (x + 32, y), font.clone()))?;
+    }
+    Ok(())
+}
+
+/// Height in pixels of a key strip of `n` entries in `columns` columns.
+pub fn key_strip_height(n: usize, columns: usize) -> u32 {
+    n.div_ceil(columns.max(1)) as u32 * 22 + 10
+}
+
+/// Draws a key strip of `entries` across the top of `area` (the legend shared by all its
+/// panels) and returns the area below it.
+pub fn with_key_strip<'b>(
+    area: &Area<'b>,
+    entries: &[(Key, String)],
+    columns: usize,
+) -> Result<Area<'b>, ReportError> {
+    let (strip, rest) = area.split_vertically(key_strip_height(entries.len(), columns));
+    key_box(&strip.margin(0, 0, 70, 0), entries, columns)?;
+    Ok(rest)
+}
+
+/// Labels at data points; labels whose points lie within 14 pixels of an earlier one are
+/// joined to it (`5, 6`) so that none overprint.
+pub fn point_labels(
+    chart: &mut Chart,
+    labels: &[((f64, f64), String)],
+    size: u32,
+    offset: (f64, f64),
+) -> Result<(), ReportError> {
+    struct Group {
+        pixel: (i32, i32),
+        at: (f64, f64),
+        label: String,
+    }
+    let mut groups: Vec<Group> = Vec::new();
+    for (at, label) in labels {
+        let px = chart.backend_coord(at);
+        match groups
+            .iter_mut()
+            .find(|g| (g.pixel.0 - px.0).abs() < 14 && (g.pixel.1 - px.1).abs() < 14)
+        {
+            Some(g) => g.label = format!("{}, {label}", g.label),
+            None => groups.push(Group {
+                pixel: px,
+                at: *at,
+                label: label.clone(),
+            }),
+        }
+    }
+    for g in groups {
+        let at = (g.at.0 + offset.0, g.at.1 + offset.1);
+        text(chart, at, &g.label, size, BLACK)?;
+    }
+    Ok(())
+}
+
+/// A polyline through the `points` within the x range (y values clamped to the axis), with a legend entry if `label` is given.
+pub fn line(
+    chart: &mut Chart,
+    points: &[(f64, f64)],
+    style: ShapeStyle,
+    label: Option<&str>,
+) -> Result<(), ReportError> {
+    let (x, y) = (chart.x_range(), chart.y_range());
+    let inside: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|(px, py)| px.is_finite() && py.is_finite() && *px >= x.start && *px <= x.end)
+        .map(|&(px, py)| (px, py.clamp(y.start, y.end)))
+        .collect();
+    let anno = chart.draw_series(std::iter::once(PathElement::new(inside, style)))?;
+    if let Some(label) = label {
+        anno.label(label)
+            .legend(move |(lx, ly)| PathElement::new(vec![(lx, ly), (lx + 22, ly)], style));
+    }
+    Ok(())
+}
+
+/// Dashed vertical lines at each `x` on the axis, with one legend entry `label`.
+pub fn vlines(
+    chart: &mut Chart,
+    xs: &[f64],
+    style: ShapeStyle,
+    label: Option<&str>,
+) -> Result<(), ReportError> {
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let on_axis: Vec<f64> = xs
+        .iter()
+        .copied()
+        .filter(|x| x.is_finite() && *x >= xr.start && *x <= xr.end)
+        .collect();
+    let anno = chart.draw_series(
+        on_axis
+            .iter()
+            .map(|&x| DashedPathElement::new(vec![(x, yr.start), (x, yr.end)], 6, 4, style)),
+    )?;
+    if let Some(label) = label {
+        anno.label(label).legend(move |(lx, ly)| {
+            DashedPathElement::new(vec![(lx, ly), (lx + 22, ly)], 6, 4, style)
+        });
+    }
+    Ok(())
+}
+
+/// A shaded vertical band from `x0` to `x1`, with a legend entry `label`.
+pub fn vband(
+    chart: &mut Chart,
+    x0: f64,
+    x1: f64,
+    color: RGBColor,
+    label: &str,
+) -> Result<(), ReportError> {
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let (a, b) = (x0.clamp(xr.start, xr.end), x1.clamp(xr.start, xr.end));
+    let fill = color.mix(0.18).filled();
+    chart
+        .draw_series(std::iter::once(Rectangle::new(
+            [(a, yr.start), (b, yr.end)],
+            fill,
+        )))?
+        .label(label)
+        .legend(move |(lx, ly)| Rectangle::new([(lx, ly - 5), (lx + 22, ly + 5)], fill));
+    Ok(())
+}
+
+/// Markers at `points` (those on the axes), with a legend entry if `label` is given.
+pub fn markers(
+    chart: &mut Chart,
+    points: &[(f64, f64)],
+    style: ShapeStyle,
+    size: i32,
+    label: Option<&str>,
+) -> Result<(), ReportError> {
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let on_axes: Vec<(f64, f64)> = points
+        .iter()
+        .copied()
+        .filter(|(x, y)| {
+            x.is_finite()
+                && y.is_finite()
+                && *x >= xr.start
+                && *x <= xr.end
+                && *y >= yr.start
+                && *y <= yr.end
+        })
+        .collect();
+    let anno = chart.draw_series(on_axes.iter().map(|&p| Circle::new(p, size, style)))?;
+    if let Some(label) = label {
+        anno.label(label)
+            .legend(move |(lx, ly)| Circle::new((lx + 11, ly), size, style));
+    }
+    Ok(())
+}
+
+/// Text at a data point (skipped when off the axes).
+pub fn text(
+    chart: &mut Chart,
+    at: (f64, f64),
+    s: &str,
+    size: u32,
+    color: RGBColor,
+) -> Result<(), ReportError> {
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    if at.0 >= xr.start && at.0 <= xr.end && at.1 >= yr.start && at.1 <= yr.end {
+        let style = TextStyle::from((FONT, size).into_font()).color(&color);
+        chart.draw_series(std::iter::once(Text::new(s.to_string(), at, style)))?;
+    }
+    Ok(())
+}
+
+/// Pairs `(x, y)` of two equally long series.
+pub fn xy(xs: &[f64], ys: &[f64]) -> Vec<(f64, f64)> {
+    xs.iter().copied().zip(ys.iter().copied()).collect()
+}
+
+/// The log axis of PSD curves: from the largest value down at most `decades` decades.
+pub fn psd_axis<'c>(curves: impl IntoIterator<Item = &'c [f64]>, decades: f64) -> Axis {
+    Axis::log_covering(curves.into_iter().flatten().copied(), decades)
+}
+
+/// `n` panel areas of `area` in a grid of `cols` columns, row by row.
+pub fn grid<'b>(area: &Area<'b>, n: usize, cols: usize) -> Vec<Area<'b>> {
+    let cols = cols.max(1);
+    let rows = n.div_ceil(cols).max(1);
+    area.split_evenly((rows, cols))
+        .into_iter()
+        .take(n)
+        .collect()
+}
+
+/// The viridis colour map at `t` in [0, 1] (perceptually uniform, readable in grey).
+pub fn viridis(t: f64) -> RGBColor {
+    const STOPS: [(u8, u8, u8); 9] = [
+        (68, 1, 84),
+        (71, 44, 122),
+        (59, 81, 139),
+        (44, 113, 142),
+        (33, 144, 141),
+        (39, 173, 129),
+        (92, 200, 99),
+        (170, 220, 50),
+        (253, 231, 37),
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let x = t * (STOPS.len() - 1) as f64;
+    let i = (x.floor() as usize).min(STOPS.len() - 2);
+    let f = x - i as f64;
+    let mix = |a: u8, b: u8| (f64::from(a) + (f64::from(b) - f64::from(a)) * f).round() as u8;
+    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// A rendered figure: its file name, title, the caption the page shows under it, and the SVG.
+#[derive(Debug, Clone)]
+pub struct Figure {
+    pub file: String,
+    pub title: String,
+    pub caption: String,
+    pub svg: String,
+}
+
+/// Renders an SVG of `size` pixels by `draw` on a white root area titled `title`; the document
+/// gets an XML declaration and a `<title>` element (shown by viewers and read by screen readers).
+pub fn render(
+    file: &str,
+    title: &str,
+    caption: &str,
+    size: (u32, u32),
+    draw: impl FnOnce(&Area) -> Result<(), ReportError>,
+) -> Result<Figure, ReportError> {
+    let mut body = String::new();
+    {
+        let root = SVGBackend::with_string(&mut body, size).into_drawing_area();
+        root.fill(&WHITE)?;
+        let inner = root.titled(title, (FONT, 21))?;
+        draw(&inner)?;
+        root.present()?;
+    }
+    let svg = with_title(&body, title).ok_or_else(|| {
+        ReportError::Render(format!("{file}: the SVG backend wrote no <svg> tag"))
+    })?;
+    Ok(Figure {
+        file: file.into(),
+        title: title.into(),
+        caption: caption.into(),
+        svg,
+    })
+}
+
+/// `svg` with an XML declaration and `<title>` inserted after its opening tag.
+fn with_title(svg: &str, title: &str) -> Option<String> {
+    let start = svg.find("<svg")?;
+    let end = start + svg[start..].find('>')? + 1;
+    Some(format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{}\n<title>{}</title>{}",
+        &svg[start..end],
+        crate::html::escape(title),
+        &svg[end..]
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log_ticks_are_clean_decades() {
+        let a = Axis::log(0.1, 30.0);
+        assert_eq!(a.major, vec![0.1, 1.0, 10.0]);
+        assert!(a.minor.contains(&0.2) && a.minor.contains(&30.0));
+        let b = Axis::log(0.1, 5.0);
+        let labels: Vec<String> = b.major.iter().map(|&v| tick_label(v)).collect();
+        assert_eq!(labels, ["0.1", "0.2", "0.5", "1", "2", "5"]);
+        let narrow = Axis::log(1.68e-6, 2.75e-6);
+        assert_eq!(narrow.major, vec![1.68e-6, 2e-6, 2.75e-6]);
+        let wide = Axis::log(1e-9, 1e-1);
+        assert_eq!(tick_label(wide.major[0]), "1e-9");
+        assert_eq!(wide.major.len(), 9);
+    }
+
+    #[test]
+    fn linear_ticks_step_1_2_5() {
+        let a = Axis::linear(10.0, 120.0);
+        assert_eq!(a.major, vec![20.0, 40.0, 60.0, 80.0, 100.0, 120.0]);
+        let b = Axis::linear_covering([0.013, 0.27], true);
+        assert_eq!(b.lo(), 0.0);
+        assert!(
+            b.major.iter().all(|v| tick_label(*v).len() <= 4),
+            "{:?}",
+            b.major
+        );
+    }
+
+    #[test]
+    fn map_clamps_to_the_axis() {
+        let a = Axis::log(1.0, 100.0);
+        assert_eq!(a.map(&10.0, (0, 100)), 50);
+        assert_eq!(a.map(&1e-9, (0, 100)), 0);
+        assert_eq!(a.map(&f64::NAN, (0, 100)), 0);
+    }
+}

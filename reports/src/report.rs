@@ -1,0 +1,59 @@
+//! Building a whole report in memory: the sections, their SVG figures, the page and
+//! `results.json`. Nothing is written here (see [`crate::output`]), so a failure anywhere
+//! leaves no partial output.
+
+use std::time::Instant;
+
+use truckride::analysis::Analysis;
+use truckride::results::Results;
+
+use crate::error::ReportError;
+use crate::figures;
+use crate::measured::MeasuredCurve;
+use crate::output::OutputFile;
+use crate::page;
+use crate::section::{Context, Section};
+
+/// A finished report: its files and how long each part took.
+#[derive(Debug, Clone)]
+pub struct Report {
+    /// `results.json`, `index.html` and the SVG figures, in a fixed order.
+    pub files: Vec<OutputFile>,
+    /// The sections as shown on the page.
+    pub sections: Vec<Section>,
+    /// Wall time of each part in seconds, in the order they ran (not written to any file).
+    pub timings: Vec<(String, f64)>,
+}
+
+/// The report of `analysis`, with `measured` overlaid on the CONCAVE figure if given.
+pub fn build(analysis: &Analysis, measured: Option<&MeasuredCurve>) -> Result<Report, ReportError> {
+    let ctx = Context { analysis, measured };
+    let mut timings = Vec::new();
+    let mut sections = Vec::new();
+    for (name, make) in figures::SECTIONS {
+        let t = Instant::now();
+        sections.push(make(&ctx)?);
+        timings.push((name.to_string(), t.elapsed().as_secs_f64()));
+    }
+    let t = Instant::now();
+    let results = serde_json::to_string_pretty(&Results::new(analysis))
+        .map_err(|e| ReportError::Render(format!("results.json: {e}")))?;
+    let scenario_json = serde_json::to_string_pretty(&analysis.scenario)
+        .map_err(|e| ReportError::Render(format!("scenario: {e}")))?;
+    let html = page::page(analysis, &sections, &scenario_json);
+    let mut files: Vec<OutputFile> = vec![
+        ("results.json".into(), (results + "\n").into_bytes()),
+        ("index.html".into(), html.into_bytes()),
+    ];
+    for s in &sections {
+        for f in &s.figures {
+            files.push((f.file.clone(), f.svg.clone().into_bytes()));
+        }
+    }
+    timings.push(("page".into(), t.elapsed().as_secs_f64()));
+    Ok(Report {
+        files,
+        sections,
+        timings,
+    })
+}

@@ -1,0 +1,47 @@
+//! What every part of the report hands to the page: a numbered section with an introduction,
+//! its figures (each with a caption) and its tables, and the shared inputs the sections read.
+
+use truckride::analysis::Analysis;
+use truckride::sweep::SweepBase;
+
+use crate::html::Table;
+use crate::measured::MeasuredCurve;
+use crate::plot::Figure;
+
+/// One section of the page.
+#[derive(Debug, Clone)]
+pub struct Section {
+    /// Anchor id, e.g. `roads`.
+    pub id: String,
+    /// Heading, e.g. `1. Road elevation PSDs`.
+    pub heading: String,
+    /// Paragraph under the heading.
+    pub intro: String,
+    pub figures: Vec<Figure>,
+    pub tables: Vec<Table>,
+}
+
+/// What the sections are computed from.
+pub struct Context<'a> {
+    /// The passive analysis of the scenario.
+    pub analysis: &'a Analysis,
+    /// A measured PSD to overlay on the CONCAVE figure, if the user gave one.
+    pub measured: Option<&'a MeasuredCurve>,
+}
+
+impl Context<'_> {
+    /// The scenario's vehicle, road, speed and input model, as the base of sweeps.
+    pub fn sweep_base(&self) -> SweepBase {
+        SweepBase {
+            vehicle: self.analysis.scenario.vehicle.clone(),
+            road: self.analysis.input.road,
+            speed_m_per_s: self.analysis.input.speed_m_per_s,
+            inputs: self.analysis.scenario.inputs,
+        }
+    }
+
+    /// Speed of the scenario, km/h.
+    pub fn speed_kmh(&self) -> f64 {
+        self.analysis.scenario.speed_kmh
+    }
+}
