@@ -17,6 +17,13 @@ pub fn escape(s: &str) -> String {
     out
 }
 
+/// Whether a cell is a number (optionally a percentage), to be right-aligned.
+fn is_number(cell: &str) -> bool {
+    let c = cell.trim();
+    let c = c.strip_suffix('%').map(str::trim_end).unwrap_or(c);
+    c == "—" || c.parse::<f64>().is_ok()
+}
+
 /// A table of plain-text cells with a caption; the first column is a row heading.
 #[derive(Debug, Clone, Default)]
 pub struct Table {
@@ -62,6 +69,8 @@ impl Table {
             for (i, cell) in row.iter().enumerate() {
                 if i == 0 {
                     s += &format!("<th scope=\"row\">{}</th>", escape(cell));
+                } else if is_number(cell) {
+                    s += &format!("<td class=\"n\">{}</td>", escape(cell));
                 } else {
                     s += &format!("<td>{}</td>", escape(cell));
                 }
@@ -91,5 +100,6 @@ mod tests {
         let html = t.to_html();
         assert!(html.contains("<caption>c&lt;1&gt;</caption>"));
         assert!(html.contains("<th scope=\"row\">&lt;r&gt;</th><td>1 &amp; 2</td>"));
+        assert!(is_number("+1.25 %") && is_number("1.976e-1") && !is_number("yes"));
     }
 }

@@ -73,7 +73,7 @@ const STYLE: &str = "
 body { font-family: sans-serif; color: #222; max-width: 1180px; margin: 0 auto; padding: 0 16px 40px; line-height: 1.45; }
 h1 { font-size: 1.7em; margin-bottom: 0.2em; }
 h2 { border-bottom: 1px solid #ccc; padding-bottom: 4px; margin-top: 2em; }
-nav ol { columns: 2; }
+nav ul { columns: 2; list-style: none; padding-left: 0; }
 figure { margin: 1.2em 0; }
 figure img { max-width: 100%; height: auto; border: 1px solid #ddd; }
 figcaption { font-size: 0.92em; color: #333; max-width: 1000px; }
@@ -82,7 +82,8 @@ figcaption { font-size: 0.92em; color: #333; max-width: 1000px; }
 table { border-collapse: collapse; margin: 1em 0 0.4em; font-size: 0.88em; }
 caption { text-align: left; font-weight: bold; padding: 4px 0; }
 th, td { border: 1px solid #ccc; padding: 3px 7px; }
-td { text-align: right; font-variant-numeric: tabular-nums; }
+td { text-align: left; }
+td.n { text-align: right; font-variant-numeric: tabular-nums; }
 thead th { background: #f0f0f0; }
 tbody th { text-align: left; font-weight: normal; background: #fafafa; }
 .note { font-size: 0.85em; color: #555; margin-top: 0; }
@@ -356,7 +357,7 @@ pub fn page(a: &Analysis, sections: &[Section], scenario_json: &str) -> String {
             env!("CARGO_PKG_VERSION")
         ))
     );
-    h += "<nav><ol>\n<li><a href=\"#scenario\">Scenario</a></li>\n<li><a href=\"#summary\">Summary</a></li>\n";
+    h += "<nav><ul>\n<li><a href=\"#scenario\">Scenario</a></li>\n<li><a href=\"#summary\">Summary</a></li>\n";
     for s in sections {
         h += &format!(
             "<li><a href=\"#{}\">{}</a></li>\n",
@@ -364,7 +365,7 @@ pub fn page(a: &Analysis, sections: &[Section], scenario_json: &str) -> String {
             escape(&s.heading)
         );
     }
-    h += "</ol></nav>\n<section id=\"scenario\">\n<h2>Scenario</h2>\n";
+    h += "</ul></nav>\n<section id=\"scenario\">\n<h2>Scenario</h2>\n";
     for t in scenario_tables(a) {
         h += &t.to_html();
     }

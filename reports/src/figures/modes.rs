@@ -111,7 +111,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
                     x: Axis::log(0.5 * f_lo.max(1e-3), 2.0 * f_hi.max(1e-3)),
                     y: Axis::linear(0.0, 1.1),
                     x_label: "natural frequency f_n (Hz)",
-                    y_label: "damping ratio ζ",
+                    y_label: "damping ratio ζ (–)",
                 },
             )?;
             let osc: Vec<(f64, f64)> = modes

@@ -113,7 +113,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
                     title: "relative error of the mean squares",
                     x: Axis::linear(1.0, MAX_PADE_ORDER as f64),
                     y,
-                    x_label: "Padé order N",
+                    x_label: "Padé order N (–)",
                     y_label: "|error| (%)",
                 },
             )?;

@@ -1,0 +1,318 @@
+//! The report, run through `truckride_reports::cli::run` exactly as the `report` binary runs it:
+//! every SVG is well-formed XML with a title and unit labels, the page references every figure
+//! and loads nothing from outside, two runs give byte-identical files, and bad scenarios or
+//! measured CSV files give a one-line error naming the field or line and write nothing.
+
+use std::collections::BTreeMap;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use truckride::analysis::analyze;
+use truckride::results::Results;
+use truckride::scenario::Scenario;
+use truckride_reports::cli::{run, Outcome};
+use truckride_reports::ReportError;
+
+/// A fresh, empty scratch directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("truckride-report-{}-{name}", std::process::id()));
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn report(args: &[&str]) -> Result<Outcome, ReportError> {
+    run(args.iter().map(|s| s.to_string()))
+}
+
+/// All files of `dir` by name.
+fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let e = e.unwrap();
+            (
+                e.file_name().to_string_lossy().into_owned(),
+                fs::read(e.path()).unwrap(),
+            )
+        })
+        .collect()
+}
+
+/// Whether `label` ends in a unit in parentheses, such as `PSD ((m/s²)²/Hz)`, `speed (km/h)` or
+/// `damping ratio ζ (–)`.
+fn has_unit(label: &str) -> bool {
+    let Some(inner) = label
+        .strip_suffix(')')
+        .and_then(|l| l.find('(').map(|i| &l[i + 1..]))
+    else {
+        return false;
+    };
+    ["Hz", "m", "s", "N", "rad", "%", "–"]
+        .iter()
+        .any(|u| inner.contains(u))
+}
+
+fn check_svg(name: &str, text: &str) {
+    let doc = roxmltree::Document::parse(text)
+        .unwrap_or_else(|e| panic!("{name} is not well-formed XML: {e}"));
+    let root = doc.root_element();
+    assert_eq!(root.tag_name().name(), "svg", "{name}");
+    let title = root
+        .children()
+        .find(|n| n.has_tag_name("title"))
+        .and_then(|t| t.text())
+        .unwrap_or_else(|| panic!("{name} has no <title>"));
+    assert!(!title.trim().is_empty(), "{name}: empty title");
+    let texts: Vec<String> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text().map(|t| t.trim().to_string()))
+        .collect();
+    assert!(
+        texts.iter().any(|t| t == title.trim()),
+        "{name}: the title is not drawn"
+    );
+    let labelled: Vec<&String> = texts.iter().filter(|t| has_unit(t)).collect();
+    assert!(
+        labelled.len() >= 2,
+        "{name}: expected axis labels with units, found {labelled:?}"
+    );
+    for bad in ["NaN", "inf"] {
+        assert!(!text.contains(bad), "{name} contains {bad}");
+    }
+}
+
+#[test]
+fn default_report_is_complete_and_well_formed() {
+    let dir = scratch("default");
+    let out = dir.join("out");
+    let outcome = report(&["--out", out.to_str().unwrap()]).unwrap();
+    assert!(matches!(outcome, Outcome::Written { .. }));
+    let files = files(&out);
+    let html = String::from_utf8(files["index.html"].clone()).unwrap();
+    let svgs: Vec<&String> = files.keys().filter(|n| n.ends_with(".svg")).collect();
+    assert!(svgs.len() >= 20, "only {} figures", svgs.len());
+    for name in &svgs {
+        check_svg(name, std::str::from_utf8(&files[*name]).unwrap());
+        assert!(
+            html.contains(&format!("<img src=\"{name}\"")),
+            "the page does not show {name}"
+        );
+    }
+    for (i, _) in html.match_indices("<img src=\"") {
+        let src: String = html[i + 10..].chars().take_while(|&c| c != '"').collect();
+        assert!(files.contains_key(&src), "the page shows a missing {src}");
+    }
+    // Offline and self-contained: no scripts, no external styles, fonts or links.
+    for bad in [
+        "http:",
+        "https:",
+        "<script",
+        "stylesheet",
+        "@import",
+        "url(",
+    ] {
+        assert!(!html.contains(bad), "index.html contains {bad}");
+    }
+    for section in [
+        "Road elevation PSDs",
+        "Padé-1 against exact delays",
+        "Modes",
+        "CONCAVE validation",
+        "Active suspension",
+        "Static deflections",
+        "RMS cab",
+        "worst rattle space",
+        "worst dynamic load coefficient",
+    ] {
+        assert!(html.contains(section), "the page lacks {section}");
+    }
+    // results.json is the core's document of the default analysis, as text.
+    let expected =
+        serde_json::to_string_pretty(&Results::new(&analyze(&Scenario::default()).unwrap()))
+            .unwrap()
+            + "\n";
+    assert!(
+        files["results.json"] == expected.as_bytes(),
+        "results.json is not the serialized Results of the default analysis"
+    );
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn two_runs_give_identical_files() {
+    let dir = scratch("deterministic");
+    let (a, b) = (dir.join("a"), dir.join("b"));
+    report(&["--out", a.to_str().unwrap()]).unwrap();
+    report(&["--out", b.to_str().unwrap()]).unwrap();
+    let (fa, fb) = (files(&a), files(&b));
+    assert_eq!(fa.keys().collect::<Vec<_>>(), fb.keys().collect::<Vec<_>>());
+    for (name, bytes) in &fa {
+        assert!(bytes == &fb[name], "{name} differs between two runs");
+    }
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Runs the report with `args`, expects an error mentioning every one of `needles` on one line,
+/// and checks that the output directory was not created and an existing one is unchanged.
+fn expect_clean_failure(dir: &Path, args: &[&str], needles: &[&str]) -> ReportError {
+    let fresh = dir.join("fresh");
+    let kept = dir.join("kept");
+    fs::create_dir_all(&kept).unwrap();
+    fs::write(kept.join("marker.txt"), b"mine").unwrap();
+    let mut errors = Vec::new();
+    for out in [&fresh, &kept] {
+        let mut all: Vec<&str> = args.to_vec();
+        all.extend(["--out", out.to_str().unwrap()]);
+        let e = report(&all).unwrap_err();
+        let message = e.to_string();
+        assert!(!message.contains('\n'), "not one line: {message}");
+        for n in needles {
+            assert!(message.contains(n), "{message:?} does not mention {n:?}");
+        }
+        errors.push(e);
+    }
+    assert!(!fresh.exists(), "a failed run created {}", fresh.display());
+    assert_eq!(files(&kept).keys().collect::<Vec<_>>(), ["marker.txt"]);
+    let leftovers: Vec<String> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("partial"))
+        .collect();
+    assert!(leftovers.is_empty(), "staging left behind: {leftovers:?}");
+    errors.swap_remove(0)
+}
+
+#[test]
+fn bad_scenarios_fail_cleanly() {
+    let dir = scratch("bad-scenario");
+    let cases: [(&str, &[&str]); 5] = [
+        (
+            r#"{"vehicle": "thesis-optimum", "speed_kmh": -5}"#,
+            &["speed_kmh", "greater than 0"],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "speeed_kmh": 80}"#,
+            &["speeed_kmh", "unknown field"],
+        ),
+        (r#"{"vehicle": "thesis-optimum", "#, &["malformed JSON"]),
+        (
+            r#"{"vehicle": "thesis-optimum", "road": {"alpha_per_m": 0.2, "sigma_m": 0}}"#,
+            &["road.sigma_m"],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "frequency": {"min_hz": 10, "max_hz": 1}}"#,
+            &["frequency.max_hz"],
+        ),
+    ];
+    for (i, (json, needles)) in cases.iter().enumerate() {
+        let case = dir.join(format!("case{i}"));
+        fs::create_dir_all(&case).unwrap();
+        let path = case.join("scenario.json");
+        fs::write(&path, json).unwrap();
+        let e = expect_clean_failure(&case, &["--scenario", path.to_str().unwrap()], needles);
+        assert_eq!(e.exit_code(), 1);
+    }
+    let missing = dir.join("missing");
+    fs::create_dir_all(&missing).unwrap();
+    expect_clean_failure(
+        &missing,
+        &["--scenario", "/nonexistent/scenario.json"],
+        &["/nonexistent/scenario.json", "cannot read"],
+    );
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn an_unstable_vehicle_is_reported_as_such() {
+    let dir = scratch("unstable");
+    let mut vehicle = serde_json::to_value(truckride::vehicle::Vehicle::thesis_optimum()).unwrap();
+    for axle in vehicle["axles"].as_array_mut().unwrap() {
+        axle["suspension_stiffness_n_per_m"] = serde_json::json!(0.0);
+        axle["suspension_damping_ns_per_m"] = serde_json::json!(0.0);
+    }
+    let path = dir.join("scenario.json");
+    fs::write(&path, serde_json::json!({ "vehicle": vehicle }).to_string()).unwrap();
+    expect_clean_failure(
+        &dir,
+        &["--scenario", path.to_str().unwrap()],
+        &["not asymptotically stable"],
+    );
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_measured_csv_names_the_line_and_writes_nothing() {
+    let dir = scratch("bad-csv");
+    let cases: [(&str, &[&str]); 4] = [
+        (
+            "frequency_hz,axle_1_acc (m/s²)²/Hz\n1,0.1\n2,oops\n",
+            &["line 3", "oops"],
+        ),
+        (
+            "frequency_hz,axle_1_acc (m/s²)²/Hz\n2,0.1\n1,0.2\n",
+            &["line 3", "greater than the previous"],
+        ),
+        (
+            "frequency_hz,nonsense (m/s²)²/Hz\n1,0.1\n2,0.2\n",
+            &["line 1", "variable key"],
+        ),
+        (
+            "frequency_hz,axle_1_acc (m/s²)²/Hz\n1,0.1,7\n",
+            &["line 2", "2 comma-separated"],
+        ),
+    ];
+    for (i, (csv, needles)) in cases.iter().enumerate() {
+        let case = dir.join(format!("case{i}"));
+        fs::create_dir_all(&case).unwrap();
+        let path = case.join("measured.csv");
+        fs::write(&path, csv).unwrap();
+        expect_clean_failure(&case, &["--measured", path.to_str().unwrap()], needles);
+    }
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_measured_curve_is_overlaid_on_the_concave_figure() {
+    let dir = scratch("measured");
+    for (key, unit, panel) in [
+        ("axle_1_acc", "(m/s^2)^2/Hz", "axle 1 acceleration"),
+        ("tire_1_force", "N²/Hz", "tire 1 dynamic force"),
+    ] {
+        let mut csv = format!("frequency_hz,{key} {unit}\n");
+        for i in 1..=200 {
+            let f = 0.15 * i as f64;
+            csv += &format!("{f},{}\n", 1.0 / (1.0 + (f - 12.0).powi(2)));
+        }
+        let path = dir.join(format!("{key}.csv"));
+        fs::write(&path, csv).unwrap();
+        let out = dir.join(key);
+        report(&[
+            "--measured",
+            path.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .unwrap();
+        let svg = fs::read_to_string(out.join("fig7-concave.svg")).unwrap();
+        check_svg("fig7-concave.svg", &svg);
+        assert!(svg.contains(panel), "no {panel} panel");
+        assert!(
+            svg.contains("measured ("),
+            "no measured curve in the legend"
+        );
+        let html = fs::read_to_string(out.join("index.html")).unwrap();
+        assert!(html.contains("Measured curve given with --measured"));
+    }
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn command_line_errors_exit_with_2() {
+    for args in [&["--bogus"][..], &["--out"], &["--time=yes"]] {
+        let e = report(args).unwrap_err();
+        assert_eq!(e.exit_code(), 2, "{e}");
+    }
+    assert!(matches!(report(&["--help"]).unwrap(), Outcome::Help));
+}
