@@ -47,7 +47,8 @@ fn differences(path: &str, got: &Value, want: &Value, out: &mut Vec<String>) {
                 g.as_f64().unwrap_or(f64::NAN),
                 w.as_f64().unwrap_or(f64::NAN),
             );
-            if !((g - w).abs() <= REL_TOL * w.abs().max(1e-12)) {
+            let close = (g - w).abs() <= REL_TOL * w.abs().max(1e-12);
+            if !close {
                 out.push(format!("{path}: {g} (snapshot {w})"));
             }
         }
