@@ -5,12 +5,15 @@
 use std::time::Instant;
 
 use truckride::analysis::{analyze, mean_squares, EXACT_REL_TOL};
+use truckride::control::h2::{design_h2, H2Spec, Measurements};
+use truckride::control::weights::{preset_mu, ControlWeights};
 use truckride::frequency::FrequencyModel;
 use truckride::inputs::{InputModel, RoadInput};
 use truckride::integrate::integrate_psd;
 use truckride::mechanics::Mechanics;
 use truckride::road::Road;
 use truckride::scenario::Scenario;
+use truckride::state_space::StateSpace;
 use truckride::sweep::{linspace, sweep_suspensions, SweepBase};
 use truckride::vehicle::Vehicle;
 
@@ -61,11 +64,32 @@ fn main() {
     let evaluations = integrate_psd(&FrequencyModel::new(&mech, &exact), EXACT_REL_TOL)
         .expect("exact mean squares")
         .evaluations;
+    // The model is built once outside the timing, as the peer does.
+    let pade1 = RoadInput::new(InputModel::Pade(1), base.road, 25.0, &vehicle.geometry_m);
+    let ss = StateSpace::new(&mech, &pade1).expect("state space");
+    let weights = ControlWeights {
+        mu: preset_mu("table-4.1", "weights").expect("preset"),
+        rho: [1e-8; 5],
+    };
+    let h2 = |measurements| {
+        let spec = H2Spec {
+            weights,
+            measurements,
+            sensor_noise: 1e-6,
+        };
+        median_seconds(repeats, || {
+            std::hint::black_box(design_h2(&ss, &spec).expect("H2 design"));
+        })
+    };
+    let h2_full_s = h2(Measurements::Full);
+    let h2_lsm2_s = h2(Measurements::Lsm2);
     println!(
         "{}",
         serde_json::json!({
             "analyze": analyze_s,
             "sweep41": sweep_s,
+            "h2_full": h2_full_s,
+            "h2_lsm2": h2_lsm2_s,
             "exact_ms": exact_s,
             "exact_ms_psd_evaluations": evaluations,
             "repeats": repeats,
