@@ -532,6 +532,13 @@ pub fn psd_axis<'c>(curves: impl IntoIterator<Item = &'c [f64]>, decades: f64) -
     Axis::log_covering(curves.into_iter().flatten().copied(), decades)
 }
 
+/// The log axis of a frequency grid: from its lowest positive frequency to its highest.
+pub fn frequency_axis(freqs: &[f64]) -> Axis {
+    let lo = freqs.iter().copied().find(|f| *f > 0.0).unwrap_or(1e-3);
+    let hi = freqs.last().copied().unwrap_or(lo * 10.0);
+    Axis::log(lo, hi)
+}
+
 /// `n` panel areas of `area` in a grid of `cols` columns, row by row.
 pub fn grid<'b>(area: &Area<'b>, n: usize, cols: usize) -> Vec<Area<'b>> {
     let cols = cols.max(1);

@@ -323,8 +323,26 @@ fn improvement_table(
     t
 }
 
-/// Section 8.
+const HEADING: &str = "8. Active suspension";
+
+/// Section 8. If a design fails for this vehicle (a Riccati or Lyapunov solution that does not
+/// reach its accuracy), the section says so with the error instead of failing the whole report.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
+    match designs(ctx) {
+        Err(e @ ReportError::Analysis { .. }) => Ok(Section {
+            id: "active".into(),
+            heading: HEADING.into(),
+            intro: format!(
+                "The active-suspension designs could not be computed for this scenario: {e}."
+            ),
+            figures: Vec::new(),
+            tables: Vec::new(),
+        }),
+        other => other,
+    }
+}
+
+fn designs(ctx: &Context) -> Result<Section, ReportError> {
     let a = ctx.analysis;
     let fail = ReportError::analysis;
     let inputs = control_inputs(ctx);
@@ -338,8 +356,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let passive = covariance(&ss)
         .map_err(fail("active suspension"))?
         .mean_squares;
-    let grid = &a.frequency_hz;
-    let freqs = logspace(grid[0].max(1e-3), grid[grid.len() - 1], PSD_POINTS);
+    let span = plot::frequency_axis(&a.frequency_hz);
+    let freqs = logspace(span.lo(), span.hi(), PSD_POINTS);
     let passive_psd = FrequencyModel::new(&a.mechanics, &input)
         .psd(&freqs)
         .map_err(fail("active suspension"))?;
@@ -464,7 +482,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     tables.push(weights_table);
     Ok(Section {
         id: "active".into(),
-        heading: "8. Active suspension".into(),
+        heading: HEADING.into(),
         intro: format!(
             "An actuator in parallel with each suspension, driven by full-state LQG (MODEL.md \
              §10) or by H2 control with a Kalman filter on limited measurements (§11), designed \

@@ -196,7 +196,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
                         &mut chart,
                         &plot::xy(&u.frequency_hz, &u.psd),
                         plot::color(1).stroke_width(2),
-                        Some(&format!("measured ({})", u.unit)),
+                        Some("measured (--measured file)"),
                     )?;
                 }
                 plot::legend(&mut chart, LegendAt::LowerRight)?;

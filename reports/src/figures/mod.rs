@@ -13,7 +13,7 @@ pub mod statics;
 use truckride::variables::VariableInfo;
 
 use crate::error::ReportError;
-use crate::plot::{self, Area, Axis, Chart, PanelSpec};
+use crate::plot::{self, Area, Chart, PanelSpec};
 use crate::section::{Context, Section};
 
 /// A function building one section.
@@ -44,7 +44,7 @@ pub fn psd_panel<'a, 'b, 'c>(
         area,
         &PanelSpec {
             title: &info.name,
-            x: Axis::log(freqs[0], freqs[freqs.len() - 1]),
+            x: plot::frequency_axis(freqs),
             y: plot::psd_axis(curves, 6.0),
             x_label: "frequency (Hz)",
             y_label: &format!("PSD ({})", info.psd_unit),

@@ -38,8 +38,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let v = ctx.analysis.input.speed_m_per_s;
     let kmh = ctx.speed_kmh();
     let roads = roads_to_show(ctx);
-    let grid = &ctx.analysis.frequency_hz;
-    let (f_lo, f_hi) = (grid[0].max(1e-3), grid[grid.len() - 1]);
+    let span = plot::frequency_axis(&ctx.analysis.frequency_hz);
+    let (f_lo, f_hi) = (span.lo(), span.hi());
     let freqs = logspace(f_lo, f_hi, 400);
     let wavenumbers = logspace(0.01, 10.0, 400);
     let temporal: Vec<Vec<(f64, f64)>> = roads
