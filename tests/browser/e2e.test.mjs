@@ -199,6 +199,32 @@ test('switching roads, input models and presets updates the views as the native 
   await andSettle(() => page.selectOption('#inputs', 'pade1'));
 });
 
+test('active suspensions show the closed loop of the native report; a bad ρ is refused', async () => {
+  await andSettle(() => page.selectOption('#control', 'lqg'));
+  assert.ok(await page.isVisible('#control-panel'));
+  assert.equal(await page.locator('#control-table tbody tr').count(), 14);
+  await matchesNative('lqg');
+  await andSettle(() => page.selectOption('#control', 'h2-lsm2'));
+  await andSettle(async () => {
+    await page.fill('#control-rho', '1e-7');
+    await page.press('#control-rho', 'Enter');
+  });
+  const native = await matchesNative('h2-lsm2');
+  assert.equal(native.control.measurements, 'lsm2');
+  const improvements = await page.$$eval('#control-table td.improvement', (tds) => tds.map((td) => Number(td.dataset.value)));
+  improvements.forEach((v, i) => close(v, native.control.improvement_percent[i], NUMERIC_REL, `improvement ${i + 1}`));
+  const tablesBefore = await tables();
+  await page.fill('#control-rho', '-1');
+  await page.press('#control-rho', 'Enter');
+  await page.waitForSelector('#error-box:not([hidden])');
+  assert.match(await page.textContent('#error-text'), /control\.rho/);
+  assert.equal(await page.inputValue('#control-rho'), '1e-7', 'the last valid ρ is restored');
+  assert.deepEqual(await tables(), tablesBefore);
+  await andSettle(() => page.selectOption('#control', 'passive'));
+  assert.ok(await page.isHidden('#control-panel'));
+  assert.ok(await page.isHidden('#error-box'));
+});
+
 test('the suspension map and the Padé comparison complete', async () => {
   await page.waitForSelector('#contour-plot[data-state="done"]', { timeout: 120_000 });
   assert.match(await page.textContent('#contour-status'), /Grid minimum .* at k = .* kN\/m, c = .* kN·s\/m/);
@@ -216,6 +242,7 @@ test('a shared URL restores the state', async () => {
     await page.keyboard.press('ArrowLeft');
   });
   await andSettle(() => page.selectOption('#road', 'medium'));
+  await andSettle(() => page.selectOption('#control', 'h2-lsm1'));
   await page.click('#psd-vars-box summary');
   await page.check('#psd-var-tire_1_force');
   await page.waitForFunction(() => location.hash.includes('tire_1_force'));

@@ -10,8 +10,10 @@
 import { download, html } from './dom.js';
 import { exp3, sig4 } from './format.js';
 import { PALETTE, drawHeatMap, drawLogLog, drawPoles } from './plot.js';
-import { clone, decodeState, DEFAULT_VIEW, encodeState, inputsLabel, inputsValue, presetOf } from './state.js';
-import { concaveRows, MeanSquareTable, ModesTable, padeTable, StaticsTable } from './views.js';
+import {
+  clone, controlFromLabel, controlLabel, decodeState, DEFAULT_VIEW, encodeState, inputsLabel, inputsValue, presetOf,
+} from './state.js';
+import { concaveRows, controlRows, MeanSquareTable, ModesTable, padeTable, StaticsTable } from './views.js';
 
 const $ = (id) => document.getElementById(id);
 const AXLES = 5;
@@ -116,6 +118,7 @@ function buildControls() {
   option(inputs, 'uncorrelated', 'uncorrelated wheels');
   inputs.addEventListener('change', () => change(BASELINE, (s) => { s.scenario.inputs = inputsValue(inputs.value); }));
 
+  buildControlOptions();
   $('speed').addEventListener('input', () => setSpeed(Number($('speed').value)));
   $('speed-value').addEventListener('change', () => setSpeed(Number($('speed-value').value)));
 
@@ -189,6 +192,36 @@ function buildControls() {
   $('error-dismiss').addEventListener('click', hideError);
 }
 
+/** The active-suspension controls: kind, weights, ρ, sensor noise, tuning. */
+function buildControlOptions() {
+  const options = catalog.control;
+  $('control').addEventListener('change', () => change(CURRENT, (s) => {
+    const control = controlFromLabel($('control').value, s.scenario.control, options);
+    if (control) s.scenario.control = control;
+    else delete s.scenario.control;
+  }));
+  const weights = $('control-weights');
+  for (const name of options.weight_presets) option(weights, name, name === 'table-4.1' ? 'thesis Table 4.1' : name);
+  option(weights, 'custom', 'imported values', { disabled: '' });
+  weights.addEventListener('change', () => change(CURRENT, (s) => { s.scenario.control.weights = weights.value; }));
+  $('control-rho').addEventListener('change', () => {
+    const values = $('control-rho').value.split(',').map((t) => (t.trim() === '' ? NaN : Number(t)));
+    if (values.some((v) => !Number.isFinite(v))) {
+      showError('ρ: enter one number, or five numbers separated by commas.');
+      syncControls();
+      return;
+    }
+    change(CURRENT, (s) => { s.scenario.control.rho = values.length === 1 ? values[0] : values; });
+  });
+  $('control-noise').addEventListener('change', () => change(CURRENT, (s) => {
+    s.scenario.control.sensor_noise = Number($('control-noise').value);
+  }));
+  $('control-tune').addEventListener('change', () => change(CURRENT, (s) => {
+    if ($('control-tune').checked) s.scenario.control.tune = true;
+    else delete s.scenario.control.tune;
+  }));
+}
+
 /** Slider ranges: the vehicle's design ranges, widened to hold its own suspensions (and a quarter more stiffness). */
 function sliderRanges(vehicle) {
   const r = vehicle.suspension_ranges ?? catalog.default_suspension_ranges;
@@ -213,7 +246,19 @@ function syncControls() {
   const vehicle = $('vehicle');
   vehicle.querySelector('option[value="custom"]').disabled = state.preset !== 'custom';
   vehicle.value = state.preset;
-  $('control').value = 'passive';
+  const ctl = s.control;
+  $('control').value = controlLabel(ctl);
+  $('control-options').hidden = !ctl;
+  $('control-noise-row').hidden = ctl?.kind !== 'h2';
+  if (ctl) {
+    const weights = $('control-weights');
+    const custom = Array.isArray(ctl.weights);
+    weights.querySelector('option[value="custom"]').disabled = !custom;
+    weights.value = custom ? 'custom' : ctl.weights;
+    $('control-rho').value = Array.isArray(ctl.rho) ? ctl.rho.join(', ') : String(ctl.rho);
+    $('control-noise').value = ctl.kind === 'h2' ? String(ctl.sensor_noise) : '';
+    $('control-tune').checked = Boolean(ctl.tune);
+  }
   const speed = $('speed');
   speed.max = String(Math.max(150, Math.ceil(s.speed_kmh)));
   speed.value = String(s.speed_kmh);
@@ -320,8 +365,16 @@ function requestUpdate(kind) {
   }
 }
 
+/** The preset's vehicle, passive, on the same road at the same speed with the same inputs. */
 function baselineScenario() {
-  return { ...state.scenario, vehicle: state.baselineVehicle };
+  const { control: _control, ...rest } = state.scenario;
+  return { ...rest, vehicle: state.baselineVehicle };
+}
+
+/** The scenario without its active suspension (the map and the Padé comparison are passive). */
+function passiveScenario() {
+  const { control: _control, ...rest } = state.scenario;
+  return rest;
 }
 
 function runUpdate() {
@@ -384,7 +437,20 @@ function render() {
   tables.statics.setNames(state.scenario.vehicle.axles.map((a) => a.name));
   tables.statics.update(summary);
   renderConcave();
+  renderControl();
   placeContourPoint();
+}
+
+function renderControl() {
+  const c = summary.control;
+  $('control-panel').hidden = !c;
+  if (!c) return;
+  const kind = c.kind === 'lqg' ? 'Full-state LQG' : `H2 with a Kalman filter, ${c.measurements} measurements, sensor noise ${c.sensor_noise}`;
+  const rho = c.rho.every((r) => r === c.rho[0]) ? String(c.rho[0]) : c.rho.join(', ');
+  const filter = c.filter_riccati ? `, filter Riccati ${c.filter_riccati.relative_residual.toExponential(1)}` : '';
+  const tuning = c.tuning ? ` Tuning: ${c.tuning.message} (${c.tuning.steps.length} designs).` : '';
+  $('control-summary').textContent = `${kind}; ρ = ${rho}. Relative residuals: control Riccati ${c.control_riccati.relative_residual.toExponential(1)}${filter}, closed-loop covariance ${c.covariance_residual.toExponential(1)}.${tuning} The tables above show the closed loop; the modes are the passive vehicle's.`;
+  controlRows($('control-table'), $('actuator-table'), c, summary, catalog.variables);
 }
 
 function baselineSeries(i) {
@@ -481,7 +547,7 @@ function contourAxles() {
 
 /** What the map depends on: everything but the swept suspensions' own values. */
 function contourKey() {
-  const s = clone(state.scenario);
+  const s = clone(passiveScenario());
   for (const a of contourAxles()) {
     s.vehicle.axles[a].suspension_stiffness_n_per_m = 0;
     s.vehicle.axles[a].suspension_damping_ns_per_m = 0;
@@ -506,7 +572,7 @@ function startContour() {
   const n = state.view.grid;
   let job;
   try {
-    job = new wasm.ContourJob(JSON.stringify(state.scenario), Uint32Array.from(contourAxles()), ranges.k[0], ranges.k[1], n, ranges.c[0], ranges.c[1], n);
+    job = new wasm.ContourJob(JSON.stringify(passiveScenario()), Uint32Array.from(contourAxles()), ranges.k[0], ranges.k[1], n, ranges.c[0], ranges.c[1], n);
   } catch (e) {
     $('contour-status').textContent = `The map could not be computed: ${e.message}`;
     return;
@@ -561,7 +627,8 @@ function drawContour() {
   }
   $('contour-plot').dataset.state = 'done';
   const secs = ((performance.now() - contour.t0) / 1000).toFixed(2);
-  const where = point.same ? '' : ` The circle shows axle ${point.axle}; the swept suspensions differ.`;
+  const where = (point.same ? '' : ` The circle shows axle ${point.axle}; the swept suspensions differ.`)
+    + (state.scenario.control ? ' The map is of the passive vehicle.' : '');
   $('contour-status').textContent = minimum
     ? `Grid minimum ${exp3(minimum.mean_square)} ${info.mean_square_unit} at k = ${sig4(minimum.stiffness_n_per_m / 1000)} kN/m, c = ${sig4(minimum.damping_ns_per_m / 1000)} kN·s/m (${contour.k.length} × ${total} grid in ${secs} s).${where}`
     : '';
@@ -578,12 +645,12 @@ let pade = null; // { cmp, key }
 
 function renderPade() {
   if (!$('pade-box').open) return;
-  const key = JSON.stringify({ ...state.scenario, inputs: 'pade1' });
+  const key = JSON.stringify({ ...passiveScenario(), inputs: 'pade1' });
   if (!pade || pade.key !== key) {
     const t0 = performance.now();
     let cmp;
     try {
-      cmp = new wasm.PadeComparison(JSON.stringify(state.scenario));
+      cmp = new wasm.PadeComparison(JSON.stringify(passiveScenario()));
     } catch (e) {
       $('pade-status').textContent = `The comparison could not be computed: ${e.message}`;
       return;
@@ -605,7 +672,8 @@ function renderPade() {
     }],
   });
   padeTable($('pade-table'), pade.table, catalog.variables, shown);
-  $('pade-status').textContent = `Relative error of the mean squares against exact delays, for the variables shown above (computed in ${pade.ms.toFixed(0)} ms).`;
+  const passive = state.scenario.control ? ' of the passive vehicle' : '';
+  $('pade-status').textContent = `Relative error of the mean squares${passive} against exact delays, for the variables shown above (computed in ${pade.ms.toFixed(0)} ms).`;
   $('pade-plot').dataset.state = 'done';
 }
 

@@ -7,6 +7,7 @@ import { tick, sig4 } from './format.js';
 export const PALETTE = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#8c564b', '#e377c2'];
 
 const WIDTH = 760;
+const signatures = new WeakMap(); // plot element → what its last full drawing showed
 const MARGIN = { left: 78, right: 18, top: 16, bottom: 46 };
 const PANEL_HEIGHT = 230;
 const PANEL_GAP = 34;
@@ -76,18 +77,6 @@ function linScale(lo, hi, a, b) {
   return (v) => a + (v - lo) * k;
 }
 
-// Paths of series that do not change between updates (the baseline), by cache key and axes.
-const pathCache = new Map();
-
-function cachedPath(key, make) {
-  if (key === undefined) return make();
-  if (!pathCache.has(key)) {
-    if (pathCache.size > 200) pathCache.clear();
-    pathCache.set(key, make());
-  }
-  return pathCache.get(key);
-}
-
 /** The path of (x[i], y[i]) with y > 0, clipped to [yLo, ∞). */
 function logPath(x, y, sx, sy, yLo) {
   let d = '';
@@ -109,22 +98,46 @@ function logPath(x, y, sx, sy, yLo) {
  * Log-log panels over a shared frequency axis.
  * spec = { title, x (Hz), panels: [{ yLabel, series: [{ name, color, y, faint, dash, cacheKey }] }],
  *          markers: [{ x, label, color, dash }], bands: [{ x0, x1, label, color }] }
- * A series with a `cacheKey` (unique to its data) reuses its path while the axes stay the same.
+ * A series with a `cacheKey` (unique to its data, e.g. the baseline) keeps its path while the
+ * axes stay the same; then only the other curves are redrawn.
  */
 export function drawLogLog(el, spec) {
   const n = Math.max(spec.panels.length, 1);
   const height = MARGIN.top + n * PANEL_HEIGHT + (n - 1) * PANEL_GAP + MARGIN.bottom;
-  begin(el, height, spec.title);
   const x = spec.x;
   const [xLo, xHi] = [x[0], x[x.length - 1]];
   const [left, right] = [MARGIN.left, WIDTH - MARGIN.right];
   const sx = logScale(xLo, xHi, left, right);
+  const yRanges = spec.panels.map((panel) => decadeRange(panel.series.map((s) => s.y)));
+  const scaleY = (p) => {
+    const top = MARGIN.top + p * (PANEL_HEIGHT + PANEL_GAP);
+    return logScale(yRanges[p][0], yRanges[p][1], top + PANEL_HEIGHT, top);
+  };
+  // Same axes, marks and series as last time: only the curves without a cache key change.
+  const signature = JSON.stringify({
+    title: spec.title, x: [xLo, xHi, x.length], yRanges, markers: spec.markers, bands: spec.bands,
+    panels: spec.panels.map((panel) => [panel.yLabel, panel.series.map((s) => [s.name, s.color, s.faint, s.dash, s.cacheKey])]),
+  });
+  if (signatures.get(el) === signature) {
+    const paths = el.querySelectorAll('path[data-series]');
+    let k = 0;
+    spec.panels.forEach((panel, p) => {
+      const sy = scaleY(p);
+      for (const s of panel.series) {
+        if (!s.cacheKey) paths[k].setAttribute('d', logPath(x, s.y, sx, sy, yRanges[p][0]));
+        k += 1;
+      }
+    });
+    return;
+  }
+  begin(el, height, spec.title);
+  signatures.set(el, signature);
   const xTicks = logTicks(xLo, xHi);
   spec.panels.forEach((panel, p) => {
     const top = MARGIN.top + p * (PANEL_HEIGHT + PANEL_GAP);
     const bottom = top + PANEL_HEIGHT;
-    const [yLo, yHi] = decadeRange(panel.series.map((s) => s.y));
-    const sy = logScale(yLo, yHi, bottom, top);
+    const [yLo, yHi] = yRanges[p];
+    const sy = scaleY(p);
     const g = svg('g', {}, el);
     for (const b of spec.bands ?? []) {
       const x0 = sx(Math.max(b.x0, xLo));
@@ -157,8 +170,7 @@ export function drawLogLog(el, spec) {
     const curves = svg('g', { 'clip-path': `url(#${clip})` }, g);
     for (const s of panel.series) {
       svg('path', {
-        d: cachedPath(s.cacheKey && `${s.cacheKey}|${el.id}|${p}|${n}|${yLo}|${yHi}|${xLo}|${xHi}|${x.length}`, () => logPath(x, s.y, sx, sy, yLo)),
-        fill: 'none', stroke: s.color,
+        d: logPath(x, s.y, sx, sy, yLo), fill: 'none', stroke: s.color,
         'stroke-width': s.faint ? 1.2 : 1.8, opacity: s.faint ? 0.35 : 1,
         'stroke-dasharray': s.dash ?? 'none', 'data-series': s.name,
       }, curves);

@@ -3,7 +3,9 @@
 //   &psd=tractor_bounce_acc,semitrailer_bounce_acc&map=tractor_bounce_acc&sweep=0,1,2,3,4&grid=41&link=0
 // An imported vehicle that is not a preset travels whole as `vehicle_json`; a road given by
 // coefficients as `road=α,σ`; a non-default frequency grid as `freq=min,max,points,spacing`
-// and gravity as `g`. Scenarios decoded from a URL are validated by the core before use.
+// and gravity as `g`; an active suspension as `control=lqg|h2-full|h2-lsm1|h2-lsm2` with
+// `weights` (a preset or 14 numbers), `rho` (one or five numbers), `noise` (H2) and `tune`
+// (`1`, or max_iterations,factor). Scenarios decoded from a URL are validated by the core before use.
 
 export const DEFAULT_VIEW = Object.freeze({
   psd: ['tractor_bounce_acc', 'semitrailer_bounce_acc'],
@@ -30,6 +32,31 @@ export function inputsValue(label) {
   const m = /^pade(\d+)$/.exec(label);
   if (m && m[1] !== '1') return { pade: Number(m[1]) };
   return label;
+}
+
+/** The control select's value for a scenario's `control` field (absent: passive). */
+export function controlLabel(control) {
+  if (!control) return 'passive';
+  return control.kind === 'h2' ? `h2-${control.measurements ?? 'full'}` : 'lqg';
+}
+
+/**
+ * The `control` field for a control select value, keeping the weights, ρ, sensor noise and
+ * tuning of `previous`; null for passive.
+ */
+export function controlFromLabel(label, previous, options) {
+  if (label === 'passive') return null;
+  const control = {
+    kind: label === 'lqg' ? 'lqg' : 'h2',
+    weights: previous?.weights ?? options.weight_presets[0],
+    rho: previous?.rho ?? options.default_rho,
+  };
+  if (control.kind === 'h2') {
+    control.measurements = label.slice(3);
+    control.sensor_noise = previous?.sensor_noise ?? options.default_sensor_noise;
+  }
+  if (previous?.tune) control.tune = previous.tune;
+  return control;
 }
 
 /** True when vehicles `a` and `b` differ at most in their suspension stiffness and damping. */
@@ -68,6 +95,15 @@ export function encodeState(state, catalog) {
     p.set('freq', `${f.min_hz},${f.max_hz},${f.points},${f.spacing}`);
   }
   if (s.gravity_m_per_s2 !== catalog.default_scenario.gravity_m_per_s2) p.set('g', String(s.gravity_m_per_s2));
+  const ctl = s.control;
+  if (ctl) {
+    p.set('control', controlLabel(ctl));
+    p.set('weights', Array.isArray(ctl.weights) ? ctl.weights.join(',') : ctl.weights);
+    p.set('rho', Array.isArray(ctl.rho) ? ctl.rho.join(',') : String(ctl.rho));
+    if (ctl.kind === 'h2') p.set('noise', String(ctl.sensor_noise));
+    if (ctl.tune === true) p.set('tune', '1');
+    else if (ctl.tune) p.set('tune', `${ctl.tune.max_iterations},${ctl.tune.factor}`);
+  }
   p.set('psd', state.view.psd.join(','));
   p.set('map', state.view.map);
   p.set('sweep', state.view.sweep);
@@ -135,6 +171,29 @@ export function decodeState(hash, catalog) {
     scenario.frequency = { min_hz: min, max_hz: max, points, spacing: parts[3] };
   }
   if (p.has('g')) scenario.gravity_m_per_s2 = numbers(p.get('g'), 'g', 1)[0];
+  const label = p.get('control') ?? 'passive';
+  if (!['passive', 'lqg', 'h2-full', 'h2-lsm1', 'h2-lsm2'].includes(label)) {
+    throw new Error(`link parameter "control": unknown "${label}"; use passive, lqg, h2-full, h2-lsm1 or h2-lsm2`);
+  }
+  const control = controlFromLabel(label, null, catalog.control);
+  if (control) {
+    if (p.has('weights')) {
+      const w = p.get('weights');
+      control.weights = w.includes(',') ? numbers(w, 'weights', 14) : w;
+    }
+    if (p.has('rho')) {
+      const rho = numbers(p.get('rho'), 'rho');
+      control.rho = rho.length === 1 ? rho[0] : rho;
+    }
+    if (p.has('noise') && control.kind === 'h2') control.sensor_noise = numbers(p.get('noise'), 'noise', 1)[0];
+    if (p.get('tune') === '1') {
+      control.tune = true;
+    } else if (p.has('tune')) {
+      const [maxIterations, factor] = numbers(p.get('tune'), 'tune', 2);
+      control.tune = { max_iterations: maxIterations, factor };
+    }
+    scenario.control = control;
+  }
   const keys = new Set(catalog.variables.map((v) => v.key));
   const view = { ...DEFAULT_VIEW, psd: [...DEFAULT_VIEW.psd] };
   if (p.has('psd')) {

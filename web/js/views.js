@@ -162,3 +162,28 @@ export function padeTable(table, data, variables, shown) {
     }
   }
 }
+
+/** The active suspension: passive and closed-loop mean squares with the improvement, and the actuator forces. */
+export function controlRows(table, actuatorTable, control, summary, variables) {
+  const body = table.tBodies[0];
+  clear(body);
+  control.passive_mean_square.forEach((passive, i) => {
+    const tr = html('tr', { 'data-key': variables[i].key }, null, body);
+    html('th', { scope: 'row' }, variables[i].name, tr);
+    cell(tr, 'num', exp3(passive), passive);
+    const closed = summary.variables[i].mean_square;
+    cell(tr, 'num', exp3(closed), closed);
+    cell(tr, 'unit', variables[i].mean_square_unit);
+    const pct = control.improvement_percent[i];
+    const td = cell(tr, 'num improvement', `${pct >= 0 ? '+' : '−'}${Math.abs(pct).toFixed(1)} %`, pct);
+    td.classList.add(pct >= 0 ? 'better' : 'worse');
+  });
+  const abody = actuatorTable.tBodies[0];
+  clear(abody);
+  control.actuator_mean_square_force_n2.forEach((ms, j) => {
+    const tr = html('tr', {}, null, abody);
+    html('th', { scope: 'row' }, `axle ${j + 1}`, tr);
+    cell(tr, 'num', exp3(ms), ms);
+    cell(tr, 'num', sig4(Math.sqrt(ms)), Math.sqrt(ms));
+  });
+}

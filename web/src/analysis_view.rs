@@ -1,11 +1,13 @@
-//! One passive analysis held on the WASM side: the page reads its small summary as JSON and
-//! only the PSDs it plots as `Float64Array`s, so a slider step moves no large JSON.
+//! One analysis held on the WASM side: the page reads its small summary as JSON and only the
+//! PSDs it plots as `Float64Array`s, so a slider step moves no large JSON. With a `control` in
+//! the scenario the numbers are the closed loop's, exactly as in `results.json`.
 
 use serde::Serialize;
-use truckride::analysis::{analyze, Analysis, MeanSquareMethod};
+use truckride::analysis::{analyze, MeanSquareMethod};
+use truckride::control::ControlOutcome;
 use truckride::modes::Mode;
 use truckride::results::Results;
-use truckride::variables::variable_infos;
+use truckride::scenario::Scenario;
 use truckride::vehicle::AXLES;
 use wasm_bindgen::prelude::*;
 
@@ -20,7 +22,7 @@ struct VariableSummary<'a> {
     psd_peaks_hz: &'a [f64],
 }
 
-/// Everything of `results.json` except the frequency grid and the PSD arrays.
+/// Everything of `results.json` except the scenario, the frequency grid and the PSD arrays.
 #[derive(Serialize)]
 struct Summary<'a> {
     modes: &'a [Mode],
@@ -30,45 +32,45 @@ struct Summary<'a> {
     static_deflection_m: [f64; AXLES],
     static_tire_load_n: [f64; AXLES],
     dynamic_load_coefficient: [f64; AXLES],
+    control: Option<&'a ControlOutcome>,
 }
 
-/// The passive analysis of one scenario.
+/// The analysis of one scenario, as the `results.json` document of the `report` binary.
 #[wasm_bindgen]
 pub struct AnalysisView {
-    analysis: Analysis,
+    scenario: Scenario,
+    results: Results,
 }
 
 impl AnalysisView {
     /// Analyzes scenario JSON (validated as by the `report` binary).
     pub fn from_json(scenario_json: &str) -> truckride::Result<AnalysisView> {
         let scenario = parse_scenario(scenario_json)?;
-        Ok(AnalysisView {
-            analysis: analyze(&scenario)?,
-        })
+        let results = Results::new(&analyze(&scenario)?);
+        Ok(AnalysisView { scenario, results })
     }
 
     /// The summary JSON (see [`AnalysisView::summary`]).
     pub fn summary_json(&self) -> String {
-        let infos = variable_infos();
-        let a = &self.analysis;
-        let keys: Vec<&str> = infos.iter().map(|i| i.key.as_str()).collect();
+        let r = &self.results;
         let summary = Summary {
-            modes: &a.modes,
-            mean_square_method: a.mean_square_method,
-            mean_square_accuracy: a.mean_square_accuracy,
-            variables: keys
+            modes: &r.modes,
+            mean_square_method: r.mean_square_method,
+            mean_square_accuracy: r.mean_square_accuracy,
+            variables: r
+                .variables
                 .iter()
-                .enumerate()
-                .map(|(i, key)| VariableSummary {
-                    key,
-                    mean_square: a.mean_squares[i],
-                    rms: a.mean_squares[i].sqrt(),
-                    psd_peaks_hz: &a.psd_peaks_hz[i],
+                .map(|v| VariableSummary {
+                    key: &v.key,
+                    mean_square: v.mean_square,
+                    rms: v.rms,
+                    psd_peaks_hz: &v.psd_peaks_hz,
                 })
                 .collect(),
-            static_deflection_m: a.statics.suspension_deflection_m,
-            static_tire_load_n: a.statics.tire_load_n,
-            dynamic_load_coefficient: a.dynamic_load_coefficient,
+            static_deflection_m: r.static_deflection_m,
+            static_tire_load_n: r.static_tire_load_n,
+            dynamic_load_coefficient: r.dynamic_load_coefficient,
+            control: r.control.as_ref(),
         };
         serde_json::to_string(&summary).expect("the summary serializes")
     }
@@ -76,50 +78,60 @@ impl AnalysisView {
 
 #[wasm_bindgen]
 impl AnalysisView {
-    /// Runs the passive analysis of `scenario_json`; throws the core's message on invalid input
-    /// or an unstable vehicle.
+    /// Runs the analysis of `scenario_json`; throws the core's message on invalid input or an
+    /// unstable vehicle.
     #[wasm_bindgen(constructor)]
     pub fn new(scenario_json: &str) -> Result<AnalysisView, JsError> {
         AnalysisView::from_json(scenario_json).map_err(js_error)
     }
 
-    /// Modes, mean squares, RMS, PSD peaks, statics and dynamic load coefficients as JSON: the
-    /// fields of `results.json` without `frequency_hz` and the PSD arrays.
+    /// Modes, mean squares, RMS, PSD peaks, statics, dynamic load coefficients and the control
+    /// section as JSON: the fields of `results.json` without `scenario`, `frequency_hz` and the
+    /// PSD arrays.
     pub fn summary(&self) -> String {
         self.summary_json()
     }
 
     /// The analysis frequency grid, Hz.
     pub fn frequency_hz(&self) -> Vec<f64> {
-        self.analysis.frequency_hz.clone()
+        self.results.frequency_hz.clone()
     }
 
     /// PSD per Hz of variable `index` (order of the catalog's variables) on the grid; empty
     /// for an index out of range.
     pub fn psd(&self, index: usize) -> Vec<f64> {
-        self.analysis.psd.get(index).cloned().unwrap_or_default()
+        self.results
+            .variables
+            .get(index)
+            .map(|v| v.psd.clone())
+            .unwrap_or_default()
     }
 
     /// The analysed scenario, in the format the `report` binary reads.
     pub fn scenario_json(&self) -> String {
-        scenario_json(&self.analysis.scenario)
+        scenario_json(&self.scenario)
     }
 
     /// The full `results.json` document, as the `report` binary writes it.
     pub fn results_json(&self) -> String {
-        serde_json::to_string_pretty(&Results::new(&self.analysis)).expect("results serialize")
+        serde_json::to_string_pretty(&self.results).expect("results serialize")
     }
 
     /// The PSDs of every variable as CSV: one row per frequency, units in the header.
     pub fn psd_csv(&self) -> String {
-        csv::psd_csv(&self.analysis.frequency_hz, &self.analysis.psd)
+        let psd: Vec<&[f64]> = self
+            .results
+            .variables
+            .iter()
+            .map(|v| v.psd.as_slice())
+            .collect();
+        csv::psd_csv(&self.results.frequency_hz, &psd)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use truckride::scenario::Scenario;
 
     #[test]
     fn summary_matches_results_document() {
@@ -145,6 +157,19 @@ mod tests {
         assert!((ms / 1.976e-1 - 1.0).abs() < 1e-3);
         assert_eq!(view.psd(0).len(), 2000);
         assert!(view.psd(24).is_empty());
+    }
+
+    #[test]
+    fn control_scenarios_show_the_closed_loop() {
+        let text = r#"{"vehicle": "thesis-optimum", "control": {"kind": "lqg"}}"#;
+        let view = AnalysisView::from_json(text).unwrap();
+        let summary: serde_json::Value = serde_json::from_str(&view.summary_json()).unwrap();
+        let native = Results::new(&analyze(&Scenario::from_json(text).unwrap()).unwrap());
+        let shown = summary["variables"][0]["mean_square"].as_f64().unwrap();
+        let closed = native.control.as_ref().unwrap().mean_squares[0];
+        assert!((shown / closed - 1.0).abs() < 1e-12);
+        assert_eq!(summary["control"]["kind"], "lqg");
+        assert_ne!(shown, analyze(&Scenario::default()).unwrap().mean_squares[0]);
     }
 
     #[test]

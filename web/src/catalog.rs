@@ -2,6 +2,10 @@
 //! a range or a unit.
 
 use serde::Serialize;
+use truckride::control::h2::SENSOR_NOISE_RANGE;
+use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
+use truckride::control::weights::{RHO_RANGE, WEIGHT_PRESETS};
+use truckride::control::Measurements;
 use truckride::inputs::{InputModel, MAX_PADE_ORDER};
 use truckride::mechanics::{COORDINATE_NAMES, DOF};
 use truckride::road::ROAD_PRESETS;
@@ -26,6 +30,17 @@ struct TestConditions {
     road: &'static str,
 }
 
+/// What the `control` field of a scenario accepts.
+#[derive(Serialize)]
+struct ControlOptions {
+    measurements: Vec<&'static str>,
+    weight_presets: [&'static str; 6],
+    default_rho: f64,
+    rho_range: (f64, f64),
+    default_sensor_noise: f64,
+    sensor_noise_range: (f64, f64),
+}
+
 #[derive(Serialize)]
 struct Catalog {
     /// Built-in vehicles by preset name, as full vehicle objects.
@@ -41,6 +56,7 @@ struct Catalog {
     /// The design ranges of a vehicle that gives none (thesis Table 2.2).
     default_suspension_ranges: SuspensionRanges,
     concave_test: TestConditions,
+    control: ControlOptions,
     default_scenario: Scenario,
 }
 
@@ -77,6 +93,14 @@ fn build() -> Catalog {
             speed_kmh: VALIDATION_SPEED_KMH,
             road: VALIDATION_ROAD,
         },
+        control: ControlOptions {
+            measurements: Measurements::ALL.iter().map(Measurements::key).collect(),
+            weight_presets: WEIGHT_PRESETS,
+            default_rho: DEFAULT_RHO,
+            rho_range: RHO_RANGE,
+            default_sensor_noise: DEFAULT_SENSOR_NOISE,
+            sensor_noise_range: SENSOR_NOISE_RANGE,
+        },
         default_scenario: Scenario::default(),
     }
 }
@@ -104,5 +128,9 @@ mod tests {
             serde_json::json!(["pade1", "exact", "uncorrelated"])
         );
         assert_eq!(v["default_scenario"]["speed_kmh"], 90.0);
+        assert_eq!(
+            v["control"]["measurements"],
+            serde_json::json!(["full", "lsm1", "lsm2"])
+        );
     }
 }

@@ -6,7 +6,7 @@ use truckride::variables::variable_infos;
 
 /// The CSV text of `psd[variable][point]` on `frequency_hz`; each value is written with the
 /// shortest digits that read back as the same f64.
-pub fn psd_csv(frequency_hz: &[f64], psd: &[Vec<f64>]) -> String {
+pub fn psd_csv(frequency_hz: &[f64], psd: &[&[f64]]) -> String {
     let infos = variable_infos();
     let mut out = String::from("frequency_hz");
     for info in infos.iter().take(psd.len()) {
@@ -29,7 +29,7 @@ mod tests {
 
     #[test]
     fn header_and_rows() {
-        let text = psd_csv(&[0.5, 1.0], &[vec![1.0, 2.0], vec![3.0, 4.0]]);
+        let text = psd_csv(&[0.5, 1.0], &[&[1.0, 2.0], &[3.0, 4.0]]);
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(
             lines[0],

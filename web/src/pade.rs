@@ -1,5 +1,6 @@
 //! Padé-1 against exact delays: core's Padé error table (Padé-1…10 and uncorrelated inputs
-//! against exact-delay mean squares) and the PSDs of both input models for one scenario.
+//! against exact-delay mean squares) and the PSDs of both input models for one scenario's
+//! passive vehicle.
 
 use truckride::analysis::{analyze, Analysis};
 use truckride::inputs::InputModel;
@@ -18,11 +19,13 @@ pub struct PadeComparison {
 }
 
 impl PadeComparison {
-    /// Compares the input models for `scenario` (its own input model is ignored).
+    /// Compares the input models for the passive vehicle of `scenario` (its own input model and
+    /// control are ignored: exact delays have no state-space form to control).
     pub fn create(scenario: &Scenario) -> truckride::Result<PadeComparison> {
         let with = |inputs| {
             analyze(&Scenario {
                 inputs,
+                control: None,
                 ..scenario.clone()
             })
         };
