@@ -169,7 +169,10 @@ mod tests {
         let closed = native.control.as_ref().unwrap().mean_squares[0];
         assert!((shown / closed - 1.0).abs() < 1e-12);
         assert_eq!(summary["control"]["kind"], "lqg");
-        assert_ne!(shown, analyze(&Scenario::default()).unwrap().mean_squares[0]);
+        assert_ne!(
+            shown,
+            analyze(&Scenario::default()).unwrap().mean_squares[0]
+        );
     }
 
     #[test]
