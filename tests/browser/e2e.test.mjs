@@ -257,6 +257,14 @@ test('a shared URL restores the state', async () => {
   } finally {
     await other.page.close();
   }
+  const broken = await openDashboard(session.context, `${baseUrl()}#vehicle=thesis-optimum&speed=fast`);
+  try {
+    assert.match(await broken.page.textContent('#error-text'), /link parameter "speed"/);
+    assert.equal(await broken.page.inputValue('#speed-value'), '90', 'a broken link shows the default scenario');
+    assert.deepEqual(broken.errors, []);
+  } finally {
+    await broken.page.close();
+  }
 });
 
 test('a bad imported scenario shows an error and changes nothing; a good one is applied', async () => {

@@ -352,7 +352,6 @@ async function importScenario() {
   hideError();
   syncControls();
   requestUpdate(BASELINE);
-  status(`Imported “${file.name}”.`);
 }
 
 // ---------- updates ----------

@@ -116,7 +116,8 @@ function numbers(text, name, count) {
   const parts = text.split(',');
   const values = parts.map((t) => (t.trim() === '' ? NaN : Number(t)));
   if ((count && parts.length !== count) || values.some((v) => !Number.isFinite(v))) {
-    throw new Error(`link parameter "${name}" must be ${count ?? 'a list of'} comma-separated numbers`);
+    const what = count === 1 ? 'a number' : `${count ?? 'one or more'} numbers separated by commas`;
+    throw new Error(`link parameter "${name}" must be ${what}, not "${text}"`);
   }
   return values;
 }
