@@ -25,6 +25,7 @@ pub mod modes;
 pub mod results;
 pub mod road;
 pub mod scenario;
+pub mod schur;
 pub mod state_space;
 pub mod statics;
 pub mod sweep;

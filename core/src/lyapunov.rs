@@ -1,7 +1,8 @@
 //! Continuous Lyapunov equation A X + X Aᵀ + Q = 0 (thesis Eq. 3.13) for stable A and
 //! symmetric Q, by the Bartels–Stewart method.
 //!
-//! A is reduced to real Schur form A = U T Uᵀ (nalgebra's Francis QR); the equation becomes
+//! A is reduced to real Schur form A = U T Uᵀ ([`crate::schur`], Francis QR with standardised
+//! 2×2 blocks, so a non-zero subdiagonal entry of T marks a block); the equation becomes
 //! T Y + Y Tᵀ = −Uᵀ Q U with Y = Uᵀ X U, solved block by block (1×1 and 2×2 diagonal blocks of
 //! T, each block a Kronecker system of order ≤ 4), only on and above the diagonal since Y is
 //! symmetric. Written here because no well-kept pure-Rust crate offers a Lyapunov solver
@@ -9,9 +10,10 @@
 //! idea specialised to the symmetric case. The result carries its relative residual
 //! ‖A X + X Aᵀ + Q‖_F / (2‖A‖_F‖X‖_F + ‖Q‖_F), which callers check.
 
-use nalgebra::{DMatrix, Schur};
+use nalgebra::DMatrix;
 
 use crate::error::{Error, Result};
+use crate::schur::{real_schur, RealSchur};
 
 /// Residual bound above which a solution is refused.
 pub const MAX_RELATIVE_RESIDUAL: f64 = 1e-9;
@@ -26,10 +28,7 @@ pub struct LyapunovSolution {
 /// Solves A X + X Aᵀ + Q = 0; errors if A has eigenvalues with λ_i + λ_j ≈ 0 (not stable),
 /// if the Schur iteration fails, or if the residual exceeds [`MAX_RELATIVE_RESIDUAL`].
 pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<LyapunovSolution> {
-    let schur = Schur::try_new(a.clone(), f64::EPSILON, 10_000).ok_or_else(|| {
-        Error::numerical("Lyapunov solver", "the Schur iteration did not converge")
-    })?;
-    let (u, t) = schur.unpack();
+    let RealSchur { u, t } = real_schur(a)?;
     let mut y = -(u.transpose() * q * &u);
     solve_quasi_triangular(&t, &mut y)?;
     let x = &u * y * u.transpose();

@@ -53,19 +53,16 @@ pub fn modes(mech: &Mechanics, mechanical_block: &DMatrix<f64>) -> Result<Vec<Mo
     Ok(modes)
 }
 
-/// Eigenvalues of a real square matrix.
+/// Eigenvalues of a real square matrix ([`crate::schur::eigenvalues`]).
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
-    let schur = nalgebra::Schur::try_new(a.clone(), f64::EPSILON, 10_000).ok_or_else(|| {
-        Error::numerical("eigenvalue solver", "the Schur iteration did not converge")
-    })?;
-    let eig = schur.complex_eigenvalues();
+    let eig = crate::schur::eigenvalues(a)?;
     if eig.iter().any(|l| !l.re.is_finite() || !l.im.is_finite()) {
         return Err(Error::numerical(
             "eigenvalue solver",
             "non-finite eigenvalue",
         ));
     }
-    Ok(eig.iter().copied().collect())
+    Ok(eig)
 }
 
 /// Errors with the offending eigenvalue unless every Re λ < 0.
