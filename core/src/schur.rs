@@ -28,13 +28,13 @@
 //! [`eigenvalues`] runs the same iteration on the active windows only, without U.
 //!
 //! Written here rather than taken from a crate: nalgebra's generic `Schur` (no exceptional
-//! shifts, no block standardisation, every reflector applied to all of H and U at once) is
-//! the only well-kept pure-Rust alternative that builds for wasm32; faer was not measured
-//! (a large dependency for one routine). On the hot sizes of this crate (18 for the modes,
-//! 23 for the Lyapunov covariance, 46 for the LQG loop) this module takes about 25–30 %
-//! fewer instructions than nalgebra's Schur for U and T, and about half for the eigenvalues
-//! alone. Storage is a flat column-major `Vec<f64>` so that column updates are contiguous
-//! loops the compiler vectorises.
+//! shifts, complex 2×2 blocks not standardised, every reflector applied to all of H and U at
+//! once) is the only well-kept pure-Rust alternative that builds for wasm32 here; faer was
+//! not measured (a large dependency for one routine). On the hot sizes of this crate (18 for
+//! the modes, 23 for the Lyapunov covariance, 46 for the LQG loop) this module executes about
+//! 28–30 % fewer instructions than nalgebra's Schur for U and T, and 52–60 % fewer for the
+//! eigenvalues alone (callgrind, x86-64 release build). Storage is a flat column-major
+//! `Vec<f64>` so that column updates are contiguous loops the compiler vectorises.
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
