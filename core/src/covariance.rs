@@ -4,8 +4,8 @@
 use nalgebra::DMatrix;
 
 use crate::error::Result;
-use crate::lyapunov::solve_lyapunov;
-use crate::state_space::StateSpace;
+use crate::lyapunov::{solve_lyapunov, solve_lyapunov_block_triangular};
+use crate::state_space::{StateSpace, MECHANICAL_STATES};
 
 /// Steady-state covariance and the mean squares of every variable.
 #[derive(Debug, Clone)]
@@ -26,9 +26,23 @@ pub fn output_mean_squares(c: &DMatrix<f64>, x: &DMatrix<f64>) -> Vec<f64> {
         .collect()
 }
 
-/// Covariance of the open-loop (passive) system.
+/// Covariance of the open-loop (passive) system. The road states drive the mechanics and not
+/// the reverse, and the noise enters the road states only, so the block-triangular solver
+/// applies; a system without that structure gets the dense one.
 pub fn covariance(ss: &StateSpace) -> Result<Covariance> {
-    let solution = solve_lyapunov(&ss.a, &ss.noise_covariance())?;
+    let (n, split) = (ss.states(), MECHANICAL_STATES);
+    let road_driven =
+        ss.a.view((split, 0), (n - split, split))
+            .iter()
+            .all(|v| *v == 0.0)
+            && ss.b.rows(0, split).iter().all(|v| *v == 0.0);
+    let solution = if road_driven {
+        let b_road = ss.b.rows(split, n - split);
+        let q22 = b_road * b_road.transpose() * ss.noise_intensity;
+        solve_lyapunov_block_triangular(&ss.a, split, &q22)?
+    } else {
+        solve_lyapunov(&ss.a, &ss.noise_covariance())?
+    };
     Ok(Covariance {
         mean_squares: output_mean_squares(&ss.c, &solution.x),
         state: solution.x,

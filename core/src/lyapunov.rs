@@ -28,12 +28,60 @@ pub struct LyapunovSolution {
 /// Solves A X + X Aᵀ + Q = 0; errors if A has eigenvalues with λ_i + λ_j ≈ 0 (not stable),
 /// if the Schur iteration fails, or if the residual exceeds [`MAX_RELATIVE_RESIDUAL`].
 pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<LyapunovSolution> {
-    let RealSchur { u, t } = real_schur(a)?;
-    let mut y = -(u.transpose() * q * &u);
-    solve_quasi_triangular(&t, &mut y)?;
-    let x = &u * y * u.transpose();
-    let x = (&x + x.transpose()) * 0.5;
-    let residual = (a * &x + &x * a.transpose() + q).norm();
+    let x = lyapunov_in_schur_basis(&real_schur(a)?, q)?;
+    checked(a, q, x)
+}
+
+/// X of A X + X Aᵀ + Q = 0 given the Schur form of A (unchecked).
+fn lyapunov_in_schur_basis(schur: &RealSchur, q: &DMatrix<f64>) -> Result<DMatrix<f64>> {
+    let RealSchur { u, t } = schur;
+    let mut y = -(u.transpose() * q * u);
+    solve_quasi_triangular(t, t, &mut y, true)?;
+    let x = u * y * u.transpose();
+    Ok((&x + x.transpose()) * 0.5)
+}
+
+/// Solves A X + X Aᵀ + Q = 0 for block upper-triangular A = [A11 A12; 0 A22] and
+/// Q = [0 0; 0 Q22] (the passive truck: the road drives the mechanics, never the reverse).
+/// With X = [X11 X12; X12ᵀ X22]:
+/// A22 X22 + X22 A22ᵀ + Q22 = 0, A11 X12 + X12 A22ᵀ + A12 X22 = 0 (Sylvester),
+/// A11 X11 + X11 A11ᵀ + A12 X12ᵀ + X12 A12ᵀ = 0, each on the smaller Schur forms of A11 and
+/// A22, which costs about half the Schur form of A. `split` is the size of A11. Checked like
+/// [`solve_lyapunov`], on the whole equation.
+pub fn solve_lyapunov_block_triangular(
+    a: &DMatrix<f64>,
+    split: usize,
+    q22: &DMatrix<f64>,
+) -> Result<LyapunovSolution> {
+    let n = a.nrows();
+    let a11 = a.view((0, 0), (split, split)).into_owned();
+    let a12 = a.view((0, split), (split, n - split)).into_owned();
+    let a22 = a.view((split, split), (n - split, n - split)).into_owned();
+    let (s11, s22) = (real_schur(&a11)?, real_schur(&a22)?);
+    let x22 = lyapunov_in_schur_basis(&s22, q22)?;
+    let mut y12 = -(s11.u.transpose() * (&a12 * &x22) * &s22.u);
+    solve_quasi_triangular(&s11.t, &s22.t, &mut y12, false)?;
+    let x12 = &s11.u * y12 * s22.u.transpose();
+    let coupling = &a12 * x12.transpose();
+    let x11 = lyapunov_in_schur_basis(&s11, &(&coupling + coupling.transpose()))?;
+    let mut x = DMatrix::zeros(n, n);
+    x.view_mut((0, 0), (split, split)).copy_from(&x11);
+    x.view_mut((0, split), (split, n - split)).copy_from(&x12);
+    x.view_mut((split, 0), (n - split, split))
+        .copy_from(&x12.transpose());
+    x.view_mut((split, split), (n - split, n - split))
+        .copy_from(&x22);
+    let mut q = DMatrix::zeros(n, n);
+    q.view_mut((split, split), (n - split, n - split))
+        .copy_from(q22);
+    checked(a, &q, x)
+}
+
+/// The solution with its relative residual, or an error if the residual is too large.
+fn checked(a: &DMatrix<f64>, q: &DMatrix<f64>, x: DMatrix<f64>) -> Result<LyapunovSolution> {
+    // A X + X Aᵀ = A X + (A X)ᵀ for symmetric X.
+    let ax = a * &x;
+    let residual = (&ax + ax.transpose() + q).norm();
     let scale = 2.0 * a.norm() * x.norm() + q.norm();
     let relative_residual = if scale > 0.0 { residual / scale } else { 0.0 };
     if !relative_residual.is_finite() || relative_residual > MAX_RELATIVE_RESIDUAL {
@@ -65,35 +113,58 @@ fn diagonal_blocks(t: &DMatrix<f64>) -> Vec<(usize, usize)> {
     blocks
 }
 
-/// Overwrites `rhs` (symmetric, R) with the symmetric Y solving T Y + Y Tᵀ = R.
-fn solve_quasi_triangular(t: &DMatrix<f64>, rhs: &mut DMatrix<f64>) -> Result<()> {
-    let blocks = diagonal_blocks(t);
-    let n = t.nrows();
-    // Column blocks from the last; within each, row blocks from the diagonal upward.
-    for lb in (0..blocks.len()).rev() {
-        let (l0, lq) = blocks[lb];
-        for kb in (0..=lb).rev() {
-            let (k0, kp) = blocks[kb];
-            // R_kl − Σ_{m>k} T_km Y_ml − Σ_{m>l} Y_km T_lmᵀ
+/// Overwrites `rhs` (R) with the Y solving T1 Y + Y T2ᵀ = R for quasi-triangular T1, T2.
+/// With `symmetric` (T1 = T2 and R symmetric) only the blocks on and above the diagonal are
+/// solved and mirrored.
+fn solve_quasi_triangular(
+    t1: &DMatrix<f64>,
+    t2: &DMatrix<f64>,
+    rhs: &mut DMatrix<f64>,
+    symmetric: bool,
+) -> Result<()> {
+    let (blocks1, blocks2) = (diagonal_blocks(t1), diagonal_blocks(t2));
+    let (n1, n2) = (t1.nrows(), t2.nrows());
+    let (t1t, t2t) = (t1.transpose(), t2.transpose());
+    // Column blocks from the last; within each, row blocks from the last upward.
+    for lb in (0..blocks2.len()).rev() {
+        let (l0, lq) = blocks2[lb];
+        let rows = if symmetric { lb + 1 } else { blocks1.len() };
+        for kb in (0..rows).rev() {
+            let (k0, kp) = blocks1[kb];
+            // R_kl − Σ_{m>k} T1_km Y_ml − Σ_{m>l} Y_km T2_lmᵀ
             let mut r = [[0.0; 2]; 2];
             for i in 0..kp {
                 for j in 0..lq {
                     let (row, col) = (k0 + i, l0 + j);
-                    let mut s = rhs[(row, col)];
-                    for m in (k0 + kp)..n {
-                        s -= t[(row, m)] * rhs[(m, col)];
-                    }
-                    for m in (l0 + lq)..n {
-                        s -= rhs[(row, m)] * t[(col, m)];
+                    // Rows of T1, T2 are columns of their transposes: contiguous dot products.
+                    let below = k0 + kp..n1;
+                    let mut s = rhs[(row, col)]
+                        - dot(
+                            &t1t.column(row).as_slice()[below.clone()],
+                            &rhs.column(col).as_slice()[below],
+                        );
+                    let right = l0 + lq..n2;
+                    if symmetric {
+                        // Y_km for m > l is already mirrored into column `row`.
+                        s -= dot(
+                            &rhs.column(row).as_slice()[right.clone()],
+                            &t2t.column(col).as_slice()[right],
+                        );
+                    } else {
+                        for m in right {
+                            s -= rhs[(row, m)] * t2t[(m, col)];
+                        }
                     }
                     r[i][j] = s;
                 }
             }
-            let y = solve_block(t, (k0, kp), (l0, lq), r)?;
+            let y = solve_block((t1, k0, kp), (t2, l0, lq), r)?;
             for i in 0..kp {
                 for j in 0..lq {
                     rhs[(k0 + i, l0 + j)] = y[i][j];
-                    rhs[(l0 + j, k0 + i)] = y[i][j];
+                    if symmetric {
+                        rhs[(l0 + j, k0 + i)] = y[i][j];
+                    }
                 }
             }
         }
@@ -101,12 +172,15 @@ fn solve_quasi_triangular(t: &DMatrix<f64>, rhs: &mut DMatrix<f64>) -> Result<()
     Ok(())
 }
 
-/// Solves T_kk Y + Y T_llᵀ = R for the p × q block Y by its Kronecker system (order p·q ≤ 4),
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// Solves T1_kk Y + Y T2_llᵀ = R for the p × q block Y by its Kronecker system (order p·q ≤ 4),
 /// Gaussian elimination with partial pivoting.
 fn solve_block(
-    t: &DMatrix<f64>,
-    (k0, p): (usize, usize),
-    (l0, q): (usize, usize),
+    (t1, k0, p): (&DMatrix<f64>, usize, usize),
+    (t2, l0, q): (&DMatrix<f64>, usize, usize),
     r: [[f64; 2]; 2],
 ) -> Result<[[f64; 2]; 2]> {
     let size = p * q;
@@ -116,10 +190,10 @@ fn solve_block(
         for j in 0..q {
             let row = i + p * j;
             for a in 0..p {
-                m[row][a + p * j] += t[(k0 + i, k0 + a)];
+                m[row][a + p * j] += t1[(k0 + i, k0 + a)];
             }
             for b in 0..q {
-                m[row][i + p * b] += t[(l0 + j, l0 + b)];
+                m[row][i + p * b] += t2[(l0 + j, l0 + b)];
             }
             m[row][4] = r[i][j];
         }
@@ -187,6 +261,29 @@ mod tests {
         assert!(s.relative_residual < 1e-14, "{}", s.relative_residual);
         assert_eq!(s.x, s.x.transpose());
         assert!(s.x.clone().symmetric_eigenvalues().min() > -1e-12);
+    }
+
+    /// The block-triangular path agrees with the dense one (1×1 and 2×2 blocks on both sides).
+    #[test]
+    fn block_triangular_matches_dense() {
+        let a = DMatrix::from_row_slice(
+            5,
+            5,
+            &[
+                -1.0, 2.0, 0.3, 0.5, 0.0, //
+                -3.0, -0.5, 0.1, 0.2, 1.0, //
+                0.0, 0.4, -2.0, -1.0, 0.3, //
+                0.0, 0.0, 0.0, -0.7, 1.5, //
+                0.0, 0.0, 0.0, -2.0, -0.4,
+            ],
+        );
+        let q22 = DMatrix::from_row_slice(2, 2, &[2.0, 0.5, 0.5, 1.0]);
+        let mut q = DMatrix::zeros(5, 5);
+        q.view_mut((3, 3), (2, 2)).copy_from(&q22);
+        let dense = solve_lyapunov(&a, &q).unwrap();
+        let block = solve_lyapunov_block_triangular(&a, 3, &q22).unwrap();
+        assert!((&dense.x - &block.x).norm() < 1e-13 * dense.x.norm());
+        assert!(block.relative_residual < 1e-14);
     }
 
     #[test]
