@@ -1,4 +1,5 @@
-//! Standard workloads of BENCHMARKS.md: prints one JSON object of median seconds.
+//! Standard workloads of the benchmark definitions (`analyze`, `sweep41`, `exact_ms`, `h2_full`,
+//! `h2_lsm2`) and the report's build time (`report`): prints one JSON object of median seconds.
 //!
 //! `cargo run --release --bin bench [-- --repeats N]`
 
@@ -82,6 +83,11 @@ fn main() {
         })
     };
     let h2_full_s = h2(Measurements::Full);
+    // The whole report of the default scenario, in memory (figures, page, results; no I/O).
+    let report_s = median_seconds(repeats.min(5), || {
+        let analysis = analyze(&scenario).expect("default scenario analyses");
+        std::hint::black_box(truckride_reports::report::build(&analysis, None).expect("report"));
+    });
     let h2_lsm2_s = h2(Measurements::Lsm2);
     println!(
         "{}",
@@ -90,6 +96,7 @@ fn main() {
             "sweep41": sweep_s,
             "h2_full": h2_full_s,
             "h2_lsm2": h2_lsm2_s,
+            "report": report_s,
             "exact_ms": exact_s,
             "exact_ms_psd_evaluations": evaluations,
             "repeats": repeats,
