@@ -15,6 +15,7 @@
 pub mod analysis;
 pub mod control;
 pub mod covariance;
+pub mod dense;
 pub mod error;
 pub mod frequency;
 pub mod inputs;

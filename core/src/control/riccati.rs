@@ -15,8 +15,12 @@
 //! when control is cheap (ρ = 1e-12) or sensors are precise (V = 1e-10). So:
 //!
 //! 1. Start: the structure-preserving doubling algorithm (SDA; Chu, Fan & Lin 2005) on the
-//!    equation with the cross term folded in, about ten steps of 23 × 23 LU solves and
-//!    products, quadratically convergent from its first step (formulas at the function `doubling`).
+//!    equation with the cross term folded in, about ten steps of 23 × 23 inverses
+//!    ([`crate::dense::inverse`]) and products, quadratically convergent from its first step
+//!    (formulas at the function `doubling`). Once its iterate changes by less than 1e-4
+//!    (relative), each iterate's residual is evaluated: the doubling stops as soon as the
+//!    residual is below 1e-12, when it no longer falls fourfold (the doubling's rounding floor,
+//!    which the polish then removes), or when the iterate has settled to 1e-9.
 //! 2. Polish: Newton–Kleinman steps with exact line search (Benner & Byers 1998) from that X:
 //!    with K_k = R⁻¹ (Bᵀ X_k + Nᵀ) and the residual R(X_k), the correction Δ solves the
 //!    Lyapunov equation (A − B K_k)ᵀ Δ + Δ (A − B K_k) + R(X_k) = 0, and
@@ -57,6 +61,7 @@
 use nalgebra::{Cholesky, DMatrix, Dyn};
 use serde::Serialize;
 
+use crate::dense::inverse;
 use crate::error::{Error, Result};
 use crate::lyapunov::solve_lyapunov;
 use crate::modes::{check_stable, eigenvalues};
@@ -117,16 +122,25 @@ pub fn solve_control_riccati(
             "the input weight R is not symmetric positive definite",
         )
     })?;
-    let problem = Problem { a, b, q, n, chol };
+    let problem = Problem {
+        a,
+        a_t: a.transpose(),
+        b,
+        q,
+        n,
+        chol,
+    };
     let stabilizing = |s: &RiccatiSolution| {
         eigenvalues(&(a - b * &s.gain)).is_ok_and(|eig| check_stable(&eig).is_ok())
     };
     let from_doubling = doubling(&problem)
-        .and_then(|(x, steps)| {
-            newton(&problem, x, 0).ok().map(|s| RiccatiSolution {
-                doubling_steps: steps,
-                ..s
-            })
+        .and_then(|(evaluation, steps)| {
+            newton(&problem, evaluation, 0)
+                .ok()
+                .map(|s| RiccatiSolution {
+                    doubling_steps: steps,
+                    ..s
+                })
         })
         .filter(stabilizing);
     if let Some(solution) = from_doubling {
@@ -138,7 +152,7 @@ pub fn solve_control_riccati(
         },
         other => other,
     })?;
-    let solution = newton(&problem, start.x, 1)?;
+    let solution = newton(&problem, problem.evaluate(start.x), 1)?;
     if !stabilizing(&solution) {
         return Err(Error::numerical(
             METHOD,
@@ -153,56 +167,86 @@ const METHOD: &str = "Riccati solver (doubling, Newton–Kleinman)";
 /// The data of one equation, R held as its Cholesky factor.
 struct Problem<'a> {
     a: &'a DMatrix<f64>,
+    /// Aᵀ, formed once for the residuals.
+    a_t: DMatrix<f64>,
     b: &'a DMatrix<f64>,
     q: &'a DMatrix<f64>,
     n: &'a DMatrix<f64>,
     chol: Cholesky<f64, Dyn>,
 }
 
+/// An iterate X with its residual R(X) (symmetrised), gain K and relative residual.
+struct Evaluation {
+    x: DMatrix<f64>,
+    residual: DMatrix<f64>,
+    gain: DMatrix<f64>,
+    relative_residual: f64,
+}
+
 impl Problem<'_> {
-    /// Residual R(X) (symmetrised), gain K and relative residual of an iterate, every product
-    /// through F = Bᵀ X + Nᵀ (module doc).
-    fn evaluate(&self, x: &DMatrix<f64>) -> (DMatrix<f64>, DMatrix<f64>, f64) {
-        let f = self.b.transpose() * x + self.n.transpose();
-        let k = self.chol.solve(&f);
-        let atx = self.a.transpose() * x;
-        let fk = f.transpose() * &k;
-        let res = &atx + atx.transpose() + self.q - &fk;
-        let res = (&res + res.transpose()) * 0.5;
+    /// The residual, gain and relative residual of `x`, every product through
+    /// F = Bᵀ X + Nᵀ (module doc).
+    fn evaluate(&self, x: DMatrix<f64>) -> Evaluation {
+        let f = self.b.transpose() * &x + self.n.transpose();
+        let gain = self.chol.solve(&f);
+        let atx = &self.a_t * &x;
+        let fk = f.transpose() * &gain;
+        let mut residual = self.q - &fk;
+        let size = residual.nrows();
+        for j in 0..size {
+            for i in 0..=j {
+                let r = 0.5 * (residual[(i, j)] + residual[(j, i)]) + atx[(i, j)] + atx[(j, i)];
+                residual[(i, j)] = r;
+                residual[(j, i)] = r;
+            }
+        }
         let scale = self.q.norm() + 2.0 * atx.norm() + fk.norm();
-        let rel = if scale > 0.0 { res.norm() / scale } else { 0.0 };
-        (res, k, rel)
+        let relative_residual = if scale > 0.0 {
+            residual.norm() / scale
+        } else {
+            0.0
+        };
+        Evaluation {
+            x,
+            residual,
+            gain,
+            relative_residual,
+        }
     }
 }
 
-/// Newton–Kleinman steps with exact line search from `x` (module doc, step 2); `solves` counts
-/// the Lyapunov solves already spent. Returns the best iterate, or an error if its residual
-/// exceeds the bound.
-fn newton(p: &Problem, mut x: DMatrix<f64>, mut solves: usize) -> Result<RiccatiSolution> {
-    let (mut res, mut k, mut rel) = p.evaluate(&x);
-    let mut best = (rel, x.clone(), k.clone());
-    while rel > TARGET_RESIDUAL && solves < MAX_ITERATIONS {
-        let closed = p.a - p.b * &k;
-        let delta = solve_lyapunov(&closed.transpose(), &res)?.x;
+/// Newton–Kleinman steps with exact line search from the iterate `start` (module doc, step 2);
+/// `solves` counts the Lyapunov solves already spent. Returns the best iterate, or an error if
+/// its residual exceeds the bound.
+fn newton(p: &Problem, start: Evaluation, mut solves: usize) -> Result<RiccatiSolution> {
+    let mut current = start;
+    // The best of the iterates before `current`.
+    let mut best: Option<Evaluation> = None;
+    while current.relative_residual > TARGET_RESIDUAL && solves < MAX_ITERATIONS {
+        let closed = p.a - p.b * &current.gain;
+        let delta = solve_lyapunov(&closed.transpose(), &current.residual)?.x;
         solves += 1;
         let db = &delta * p.b;
         let curvature = &db * p.chol.solve(&db.transpose());
-        let t = exact_line_search(&res, &curvature);
-        x += delta * t;
-        x = (&x + x.transpose()) * 0.5;
-        let previous = rel;
-        (res, k, rel) = p.evaluate(&x);
-        if !rel.is_finite() {
-            break;
+        let t = exact_line_search(&current.residual, &curvature);
+        let x = &current.x + delta * t;
+        let next = p.evaluate((&x + x.transpose()) * 0.5);
+        let previous = current.relative_residual;
+        if best.as_ref().is_none_or(|b| previous < b.relative_residual) {
+            best = Some(current);
         }
-        if rel < best.0 {
-            best = (rel, x.clone(), k.clone());
-        }
-        if rel < MAX_RELATIVE_RESIDUAL && rel > 0.25 * previous {
+        current = next;
+        let rel = current.relative_residual;
+        if !rel.is_finite() || (rel < MAX_RELATIVE_RESIDUAL && rel > 0.25 * previous) {
             break;
         }
     }
-    let (relative_residual, x, gain) = best;
+    let best = match best {
+        Some(b) if current.relative_residual < b.relative_residual => current,
+        Some(b) => b,
+        None => current,
+    };
+    let relative_residual = best.relative_residual;
     if relative_residual.is_nan() || relative_residual > MAX_RELATIVE_RESIDUAL {
         return Err(Error::numerical(
             METHOD,
@@ -212,8 +256,8 @@ fn newton(p: &Problem, mut x: DMatrix<f64>, mut solves: usize) -> Result<Riccati
         ));
     }
     Ok(RiccatiSolution {
-        x,
-        gain,
+        x: best.x,
+        gain: best.gain,
         relative_residual,
         iterations: solves,
         doubling_steps: 0,
@@ -233,48 +277,98 @@ const MAX_DOUBLING_STEPS: usize = 40;
 /// E' = E (I + G H)⁻¹ E,  G' = G + E (I + G H)⁻¹ G Eᵀ,  H' = H + Eᵀ H (I + G H)⁻¹ E.
 /// ```
 ///
-/// H_k → X quadratically. Returns X and the steps taken, or `None` if a matrix is singular,
-/// a value is not finite or H has not settled after [`MAX_DOUBLING_STEPS`].
-fn doubling(p: &Problem) -> Option<(DMatrix<f64>, usize)> {
+/// H_k → X quadratically; the stopping rule is in the module doc (step 1), and the step that
+/// stops computes only H'. Returns the evaluated X and the steps taken, or `None` if a matrix
+/// is singular, a value is not finite or H has not settled after [`MAX_DOUBLING_STEPS`].
+fn doubling(p: &Problem) -> Option<(Evaluation, usize)> {
     let size = p.a.nrows();
     let eye = DMatrix::<f64>::identity(size, size);
     let l = p.chol.l();
     let lb = l.solve_lower_triangular(&p.b.transpose())?;
-    let ln = l.solve_lower_triangular(&p.n.transpose())?;
     let g = lb.transpose() * &lb;
-    let abar = p.a - lb.transpose() * &ln;
-    let qbar = p.q - ln.transpose() * &ln;
-    let gamma = (p.a.norm() / p.a.clone().try_inverse()?.norm()).sqrt();
-    let a_gamma = &abar - &eye * gamma;
-    let lu = a_gamma.clone().lu();
-    let ai_g = lu.solve(&g)?;
-    let q_ai = a_gamma.transpose().lu().solve(&qbar)?.transpose();
-    let w_inv = (a_gamma.transpose() + &qbar * &ai_g).try_inverse()?;
+    let (abar, qbar) = if p.n.as_slice().iter().all(|&v| v == 0.0) {
+        (p.a.clone(), p.q.clone())
+    } else {
+        let ln = l.solve_lower_triangular(&p.n.transpose())?;
+        (p.a - lb.transpose() * &ln, p.q - ln.transpose() * &ln)
+    };
+    let gamma = (p.a.norm() / inverse(p.a).ok()?.norm()).sqrt();
+    let a_gamma = abar - &eye * gamma;
+    let a_gamma_inv = inverse(&a_gamma).ok()?;
+    let ai_g = &a_gamma_inv * &g;
+    let q_ai = &qbar * &a_gamma_inv;
+    let w_inv = inverse(&(a_gamma.transpose() + &qbar * &ai_g)).ok()?;
     let two_gamma = 2.0 * gamma;
     let mut e = &eye + w_inv.transpose() * two_gamma;
     let mut gk = symmetric(&ai_g * &w_inv * two_gamma);
     let mut hk = symmetric(&w_inv * q_ai * two_gamma);
+    let mut e_t = e.transpose();
+    let mut previous_residual = f64::INFINITY;
     for step in 1..=MAX_DOUBLING_STEPS {
-        let m_inv = (&eye + &gk * &hk).try_inverse()?;
-        let e_m = &e * &m_inv;
-        let next = symmetric(&hk + (e.transpose() * &hk) * (&m_inv * &e));
-        gk = symmetric(&gk + &e_m * &gk * e.transpose());
-        e = e_m * &e;
-        let change = (&next - &hk).norm();
-        hk = next;
-        let size = hk.norm();
+        let mut m = eye.clone();
+        m.gemm(1.0, &gk, &hk, 1.0);
+        let m_inv = inverse(&m).ok()?;
+        let m_e = &m_inv * &e;
+        let mut next = hk.clone();
+        next.gemm(1.0, &e_t, &(&hk * &m_e), 1.0);
+        symmetrize(&mut next);
+        let change = distance(&next, &hk);
+        let size = next.norm();
         if !(change.is_finite() && size.is_finite()) {
             return None;
         }
-        if change <= 1e-9 * size {
-            return Some((hk, step));
+        hk = next;
+        if change <= SETTLING_CHANGE * size {
+            let evaluation = p.evaluate(hk);
+            let residual = evaluation.relative_residual;
+            if residual <= TARGET_RESIDUAL
+                || change <= SETTLED_CHANGE * size
+                || residual > 0.25 * previous_residual
+            {
+                return Some((evaluation, step));
+            }
+            previous_residual = residual;
+            hk = evaluation.x;
         }
+        let mut g_e = &e * (&m_inv * &gk);
+        g_e = &g_e * &e_t;
+        gk += g_e;
+        symmetrize(&mut gk);
+        e = &e * m_e;
+        e_t = e.transpose();
     }
     None
 }
 
-fn symmetric(m: DMatrix<f64>) -> DMatrix<f64> {
-    (&m + m.transpose()) * 0.5
+/// Relative change of H below which the doubling evaluates each iterate's residual.
+const SETTLING_CHANGE: f64 = 1e-4;
+/// Relative change of H at which the doubling has settled whatever the residual.
+const SETTLED_CHANGE: f64 = 1e-9;
+
+fn symmetric(mut m: DMatrix<f64>) -> DMatrix<f64> {
+    symmetrize(&mut m);
+    m
+}
+
+/// Replaces the square `m` by (m + mᵀ) / 2.
+fn symmetrize(m: &mut DMatrix<f64>) {
+    for j in 0..m.ncols() {
+        for i in 0..j {
+            let v = 0.5 * (m[(i, j)] + m[(j, i)]);
+            m[(i, j)] = v;
+            m[(j, i)] = v;
+        }
+    }
+}
+
+/// ‖a − b‖_F.
+fn distance(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
+    a.as_slice()
+        .iter()
+        .zip(b.as_slice())
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
 }
 
 /// The filter Riccati equation A P + P Aᵀ − P Cᵀ V⁻¹ C P + Q = 0 by duality (Aᵀ, Cᵀ for A, B;
