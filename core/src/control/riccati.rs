@@ -269,7 +269,7 @@ const MAX_DOUBLING_STEPS: usize = 40;
 
 /// The structure-preserving doubling algorithm (Chu, Fan & Lin 2005) for the equation without
 /// cross term Āᵀ X + X Ā − X G X + Q̄ = 0, Ā = A − B R⁻¹ Nᵀ, Q̄ = Q − N R⁻¹ Nᵀ,
-/// G = B R⁻¹ Bᵀ, with the Cayley shift γ = (‖A‖_F / ‖A⁻¹‖_F)^{1/2}:
+/// G = B R⁻¹ Bᵀ, with the Cayley shift γ of [`cayley_shift`]:
 ///
 /// ```text
 /// A_γ = Ā − γI,  W = A_γᵀ + Q̄ A_γ⁻¹ G,
@@ -292,7 +292,7 @@ fn doubling(p: &Problem) -> Option<(Evaluation, usize)> {
         let ln = l.solve_lower_triangular(&p.n.transpose())?;
         (p.a - lb.transpose() * &ln, p.q - ln.transpose() * &ln)
     };
-    let gamma = (p.a.norm() / inverse(p.a).ok()?.norm()).sqrt();
+    let gamma = cayley_shift(p.a)?;
     let a_gamma = abar - &eye * gamma;
     let a_gamma_inv = inverse(&a_gamma).ok()?;
     let ai_g = &a_gamma_inv * &g;
@@ -338,6 +338,35 @@ fn doubling(p: &Problem) -> Option<(Evaluation, usize)> {
         e_t = e.transpose();
     }
     None
+}
+
+/// Squarings in [`cayley_shift`]: the powers A^k, A^{−k} with k = 2³.
+const SHIFT_SQUARINGS: i32 = 3;
+
+/// The Cayley shift of the doubling, γ = (‖A^k‖_F / ‖A^{−k}‖_F)^{1/(2k)} with k = 8, or
+/// `None` if A is singular. By Gelfand's formula ‖A^k‖^{1/k} tends to the spectral radius,
+/// so γ approaches (|λ|_max |λ|_min)^{1/2}, the shift that minimises the largest
+/// |(λ − γ)/(λ + γ)| over a real spectrum from −|λ|_max to −|λ|_min and with it the number
+/// of doubling steps. k = 1 (the usual (‖A‖_F / ‖A⁻¹‖_F)^{1/2}) overshoots for a strongly
+/// non-normal A: the vehicle's ‖A‖_F is about 300 times its spectral radius, and γ = 154
+/// against 35 for k = 8 (and 29 for the limit) costs about two more steps per equation over
+/// the thesis' ranges. Each power is scaled by its norm before squaring (no overflow).
+fn cayley_shift(a: &DMatrix<f64>) -> Option<f64> {
+    let a_inv = inverse(a).ok()?;
+    let root_of_power = |m: &DMatrix<f64>| {
+        let scale = m.norm();
+        let mut power = m / scale;
+        for _ in 0..SHIFT_SQUARINGS {
+            power = &power * &power;
+        }
+        scale * power.norm().powf(0.5f64.powi(SHIFT_SQUARINGS))
+    };
+    let gamma = (root_of_power(a) / root_of_power(&a_inv)).sqrt();
+    if gamma.is_finite() && gamma > 0.0 {
+        Some(gamma)
+    } else {
+        Some((a.norm() / a_inv.norm()).sqrt())
+    }
 }
 
 /// Relative change of H below which the doubling evaluates each iterate's residual.
