@@ -156,11 +156,38 @@ struct Blocks {
     body_k: [[f64; BODY_DOF]; BODY_DOF],
     body_c: [[f64; BODY_DOF]; BODY_DOF],
     body_m: [[f64; BODY_DOF]; BODY_DOF],
-    coupling_k: [[f64; AXLES]; BODY_DOF],
-    coupling_c: [[f64; AXLES]; BODY_DOF],
+    links: [AxleLinks; AXLES],
     axle_k: [f64; AXLES],
     axle_c: [f64; AXLES],
     axle_m: [f64; AXLES],
+}
+
+/// The non-zero body–axle couplings of one axle (its body's bounce and pitch): body rows with
+/// their stiffness and damping entries.
+#[derive(Debug, Clone, Copy, Default)]
+struct AxleLinks {
+    rows: [usize; BODY_DOF],
+    k: [f64; BODY_DOF],
+    c: [f64; BODY_DOF],
+    count: usize,
+}
+
+impl AxleLinks {
+    fn new(m: &Mechanics, axle: usize) -> Self {
+        let mut links = AxleLinks::default();
+        for row in 0..BODY_DOF {
+            let (k, c) = (
+                m.stiffness[(row, BODY_DOF + axle)],
+                m.damping[(row, BODY_DOF + axle)],
+            );
+            if k != 0.0 || c != 0.0 {
+                let n = links.count;
+                (links.rows[n], links.k[n], links.c[n]) = (row, k, c);
+                links.count += 1;
+            }
+        }
+        links
+    }
 }
 
 impl Blocks {
@@ -168,17 +195,13 @@ impl Blocks {
         let body = |x: &crate::mechanics::Mat9| {
             std::array::from_fn(|r| std::array::from_fn(|c| x[(r, c)]))
         };
-        let coupling = |x: &crate::mechanics::Mat9| {
-            std::array::from_fn(|r| std::array::from_fn(|i| x[(r, BODY_DOF + i)]))
-        };
         let axle =
             |x: &crate::mechanics::Mat9| std::array::from_fn(|i| x[(BODY_DOF + i, BODY_DOF + i)]);
         Blocks {
             body_k: body(&m.stiffness),
             body_c: body(&m.damping),
             body_m: body(&m.mass),
-            coupling_k: coupling(&m.stiffness),
-            coupling_c: coupling(&m.damping),
+            links: std::array::from_fn(|i| AxleLinks::new(m, i)),
             axle_k: axle(&m.stiffness),
             axle_c: axle(&m.damping),
             axle_m: axle(&m.mass),
@@ -190,11 +213,12 @@ impl Blocks {
 /// stays unboxed; the dense one is the rare fallback.
 #[allow(clippy::large_enum_variant)]
 enum Factored {
-    /// Inverse axle pivots 1/d_i, body–axle coupling D_ba, LU of the body Schur complement
-    /// S = D_bb − D_ba D_aa⁻¹ D_ab with its row permutation.
+    /// Inverse axle pivots 1/d_i, the non-zero body–axle couplings D_ba of each axle (in the
+    /// order of its [`AxleLinks`]), LU of the body Schur complement S = D_bb − D_ba D_aa⁻¹ D_ab
+    /// with its row permutation.
     Structured {
         inv_axle: [C64; AXLES],
-        coupling: [[C64; AXLES]; BODY_DOF],
+        coupling: [[C64; BODY_DOF]; AXLES],
         lu: [[C64; BODY_DOF]; BODY_DOF],
         perm: [usize; BODY_DOF],
     },
@@ -263,20 +287,24 @@ impl FrequencyModel {
             let dense = DMatrix::from_fn(DOF, DOF, |r, c| self.entry(omega, r, c));
             return Ok(Factored::Dense(dense.lu()));
         }
-        let coupling: [[C64; AXLES]; BODY_DOF] = std::array::from_fn(|r| {
-            std::array::from_fn(|i| C64::new(b.coupling_k[r][i], omega * b.coupling_c[r][i]))
-        });
-        let scaled: [[C64; AXLES]; BODY_DOF] =
-            std::array::from_fn(|r| std::array::from_fn(|i| coupling[r][i] * inv_axle[i]));
         let mut s: [[C64; BODY_DOF]; BODY_DOF] = std::array::from_fn(|r| {
             std::array::from_fn(|c| {
-                let mut v = C64::new(b.body_k[r][c] - w2 * b.body_m[r][c], omega * b.body_c[r][c]);
-                for i in 0..AXLES {
-                    v -= scaled[r][i] * coupling[c][i];
-                }
-                v
+                C64::new(b.body_k[r][c] - w2 * b.body_m[r][c], omega * b.body_c[r][c])
             })
         });
+        let mut coupling = [[ZERO; BODY_DOF]; AXLES];
+        for (i, links) in b.links.iter().enumerate() {
+            let n = links.count;
+            for j in 0..n {
+                coupling[i][j] = C64::new(links.k[j], omega * links.c[j]);
+            }
+            for j in 0..n {
+                let scaled = coupling[i][j] * inv_axle[i];
+                for m in 0..n {
+                    s[links.rows[j]][links.rows[m]] -= scaled * coupling[i][m];
+                }
+            }
+        }
         let mut perm = [0, 1, 2, 3];
         for col in 0..BODY_DOF {
             let mut p = col;
@@ -332,12 +360,14 @@ impl FrequencyModel {
                 perm,
             } => {
                 // Body right-hand side: −D_ba D_aa⁻¹ f_a.
-                let scaled: [C64; AXLES] = std::array::from_fn(|i| axle_force[i] * inv_axle[i]);
-                let b: [C64; BODY_DOF] = std::array::from_fn(|row| {
-                    -(0..AXLES)
-                        .map(|i| coupling[row][i] * scaled[i])
-                        .sum::<C64>()
-                });
+                let links = &self.blocks.links;
+                let mut b = [ZERO; BODY_DOF];
+                for i in 0..AXLES {
+                    let scaled = axle_force[i] * inv_axle[i];
+                    for j in 0..links[i].count {
+                        b[links[i].rows[j]] -= coupling[i][j] * scaled;
+                    }
+                }
                 let mut y = [ZERO; BODY_DOF];
                 for i in 0..BODY_DOF {
                     let mut v = b[perm[i]];
@@ -355,8 +385,8 @@ impl FrequencyModel {
                 }
                 for i in 0..AXLES {
                     let mut v = axle_force[i];
-                    for row in 0..BODY_DOF {
-                        v -= coupling[row][i] * r[row];
+                    for j in 0..links[i].count {
+                        v -= coupling[i][j] * r[links[i].rows[j]];
                     }
                     r[BODY_DOF + i] = v * inv_axle[i];
                 }
