@@ -116,7 +116,7 @@ pub fn solve_control_riccati(
     n: &DMatrix<f64>,
     r: &DMatrix<f64>,
 ) -> Result<RiccatiSolution> {
-    let chol = r.clone().cholesky().ok_or_else(|| {
+    let weight = InputWeight::new(r).ok_or_else(|| {
         Error::numerical(
             METHOD,
             "the input weight R is not symmetric positive definite",
@@ -128,7 +128,7 @@ pub fn solve_control_riccati(
         b,
         q,
         n,
-        chol,
+        weight,
     };
     let stabilizing = |s: &RiccatiSolution| {
         eigenvalues(&(a - b * &s.gain)).is_ok_and(|eig| check_stable(&eig).is_ok())
@@ -164,7 +164,7 @@ pub fn solve_control_riccati(
 
 const METHOD: &str = "Riccati solver (doubling, Newton–Kleinman)";
 
-/// The data of one equation, R held as its Cholesky factor.
+/// The data of one equation.
 struct Problem<'a> {
     a: &'a DMatrix<f64>,
     /// Aᵀ, formed once for the residuals.
@@ -172,7 +172,50 @@ struct Problem<'a> {
     b: &'a DMatrix<f64>,
     q: &'a DMatrix<f64>,
     n: &'a DMatrix<f64>,
-    chol: Cholesky<f64, Dyn>,
+    weight: InputWeight,
+}
+
+/// R for solves: R = L Lᵀ by its Cholesky factor, or its diagonal when R is diagonal (the
+/// filter's V = v I), where L = diag(√r_i) and both solves are divisions by rows.
+enum InputWeight {
+    Diagonal(Vec<f64>),
+    Factored(Cholesky<f64, Dyn>),
+}
+
+impl InputWeight {
+    /// `None` unless `r` is symmetric positive definite.
+    fn new(r: &DMatrix<f64>) -> Option<InputWeight> {
+        let m = r.nrows();
+        let diagonal = (0..m).all(|j| (0..m).all(|i| i == j || r[(i, j)] == 0.0));
+        if diagonal {
+            let d: Vec<f64> = (0..m).map(|i| r[(i, i)]).collect();
+            d.iter()
+                .all(|&v| v > 0.0 && v.is_finite())
+                .then_some(InputWeight::Diagonal(d))
+        } else {
+            r.clone().cholesky().map(InputWeight::Factored)
+        }
+    }
+
+    /// R⁻¹ F.
+    fn solve(&self, f: &DMatrix<f64>) -> DMatrix<f64> {
+        match self {
+            InputWeight::Diagonal(d) => {
+                DMatrix::from_fn(f.nrows(), f.ncols(), |i, j| f[(i, j)] / d[i])
+            }
+            InputWeight::Factored(chol) => chol.solve(f),
+        }
+    }
+
+    /// L⁻¹ M, or `None` if the triangular solve fails.
+    fn solve_factor(&self, m: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+        match self {
+            InputWeight::Diagonal(d) => Some(DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| {
+                m[(i, j)] / d[i].sqrt()
+            })),
+            InputWeight::Factored(chol) => chol.l().solve_lower_triangular(m),
+        }
+    }
 }
 
 /// An iterate X with its residual R(X) (symmetrised), gain K and relative residual.
@@ -188,7 +231,7 @@ impl Problem<'_> {
     /// F = Bᵀ X + Nᵀ (module doc).
     fn evaluate(&self, x: DMatrix<f64>) -> Evaluation {
         let f = self.b.transpose() * &x + self.n.transpose();
-        let gain = self.chol.solve(&f);
+        let gain = self.weight.solve(&f);
         let atx = &self.a_t * &x;
         let fk = f.transpose() * &gain;
         let mut residual = self.q - &fk;
@@ -227,7 +270,7 @@ fn newton(p: &Problem, start: Evaluation, mut solves: usize) -> Result<RiccatiSo
         let delta = solve_lyapunov(&closed.transpose(), &current.residual)?.x;
         solves += 1;
         let db = &delta * p.b;
-        let curvature = &db * p.chol.solve(&db.transpose());
+        let curvature = &db * p.weight.solve(&db.transpose());
         let t = exact_line_search(&current.residual, &curvature);
         let x = &current.x + delta * t;
         let next = p.evaluate((&x + x.transpose()) * 0.5);
@@ -283,13 +326,12 @@ const MAX_DOUBLING_STEPS: usize = 40;
 fn doubling(p: &Problem) -> Option<(Evaluation, usize)> {
     let size = p.a.nrows();
     let eye = DMatrix::<f64>::identity(size, size);
-    let l = p.chol.l();
-    let lb = l.solve_lower_triangular(&p.b.transpose())?;
+    let lb = p.weight.solve_factor(&p.b.transpose())?;
     let g = lb.transpose() * &lb;
     let (abar, qbar) = if p.n.as_slice().iter().all(|&v| v == 0.0) {
         (p.a.clone(), p.q.clone())
     } else {
-        let ln = l.solve_lower_triangular(&p.n.transpose())?;
+        let ln = p.weight.solve_factor(&p.n.transpose())?;
         (p.a - lb.transpose() * &ln, p.q - ln.transpose() * &ln)
     };
     let gamma = cayley_shift(p.a)?;
@@ -510,6 +552,28 @@ mod tests {
         // x11 from the scalar equation of the controllable mode: −x11 − x11² + 1 = 0.
         let x11 = (-1.0 + 5f64.sqrt()) / 2.0;
         assert!((s.x[(0, 0)] - x11).abs() < 1e-12);
+    }
+
+    /// A diagonal R is solved by divisions; the result is that of its Cholesky factor.
+    #[test]
+    fn diagonal_input_weight_matches_cholesky() {
+        let r = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![2.0, 5.0, 0.5]));
+        let f = DMatrix::from_row_slice(3, 2, &[1.0, -2.0, 3.0, 0.5, -1.0, 4.0]);
+        let diagonal = InputWeight::new(&r).unwrap();
+        assert!(matches!(diagonal, InputWeight::Diagonal(_)));
+        let factored = InputWeight::Factored(r.clone().cholesky().unwrap());
+        assert!((diagonal.solve(&f) - factored.solve(&f)).norm() < 1e-15);
+        let (ld, lf) = (
+            diagonal.solve_factor(&f).unwrap(),
+            factored.solve_factor(&f).unwrap(),
+        );
+        assert!((ld - lf).norm() < 1e-15);
+        let mut negative = r.clone();
+        negative[(1, 1)] = -1.0;
+        assert!(InputWeight::new(&negative).is_none());
+        negative[(1, 0)] = 0.1;
+        negative[(0, 1)] = 0.1;
+        assert!(InputWeight::new(&negative).is_none());
     }
 
     #[test]
