@@ -5,9 +5,9 @@
 //! Written here for the Riccati solver ([`crate::control::riccati`]), whose doubling steps each
 //! invert a 23 × 23 matrix. nalgebra's dynamic `try_inverse` factors the matrix and then solves
 //! for the identity one column at a time through generic triangular solves, whose inner loops
-//! run over at most 23 entries and carry their index bookkeeping: about 100 000 instructions
-//! per 23 × 23 inverse (callgrind, x86-64 release build), against about 50 000 here, and
-//! roughly 10 µs against 4 µs. Here every elimination step is one contiguous
+//! run over at most 23 entries and carry their index bookkeeping: about 108 000 instructions
+//! per 23 × 23 inverse (callgrind, x86-64 release build) against 76 000 here, and 9.4 µs
+//! against 4.1 µs on the benchmark machine. Here every elimination step is one contiguous
 //! `row ← row − f · pivot row` per row, over rows padded to a multiple of four entries so that
 //! the loop has no scalar remainder and the compiler vectorises it. A matrix is singular for
 //! this module when a pivot is exactly zero (LAPACK's test); a nearly singular one is inverted
