@@ -3,7 +3,8 @@
 //! Kalman filter, and evaluated against the passive vehicle.
 //!
 //! - [`riccati`]: the control Riccati equation with cross term and the filter equation
-//!   (Newton–Kleinman with exact line search from K = 0; method, accuracy and limits there).
+//!   (structure-preserving doubling polished by Newton–Kleinman with exact line search, with
+//!   Newton–Kleinman from K = 0 as the fallback; method, accuracy and limits there).
 //! - [`weights`]: μ, ρ and the presets `table-4.1`, `AS1` … `AS5`.
 //! - [`lqg`]: the full-state design (4.10–4.20) and its closed loop A − B_u K.
 //! - [`h2`]: measurement sets `full`, `lsm1`, `lsm2`, the Kalman filter and the 46-state loop.
