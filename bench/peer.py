@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """SciPy / python-control peer for the standard workloads `analyze` and `sweep41`.
 
-Implements the 9-DOF tractor-semitrailer model of MODEL.md §1-§7 the way a Python user with
+Implements the 9-DOF tractor-semitrailer model of docs/model.md §1-§7 the way a Python user with
 numpy, SciPy and python-control would, times each workload as the median of repeats after one
 warm-up inside this process, checks the thesis-preset mean squares against Table 3.4 (0.1 %) and
 the eigenvalues against §7, and prints one JSON object on stdout:
@@ -45,13 +45,13 @@ FREQ_HZ = np.logspace(np.log10(0.1), np.log10(30.0), 2000)
 SWEEP_K = np.linspace(10e3, 510e3, 41)
 SWEEP_C = np.linspace(9e3, 59e3, 41)
 
-# MODEL.md §5, Table 3.4: the 14 mean squares of the thesis preset.
+# docs/model.md §5, Table 3.4: the 14 mean squares of the thesis preset.
 TABLE_3_4 = np.array([
     1.976e-1, 3.563e-2, 1.762e-1, 9.585e-4,
     3.206e-6, 3.581e-6, 5.212e-6, 4.410e-6, 4.936e-6,
     1.573e-6, 1.401e-6, 1.652e-6, 1.511e-6, 1.570e-6,
 ])
-# MODEL.md §7: eigenvalues of the mechanical block, thesis preset (upper half-plane and reals).
+# docs/model.md §7: eigenvalues of the mechanical block, thesis preset (upper half-plane and reals).
 SECTION_7_EIGENVALUES = np.array([
     -2.41 + 8.59j, -4.56 + 10.54j, -5.61 + 11.92j, -22.10 + 53.17j, -21.05 + 56.22j,
     -21.51 + 56.29j, -49.43 + 44.07j, -48.53 + 56.21j, -100.23, -292.15,
@@ -82,7 +82,7 @@ def load_vehicle(path=VEHICLE_JSON):
 
 
 def deflection_rows(veh):
-    """Suspension rows G (5x9, d = G r) and fifth-wheel row g_f (MODEL.md §1)."""
+    """Suspension rows G (5x9, d = G r) and fifth-wheel row g_f (docs/model.md §1)."""
     g = np.zeros((5, N_DOF))
     g[0, [0, 1, 4]] = [1.0, veh["A1"], -1.0]
     g[1, [0, 1, 5]] = [1.0, -veh["B1"], -1.0]
@@ -124,7 +124,7 @@ def road_pade1(veh, v=SPEED_M_PER_S, alpha=ROAD_ALPHA_PER_M):
 
 
 def state_space(veh):
-    """A (23x23), B (23x1), C_z (14x23) of x = [r'; r; q] (MODEL.md §4)."""
+    """A (23x23), B (23x1), C_z (14x23) of x = [r'; r; q] (docs/model.md §4)."""
     m, c, k, kq = mechanics(veh)
     aq, bq = road_pade1(veh)
     minv_c, minv_k, minv_kq = np.split(np.linalg.solve(m, np.hstack([c, k, kq])), [9, 18], axis=1)
@@ -232,14 +232,14 @@ def blas_info():
 
 
 def checks(veh):
-    """Compare the thesis preset with MODEL.md; raise AssertionError if it differs."""
+    """Compare the thesis preset with the thesis tables; raise AssertionError if it differs."""
     result = analyze(veh, psd=psd_numpy)
     ms = result["mean_squares"]
     rel = np.abs(ms / TABLE_3_4 - 1.0)
     assert rel.max() < 1e-3, f"mean squares differ from Table 3.4 by {rel.max():.2e}: {ms}"
     lam = result["modes"]["eigenvalues"]
     eig_err = max(np.abs(lam - ref).min() for ref in SECTION_7_EIGENVALUES)
-    assert eig_err < 0.011, f"eigenvalues differ from MODEL.md §7 by {eig_err:.3f}"
+    assert eig_err < 0.011, f"eigenvalues differ from docs/model.md §7 by {eig_err:.3f}"
     out = {
         "mean_squares": ms.tolist(),
         "max_rel_error_vs_table_3_4": float(rel.max()),

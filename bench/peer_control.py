@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """SciPy / python-control peer for the standard workloads `h2_full` and `h2_lsm2`.
 
-LQG/H2 design of MODEL.md §10-§11 the way a Python user with numpy, SciPy and python-control
+LQG/H2 design of docs/model.md §10-§11 the way a Python user with numpy, SciPy and python-control
 would do it: Table 4.1 weights, rho = 1e-8, sensor noise V = 1e-6; `control.lqr` with the cross
 term N for the gain, `control.lqe` for the Kalman filter (both SciPy's Schur-method CARE without
 slycot), the 46-state closed loop on [x; x_hat] (5.39-5.40), its covariance with

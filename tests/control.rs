@@ -1,25 +1,25 @@
-//! Active suspension (MODEL.md §10–§11): the thesis' properties of full-state LQG and
+//! Active suspension (docs/model.md §10–§11): the thesis' properties of full-state LQG and
 //! limited-state H2, Riccati accuracy over the whole ρ and V ranges, identities between the
 //! Riccati and Lyapunov solutions, the iterative weighting procedure, and the scenario /
 //! results.json interface with its errors.
 
 use nalgebra::DMatrix;
 use truckride::analysis::analyze;
+use truckride::analysis::results::Results;
+use truckride::analysis::scenario::Scenario;
 use truckride::control::h2::{h2_closed_loop, kalman_filter, measurement_matrix};
 use truckride::control::lqg::{lqg_closed_loop, lqg_gain};
-use truckride::control::riccati::MAX_RELATIVE_RESIDUAL;
 use truckride::control::sweeps::{log_spaced, sensor_noise_sweep};
 use truckride::control::weights::preset_mu;
 use truckride::control::{design_h2, design_lqg, ControlWeights, H2Spec, Measurements};
-use truckride::covariance::covariance;
-use truckride::frequency::FrequencyModel;
-use truckride::inputs::{InputModel, RoadInput};
-use truckride::mechanics::Mechanics;
-use truckride::results::Results;
-use truckride::road::Road;
-use truckride::scenario::Scenario;
-use truckride::state_space::StateSpace;
-use truckride::vehicle::Vehicle;
+use truckride::linalg::riccati::MAX_RELATIVE_RESIDUAL;
+use truckride::model::covariance::covariance;
+use truckride::model::frequency::FrequencyModel;
+use truckride::model::inputs::{InputModel, RoadInput};
+use truckride::model::mechanics::Mechanics;
+use truckride::model::road::Road;
+use truckride::model::state_space::StateSpace;
+use truckride::model::vehicle::Vehicle;
 
 const P: usize = 14;
 

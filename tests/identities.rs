@@ -4,15 +4,15 @@
 
 use proptest::prelude::*;
 use truckride::analysis::mean_squares;
-use truckride::covariance::covariance;
-use truckride::frequency::FrequencyModel;
-use truckride::inputs::{InputModel, RoadInput};
-use truckride::integrate::integrate_psd;
-use truckride::mechanics::Mechanics;
-use truckride::road::Road;
-use truckride::state_space::StateSpace;
-use truckride::variables::variable_infos;
-use truckride::vehicle::Vehicle;
+use truckride::linalg::quadrature::integrate_psd;
+use truckride::model::covariance::covariance;
+use truckride::model::frequency::FrequencyModel;
+use truckride::model::inputs::{InputModel, RoadInput};
+use truckride::model::mechanics::Mechanics;
+use truckride::model::road::Road;
+use truckride::model::state_space::StateSpace;
+use truckride::model::variables::variable_infos;
+use truckride::model::vehicle::Vehicle;
 
 fn smooth() -> Road {
     Road::preset("smooth").unwrap()

@@ -8,8 +8,8 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use truckride::analysis::analyze;
-use truckride::results::Results;
-use truckride::scenario::Scenario;
+use truckride::analysis::results::Results;
+use truckride::analysis::scenario::Scenario;
 use truckride_reports::cli::{run, Outcome};
 use truckride_reports::ReportError;
 
@@ -227,7 +227,8 @@ fn bad_scenarios_fail_cleanly() {
 #[test]
 fn an_unstable_vehicle_is_reported_as_such() {
     let dir = scratch("unstable");
-    let mut vehicle = serde_json::to_value(truckride::vehicle::Vehicle::thesis_optimum()).unwrap();
+    let mut vehicle =
+        serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
     for axle in vehicle["axles"].as_array_mut().unwrap() {
         axle["suspension_stiffness_n_per_m"] = serde_json::json!(0.0);
         axle["suspension_damping_ns_per_m"] = serde_json::json!(0.0);

@@ -5,8 +5,8 @@
 use proptest::prelude::*;
 use serde_json::{json, Value};
 use truckride::analysis::analyze;
-use truckride::scenario::Scenario;
-use truckride::vehicle::Vehicle;
+use truckride::analysis::scenario::Scenario;
+use truckride::model::vehicle::Vehicle;
 use truckride::Error;
 
 fn arbitrary_json() -> impl Strategy<Value = Value> {
@@ -111,8 +111,8 @@ proptest! {
         let scenario = Scenario {
             vehicle: v,
             speed_kmh: kmh,
-            inputs: if exact { truckride::inputs::InputModel::Exact } else { Default::default() },
-            frequency: truckride::frequency::FrequencyGrid { points: 200, ..Default::default() },
+            inputs: if exact { truckride::model::inputs::InputModel::Exact } else { Default::default() },
+            frequency: truckride::model::frequency::FrequencyGrid { points: 200, ..Default::default() },
             ..Scenario::default()
         };
         assert_finite_or_clean(&scenario);

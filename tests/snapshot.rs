@@ -10,9 +10,9 @@ use std::path::PathBuf;
 
 use serde_json::{json, Value};
 use truckride::analysis::analyze;
-use truckride::inputs::InputModel;
-use truckride::results::Results;
-use truckride::scenario::Scenario;
+use truckride::analysis::results::Results;
+use truckride::analysis::scenario::Scenario;
+use truckride::model::inputs::InputModel;
 
 /// Relative tolerance of numbers against the snapshot.
 const REL_TOL: f64 = 1e-6;
@@ -136,7 +136,7 @@ fn body_bounce_and_axle_hop() {
         "{hop:?}"
     );
     let in_band = |key: &str, lo: f64, hi: f64| {
-        let i = truckride::variables::variable_index(key).unwrap();
+        let i = truckride::model::variables::variable_index(key).unwrap();
         a.psd_peaks_hz[i].iter().any(|f| (lo..hi).contains(f))
     };
     assert!(in_band("tractor_bounce_acc", 1.0, 2.0));

@@ -5,18 +5,18 @@
 
 use std::time::Instant;
 
+use truckride::analysis::scenario::Scenario;
+use truckride::analysis::sweep::{linspace, sweep_suspensions, SweepBase};
 use truckride::analysis::{analyze, mean_squares, EXACT_REL_TOL};
 use truckride::control::h2::{design_h2, H2Spec, Measurements};
 use truckride::control::weights::{preset_mu, ControlWeights};
-use truckride::frequency::FrequencyModel;
-use truckride::inputs::{InputModel, RoadInput};
-use truckride::integrate::integrate_psd;
-use truckride::mechanics::Mechanics;
-use truckride::road::Road;
-use truckride::scenario::Scenario;
-use truckride::state_space::StateSpace;
-use truckride::sweep::{linspace, sweep_suspensions, SweepBase};
-use truckride::vehicle::Vehicle;
+use truckride::linalg::quadrature::integrate_psd;
+use truckride::model::frequency::FrequencyModel;
+use truckride::model::inputs::{InputModel, RoadInput};
+use truckride::model::mechanics::Mechanics;
+use truckride::model::road::Road;
+use truckride::model::state_space::StateSpace;
+use truckride::model::vehicle::Vehicle;
 
 /// Median wall time in seconds of `repeats` runs of `work` after one warm-up.
 fn median_seconds(repeats: usize, mut work: impl FnMut()) -> f64 {

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use truckride::analysis::analyze;
-use truckride::scenario::Scenario;
+use truckride::analysis::scenario::Scenario;
 
 use crate::error::ReportError;
 use crate::measured;

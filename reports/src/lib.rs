@@ -2,7 +2,7 @@
 //! and `results.json` — built on the `truckride` core. The `report` binary is [`cli::run`].
 //!
 //! ```no_run
-//! use truckride::{analysis::analyze, scenario::Scenario};
+//! use truckride::{analyze, Scenario};
 //! let analysis = analyze(&Scenario::default()).unwrap();
 //! let report = truckride_reports::report::build(&analysis, None).unwrap();
 //! truckride_reports::output::write_files("out".as_ref(), &report.files).unwrap();

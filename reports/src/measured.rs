@@ -8,8 +8,8 @@
 
 use std::path::Path;
 
-use truckride::frequency::MAX_GRID_POINTS;
-use truckride::variables::variable_infos;
+use truckride::model::frequency::MAX_GRID_POINTS;
+use truckride::model::variables::variable_infos;
 
 use crate::error::ReportError;
 

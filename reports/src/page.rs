@@ -3,9 +3,9 @@
 //! tables. Self-contained: inline style, no scripts, no external resources.
 
 use truckride::analysis::{dynamic_load_coefficients, Analysis, MeanSquareMethod};
-use truckride::frequency::Spacing;
-use truckride::variables::{variable_index, variable_infos};
-use truckride::vehicle::AXLES;
+use truckride::model::frequency::Spacing;
+use truckride::model::variables::{variable_index, variable_infos};
+use truckride::model::vehicle::AXLES;
 
 use crate::format::{fixed, sci};
 use crate::html::{escape, Table};
@@ -180,7 +180,7 @@ fn scenario_tables(a: &Analysis) -> Vec<Table> {
     ]);
     let g = &v.geometry_m;
     bodies.note = format!(
-        "Geometry (m): A1 = {}, B1 = {}, B2 = {}, B5 = {}, A2 = {}, B3 = {}, B4 = {} (MODEL.md §1).",
+        "Geometry (m): A1 = {}, B1 = {}, B2 = {}, B5 = {}, A2 = {}, B3 = {}, B4 = {} (docs/model.md §1).",
         g.A1, g.B1, g.B2, g.B5, g.A2, g.B3, g.B4
     );
     let mut axles = Table::new(

@@ -4,8 +4,8 @@
 
 use std::time::Instant;
 
+use truckride::analysis::results::Results;
 use truckride::analysis::Analysis;
-use truckride::results::Results;
 
 use crate::error::ReportError;
 use crate::figures;

@@ -1,8 +1,8 @@
 //! What every part of the report hands to the page: a numbered section with an introduction,
 //! its figures (each with a caption) and its tables, and the shared inputs the sections read.
 
+use truckride::analysis::sweep::SweepBase;
 use truckride::analysis::Analysis;
-use truckride::sweep::SweepBase;
 
 use crate::html::Table;
 use crate::measured::MeasuredCurve;

@@ -127,7 +127,7 @@ async function matchesNative(label) {
 
 // ---------- tests ----------
 
-test('opens on the default scenario, with the numbers of MODEL.md and of the native report', async () => {
+test('opens on the default scenario, with the thesis numbers and of the native report', async () => {
   const c = await controls();
   assert.equal(c.vehicle, 'thesis-optimum');
   assert.equal(c.control, 'passive');
@@ -137,7 +137,7 @@ test('opens on the default scenario, with the numbers of MODEL.md and of the nat
   assert.deepEqual([1, 2, 3, 4, 5].map((i) => Number(c[`k${i}-value`])), [180000, 300000, 300000, 300000, 300000]);
   assert.deepEqual([1, 2, 3, 4, 5].map((i) => Number(c[`c${i}-value`])), [11000, 22000, 22000, 33000, 33000]);
   const t = await tables();
-  // MODEL.md §5 (thesis Table 3.4) and §7, independently of the native report.
+  // docs/model.md §5 (thesis Table 3.4) and §7, independently of the native report.
   close(t.ms[0].ms.value, 1.976e-1, 1e-3, 'tractor bounce acceleration mean square');
   close(t.ms[4].ms.value, 3.206e-6, 1e-3, 'suspension 1 deflection mean square');
   close(t.modes[0].fn.value, 1.420, 1e-3, 'semitrailer bounce frequency');

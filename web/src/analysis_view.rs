@@ -3,12 +3,12 @@
 //! the scenario the numbers are the closed loop's, exactly as in `results.json`.
 
 use serde::Serialize;
+use truckride::analysis::results::Results;
+use truckride::analysis::scenario::Scenario;
 use truckride::analysis::{analyze, MeanSquareMethod};
 use truckride::control::ControlOutcome;
-use truckride::modes::Mode;
-use truckride::results::Results;
-use truckride::scenario::Scenario;
-use truckride::vehicle::AXLES;
+use truckride::model::modes::Mode;
+use truckride::model::vehicle::AXLES;
 use wasm_bindgen::prelude::*;
 
 use crate::{csv, js_error, parse_scenario, scenario_json};

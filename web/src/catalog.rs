@@ -2,17 +2,17 @@
 //! a range or a unit.
 
 use serde::Serialize;
+use truckride::analysis::scenario::{Scenario, MAX_SPEED_KMH};
 use truckride::control::h2::SENSOR_NOISE_RANGE;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
 use truckride::control::weights::{RHO_RANGE, WEIGHT_PRESETS};
 use truckride::control::Measurements;
-use truckride::inputs::{InputModel, MAX_PADE_ORDER};
-use truckride::mechanics::{COORDINATE_NAMES, DOF};
-use truckride::road::ROAD_PRESETS;
-use truckride::scenario::{Scenario, MAX_SPEED_KMH};
-use truckride::validation::{VALIDATION_ROAD, VALIDATION_SPEED_KMH};
-use truckride::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
-use truckride::vehicle::{SuspensionRanges, Vehicle, PRESETS};
+use truckride::model::concave::{VALIDATION_ROAD, VALIDATION_SPEED_KMH};
+use truckride::model::inputs::{InputModel, MAX_PADE_ORDER};
+use truckride::model::mechanics::{COORDINATE_NAMES, DOF};
+use truckride::model::road::ROAD_PRESETS;
+use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
+use truckride::model::vehicle::{SuspensionRanges, Vehicle, PRESETS};
 use wasm_bindgen::prelude::*;
 
 #[derive(Serialize)]

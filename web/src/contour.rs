@@ -1,10 +1,10 @@
 //! The (k, c) contour map computed in steps: each call of [`ContourJob::step`] evaluates one
-//! damping column of the grid with `truckride::sweep::sweep_suspensions`, so the page can draw
+//! damping column of the grid with `truckride::analysis::sweep::sweep_suspensions`, so the page can draw
 //! progress and stay responsive between calls.
 
-use truckride::scenario::Scenario;
-use truckride::sweep::{grid_minima, linspace, sweep_suspensions, SweepBase};
-use truckride::variables::VARIABLE_COUNT;
+use truckride::analysis::scenario::Scenario;
+use truckride::analysis::sweep::{grid_minima, linspace, sweep_suspensions, SweepBase};
+use truckride::model::variables::VARIABLE_COUNT;
 use wasm_bindgen::prelude::*;
 
 use crate::{js_error, parse_scenario};

@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use truckride::variables::variable_infos;
+use truckride::model::variables::variable_infos;
 
 /// The CSV text of `psd[variable][point]` on `frequency_hz`; each value is written with the
 /// shortest digits that read back as the same f64.

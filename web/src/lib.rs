@@ -19,7 +19,7 @@ pub use catalog::catalog;
 pub use contour::ContourJob;
 pub use pade::PadeComparison;
 
-use truckride::scenario::Scenario;
+use truckride::analysis::scenario::Scenario;
 use wasm_bindgen::prelude::*;
 
 /// A core error as a JavaScript `Error` whose message is the core's text (field and range).

@@ -2,10 +2,10 @@
 //! against exact-delay mean squares) and the PSDs of both input models for one scenario's
 //! passive vehicle.
 
+use truckride::analysis::scenario::Scenario;
+use truckride::analysis::sweep::{pade_error_table, PadeErrorTable, SweepBase};
 use truckride::analysis::{analyze, Analysis};
-use truckride::inputs::InputModel;
-use truckride::scenario::Scenario;
-use truckride::sweep::{pade_error_table, PadeErrorTable, SweepBase};
+use truckride::model::inputs::InputModel;
 use wasm_bindgen::prelude::*;
 
 use crate::{js_error, parse_scenario};

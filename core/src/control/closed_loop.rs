@@ -5,7 +5,7 @@
 //!
 //! - Covariance (4.23, 5.43): A_c X + X A_cᵀ + B_c S B_cᵀ = 0, S = diag(s_j).
 //! - Mean squares E[z_i²] = (C_c X C_cᵀ)_ii for every variable of
-//!   [`crate::variables::variable_infos`]; variants μ_i E[z_i²] (4.35); actuator mean-square
+//!   [`crate::model::variables::variable_infos`]; variants μ_i E[z_i²] (4.35); actuator mean-square
 //!   forces E[u_j²] = (K_c X K_cᵀ)_jj and variants ρ_j E[u_j²] (4.36).
 //! - PSD per Hz, single-sided (4.49, 5.47): S_z,ii(f) = Σ_j 2 s_j |H_ij(j2πf)|² with
 //!   H = C_c (jωI − A_c)⁻¹ B_c, by Laub's Hessenberg method (O(n²) per frequency, no
@@ -39,14 +39,14 @@
 use nalgebra::DMatrix;
 use serde::Serialize;
 
-use crate::covariance::output_mean_squares;
 use crate::error::{Error, Result};
-use crate::lyapunov::{solve_lyapunov, LyapunovSolution};
-use crate::modes::{check_stable, eigenvalues};
+use crate::linalg::lyapunov::{solve_lyapunov, LyapunovSolution};
+use crate::model::covariance::output_mean_squares;
+use crate::model::modes::{check_stable, eigenvalues};
 
 use super::weights::ControlWeights;
-use crate::variables::PERFORMANCE_COUNT;
-use crate::vehicle::AXLES;
+use crate::model::variables::PERFORMANCE_COUNT;
+use crate::model::vehicle::AXLES;
 
 /// The closed-loop system.
 #[derive(Debug, Clone)]
@@ -106,7 +106,7 @@ impl ClosedLoop {
 
     /// Relative residual of a covariance `x`:
     /// ‖A_c X + X A_cᵀ + B_c S B_cᵀ‖_F / (2 ‖A_c‖_F ‖X‖_F + ‖B_c S B_cᵀ‖_F), as in
-    /// [`crate::lyapunov`].
+    /// [`crate::linalg::lyapunov`].
     pub fn covariance_residual(&self, x: &DMatrix<f64>) -> f64 {
         let q = self.noise_covariance();
         let ax = &self.a * x;
@@ -1022,11 +1022,11 @@ mod tests {
     use crate::control::weights::{preset_mu, ControlWeights};
     use crate::control::Performance;
     use crate::error::Error;
-    use crate::inputs::{InputModel, RoadInput};
-    use crate::mechanics::Mechanics;
-    use crate::road::Road;
-    use crate::state_space::StateSpace;
-    use crate::vehicle::Vehicle;
+    use crate::model::inputs::{InputModel, RoadInput};
+    use crate::model::mechanics::Mechanics;
+    use crate::model::road::Road;
+    use crate::model::state_space::StateSpace;
+    use crate::model::vehicle::Vehicle;
 
     /// LQG and H2 with each measurement set: the thesis vehicle at 90 km/h on the smooth road,
     /// Padé-1 inputs, Table 4.1 weights, ρ = 1e-8, v = 1e-6.

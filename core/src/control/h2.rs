@@ -1,10 +1,10 @@
-//! Limited-state H2 control with a Kalman filter (MODEL.md §11, thesis chapter 5).
+//! Limited-state H2 control with a Kalman filter (docs/model.md §11, thesis chapter 5).
 //!
 //! Measurements y = C_y x + D_y u + η with white sensor noise of intensity V = v I (5.2). The H2
 //! problem is set equal to the LQG one (5.20–5.27): u = −K x̂ with K of §10
 //! ([`super::lqg::lqg_gain`]) and the Kalman filter x̂̇ = A x̂ + B_u u + L (y − C_y x̂ − D_y u),
 //! L = P_o C_yᵀ V⁻¹, P_o from A P_o + P_o Aᵀ − P_o C_yᵀ V⁻¹ C_y P_o + W B Bᵀ = 0
-//! ([`super::riccati::solve_filter_riccati`]). D_y u enters y and is subtracted again in the
+//! ([`crate::linalg::riccati::solve_filter_riccati`]). D_y u enters y and is subtracted again in the
 //! filter, so it changes neither L nor the loop.
 //!
 //! Measurement sets, built from the state space alone:
@@ -31,7 +31,7 @@
 //! E[x eᵀ] = P_o and E[x xᵀ] = X̂ + P_o, where the estimate's covariance X̂ solves the 23-state
 //! equation (A − B_u K) X̂ + X̂ (A − B_u K)ᵀ + L V Lᵀ = 0 (the innovation is white of
 //! intensity V). The design assembles X that way, checks its residual in the 46-state equation
-//! (the bound of [`crate::lyapunov`]) and solves the 46-state equation densely if the check
+//! (the bound of [`crate::linalg::lyapunov`]) and solves the 46-state equation densely if the check
 //! fails. Variants (5.44) and PSDs (5.47), which include the sensor noise's share, follow
 //! from [`ClosedLoop`].
 
@@ -39,17 +39,17 @@ use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::lyapunov::{
+use crate::linalg::lyapunov::{
     solve_lyapunov, LyapunovSolution, MAX_RELATIVE_RESIDUAL as MAX_LYAPUNOV_RESIDUAL,
 };
-use crate::mechanics::DOF;
-use crate::state_space::StateSpace;
-use crate::vehicle::AXLES;
+use crate::model::mechanics::DOF;
+use crate::model::state_space::StateSpace;
+use crate::model::vehicle::AXLES;
 
 use super::closed_loop::{ClosedLoop, Performance};
 use super::lqg::lqg_gain;
-use super::riccati::{solve_filter_riccati, RiccatiReport, RiccatiSolution};
 use super::weights::ControlWeights;
+use crate::linalg::riccati::{solve_filter_riccati, RiccatiReport, RiccatiSolution};
 
 /// Smallest and largest accepted sensor-noise intensity v (the thesis' range).
 pub const SENSOR_NOISE_RANGE: (f64, f64) = (1e-10, 1e2);

@@ -14,7 +14,7 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::variables::PERFORMANCE_COUNT;
+use crate::model::variables::PERFORMANCE_COUNT;
 
 use super::weights::ControlWeights;
 

@@ -1,20 +1,20 @@
-//! Full-state LQG (MODEL.md §10, thesis chapter 4): actuator forces u in parallel with the
+//! Full-state LQG (docs/model.md §10, thesis chapter 4): actuator forces u in parallel with the
 //! five suspensions, ẋ = A x + B ξ + B_u u, z = C_z x + D u (4.10), cost
 //! J = E[zᵀ Q z + uᵀ R u]. With Q̃ = C_zᵀ Q C_z, N = C_zᵀ Q D, R̃ = R + Dᵀ Q D (4.16) the
 //! optimal u = −K x, K = R̃⁻¹ (Nᵀ + B_uᵀ P), P the stabilizing solution of the Riccati
-//! equation with cross term (4.20), solved by [`super::riccati::solve_control_riccati`].
+//! equation with cross term (4.20), solved by [`crate::linalg::riccati::solve_control_riccati`].
 //! The closed loop is A − B_u K with outputs C − D K for every response variable (D is zero
 //! except on the acceleration rows) and actuator forces −K x.
 
 use nalgebra::DMatrix;
 
 use crate::error::Result;
-use crate::state_space::StateSpace;
-use crate::variables::PERFORMANCE_COUNT;
+use crate::model::state_space::StateSpace;
+use crate::model::variables::PERFORMANCE_COUNT;
 
 use super::closed_loop::{ClosedLoop, Performance};
-use super::riccati::{solve_control_riccati, RiccatiReport, RiccatiSolution};
 use super::weights::ControlWeights;
+use crate::linalg::riccati::{solve_control_riccati, RiccatiReport, RiccatiSolution};
 
 /// A full-state LQG design and its closed loop.
 #[derive(Debug, Clone)]

@@ -1,8 +1,8 @@
-//! Active suspension (MODEL.md §10–§11, thesis chapters 4 and 5): an actuator force in parallel
+//! Active suspension (docs/model.md §10–§11, thesis chapters 4 and 5): an actuator force in parallel
 //! with each of the five suspensions, designed by full-state LQG or by limited-state H2 with a
 //! Kalman filter, and evaluated against the passive vehicle.
 //!
-//! - [`riccati`]: the control Riccati equation with cross term and the filter equation
+//! - [`crate::linalg::riccati`]: the control Riccati equation with cross term and the filter equation
 //!   (structure-preserving doubling polished by Newton–Kleinman with exact line search, with
 //!   Newton–Kleinman from K = 0 as the fallback; method, accuracy and limits there).
 //! - [`weights`]: μ, ρ and the presets `table-4.1`, `AS1` … `AS5`.
@@ -20,8 +20,8 @@
 //! ```
 //! use truckride::control::{design_h2, ControlWeights, H2Spec, Measurements};
 //! use truckride::control::weights::preset_mu;
-//! use truckride::inputs::{InputModel, RoadInput};
-//! use truckride::{mechanics::Mechanics, road::Road, state_space::StateSpace, vehicle::Vehicle};
+//! use truckride::model::inputs::{InputModel, RoadInput};
+//! use truckride::model::{mechanics::Mechanics, road::Road, state_space::StateSpace, vehicle::Vehicle};
 //! let v = Vehicle::thesis_optimum();
 //! let input = RoadInput::new(InputModel::Pade(1), Road::preset("smooth").unwrap(), 25.0, &v.geometry_m);
 //! let ss = StateSpace::new(&Mechanics::new(&v), &input).unwrap();
@@ -37,7 +37,6 @@ pub mod h2;
 pub mod iterate;
 pub mod lqg;
 pub mod outcome;
-pub mod riccati;
 pub mod spec;
 pub mod sweeps;
 pub mod weights;

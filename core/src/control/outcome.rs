@@ -7,18 +7,18 @@ use nalgebra::DMatrix;
 use serde::Serialize;
 
 use crate::error::Result;
-use crate::frequency::psd_peaks_hz;
-use crate::state_space::StateSpace;
-use crate::variables::PERFORMANCE_COUNT;
-use crate::vehicle::AXLES;
+use crate::model::frequency::psd_peaks_hz;
+use crate::model::state_space::StateSpace;
+use crate::model::variables::PERFORMANCE_COUNT;
+use crate::model::vehicle::AXLES;
 
 use super::closed_loop::{ClosedLoop, ClosedLoopMode, Performance};
 use super::h2::{design_h2, H2Spec, Measurements};
 use super::iterate::{improvement_percent, tune_weights, Tuning};
 use super::lqg::design_lqg;
-use super::riccati::RiccatiReport;
 use super::spec::{ControlKind, ControlSpec};
 use super::weights::ControlWeights;
+use crate::linalg::riccati::RiccatiReport;
 
 /// The `control` section of `results.json`, plus the closed loop's mean squares and PSDs
 /// (which `results.json` shows in place of the passive ones).

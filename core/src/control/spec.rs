@@ -18,8 +18,8 @@ use serde::{Serialize, Serializer};
 use serde_json::{json, Map, Value};
 
 use crate::error::{Error, Result};
-use crate::variables::PERFORMANCE_COUNT;
-use crate::vehicle::AXLES;
+use crate::model::variables::PERFORMANCE_COUNT;
+use crate::model::vehicle::AXLES;
 
 use super::h2::{validate_sensor_noise, Measurements};
 use super::iterate::TuneSpec;

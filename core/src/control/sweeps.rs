@@ -6,11 +6,11 @@
 
 use serde::Serialize;
 
-use crate::covariance::covariance;
 use crate::error::{Error, Result};
-use crate::state_space::StateSpace;
-use crate::variables::PERFORMANCE_COUNT;
-use crate::vehicle::AXLES;
+use crate::model::covariance::covariance;
+use crate::model::state_space::StateSpace;
+use crate::model::variables::PERFORMANCE_COUNT;
+use crate::model::vehicle::AXLES;
 
 use super::closed_loop::Performance;
 use super::h2::{design_h2_with_gain, H2Spec, Measurements};

@@ -1,4 +1,4 @@
-//! Figure 8: the active suspension (MODEL.md §10–§11, thesis Fig. 4.10–4.13, 5.1–5.12): the
+//! Figure 8: the active suspension (docs/model.md §10–§11, thesis Fig. 4.10–4.13, 5.1–5.12): the
 //! passive vehicle against full-state LQG (Table 4.1 weights tuned by the iterative procedure of
 //! §4.5.2, and the AS1–AS5 presets) and against H2 with a Kalman filter measuring LSM1 (suspension
 //! deflections and their rates) or LSM2 (the four sprung-mass accelerations): closed-loop PSDs,
@@ -13,12 +13,12 @@ use truckride::control::{
     evaluate_control, ControlKind, ControlOutcome, ControlSpec, Measurements, TuneSpec,
     WeightSource,
 };
-use truckride::covariance::covariance;
-use truckride::frequency::FrequencyModel;
-use truckride::inputs::{InputModel, RoadInput};
-use truckride::state_space::StateSpace;
-use truckride::variables::{variable_infos, PERFORMANCE_COUNT};
-use truckride::vehicle::AXLES;
+use truckride::model::covariance::covariance;
+use truckride::model::frequency::FrequencyModel;
+use truckride::model::inputs::{InputModel, RoadInput};
+use truckride::model::state_space::StateSpace;
+use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
+use truckride::model::vehicle::AXLES;
 
 use crate::error::ReportError;
 use crate::figures::psd_panel;
@@ -484,7 +484,7 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         id: "active".into(),
         heading: HEADING.into(),
         intro: format!(
-            "An actuator in parallel with each suspension, driven by full-state LQG (MODEL.md \
+            "An actuator in parallel with each suspension, driven by full-state LQG (docs/model.md \
              §10) or by H2 control with a Kalman filter on limited measurements (§11), designed \
              for the scenario's vehicle, road and speed with {} inputs. Improvements are of the \
              mean squares against the passive vehicle on the same road.",

@@ -1,15 +1,15 @@
-//! Figure 7: the CONCAVE validation (MODEL.md §9, thesis §3.6): model PSDs of the tractor-CG
+//! Figure 7: the CONCAVE validation (docs/model.md §9, thesis §3.6): model PSDs of the tractor-CG
 //! bounce and pitch accelerations and of the front-axle acceleration of the CONCAVE test vehicle
 //! on the medium-rough road at 90 km/h, with the measured resonances and band and the thesis
 //! model's peaks drawn on them; optionally a user's measured PSD curve overlaid.
 
 use plotters::prelude::*;
+use truckride::analysis::scenario::{RoadSpec, Scenario};
 use truckride::analysis::{analyze, Analysis};
-use truckride::frequency::{psd_peaks_hz, FrequencyGrid};
-use truckride::scenario::{RoadSpec, Scenario};
-use truckride::validation::{MeasuredResponse, VALIDATION_ROAD, VALIDATION_SPEED_KMH};
-use truckride::variables::{variable_index, variable_infos};
-use truckride::vehicle::Vehicle;
+use truckride::model::concave::{MeasuredResponse, VALIDATION_ROAD, VALIDATION_SPEED_KMH};
+use truckride::model::frequency::{psd_peaks_hz, FrequencyGrid};
+use truckride::model::variables::{variable_index, variable_infos};
+use truckride::model::vehicle::Vehicle;
 
 use crate::error::ReportError;
 use crate::figures::psd_panel;

@@ -10,7 +10,7 @@ pub mod roads;
 pub mod speed;
 pub mod statics;
 
-use truckride::variables::VariableInfo;
+use truckride::model::variables::VariableInfo;
 
 use crate::error::ReportError;
 use crate::plot::{self, Area, Chart, PanelSpec};

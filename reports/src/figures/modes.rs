@@ -1,9 +1,9 @@
-//! Figure 4: the modes (MODEL.md §7): eigenvalues λ of the mechanical block, f_n = |λ|/2π,
+//! Figure 4: the modes (docs/model.md §7): eigenvalues λ of the mechanical block, f_n = |λ|/2π,
 //! ζ = −Re λ/|λ|, labels and kinetic-energy participation; a pole map and a map of the modes in
 //! natural frequency and damping ratio.
 
 use plotters::prelude::*;
-use truckride::mechanics::COORDINATE_NAMES;
+use truckride::model::mechanics::COORDINATE_NAMES;
 
 use crate::error::ReportError;
 use crate::format::fixed;
@@ -181,10 +181,11 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     Ok(Section {
         id: "modes".into(),
         heading: "4. Modes".into(),
-        intro: "Eigenvalues of the 18 × 18 mechanical block of the state matrix (MODEL.md §7). \
+        intro:
+            "Eigenvalues of the 18 × 18 mechanical block of the state matrix (docs/model.md §7). \
                 The response PSD peaks of section 2 lie near these natural frequencies but need \
                 not coincide with them: the wheel delays filter the input."
-            .into(),
+                .into(),
         figures: vec![figure],
         tables: vec![table],
     })

@@ -3,9 +3,9 @@
 //! (ms_N − ms_exact)/ms_exact, for N = 1..10, and the table of those errors.
 
 use plotters::prelude::*;
-use truckride::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
-use truckride::sweep::pade_error_table;
-use truckride::variables::variable_infos;
+use truckride::analysis::sweep::pade_error_table;
+use truckride::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
+use truckride::model::variables::variable_infos;
 
 use crate::error::ReportError;
 use crate::figures::responses::{natural_frequencies, psd_figure};
@@ -23,7 +23,7 @@ fn psd_with(ctx: &Context, model: InputModel) -> Result<Vec<Vec<f64>>, ReportErr
         a.input.speed_m_per_s,
         &a.scenario.vehicle.geometry_m,
     );
-    truckride::frequency::FrequencyModel::new(&a.mechanics, &input)
+    truckride::model::frequency::FrequencyModel::new(&a.mechanics, &input)
         .psd(&a.frequency_hz)
         .map_err(ReportError::analysis("Padé comparison"))
 }

@@ -1,13 +1,13 @@
 //! Figure 2: PSDs of the 14 performance variables of the scenario's vehicle on the three roads
-//! (thesis Fig. 3.8), S_z(f) = 2W Σ|H(j2πf)|² (MODEL.md §6), with the natural frequencies marked;
+//! (thesis Fig. 3.8), S_z(f) = 2W Σ|H(j2πf)|² (docs/model.md §6), with the natural frequencies marked;
 //! and the table of mean squares and RMS values of every variable.
 
 use plotters::prelude::*;
-use truckride::frequency::FrequencyModel;
-use truckride::inputs::RoadInput;
-use truckride::road::{Road, ROAD_PRESETS};
-use truckride::sweep::sweep_roads;
-use truckride::variables::{variable_infos, VariableInfo};
+use truckride::analysis::sweep::sweep_roads;
+use truckride::model::frequency::FrequencyModel;
+use truckride::model::inputs::RoadInput;
+use truckride::model::road::{Road, ROAD_PRESETS};
+use truckride::model::variables::{variable_infos, VariableInfo};
 
 use crate::error::ReportError;
 use crate::figures::psd_panel;

@@ -3,9 +3,9 @@
 //! Φ(ω) = (2αvσ²/π)/(α²v² + ω²), and in wavenumber, Φ(Ω) = (2ασ²/π)/(α² + Ω²).
 
 use plotters::prelude::*;
-use truckride::road::{Road, ROAD_PRESETS};
-use truckride::scenario::RoadSpec;
-use truckride::sweep::linspace;
+use truckride::analysis::scenario::RoadSpec;
+use truckride::analysis::sweep::linspace;
+use truckride::model::road::{Road, ROAD_PRESETS};
 
 use crate::error::ReportError;
 use crate::format::{fixed, sci};
@@ -122,7 +122,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     Ok(Section {
         id: "roads".into(),
         heading: "1. Road elevation PSDs".into(),
-        intro: "The random road of MODEL.md §3: a first-order spectrum with roughness α and RMS \
+        intro: "The random road of docs/model.md §3: a first-order spectrum with roughness α and RMS \
                 elevation σ. Every later wheel sees the front wheel's profile delayed by its distance \
                 over the speed."
             .into(),

@@ -3,9 +3,9 @@
 //! DLC_i = RMS(kt_i e_i) / static tire load_i.
 
 use plotters::prelude::*;
-use truckride::sweep::{sweep_speed, SpeedSweep};
-use truckride::variables::variable_infos;
-use truckride::vehicle::AXLES;
+use truckride::analysis::sweep::{sweep_speed, SpeedSweep};
+use truckride::model::variables::variable_infos;
+use truckride::model::vehicle::AXLES;
 
 use crate::error::ReportError;
 use crate::format::fixed;

@@ -1,9 +1,9 @@
-//! Figure 9: static deflections with equal loads on the two axles of each tandem (MODEL.md §8,
+//! Figure 9: static deflections with equal loads on the two axles of each tandem (docs/model.md §8,
 //! thesis Table 3.5), deflection_i = load_i / k_i, against the 0.05–0.15 m window of thesis
 //! Table 3.2, and the check of every suspension against the design ranges.
 
 use plotters::prelude::*;
-use truckride::vehicle::AXLES;
+use truckride::model::vehicle::AXLES;
 
 use crate::error::ReportError;
 use crate::format::fixed;

@@ -1,4 +1,4 @@
-//! Random road profiles (MODEL.md §3): the first-order spectrum of thesis Eq. 2.2 and its presets.
+//! Random road profiles (docs/model.md §3): the first-order spectrum of thesis Eq. 2.2 and its presets.
 
 use serde::{Deserialize, Serialize};
 

@@ -1,4 +1,4 @@
-//! Frequency response (MODEL.md §6, thesis Eq. 3.19–3.21): the transfer matrices from the
+//! Frequency response (docs/model.md §6, thesis Eq. 3.19–3.21): the transfer matrices from the
 //! wheel displacements and from the road white noise, and single-sided response PSDs per Hz.
 //!
 //! Instead of (jωI − A)⁻¹ on the 23-state system, each frequency solves the 9-DOF dynamic
@@ -12,10 +12,10 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::inputs::RoadInput;
-use crate::mechanics::{Mechanics, BODY_DOF, DOF};
-use crate::variables::{output_maps, VARIABLE_COUNT};
-use crate::vehicle::AXLES;
+use crate::model::inputs::RoadInput;
+use crate::model::mechanics::{Mechanics, BODY_DOF, DOF};
+use crate::model::variables::{output_maps, VARIABLE_COUNT};
+use crate::model::vehicle::AXLES;
 
 type C64 = Complex64;
 const ZERO: C64 = C64 { re: 0.0, im: 0.0 };
@@ -192,11 +192,12 @@ impl AxleLinks {
 
 impl Blocks {
     fn new(m: &Mechanics) -> Self {
-        let body = |x: &crate::mechanics::Mat9| {
+        let body = |x: &crate::model::mechanics::Mat9| {
             std::array::from_fn(|r| std::array::from_fn(|c| x[(r, c)]))
         };
-        let axle =
-            |x: &crate::mechanics::Mat9| std::array::from_fn(|i| x[(BODY_DOF + i, BODY_DOF + i)]);
+        let axle = |x: &crate::model::mechanics::Mat9| {
+            std::array::from_fn(|i| x[(BODY_DOF + i, BODY_DOF + i)])
+        };
         Blocks {
             body_k: body(&m.stiffness),
             body_c: body(&m.damping),

@@ -1,10 +1,10 @@
 //! Vehicle parameters: the serde form of `data/*-vehicle.json`, the two built-in presets and
-//! their validation (MODEL.md §2).
+//! their validation (docs/model.md §2).
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{check_above, check_range, Error, Result};
-use crate::validation::MeasuredResponse;
+use crate::model::concave::MeasuredResponse;
 
 /// Number of axles (and axle suspensions) of the model.
 pub const AXLES: usize = 5;
@@ -37,7 +37,7 @@ pub struct FifthWheel {
     pub damping_ns_per_m: f64,
 }
 
-/// Longitudinal distances in metres (MODEL.md §1): axle 1 is `A1` ahead of the tractor CG, axles
+/// Longitudinal distances in metres (docs/model.md §1): axle 1 is `A1` ahead of the tractor CG, axles
 /// 2, 3 are `B1`, `B2` behind it, the fifth wheel is `B5` behind the tractor CG and `A2` ahead of
 /// the semitrailer CG, axles 4, 5 are `B3`, `B4` behind the semitrailer CG.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -54,7 +54,7 @@ pub struct Geometry {
 }
 
 impl Geometry {
-    /// Distance of each axle behind axle 1, `L_n` (MODEL.md §3), in metres; `L_1 = 0`.
+    /// Distance of each axle behind axle 1, `L_n` (docs/model.md §3), in metres; `L_1 = 0`.
     pub fn wheel_distances_m(&self) -> [f64; AXLES] {
         let tractor_to_trailer = self.A1 + self.B5 + self.A2;
         [
@@ -86,7 +86,7 @@ impl Default for SuspensionRanges {
     }
 }
 
-/// A tractor-semitrailer: the parameters of MODEL.md §2.
+/// A tractor-semitrailer: the parameters of docs/model.md §2.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Vehicle {
@@ -101,7 +101,7 @@ pub struct Vehicle {
     pub geometry_m: Geometry,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub suspension_ranges: Option<SuspensionRanges>,
-    /// Road-test measurements of this vehicle, where there are some (CONCAVE, MODEL.md §9).
+    /// Road-test measurements of this vehicle, where there are some (CONCAVE, docs/model.md §9).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub measured: Option<MeasuredResponse>,
     #[serde(default, skip_serializing_if = "String::is_empty")]
@@ -111,8 +111,8 @@ pub struct Vehicle {
 /// Names of the built-in presets.
 pub const PRESETS: [&str; 2] = ["thesis-optimum", "concave-test-vehicle"];
 
-const THESIS_JSON: &str = include_str!("../data/thesis-vehicle.json");
-const CONCAVE_JSON: &str = include_str!("../data/concave-vehicle.json");
+const THESIS_JSON: &str = include_str!("../../data/thesis-vehicle.json");
+const CONCAVE_JSON: &str = include_str!("../../data/concave-vehicle.json");
 
 impl Vehicle {
     /// The built-in preset `name` (one of [`PRESETS`]).
@@ -158,7 +158,7 @@ impl Vehicle {
     }
 
     /// Checks every parameter against its physical range; the error names the field.
-    /// Stability is checked separately, by the analysis ([`crate::modes`]).
+    /// Stability is checked separately, by the analysis ([`crate::model::modes`]).
     pub fn validate(&self) -> Result<()> {
         for (body, b) in [
             ("tractor", &self.tractor),

@@ -1,12 +1,12 @@
-//! The state-space model (MODEL.md §4, thesis Eq. 3.8): x = [ṙ; r; x_q],
+//! The state-space model (docs/model.md §4, thesis Eq. 3.8): x = [ṙ; r; x_q],
 //! ẋ = A x + B ξ + B_u u, z = C_z x + D u.
 
 use nalgebra::DMatrix;
 
 use crate::error::Result;
-use crate::inputs::RoadInput;
-use crate::mechanics::{Mechanics, DOF};
-use crate::variables::output_maps;
+use crate::model::inputs::RoadInput;
+use crate::model::mechanics::{Mechanics, DOF};
+use crate::model::variables::output_maps;
 
 /// Number of mechanical states [ṙ; r].
 pub const MECHANICAL_STATES: usize = 2 * DOF;
@@ -20,7 +20,7 @@ pub struct StateSpace {
     pub b: DMatrix<f64>,
     /// B_u (n × 5), from actuator forces in parallel with the suspensions (Eq. 4.10).
     pub b_u: DMatrix<f64>,
-    /// C_z (variables × n), all variables of [`crate::variables::variable_infos`].
+    /// C_z (variables × n), all variables of [`crate::model::variables::variable_infos`].
     pub c: DMatrix<f64>,
     /// D (variables × 5), the actuator feedthrough into the accelerations.
     pub d: DMatrix<f64>,

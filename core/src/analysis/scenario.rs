@@ -12,10 +12,10 @@ use serde_json::{Map, Value};
 
 use crate::control::ControlSpec;
 use crate::error::{check_above, Error, Result};
-use crate::frequency::FrequencyGrid;
-use crate::inputs::InputModel;
-use crate::road::{Road, ROAD_PRESETS};
-use crate::vehicle::Vehicle;
+use crate::model::frequency::FrequencyGrid;
+use crate::model::inputs::InputModel;
+use crate::model::road::{Road, ROAD_PRESETS};
+use crate::model::vehicle::Vehicle;
 
 /// Highest accepted speed, km/h.
 pub const MAX_SPEED_KMH: f64 = 300.0;

@@ -1,4 +1,4 @@
-//! The 9-DOF equations of motion M r̈ + C ṙ + K r = K_q q (MODEL.md §1, thesis Eq. 2.1, 3.1).
+//! The 9-DOF equations of motion M r̈ + C ṙ + K r = K_q q (docs/model.md §1, thesis Eq. 2.1, 3.1).
 //!
 //! Coordinates r = [z_t, θ_t, z_s, θ_s, u_1..u_5]. Each suspension i has a deflection row g_i
 //! (d_i = g_i·r), the fifth wheel g_f; K = Σ k_i g_i g_iᵀ + k_f g_f g_fᵀ + diag(0,0,0,0,kt),
@@ -6,7 +6,7 @@
 
 use nalgebra::{DMatrix, SMatrix, SVector};
 
-use crate::vehicle::{Vehicle, AXLES};
+use crate::model::vehicle::{Vehicle, AXLES};
 
 /// Number of generalized coordinates.
 pub const DOF: usize = 9;

@@ -1,18 +1,18 @@
-//! Covariance analysis (MODEL.md §5, thesis Eq. 3.13, 3.18): the steady-state covariance X of
+//! Covariance analysis (docs/model.md §5, thesis Eq. 3.13, 3.18): the steady-state covariance X of
 //! the state from A X + X Aᵀ + W B Bᵀ = 0, and the mean squares E[z_i²] = (C_z X C_zᵀ)_ii.
 
 use nalgebra::DMatrix;
 
 use crate::error::Result;
-use crate::lyapunov::{solve_lyapunov, solve_lyapunov_block_triangular};
-use crate::state_space::{StateSpace, MECHANICAL_STATES};
+use crate::linalg::lyapunov::{solve_lyapunov, solve_lyapunov_block_triangular};
+use crate::model::state_space::{StateSpace, MECHANICAL_STATES};
 
 /// Steady-state covariance and the mean squares of every variable.
 #[derive(Debug, Clone)]
 pub struct Covariance {
     /// X, symmetric positive semidefinite (n × n).
     pub state: DMatrix<f64>,
-    /// E[z_i²] of every variable, in the order of [`crate::variables::variable_infos`].
+    /// E[z_i²] of every variable, in the order of [`crate::model::variables::variable_infos`].
     pub mean_squares: Vec<f64>,
     /// Relative residual of the Lyapunov solution.
     pub relative_residual: f64,

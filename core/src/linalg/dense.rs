@@ -2,7 +2,7 @@
 //! (Golub & Van Loan, *Matrix Computations*, §3.1 and §3.4; Higham, *Accuracy and Stability of
 //! Numerical Algorithms*, §14.4).
 //!
-//! Written here for the Riccati solver ([`crate::control::riccati`]), whose doubling steps each
+//! Written here for the Riccati solver ([`crate::linalg::riccati`]), whose doubling steps each
 //! invert a 23 × 23 matrix. nalgebra's dynamic `try_inverse` factors the matrix and then solves
 //! for the identity one column at a time through generic triangular solves, whose inner loops
 //! run over at most 23 entries and carry their index bookkeeping: about 108 000 instructions

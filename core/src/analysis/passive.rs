@@ -1,21 +1,21 @@
 //! The passive analysis of one scenario: modes, PSDs with their peaks, mean squares (Lyapunov,
 //! or the PSD integral for exact delays), static deflections and dynamic load coefficients.
 
+use crate::analysis::scenario::Scenario;
 use crate::control::{evaluate_control, ControlOutcome};
-use crate::covariance::covariance;
 use crate::error::Result;
-use crate::frequency::{psd_peaks_hz, FrequencyModel};
-use crate::inputs::{InputModel, RoadInput};
-use crate::integrate::integrate_psd;
-use crate::mechanics::Mechanics;
-use crate::modes::{modes, Mode};
-use crate::scenario::Scenario;
-use crate::state_space::StateSpace;
-use crate::statics::{static_state, StaticState};
-use crate::variables::{variable_index, PERFORMANCE_COUNT};
-use crate::vehicle::AXLES;
+use crate::linalg::quadrature::integrate_psd;
+use crate::model::covariance::covariance;
+use crate::model::frequency::{psd_peaks_hz, FrequencyModel};
+use crate::model::inputs::{InputModel, RoadInput};
+use crate::model::mechanics::Mechanics;
+use crate::model::modes::{modes, Mode};
+use crate::model::state_space::StateSpace;
+use crate::model::statics::{static_state, StaticState};
+use crate::model::variables::{variable_index, PERFORMANCE_COUNT};
+use crate::model::vehicle::AXLES;
 
-/// Relative accuracy of exact-delay mean squares (MODEL.md asks for 0.1 %).
+/// Relative accuracy of exact-delay mean squares (the analysis promises 0.1 %).
 pub const EXACT_REL_TOL: f64 = 1e-4;
 
 /// How the mean squares were obtained.

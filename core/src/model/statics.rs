@@ -1,4 +1,4 @@
-//! Static deflections (MODEL.md §8, thesis Table 3.5) with equal loads on the two axles of each
+//! Static deflections (docs/model.md §8, thesis Table 3.5) with equal loads on the two axles of each
 //! tandem.
 //!
 //! Semitrailer (weight W_s at its CG, fifth wheel A2 ahead, tandem at B3, B4 behind):
@@ -10,7 +10,7 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::vehicle::{Vehicle, AXLES};
+use crate::model::vehicle::{Vehicle, AXLES};
 
 /// Static loads and deflections.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -5,8 +5,8 @@
 
 use serde::Serialize;
 
-use crate::mechanics::{Mechanics, Row9, BODY_DOF};
-use crate::vehicle::AXLES;
+use crate::model::mechanics::{Mechanics, Row9, BODY_DOF};
+use crate::model::vehicle::AXLES;
 
 /// Number of performance variables (thesis Eq. 3.8a–n).
 pub const PERFORMANCE_COUNT: usize = 14;
@@ -158,7 +158,7 @@ pub fn output_maps(mech: &Mechanics) -> Vec<OutputMap> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vehicle::Vehicle;
+    use crate::model::vehicle::Vehicle;
 
     #[test]
     fn infos_and_maps_line_up() {

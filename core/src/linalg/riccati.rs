@@ -16,7 +16,7 @@
 //!
 //! 1. Start: the structure-preserving doubling algorithm (SDA; Chu, Fan & Lin 2005) on the
 //!    equation with the cross term folded in, about ten steps of 23 × 23 inverses
-//!    ([`crate::dense::inverse`]) and products, quadratically convergent from its first step
+//!    ([`crate::linalg::dense::inverse`]) and products, quadratically convergent from its first step
 //!    (formulas at the function `doubling`). Once its iterate changes by less than 1e-4
 //!    (relative), each iterate's residual is evaluated: the doubling stops as soon as the
 //!    residual is below 1e-12, when it no longer falls fourfold (the doubling's rounding floor,
@@ -32,7 +32,7 @@
 //!    gain is not stabilizing, Newton–Kleinman from K₀ = 0 (X₁ the cost of K₀:
 //!    Aᵀ X₁ + X₁ A + Q = 0), which converges globally.
 //!
-//! Each Newton step is one Lyapunov solve ([`crate::lyapunov::solve_lyapunov`]). Two choices
+//! Each Newton step is one Lyapunov solve ([`crate::linalg::lyapunov::solve_lyapunov`]). Two choices
 //! keep its accuracy over the whole range the toolkit meets (ρ from 1e-12 to 1e4, V from 1e-10
 //! to 1e2): the iteration solves for the correction Δ (whose right-hand side, the residual, is
 //! small) rather than for X_{k+1} itself, and B R⁻¹ Bᵀ is never formed there: every product
@@ -61,10 +61,10 @@
 use nalgebra::{Cholesky, DMatrix, Dyn};
 use serde::Serialize;
 
-use crate::dense::inverse;
 use crate::error::{Error, Result};
-use crate::lyapunov::solve_lyapunov;
-use crate::modes::{check_stable, eigenvalues};
+use crate::linalg::dense::inverse;
+use crate::linalg::lyapunov::solve_lyapunov;
+use crate::model::modes::{check_stable, eigenvalues};
 
 /// Relative residual above which a Riccati solution is refused.
 pub const MAX_RELATIVE_RESIDUAL: f64 = 1e-10;

@@ -1,7 +1,7 @@
 //! Continuous Lyapunov equation A X + X Aᵀ + Q = 0 (thesis Eq. 3.13) for stable A and
 //! symmetric Q, by the Bartels–Stewart method.
 //!
-//! A is reduced to real Schur form A = U T Uᵀ ([`crate::schur`], Francis QR with standardised
+//! A is reduced to real Schur form A = U T Uᵀ ([`crate::linalg::schur`], Francis QR with standardised
 //! 2×2 blocks, so a non-zero subdiagonal entry of T marks a block); the equation becomes
 //! T Y + Y Tᵀ = −Uᵀ Q U with Y = Uᵀ X U, solved block by block (1×1 and 2×2 diagonal blocks of
 //! T, each block a Kronecker system of order ≤ 4), only on and above the diagonal since Y is
@@ -13,7 +13,7 @@
 use nalgebra::DMatrix;
 
 use crate::error::{Error, Result};
-use crate::schur::{real_schur, RealSchur};
+use crate::linalg::schur::{real_schur, RealSchur};
 
 /// Residual bound above which a solution is refused.
 pub const MAX_RELATIVE_RESIDUAL: f64 = 1e-9;

@@ -6,12 +6,12 @@ use serde::Serialize;
 
 use crate::analysis::{dynamic_load_coefficients, mean_squares};
 use crate::error::{Error, Result};
-use crate::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
-use crate::mechanics::Mechanics;
-use crate::road::Road;
-use crate::statics::static_state;
-use crate::variables::{variable_infos, VARIABLE_COUNT};
-use crate::vehicle::{Vehicle, AXLES};
+use crate::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
+use crate::model::mechanics::Mechanics;
+use crate::model::road::Road;
+use crate::model::statics::static_state;
+use crate::model::variables::{variable_infos, VARIABLE_COUNT};
+use crate::model::vehicle::{Vehicle, AXLES};
 
 /// `n` evenly spaced values from `start` to `end` inclusive.
 pub fn linspace(start: f64, end: f64, n: usize) -> Vec<f64> {

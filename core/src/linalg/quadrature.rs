@@ -14,8 +14,8 @@
 use std::collections::BinaryHeap;
 
 use crate::error::{Error, Result};
-use crate::frequency::FrequencyModel;
-use crate::variables::VARIABLE_COUNT;
+use crate::model::frequency::FrequencyModel;
+use crate::model::variables::VARIABLE_COUNT;
 
 const XGK: [f64; 8] = [
     0.991_455_371_120_812_6,

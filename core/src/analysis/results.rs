@@ -3,12 +3,12 @@
 
 use serde::Serialize;
 
+use crate::analysis::scenario::Scenario;
 use crate::analysis::{dynamic_load_coefficients, Analysis, MeanSquareMethod};
 use crate::control::ControlOutcome;
-use crate::modes::Mode;
-use crate::scenario::Scenario;
-use crate::variables::variable_infos;
-use crate::vehicle::AXLES;
+use crate::model::modes::Mode;
+use crate::model::variables::variable_infos;
+use crate::model::vehicle::AXLES;
 
 /// One response variable in `results.json`.
 #[derive(Debug, Clone, Serialize)]

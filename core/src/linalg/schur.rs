@@ -820,11 +820,11 @@ fn standardise_2x2(mut a: f64, mut b: f64, mut c: f64, mut d: f64) -> ([f64; 4],
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::inputs::{InputModel, RoadInput};
-    use crate::mechanics::Mechanics;
-    use crate::road::Road;
-    use crate::state_space::StateSpace;
-    use crate::vehicle::Vehicle;
+    use crate::model::inputs::{InputModel, RoadInput};
+    use crate::model::mechanics::Mechanics;
+    use crate::model::road::Road;
+    use crate::model::state_space::StateSpace;
+    use crate::model::vehicle::Vehicle;
 
     /// Deterministic uniform numbers in [−1, 1) (Knuth's MMIX LCG, top 53 bits).
     struct Lcg(u64);

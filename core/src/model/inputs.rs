@@ -1,4 +1,4 @@
-//! How the road reaches the five wheels (MODEL.md §3): the wheel-to-wheel delays Δn = Ln / v and
+//! How the road reaches the five wheels (docs/model.md §3): the wheel-to-wheel delays Δn = Ln / v and
 //! the four input models — Padé-N approximants of the delays (N = 1 is the thesis, Eq. 2.6–2.8),
 //! exact delays (frequency domain only) and uncorrelated wheel inputs (Eq. 2.10–2.11).
 //!
@@ -11,8 +11,8 @@ use num_complex::Complex64;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::error::{Error, Result};
-use crate::road::Road;
-use crate::vehicle::{Geometry, AXLES};
+use crate::model::road::Road;
+use crate::model::vehicle::{Geometry, AXLES};
 
 /// Highest Padé order offered.
 pub const MAX_PADE_ORDER: usize = 10;
@@ -308,7 +308,7 @@ impl RoadInput {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vehicle::Vehicle;
+    use crate::model::vehicle::Vehicle;
 
     /// C_q (jωI − A_q)⁻¹ B_q must equal the frequency-domain road vector, for every Padé order.
     #[test]

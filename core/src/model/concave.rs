@@ -1,4 +1,4 @@
-//! The CONCAVE road test (MODEL.md §9, thesis §3.6): what was measured on the test vehicle at
+//! The CONCAVE road test (docs/model.md §9, thesis §3.6): what was measured on the test vehicle at
 //! 90 km/h and what the thesis' model gave, as marks to overlay on model PSDs.
 
 use serde::{Deserialize, Serialize};

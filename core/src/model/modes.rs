@@ -1,4 +1,4 @@
-//! Modes (MODEL.md §7): eigenvalues of the 18 × 18 mechanical block of A, natural frequencies,
+//! Modes (docs/model.md §7): eigenvalues of the 18 × 18 mechanical block of A, natural frequencies,
 //! damping ratios and mode shapes.
 //!
 //! For λ = −σ ± jω_d: ω_n = |λ|, f_n = ω_n/2π, ζ = σ/|λ|. The shape φ solves
@@ -14,7 +14,7 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::mechanics::{Mechanics, COORDINATE_NAMES, DOF};
+use crate::model::mechanics::{Mechanics, COORDINATE_NAMES, DOF};
 
 /// One mode: a complex pair (reported once, with Im λ > 0) or a real eigenvalue.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -53,9 +53,9 @@ pub fn modes(mech: &Mechanics, mechanical_block: &DMatrix<f64>) -> Result<Vec<Mo
     Ok(modes)
 }
 
-/// Eigenvalues of a real square matrix ([`crate::schur::eigenvalues`]).
+/// Eigenvalues of a real square matrix ([`crate::linalg::schur::eigenvalues`]).
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
-    let eig = crate::schur::eigenvalues(a)?;
+    let eig = crate::linalg::schur::eigenvalues(a)?;
     if eig.iter().any(|l| !l.re.is_finite() || !l.im.is_finite()) {
         return Err(Error::numerical(
             "eigenvalue solver",

@@ -1,0 +1,16 @@
+//! The numerical kernel: generic dense linear algebra on real and complex matrices, with no
+//! physics. The model, the control designs and the analyses depend on this module, never the
+//! reverse. Each file holds one method and states its equation, algorithm and error bound.
+//!
+//! - [`schur`]: real Schur form A = U T Uᵀ (Householder–Hessenberg reduction, Francis
+//!   double-shift QR) and eigenvalues.
+//! - [`dense`]: small dense inverses by Gauss–Jordan elimination.
+//! - [`lyapunov`]: A X + X Aᵀ + Q = 0 by Bartels–Stewart, with a residual check.
+//! - [`riccati`]: the continuous algebraic Riccati equations of control and filtering.
+//! - [`quadrature`]: adaptive Gauss–Kronrod integration of vector-valued spectra over [0, ∞).
+
+pub mod dense;
+pub mod lyapunov;
+pub mod quadrature;
+pub mod riccati;
+pub mod schur;
