@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every check of the project, as CI runs it: installs what is missing, checks formatting and
-# lints, runs the workspace tests, builds the core for wasm32, and runs the browser test of the
-# dashboard in headless Chromium.
+# lints, builds the core and the dashboard crate for wasm32 and the documentation, runs the
+# workspace tests, and runs the browser test of the dashboard in headless Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,8 +16,11 @@ cargo fmt --all -- --check
 step "lint"
 cargo clippy --workspace --all-targets -- -D warnings
 
-step "core builds for wasm32"
-cargo build -p truckride-core --target wasm32-unknown-unknown
+step "core and dashboard crates build for wasm32"
+cargo build -p truckride-core -p truckride-web --target wasm32-unknown-unknown
+
+step "documentation builds without warnings"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
 
 step "workspace tests"
 cargo test --workspace

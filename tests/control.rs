@@ -9,32 +9,34 @@ use truckride::analysis::results::Results;
 use truckride::analysis::scenario::Scenario;
 use truckride::control::h2::{h2_closed_loop, kalman_filter, measurement_matrix};
 use truckride::control::lqg::{lqg_closed_loop, lqg_gain};
-use truckride::control::sweeps::{log_spaced, sensor_noise_sweep};
+use truckride::control::sweeps::sensor_noise_sweep;
 use truckride::control::weights::preset_mu;
 use truckride::control::{design_h2, design_lqg, ControlWeights, H2Spec, Measurements};
+use truckride::linalg::grids::logspace;
 use truckride::linalg::riccati::MAX_RELATIVE_RESIDUAL;
-use truckride::model::covariance::covariance;
+
+use truckride::linalg::system::LinearSystem;
 use truckride::model::frequency::FrequencyModel;
 use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::mechanics::Mechanics;
 use truckride::model::road::Road;
-use truckride::model::state_space::StateSpace;
+use truckride::model::state_space::state_space;
 use truckride::model::vehicle::Vehicle;
 
 const P: usize = 14;
 
-fn state_space(vehicle: &Vehicle) -> StateSpace {
+fn system_of(vehicle: &Vehicle) -> LinearSystem {
     let input = RoadInput::new(
         InputModel::Pade(1),
         Road::preset("smooth").unwrap(),
         25.0,
         &vehicle.geometry_m,
     );
-    StateSpace::new(&Mechanics::new(vehicle), &input).unwrap()
+    state_space(&Mechanics::new(vehicle), &input).unwrap()
 }
 
-fn thesis() -> StateSpace {
-    state_space(&Vehicle::thesis_optimum())
+fn thesis() -> LinearSystem {
+    system_of(&Vehicle::thesis_optimum())
 }
 
 fn weights(rho: f64) -> ControlWeights {
@@ -44,18 +46,18 @@ fn weights(rho: f64) -> ControlWeights {
     }
 }
 
-fn passive(ss: &StateSpace) -> Vec<f64> {
-    covariance(ss).unwrap().mean_squares
+fn passive(ss: &LinearSystem) -> Vec<f64> {
+    ss.covariance().unwrap().mean_squares
 }
 
-fn lqg_ms(ss: &StateSpace, rho: f64) -> Vec<f64> {
+fn lqg_ms(ss: &LinearSystem, rho: f64) -> Vec<f64> {
     design_lqg(ss, &weights(rho))
         .unwrap()
         .performance
         .mean_squares
 }
 
-fn h2_ms(ss: &StateSpace, set: Measurements, v: f64) -> Vec<f64> {
+fn h2_ms(ss: &LinearSystem, set: Measurements, v: f64) -> Vec<f64> {
     let spec = H2Spec {
         weights: weights(1e-8),
         measurements: set,
@@ -81,7 +83,7 @@ fn variants_become_invariant_to_the_passive_suspension_as_rho_falls() {
         for c in [9e3, 34e3, 59e3] {
             let mut v = Vehicle::thesis_optimum();
             v.set_suspension(&[0, 1, 2, 3, 4], k, c);
-            grid.push(state_space(&v));
+            grid.push(system_of(&v));
         }
     }
     let spread = |rho: f64| {
@@ -227,7 +229,8 @@ fn closed_loop_covariance_matches_the_filter_riccati_solution() {
         let filter = kalman_filter(&ss, set, 1e-6).unwrap();
         let c = measurement_matrix(&ss, set);
         let x = h2_closed_loop(&ss, &gain, &c, &filter.gain, 1e-6)
-            .covariance()
+            .system
+            .state_covariance()
             .unwrap()
             .x;
         let p = &filter.x;
@@ -289,7 +292,7 @@ fn iterative_weighting_improves_all_fourteen() {
 #[test]
 fn closed_loop_psd_integrates_to_the_mean_squares() {
     let ss = thesis();
-    let f = log_spaced(1e-4, 1e4, 6000);
+    let f = logspace(1e-4, 1e4, 6000);
     let integral = |s: &[f64]| -> f64 {
         f.windows(2)
             .zip(s.windows(2))
@@ -323,7 +326,7 @@ fn closed_loop_psd_integrates_to_the_mean_squares() {
         25.0,
         &v.geometry_m,
     );
-    let grid = log_spaced(0.1, 30.0, 200);
+    let grid = logspace(0.1, 30.0, 200);
     let open = FrequencyModel::new(&Mechanics::new(&v), &input)
         .psd(&grid)
         .unwrap();

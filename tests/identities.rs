@@ -5,12 +5,12 @@
 use proptest::prelude::*;
 use truckride::analysis::mean_squares;
 use truckride::linalg::quadrature::integrate_psd;
-use truckride::model::covariance::covariance;
+
 use truckride::model::frequency::FrequencyModel;
 use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::mechanics::Mechanics;
 use truckride::model::road::Road;
-use truckride::model::state_space::StateSpace;
+use truckride::model::state_space::state_space;
 use truckride::model::variables::variable_infos;
 use truckride::model::vehicle::Vehicle;
 
@@ -22,7 +22,7 @@ fn smooth() -> Road {
 fn check_psd_integral(vehicle: &Vehicle, model: InputModel, speed: f64, tol: f64) {
     let mech = Mechanics::new(vehicle);
     let input = RoadInput::new(model, smooth(), speed, &vehicle.geometry_m);
-    let lyapunov = covariance(&StateSpace::new(&mech, &input).unwrap()).unwrap();
+    let lyapunov = state_space(&mech, &input).unwrap().covariance().unwrap();
     let integral = integrate_psd(&FrequencyModel::new(&mech, &input), 1e-4).unwrap();
     for (info, (l, i)) in variable_infos()
         .iter()
@@ -53,7 +53,10 @@ fn psd_integrates_to_lyapunov_for_the_thesis_vehicle() {
 fn covariance_is_symmetric_positive_semidefinite() {
     let v = Vehicle::thesis_optimum();
     let input = RoadInput::new(InputModel::Pade(1), smooth(), 25.0, &v.geometry_m);
-    let cov = covariance(&StateSpace::new(&Mechanics::new(&v), &input).unwrap()).unwrap();
+    let cov = state_space(&Mechanics::new(&v), &input)
+        .unwrap()
+        .covariance()
+        .unwrap();
     let x = &cov.state;
     assert!((x - x.transpose()).norm() <= 1e-14 * x.norm());
     let eig = x.clone().symmetric_eigenvalues();

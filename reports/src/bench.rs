@@ -6,16 +6,17 @@
 use std::time::Instant;
 
 use truckride::analysis::scenario::Scenario;
-use truckride::analysis::sweep::{linspace, sweep_suspensions, SweepBase};
+use truckride::analysis::sweep::{sweep_suspensions, SweepBase};
 use truckride::analysis::{analyze, mean_squares, EXACT_REL_TOL};
 use truckride::control::h2::{design_h2, H2Spec, Measurements};
 use truckride::control::weights::{preset_mu, ControlWeights};
+use truckride::linalg::grids::linspace;
 use truckride::linalg::quadrature::integrate_psd;
 use truckride::model::frequency::FrequencyModel;
 use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::mechanics::Mechanics;
 use truckride::model::road::Road;
-use truckride::model::state_space::StateSpace;
+use truckride::model::state_space::state_space;
 use truckride::model::vehicle::Vehicle;
 
 /// Median wall time in seconds of `repeats` runs of `work` after one warm-up.
@@ -67,7 +68,7 @@ fn main() {
         .evaluations;
     // The model is built once outside the timing, as the peer does.
     let pade1 = RoadInput::new(InputModel::Pade(1), base.road, 25.0, &vehicle.geometry_m);
-    let ss = StateSpace::new(&mech, &pade1).expect("state space");
+    let ss = state_space(&mech, &pade1).expect("state space");
     let weights = ControlWeights {
         mu: preset_mu("table-4.1", "weights").expect("preset"),
         rho: [1e-8; 5],

@@ -3,7 +3,8 @@
 //! progress and stay responsive between calls.
 
 use truckride::analysis::scenario::Scenario;
-use truckride::analysis::sweep::{grid_minima, linspace, sweep_suspensions, SweepBase};
+use truckride::analysis::sweep::{grid_minima, sweep_suspensions, SweepBase};
+use truckride::linalg::grids::linspace;
 use truckride::model::variables::VARIABLE_COUNT;
 use wasm_bindgen::prelude::*;
 
@@ -122,7 +123,7 @@ impl ContourJob {
     }
 
     /// Mean squares of `variable` on the computed columns, column after column:
-    /// element `ic * nk + ik` is at (k[ik], c[ic]); empty for an index out of range.
+    /// element `ic * nk + ik` is at `(k[ik], c[ic])`; empty for an index out of range.
     pub fn values(&self, variable: usize) -> Vec<f64> {
         let Some(grid) = self.mean_squares.get(variable) else {
             return Vec::new();

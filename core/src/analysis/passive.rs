@@ -5,12 +5,12 @@ use crate::analysis::scenario::Scenario;
 use crate::control::{evaluate_control, ControlOutcome};
 use crate::error::Result;
 use crate::linalg::quadrature::integrate_psd;
-use crate::model::covariance::covariance;
+
 use crate::model::frequency::{psd_peaks_hz, FrequencyModel};
 use crate::model::inputs::{InputModel, RoadInput};
 use crate::model::mechanics::Mechanics;
 use crate::model::modes::{modes, Mode};
-use crate::model::state_space::StateSpace;
+use crate::model::state_space::{mechanical_block, state_space};
 use crate::model::statics::{static_state, StaticState};
 use crate::model::variables::{variable_index, PERFORMANCE_COUNT};
 use crate::model::vehicle::AXLES;
@@ -39,7 +39,7 @@ pub struct Analysis {
     /// PSD per Hz of every variable on `frequency_hz`: `psd[variable][point]`.
     pub psd: Vec<Vec<f64>>,
     pub psd_peaks_hz: Vec<Vec<f64>>,
-    /// E[z²] of every variable.
+    /// E\[z²\] of every variable.
     pub mean_squares: Vec<f64>,
     pub mean_square_method: MeanSquareMethod,
     /// Relative residual of the Lyapunov solution, or the largest relative error estimate of
@@ -69,7 +69,7 @@ pub fn mean_squares(
             .fold(0.0, f64::max);
         Ok((integral.values, MeanSquareMethod::PsdIntegral, worst))
     } else {
-        let cov = covariance(&StateSpace::new(mech, input)?)?;
+        let cov = state_space(mech, input)?.covariance()?;
         Ok((
             cov.mean_squares,
             MeanSquareMethod::Lyapunov,
@@ -104,7 +104,7 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
     );
     let modes = modes(
         &mechanics,
-        &StateSpace::new(&mechanics, &mech_input)?.mechanical_block(),
+        &mechanical_block(&state_space(&mechanics, &mech_input)?),
     )?;
     let frequency_hz = scenario.frequency.frequencies_hz();
     let psd = FrequencyModel::new(&mechanics, &input).psd(&frequency_hz)?;
@@ -116,7 +116,7 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
     let control = match &scenario.control {
         Some(spec) => Some(evaluate_control(
             spec,
-            &StateSpace::new(&mechanics, &input)?,
+            &state_space(&mechanics, &input)?,
             &mean_squares,
             &frequency_hz,
         )?),

@@ -13,17 +13,6 @@ use crate::model::statics::static_state;
 use crate::model::variables::{variable_infos, VARIABLE_COUNT};
 use crate::model::vehicle::{Vehicle, AXLES};
 
-/// `n` evenly spaced values from `start` to `end` inclusive.
-pub fn linspace(start: f64, end: f64, n: usize) -> Vec<f64> {
-    match n {
-        0 => Vec::new(),
-        1 => vec![start],
-        _ => (0..n)
-            .map(|i| start + (end - start) * i as f64 / (n - 1) as f64)
-            .collect(),
-    }
-}
-
 /// Where a variable's mean square is smallest on a grid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct GridMinimum {

@@ -42,8 +42,8 @@ use crate::error::{Error, Result};
 use crate::linalg::lyapunov::{
     solve_lyapunov, LyapunovSolution, MAX_RELATIVE_RESIDUAL as MAX_LYAPUNOV_RESIDUAL,
 };
+use crate::linalg::system::LinearSystem;
 use crate::model::mechanics::DOF;
-use crate::model::state_space::StateSpace;
 use crate::model::vehicle::AXLES;
 
 use super::closed_loop::{ClosedLoop, Performance};
@@ -86,7 +86,7 @@ impl Measurements {
 }
 
 /// C_y of `set` for `ss` (module doc).
-pub fn measurement_matrix(ss: &StateSpace, set: Measurements) -> DMatrix<f64> {
+pub fn measurement_matrix(ss: &LinearSystem, set: Measurements) -> DMatrix<f64> {
     let n = ss.states();
     match set {
         Measurements::Full => DMatrix::identity(n, n),
@@ -143,7 +143,7 @@ pub fn validate_sensor_noise(field: &str, v: f64) -> Result<()> {
 }
 
 /// The steady-state Kalman filter of `set` with sensor noise intensity `v` (Eq. 5.27).
-pub fn kalman_filter(ss: &StateSpace, set: Measurements, v: f64) -> Result<RiccatiSolution> {
+pub fn kalman_filter(ss: &LinearSystem, set: Measurements, v: f64) -> Result<RiccatiSolution> {
     validate_sensor_noise("sensor_noise", v)?;
     let c_y = measurement_matrix(ss, set);
     let noise = DMatrix::identity(c_y.nrows(), c_y.nrows()) * v;
@@ -153,7 +153,7 @@ pub fn kalman_filter(ss: &StateSpace, set: Measurements, v: f64) -> Result<Ricca
 /// The 46-state loop of gain `gain`, measurements `c_y`, filter gain `filter_gain` and sensor
 /// noise `v` (module doc).
 pub fn h2_closed_loop(
-    ss: &StateSpace,
+    ss: &LinearSystem,
     gain: &DMatrix<f64>,
     c_y: &DMatrix<f64>,
     filter_gain: &DMatrix<f64>,
@@ -171,22 +171,19 @@ pub fn h2_closed_loop(
     b.view_mut((0, 0), (n, noises)).copy_from(&ss.b);
     b.view_mut((n, 0), (n, noises)).copy_from(&ss.b);
     b.view_mut((n, noises), (n, ny)).copy_from(&(-filter_gain));
-    let dk = &ss.d * gain;
-    let mut c = DMatrix::zeros(ss.c.nrows(), 2 * n);
-    c.view_mut((0, 0), (ss.c.nrows(), n))
-        .copy_from(&(&ss.c - &dk));
-    c.view_mut((0, n), (ss.c.nrows(), n)).copy_from(&dk);
-    let mut actuator = DMatrix::zeros(gain.nrows(), 2 * n);
-    actuator.view_mut((0, 0), gain.shape()).copy_from(&(-gain));
-    actuator.view_mut((0, n), gain.shape()).copy_from(gain);
-    let mut intensities = vec![ss.noise_intensity; noises];
+    // Outputs: z = (C − D K) x + D K e, then u = −K x + K e.
+    let dk = &ss.d_u * gain;
+    let (p, m) = (ss.c.nrows(), gain.nrows());
+    let mut c = DMatrix::zeros(p + m, 2 * n);
+    c.view_mut((0, 0), (p, n)).copy_from(&(&ss.c - &dk));
+    c.view_mut((0, n), (p, n)).copy_from(&dk);
+    c.view_mut((p, 0), gain.shape()).copy_from(&(-gain));
+    c.view_mut((p, n), gain.shape()).copy_from(gain);
+    let mut intensities = ss.noise_intensity.clone();
     intensities.extend(std::iter::repeat_n(v, ny));
     ClosedLoop {
-        a,
-        b,
-        intensities,
-        c,
-        actuator,
+        system: LinearSystem::new(a, b, intensities, c),
+        actuators: m,
     }
 }
 
@@ -202,7 +199,7 @@ fn h2_covariance(
     let n = p.nrows();
     let estimate_noise = &filter.gain * filter.gain.transpose() * v;
     let estimate = solve_lyapunov(
-        &closed_loop.a.view((0, 0), (n, n)).into_owned(),
+        &closed_loop.system.a.view((0, 0), (n, n)).into_owned(),
         &estimate_noise,
     )?
     .x;
@@ -211,21 +208,21 @@ fn h2_covariance(
     x.view_mut((0, n), (n, n)).copy_from(p);
     x.view_mut((n, 0), (n, n)).copy_from(p);
     x.view_mut((n, n), (n, n)).copy_from(p);
-    let relative_residual = closed_loop.covariance_residual(&x);
+    let relative_residual = closed_loop.system.covariance_residual(&x);
     if relative_residual <= MAX_LYAPUNOV_RESIDUAL {
         Ok(LyapunovSolution {
             x,
             relative_residual,
         })
     } else {
-        closed_loop.covariance()
+        closed_loop.system.state_covariance()
     }
 }
 
 /// H2 design with a given full-state gain (K does not depend on the sensors, so sweeps over v
 /// and measurement sets reuse it).
 pub fn design_h2_with_gain(
-    ss: &StateSpace,
+    ss: &LinearSystem,
     spec: &H2Spec,
     gain: &DMatrix<f64>,
     control_riccati: RiccatiReport,
@@ -249,7 +246,7 @@ pub fn design_h2_with_gain(
 
 /// The whole H2 design: both Riccati equations, the 46-state closed loop, its covariance and
 /// the variants (the `h2_full` / `h2_lsm2` benchmark workloads).
-pub fn design_h2(ss: &StateSpace, spec: &H2Spec) -> Result<H2Design> {
+pub fn design_h2(ss: &LinearSystem, spec: &H2Spec) -> Result<H2Design> {
     let control = lqg_gain(ss, &spec.weights)?;
     design_h2_with_gain(ss, spec, &control.gain, control.report())
 }

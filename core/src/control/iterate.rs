@@ -2,9 +2,9 @@
 //! raise μ_i of every variant that is not better than passive and re-solve, until all 14
 //! improve or an iteration bound is reached.
 //!
-//! One step: μ_i ← f μ_i for every i with E[z_i²] ≥ E[z_i²]_passive (f = `factor`, default
+//! One step: μ_i ← f μ_i for every i with E\[z_i²\] ≥ E\[z_i²\]_passive (f = `factor`, default
 //! 1.5), then every μ is scaled by one number so that the passive weighted cost
-//! Σ μ_i E[z_i²]_passive keeps its starting value. Scaling all μ together is the same as
+//! Σ μ_i E\[z_i²\]_passive keeps its starting value. Scaling all μ together is the same as
 //! dividing ρ by that number; without the rescaling the raised weights would make control ever
 //! cheaper, and with cheap control (table-4.1 weights, ρ = 1e-8) the worse set just moves from
 //! variant to variant. With it, the thesis-optimum preset reaches all 14 improved within about
@@ -63,7 +63,7 @@ impl TuneSpec {
 pub struct TuningStep {
     /// μ used in this step.
     pub weights: [f64; PERFORMANCE_COUNT],
-    /// 100 (1 − E[z_i²] / E[z_i²]_passive).
+    /// 100 (1 − E\[z_i²\] / E\[z_i²\]_passive).
     pub improvement_percent: [f64; PERFORMANCE_COUNT],
 }
 

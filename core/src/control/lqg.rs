@@ -9,7 +9,7 @@
 use nalgebra::DMatrix;
 
 use crate::error::Result;
-use crate::model::state_space::StateSpace;
+use crate::linalg::system::LinearSystem;
 use crate::model::variables::PERFORMANCE_COUNT;
 
 use super::closed_loop::{ClosedLoop, Performance};
@@ -29,10 +29,10 @@ pub struct LqgDesign {
 
 /// The optimal full-state gain K of `weights` for `ss` (Eq. 4.16–4.20).
 /// Errors name `control.weights[i]` / `control.rho[j]` for weights out of range.
-pub fn lqg_gain(ss: &StateSpace, weights: &ControlWeights) -> Result<RiccatiSolution> {
+pub fn lqg_gain(ss: &LinearSystem, weights: &ControlWeights) -> Result<RiccatiSolution> {
     weights.validate("control")?;
     let cz = ss.c.rows(0, PERFORMANCE_COUNT);
-    let d = ss.d.rows(0, PERFORMANCE_COUNT);
+    let d = ss.d_u.rows(0, PERFORMANCE_COUNT);
     let q = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&weights.mu));
     let qc = &q * cz;
     let q_tilde = cz.transpose() * &qc;
@@ -43,18 +43,24 @@ pub fn lqg_gain(ss: &StateSpace, weights: &ControlWeights) -> Result<RiccatiSolu
 }
 
 /// The closed loop of full-state feedback u = −K x: A − B_u K, driven by the road noise.
-pub fn lqg_closed_loop(ss: &StateSpace, gain: &DMatrix<f64>) -> ClosedLoop {
+pub fn lqg_closed_loop(ss: &LinearSystem, gain: &DMatrix<f64>) -> ClosedLoop {
+    let (p, m) = (ss.c.nrows(), gain.nrows());
+    let mut c = DMatrix::zeros(p + m, ss.states());
+    c.rows_mut(0, p).copy_from(&(&ss.c - &ss.d_u * gain));
+    c.rows_mut(p, m).copy_from(&(-gain));
     ClosedLoop {
-        a: &ss.a - &ss.b_u * gain,
-        b: ss.b.clone(),
-        intensities: vec![ss.noise_intensity; ss.b.ncols()],
-        c: &ss.c - &ss.d * gain,
-        actuator: -gain,
+        system: LinearSystem::new(
+            &ss.a - &ss.b_u * gain,
+            ss.b.clone(),
+            ss.noise_intensity.clone(),
+            c,
+        ),
+        actuators: m,
     }
 }
 
 /// Designs the full-state LQG controller of `weights` and evaluates its closed loop.
-pub fn design_lqg(ss: &StateSpace, weights: &ControlWeights) -> Result<LqgDesign> {
+pub fn design_lqg(ss: &LinearSystem, weights: &ControlWeights) -> Result<LqgDesign> {
     let solution = lqg_gain(ss, weights)?;
     let closed_loop = lqg_closed_loop(ss, &solution.gain);
     let performance = closed_loop.performance(weights)?;

@@ -21,15 +21,15 @@
 //! use truckride::control::{design_h2, ControlWeights, H2Spec, Measurements};
 //! use truckride::control::weights::preset_mu;
 //! use truckride::model::inputs::{InputModel, RoadInput};
-//! use truckride::model::{mechanics::Mechanics, road::Road, state_space::StateSpace, vehicle::Vehicle};
+//! use truckride::model::{mechanics::Mechanics, road::Road, state_space::state_space, vehicle::Vehicle};
 //! let v = Vehicle::thesis_optimum();
 //! let input = RoadInput::new(InputModel::Pade(1), Road::preset("smooth").unwrap(), 25.0, &v.geometry_m);
-//! let ss = StateSpace::new(&Mechanics::new(&v), &input).unwrap();
+//! let ss = state_space(&Mechanics::new(&v), &input).unwrap();
 //! let weights = ControlWeights { mu: preset_mu("table-4.1", "weights").unwrap(), rho: [1e-8; 5] };
 //! let spec = H2Spec { weights, measurements: Measurements::Lsm2, sensor_noise: 1e-6 };
 //! let design = design_h2(&ss, &spec).unwrap();
 //! assert!(design.filter_riccati.relative_residual < 1e-10);
-//! assert_eq!(design.closed_loop.a.nrows(), 46);
+//! assert_eq!(design.closed_loop.system.states(), 46);
 //! ```
 
 pub mod closed_loop;
@@ -41,7 +41,7 @@ pub mod spec;
 pub mod sweeps;
 pub mod weights;
 
-pub use closed_loop::{ClosedLoop, ClosedLoopMode, Performance};
+pub use closed_loop::{ClosedLoop, Performance};
 pub use h2::{design_h2, H2Design, H2Spec, Measurements};
 pub use iterate::{TuneSpec, Tuning};
 pub use lqg::{design_lqg, LqgDesign};

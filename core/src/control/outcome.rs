@@ -7,17 +7,18 @@ use nalgebra::DMatrix;
 use serde::Serialize;
 
 use crate::error::Result;
+use crate::linalg::system::LinearSystem;
 use crate::model::frequency::psd_peaks_hz;
-use crate::model::state_space::StateSpace;
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
-use super::closed_loop::{ClosedLoop, ClosedLoopMode, Performance};
+use super::closed_loop::{ClosedLoop, Performance};
 use super::h2::{design_h2, H2Spec, Measurements};
 use super::iterate::{improvement_percent, tune_weights, Tuning};
 use super::lqg::design_lqg;
 use super::spec::{ControlKind, ControlSpec};
 use super::weights::ControlWeights;
+use crate::linalg::eigen::Pole;
 use crate::linalg::riccati::RiccatiReport;
 
 /// The `control` section of `results.json`, plus the closed loop's mean squares and PSDs
@@ -34,15 +35,15 @@ pub struct ControlOutcome {
     pub weights: [f64; PERFORMANCE_COUNT],
     /// ρ used.
     pub rho: [f64; AXLES],
-    /// μ_i E[z_i²], closed loop.
+    /// μ_i E\[z_i²\], closed loop.
     pub variants: [f64; PERFORMANCE_COUNT],
-    /// E[z_i²] of the passive vehicle.
+    /// E\[z_i²\] of the passive vehicle.
     pub passive_mean_square: [f64; PERFORMANCE_COUNT],
-    /// 100 (1 − E[z_i²] / E[z_i²]_passive): positive is better than passive.
+    /// 100 (1 − E\[z_i²\] / E\[z_i²\]_passive): positive is better than passive.
     pub improvement_percent: [f64; PERFORMANCE_COUNT],
-    /// E[u_j²], N².
+    /// E\[u_j²\], N².
     pub actuator_mean_square_force_n2: [f64; AXLES],
-    /// ρ_j E[u_j²].
+    /// ρ_j E\[u_j²\].
     pub actuator_variants: [f64; AXLES],
     /// K (5 × states): u = −K x (LQG) or u = −K x̂ (H2).
     pub gain: Vec<Vec<f64>>,
@@ -50,7 +51,7 @@ pub struct ControlOutcome {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub filter_gain: Option<Vec<Vec<f64>>>,
     /// Eigenvalues of the closed loop (23 or 46 states).
-    pub closed_loop_modes: Vec<ClosedLoopMode>,
+    pub closed_loop_modes: Vec<Pole>,
     pub control_riccati: RiccatiReport,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub filter_riccati: Option<RiccatiReport>,
@@ -59,7 +60,7 @@ pub struct ControlOutcome {
     /// The iterative weighting procedure, if asked for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tuning: Option<Tuning>,
-    /// E[z²] of every response variable (24), closed loop.
+    /// E\[z²\] of every response variable (24), closed loop.
     #[serde(skip)]
     pub mean_squares: Vec<f64>,
     /// Closed-loop PSD per Hz of every variable on the scenario's grid: `psd[variable][point]`.
@@ -82,7 +83,7 @@ struct Designed {
     filter_riccati: Option<RiccatiReport>,
 }
 
-fn design(ss: &StateSpace, kind: ControlKind, weights: &ControlWeights) -> Result<Designed> {
+fn design(ss: &LinearSystem, kind: ControlKind, weights: &ControlWeights) -> Result<Designed> {
     Ok(match kind {
         ControlKind::Lqg => {
             let d = design_lqg(ss, weights)?;
@@ -121,7 +122,7 @@ fn design(ss: &StateSpace, kind: ControlKind, weights: &ControlWeights) -> Resul
 /// passive vehicle's (at least the 14 performance variables), `frequency_hz` the PSD grid.
 pub fn evaluate_control(
     spec: &ControlSpec,
-    ss: &StateSpace,
+    ss: &LinearSystem,
     passive_mean_squares: &[f64],
     frequency_hz: &[f64],
 ) -> Result<ControlOutcome> {

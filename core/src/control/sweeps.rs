@@ -7,8 +7,8 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::model::covariance::covariance;
-use crate::model::state_space::StateSpace;
+
+use crate::linalg::system::LinearSystem;
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
@@ -39,14 +39,6 @@ pub struct ControlSweep {
     pub curves: Vec<SweepCurve>,
 }
 
-/// `points` values from `min` to `max`, evenly spaced in log (min, max > 0, points ≥ 2).
-pub fn log_spaced(min: f64, max: f64, points: usize) -> Vec<f64> {
-    let last = (points.max(2) - 1) as f64;
-    (0..points.max(2))
-        .map(|i| min * (max / min).powf(i as f64 / last))
-        .collect()
-}
-
 fn check_values(field: &str, values: &[f64]) -> Result<()> {
     if values.is_empty() {
         return Err(Error::invalid(field, "needs at least one value"));
@@ -74,7 +66,7 @@ impl SweepCurve {
 /// One sweep point: the full-state LQG of `weights` (curve 0) and H2 with each set of
 /// `sets` at sensor noise `v` (curves 1..), appended to `curves`.
 fn sweep_point(
-    ss: &StateSpace,
+    ss: &LinearSystem,
     weights: &ControlWeights,
     v: f64,
     sets: &[Measurements],
@@ -105,13 +97,13 @@ fn curves(sets: &[Measurements]) -> Vec<SweepCurve> {
 
 /// H2 results of `weights` for every sensor noise intensity in `noises` and set in `sets`.
 pub fn sensor_noise_sweep(
-    ss: &StateSpace,
+    ss: &LinearSystem,
     weights: &ControlWeights,
     noises: &[f64],
     sets: &[Measurements],
 ) -> Result<ControlSweep> {
     check_values("sensor_noise", noises)?;
-    let passive = covariance(ss)?.mean_squares;
+    let passive = ss.covariance()?.mean_squares;
     let mut curves = curves(sets);
     for &v in noises {
         sweep_point(ss, weights, v, sets, &passive, &mut curves)?;
@@ -126,14 +118,14 @@ pub fn sensor_noise_sweep(
 /// LQG and H2 results for every ρ in `rhos` (the same for all five actuators), weights `mu`,
 /// sensor noise `sensor_noise`, sets `sets`.
 pub fn rho_sweep(
-    ss: &StateSpace,
+    ss: &LinearSystem,
     mu: &[f64; PERFORMANCE_COUNT],
     rhos: &[f64],
     sensor_noise: f64,
     sets: &[Measurements],
 ) -> Result<ControlSweep> {
     check_values("rho", rhos)?;
-    let passive = covariance(ss)?.mean_squares;
+    let passive = ss.covariance()?.mean_squares;
     let mut curves = curves(sets);
     for &rho in rhos {
         let weights = ControlWeights {

@@ -1,6 +1,6 @@
 //! Weights of the quadratic cost J = E[zᵀ Q z + uᵀ R u], Q = diag(μ_1..μ_14),
 //! R = diag(ρ_1..ρ_5) (docs/model.md §10, thesis Eq. 4.11–4.14), and the thesis' weight presets:
-//! `table-4.1` (μ_i = 1 / E[z_i²] of the passive vehicle with every k = 275 kN/m,
+//! `table-4.1` (μ_i = 1 / E\[z_i²\] of the passive vehicle with every k = 275 kN/m,
 //! c = 35 kN·s/m) and `AS1` … `AS5` (Table 4.2, read from a damaged scan: shipped as presets,
 //! not expected to reproduce Table 4.3). The numbers are those of `data/control-weights.json`.
 

@@ -79,11 +79,7 @@ pub fn solve_lyapunov_block_triangular(
 
 /// The solution with its relative residual, or an error if the residual is too large.
 fn checked(a: &DMatrix<f64>, q: &DMatrix<f64>, x: DMatrix<f64>) -> Result<LyapunovSolution> {
-    // A X + X Aᵀ = A X + (A X)ᵀ for symmetric X.
-    let ax = a * &x;
-    let residual = (&ax + ax.transpose() + q).norm();
-    let scale = 2.0 * a.norm() * x.norm() + q.norm();
-    let relative_residual = if scale > 0.0 { residual / scale } else { 0.0 };
+    let relative_residual = relative_residual(a, q, &x);
     if !relative_residual.is_finite() || relative_residual > MAX_RELATIVE_RESIDUAL {
         return Err(Error::numerical(
             "Lyapunov solver",
@@ -94,6 +90,19 @@ fn checked(a: &DMatrix<f64>, q: &DMatrix<f64>, x: DMatrix<f64>) -> Result<Lyapun
         x,
         relative_residual,
     })
+}
+
+/// ‖A X + X Aᵀ + Q‖_F / (2‖A‖_F‖X‖_F + ‖Q‖_F) for a symmetric X (0 when the scale is 0).
+pub fn relative_residual(a: &DMatrix<f64>, q: &DMatrix<f64>, x: &DMatrix<f64>) -> f64 {
+    // A X + X Aᵀ = A X + (A X)ᵀ for symmetric X.
+    let ax = a * x;
+    let residual = (&ax + ax.transpose() + q).norm();
+    let scale = 2.0 * a.norm() * x.norm() + q.norm();
+    if scale > 0.0 {
+        residual / scale
+    } else {
+        0.0
+    }
 }
 
 /// Diagonal blocks of a quasi-triangular T as (start, size).

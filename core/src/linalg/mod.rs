@@ -10,7 +10,12 @@
 //! - [`quadrature`]: adaptive Gauss–Kronrod integration of vector-valued spectra over [0, ∞).
 
 pub mod dense;
+pub mod eigen;
+pub mod frequency_response;
+pub mod grids;
+pub mod hessenberg;
 pub mod lyapunov;
 pub mod quadrature;
 pub mod riccati;
 pub mod schur;
+pub mod system;

@@ -1,4 +1,4 @@
-//! Mean squares with exact delays, E[z_i²] = ∫₀^∞ S_i(f) df, by adaptive Gauss–Kronrod
+//! Mean squares with exact delays, E\[z_i²\] = ∫₀^∞ S_i(f) df, by adaptive Gauss–Kronrod
 //! quadrature of the PSD of every variable at once.
 //!
 //! [0, F_tail] with F_tail = 256 Hz is first cut into panels no wider than 0.25 Hz below 8 Hz and

@@ -63,8 +63,8 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::linalg::dense::inverse;
+use crate::linalg::eigen::{check_stable, eigenvalues};
 use crate::linalg::lyapunov::solve_lyapunov;
-use crate::model::modes::{check_stable, eigenvalues};
 
 /// Relative residual above which a Riccati solution is refused.
 pub const MAX_RELATIVE_RESIDUAL: f64 = 1e-10;

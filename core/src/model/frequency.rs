@@ -12,6 +12,7 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::linalg::grids::{linspace, logspace};
 use crate::model::inputs::RoadInput;
 use crate::model::mechanics::{Mechanics, BODY_DOF, DOF};
 use crate::model::variables::{output_maps, VARIABLE_COUNT};
@@ -110,16 +111,10 @@ impl FrequencyGrid {
 
     /// The grid frequencies in Hz.
     pub fn frequencies_hz(&self) -> Vec<f64> {
-        let last = (self.points - 1) as f64;
-        (0..self.points)
-            .map(|i| {
-                let t = i as f64 / last;
-                match self.spacing {
-                    Spacing::Log => self.min_hz * (self.max_hz / self.min_hz).powf(t),
-                    Spacing::Linear => self.min_hz + (self.max_hz - self.min_hz) * t,
-                }
-            })
-            .collect()
+        match self.spacing {
+            Spacing::Log => logspace(self.min_hz, self.max_hz, self.points),
+            Spacing::Linear => linspace(self.min_hz, self.max_hz, self.points),
+        }
     }
 }
 

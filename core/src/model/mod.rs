@@ -3,7 +3,6 @@
 //! response variables, covariance, frequency response, modes, statics and the CONCAVE road test.
 
 pub mod concave;
-pub mod covariance;
 pub mod frequency;
 pub mod inputs;
 pub mod mechanics;

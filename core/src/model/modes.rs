@@ -13,7 +13,8 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
 
-use crate::error::{Error, Result};
+use crate::error::Result;
+use crate::linalg::eigen::{check_stable, damp, distinct_poles, eigenvalues, Damping};
 use crate::model::mechanics::{Mechanics, COORDINATE_NAMES, DOF};
 
 /// One mode: a complex pair (reported once, with Im λ > 0) or a real eigenvalue.
@@ -33,59 +34,22 @@ pub struct Mode {
     pub participation: [f64; DOF],
 }
 
-/// Eigenvalues with |Im λ| below this fraction of |λ| count as real.
-const REAL_TOLERANCE: f64 = 1e-9;
-
 /// All modes of `mech` sorted by natural frequency; an error if any eigenvalue has Re λ ≥ 0.
 pub fn modes(mech: &Mechanics, mechanical_block: &DMatrix<f64>) -> Result<Vec<Mode>> {
     let eig = eigenvalues(mechanical_block)?;
     check_stable(&eig)?;
-    let mut modes: Vec<Mode> = eig
-        .iter()
-        .filter(|l| l.im >= -REAL_TOLERANCE * l.norm())
-        .map(|&l| describe(mech, l))
-        .collect();
-    modes.sort_by(|a, b| {
-        a.natural_frequency_hz
-            .total_cmp(&b.natural_frequency_hz)
-            .then(a.eigenvalue[0].total_cmp(&b.eigenvalue[0]).reverse())
-    });
-    Ok(modes)
+    Ok(distinct_poles(&eig)
+        .into_iter()
+        .map(|l| describe(mech, l))
+        .collect())
 }
 
-/// Eigenvalues of a real square matrix ([`crate::linalg::schur::eigenvalues`]).
-pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
-    let eig = crate::linalg::schur::eigenvalues(a)?;
-    if eig.iter().any(|l| !l.re.is_finite() || !l.im.is_finite()) {
-        return Err(Error::numerical(
-            "eigenvalue solver",
-            "non-finite eigenvalue",
-        ));
-    }
-    Ok(eig)
-}
-
-/// Errors with the offending eigenvalue unless every Re λ < 0.
-pub fn check_stable(eig: &[Complex64]) -> Result<()> {
-    let scale = eig.iter().map(|l| l.norm()).fold(0.0, f64::max);
-    if let Some(l) = eig.iter().find(|l| l.re >= -1e-10 * scale) {
-        return Err(Error::Unstable {
-            reason: format!(
-                "eigenvalue {:.4} {:+.4}j has a non-negative real part (a suspension or the fifth wheel without stiffness or damping?)",
-                l.re, l.im
-            ),
-        });
-    }
-    Ok(())
-}
-
-fn describe(mech: &Mechanics, l: Complex64) -> Mode {
-    let overdamped = l.im.abs() <= REAL_TOLERANCE * l.norm();
-    let lambda = if overdamped {
-        Complex64::new(l.re, 0.0)
-    } else {
-        l
-    };
+fn describe(mech: &Mechanics, lambda: Complex64) -> Mode {
+    let Damping {
+        natural_frequency_hz,
+        damping_ratio,
+        overdamped,
+    } = damp(lambda);
     let shape = mode_shape(mech, lambda);
     let energy: Vec<f64> = (0..DOF)
         .map(|j| mech.mass[(j, j)] * shape[j].norm_sqr())
@@ -117,9 +81,9 @@ fn describe(mech: &Mechanics, l: Complex64) -> Mode {
         }
     }
     Mode {
-        eigenvalue: [l.re, if overdamped { 0.0 } else { l.im }],
-        natural_frequency_hz: l.norm() / std::f64::consts::TAU,
-        damping_ratio: if overdamped { 1.0 } else { -l.re / l.norm() },
+        eigenvalue: [lambda.re, lambda.im],
+        natural_frequency_hz,
+        damping_ratio,
         overdamped,
         label,
         participation,

@@ -2,27 +2,27 @@
 //! passive vehicle against full-state LQG (Table 4.1 weights tuned by the iterative procedure of
 //! §4.5.2, and the AS1–AS5 presets) and against H2 with a Kalman filter measuring LSM1 (suspension
 //! deflections and their rates) or LSM2 (the four sprung-mass accelerations): closed-loop PSDs,
-//! improvements 100 (1 − E[z²]/E[z²]_passive), RMS actuator forces, and the sweeps over sensor
+//! improvements 100 (1 − E\[z²\]/E\[z²\]_passive), RMS actuator forces, and the sweeps over sensor
 //! noise V and actuator weight ρ.
 
 use plotters::prelude::*;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
-use truckride::control::sweeps::{log_spaced, rho_sweep, sensor_noise_sweep, ControlSweep};
+use truckride::control::sweeps::{rho_sweep, sensor_noise_sweep, ControlSweep};
 use truckride::control::weights::WEIGHT_PRESETS;
 use truckride::control::{
     evaluate_control, ControlKind, ControlOutcome, ControlSpec, Measurements, TuneSpec,
     WeightSource,
 };
-use truckride::model::covariance::covariance;
+use truckride::linalg::grids::logspace;
+
 use truckride::model::frequency::FrequencyModel;
 use truckride::model::inputs::{InputModel, RoadInput};
-use truckride::model::state_space::StateSpace;
+use truckride::model::state_space::state_space;
 use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
 use truckride::model::vehicle::AXLES;
 
 use crate::error::ReportError;
 use crate::figures::psd_panel;
-use crate::figures::roads::logspace;
 use crate::format::{fixed, sci, signed_percent};
 use crate::html::Table;
 use crate::plot::{self, Axis, Figure, Key, PanelSpec};
@@ -352,8 +352,9 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         a.input.speed_m_per_s,
         &a.scenario.vehicle.geometry_m,
     );
-    let ss = StateSpace::new(&a.mechanics, &input).map_err(fail("active suspension"))?;
-    let passive = covariance(&ss)
+    let ss = state_space(&a.mechanics, &input).map_err(fail("active suspension"))?;
+    let passive = ss
+        .covariance()
         .map_err(fail("active suspension"))?
         .mean_squares;
     let span = plot::frequency_axis(&a.frequency_hz);
@@ -412,7 +413,7 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         mu: tuned,
         rho: [DEFAULT_RHO; AXLES],
     };
-    let noises = log_spaced(NOISE_RANGE.0, NOISE_RANGE.1, NOISE_RANGE.2);
+    let noises = logspace(NOISE_RANGE.0, NOISE_RANGE.1, NOISE_RANGE.2);
     let noise =
         sensor_noise_sweep(&ss, &weights, &noises, &sets).map_err(fail("sensor-noise sweep"))?;
     figures.push(sweep_figure(
@@ -429,7 +430,7 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         "sensor noise intensity V",
         &noise,
     )?);
-    let rhos = log_spaced(RHO_SWEEP.0, RHO_SWEEP.1, RHO_SWEEP.2);
+    let rhos = logspace(RHO_SWEEP.0, RHO_SWEEP.1, RHO_SWEEP.2);
     let rho = rho_sweep(&ss, &tuned, &rhos, DEFAULT_SENSOR_NOISE, &sets)
         .map_err(fail("actuator-weight sweep"))?;
     figures.push(sweep_figure(

@@ -1,11 +1,12 @@
 //! Figure 5: contour maps of each performance variable's mean square over the suspension design
 //! ranges (thesis Fig. 3.3–3.7 and Table 3.2): all five suspensions set to one stiffness k and
-//! one damping c, the mean square E[z²] of every variable at each grid point by Lyapunov
+//! one damping c, the mean square E\[z²\] of every variable at each grid point by Lyapunov
 //! covariance (docs/model.md §5), on a log colour scale, with the scenario's suspensions and the grid
 //! minimum marked.
 
 use plotters::prelude::*;
-use truckride::analysis::sweep::{linspace, sweep_suspensions, SuspensionGrid};
+use truckride::analysis::sweep::{sweep_suspensions, SuspensionGrid};
+use truckride::linalg::grids::linspace;
 use truckride::model::inputs::InputModel;
 use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
 use truckride::model::vehicle::AXLES;

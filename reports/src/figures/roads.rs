@@ -4,7 +4,7 @@
 
 use plotters::prelude::*;
 use truckride::analysis::scenario::RoadSpec;
-use truckride::analysis::sweep::linspace;
+use truckride::linalg::grids::logspace;
 use truckride::model::road::{Road, ROAD_PRESETS};
 
 use crate::error::ReportError;
@@ -12,14 +12,6 @@ use crate::format::{fixed, sci};
 use crate::html::Table;
 use crate::plot::{self, Axis, LegendAt, PanelSpec};
 use crate::section::{Context, Section};
-
-/// `n` log-spaced values from `lo` to `hi`.
-pub fn logspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    linspace(lo.ln(), hi.ln(), n)
-        .into_iter()
-        .map(f64::exp)
-        .collect()
-}
 
 /// The preset roads (by key) plus the scenario's own road if it is not a preset: (label, road).
 pub fn roads_to_show(ctx: &Context) -> Vec<(String, Road)> {

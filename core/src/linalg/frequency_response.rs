@@ -1,0 +1,970 @@
+//! Frequency response and output PSDs of a [`LinearSystem`] ẋ = A x + B w, y = C x driven by
+//! independent white noises w_j of intensity W_j: the single-sided PSD per Hz
+//! S_ii(f) = Σ_j 2 W_j |H_ij(j2πf)|² with H = C (jωI − A)⁻¹ B, by Laub's Hessenberg method
+//! (O(n²) per frequency, no iteration, no allocation per frequency):
+//! - each diagonal block A = Q H Qᵀ is reduced once to upper Hessenberg form
+//!   ([`super::hessenberg`]); at each ω, jωI − H is factored by n − 1 eliminations between
+//!   adjacent columns with partial pivoting and solved for the transformed right-hand sides
+//!   Qᵀ b; the outputs are (C Q) x.
+//! - The exact zero blocks of A are used. Within a block-triangular chain (for a vehicle, the
+//!   mechanical states driven by the road-input states) the solve is a block back-substitution,
+//!   each diagonal block in its own Hessenberg form, that skips the trailing blocks where the
+//!   right-hand side is zero.
+//! - A split A = [A₁₁ A₁₂; 0 A₂₂], C = [C₁ C₂] (a plant with an observer on [x; e]) goes
+//!   through the low rank of the coupling, [A₁₂; C₂] = [U₁; U₂] V (truncated SVD): with
+//!   R_i = (jωI − A_ii)⁻¹, H = C₁R₁B₁ + T V R₂ B₂, T = C₁R₁U₁ + U₂. Block 1 is solved for the
+//!   noise columns that drive it and the r columns of U₁, block 2 (as A₂₂ᵀ) for the r rows of
+//!   V. The noise columns that drive block 2 only add ‖T_i W‖² to S_ii with W = V R₂ B₂ W^½,
+//!   computed as ‖T_i L‖² from the LQ factorisation W = L Q (modified Gram–Schmidt, whose L is
+//!   backward stable), after an orthogonal compression of those columns of B₂ (QR), which
+//!   changes no such norm. The split, if any, is the one with the fewest estimated
+//!   multiply–adds.
+//!
+//! For the 46-state H2 loop of a five-axle truck this is, per frequency, the factorisations of
+//! the diagonal blocks (orders 18, 5 and 23) and 2r + 1 = 11 solves, instead of a 46-state solve
+//! for every noise column. The results agree with a dense complex LU per frequency to a few
+//! 1e-12 of Σ_j (Σ_l |C_il| |X_lj|)², the size of the terms rounding acts on (tests here and in
+//! the closed-loop module). Written by hand: no well-kept pure-Rust crate offers a structured
+//! frequency response (nalgebra and faer give dense complex LU, a factor of n more work per
+//! frequency).
+
+use nalgebra::DMatrix;
+
+use super::hessenberg::hessenberg;
+use super::system::{triangular_splits, LinearSystem};
+use crate::error::{Error, Result};
+
+/// Single-sided PSD per Hz of every output of `system` on `frequency_hz`:
+/// `psd[output][point]`, by the method of the module doc. An error if jωI − A is singular at a
+/// grid frequency.
+pub fn psd(system: &LinearSystem, frequency_hz: &[f64]) -> Result<Vec<Vec<f64>>> {
+    let mut psd = vec![Vec::with_capacity(frequency_hz.len()); system.c.nrows()];
+    let Some(mut response) = FrequencyResponse::new(system) else {
+        for s in &mut psd {
+            s.resize(frequency_hz.len(), 0.0);
+        }
+        return Ok(psd);
+    };
+    let mut point = vec![0.0; system.c.nrows()];
+    for &f in frequency_hz {
+        if !response.psd_at(std::f64::consts::TAU * f, &mut point) {
+            return Err(Error::Unstable {
+                reason: format!("the system has an eigenvalue at {f} Hz on the imaginary axis"),
+            });
+        }
+        if point.iter().any(|v| !v.is_finite()) {
+            return Err(Error::numerical(
+                "frequency response",
+                format!("the PSD at {f} Hz is not finite"),
+            ));
+        }
+        for (s, &v) in psd.iter_mut().zip(&point) {
+            s.push(v);
+        }
+    }
+    Ok(psd)
+}
+
+/// A real upper Hessenberg matrix H and, at one ω, the factors of M = jωI − H by Laub's
+/// elimination of the subdiagonal with partial pivoting between neighbours, done here between
+/// adjacent columns from the last one (his row elimination applied to Mᵀ) so that every loop
+/// runs over contiguous column-major memory: step k = n − 2, …, 0 clears M_{k+1,k} by
+/// pivoting on the larger of the entries in row k + 1 of columns k and k + 1,
+/// M F_{n−2} ⋯ F₀ = U with F_k = Π_k (I − l_k e_{k+1} e_kᵀ) and Π_k swapping columns k and
+/// k + 1 or not. Then M⁻¹ = F_{n−2} ⋯ F₀ U⁻¹. When Π_k swaps, column k + 1 of U is column k
+/// of M itself (real but for jω in row k) and is read from H. O(n²) per frequency, in place,
+/// no allocation; complex arrays hold separate real and imaginary parts.
+struct ShiftedHessenberg {
+    n: usize,
+    /// H, column-major.
+    h: Vec<f64>,
+    /// U, column-major: U_ik at k n + i (i ≤ k); the columns taken from M are not stored.
+    u_re: Vec<f64>,
+    u_im: Vec<f64>,
+    /// 1 / U_kk.
+    pivot_re: Vec<f64>,
+    pivot_im: Vec<f64>,
+    /// l_k.
+    l_re: Vec<f64>,
+    l_im: Vec<f64>,
+    /// Π_k swaps columns k and k + 1 (and column k + 1 of U is column k of M).
+    swap: Vec<bool>,
+    /// The column being eliminated.
+    w_re: Vec<f64>,
+    w_im: Vec<f64>,
+    omega: f64,
+}
+
+impl ShiftedHessenberg {
+    /// `h` must be upper Hessenberg with at least one row.
+    fn new(h: &DMatrix<f64>) -> Self {
+        let n = h.nrows();
+        ShiftedHessenberg {
+            n,
+            h: column_major(h),
+            u_re: vec![0.0; n * n],
+            u_im: vec![0.0; n * n],
+            pivot_re: vec![0.0; n],
+            pivot_im: vec![0.0; n],
+            l_re: vec![0.0; n - 1],
+            l_im: vec![0.0; n - 1],
+            swap: vec![false; n - 1],
+            w_re: vec![0.0; n],
+            w_im: vec![0.0; n],
+            omega: 0.0,
+        }
+    }
+
+    /// Factors jωI − H; false if it is singular.
+    fn factor(&mut self, omega: f64) -> bool {
+        let n = self.n;
+        self.omega = omega;
+        let (w_re, w_im) = (&mut self.w_re[..], &mut self.w_im[..]);
+        // The working column starts as the last column of jωI − H.
+        for ((wr, wi), &h) in w_re
+            .iter_mut()
+            .zip(w_im.iter_mut())
+            .zip(&self.h[(n - 1) * n..])
+        {
+            *wr = -h;
+            *wi = 0.0;
+        }
+        w_im[n - 1] = omega;
+        for k in (0..n - 1).rev() {
+            // Rows 0..=k+1 of column k of jωI − H: −h, plus jω in row k.
+            let column = &self.h[k * n..k * n + k + 2];
+            let (ar, ai) = (w_re[k + 1], w_im[k + 1]);
+            let b = -column[k + 1];
+            let (wr, wi) = (&mut w_re[..k + 2], &mut w_im[..k + 2]);
+            let (lr, li);
+            if b * b > ar * ar + ai * ai {
+                // Column k is the pivot; the working column is eliminated against it.
+                self.swap[k] = true;
+                (lr, li) = (ar / b, ai / b);
+                for i in 0..k + 2 {
+                    wr[i] += lr * column[i];
+                    wi[i] += li * column[i];
+                }
+                wr[k] += li * omega;
+                wi[k] -= lr * omega;
+                self.pivot_re[k + 1] = 1.0 / b;
+                self.pivot_im[k + 1] = 0.0;
+            } else {
+                if ar == 0.0 && ai == 0.0 {
+                    return false;
+                }
+                self.swap[k] = false;
+                let a2 = ar * ar + ai * ai;
+                (lr, li) = (b * ar / a2, -b * ai / a2);
+                self.u_re[(k + 1) * n..(k + 1) * n + k + 2].copy_from_slice(wr);
+                self.u_im[(k + 1) * n..(k + 1) * n + k + 2].copy_from_slice(wi);
+                for i in 0..k + 2 {
+                    let (xr, xi) = (wr[i], wi[i]);
+                    wr[i] = -column[i] - (lr * xr - li * xi);
+                    wi[i] = -(lr * xi + li * xr);
+                }
+                wi[k] += omega;
+                (self.pivot_re[k + 1], self.pivot_im[k + 1]) = (ar / a2, -ai / a2);
+            }
+            self.l_re[k] = lr;
+            self.l_im[k] = li;
+        }
+        let (ar, ai) = (w_re[0], w_im[0]);
+        let a2 = ar * ar + ai * ai;
+        self.u_re[0] = ar;
+        self.u_im[0] = ai;
+        (self.pivot_re[0], self.pivot_im[0]) = (ar / a2, -ai / a2);
+        a2 != 0.0
+            && self
+                .pivot_re
+                .iter()
+                .chain(&self.pivot_im)
+                .all(|v| v.is_finite())
+    }
+
+    /// x ← (jωI − H)⁻¹ x for one complex column x of length n, with the factors of the
+    /// last [`Self::factor`]: y = U⁻¹ x by columns of U, then x = F_{n−2} ⋯ F₀ y.
+    fn solve(&self, x_re: &mut [f64], x_im: &mut [f64]) {
+        let n = self.n;
+        let (x_re, x_im) = (&mut x_re[..n], &mut x_im[..n]);
+        for k in (0..n).rev() {
+            let (xr, xi) = (x_re[k], x_im[k]);
+            let (pr, pi) = (self.pivot_re[k], self.pivot_im[k]);
+            let (yr, yi) = (xr * pr - xi * pi, xr * pi + xi * pr);
+            x_re[k] = yr;
+            x_im[k] = yi;
+            let (cr, ci) = (&mut x_re[..k], &mut x_im[..k]);
+            if k > 0 && self.swap[k - 1] {
+                // Column k of U is column k − 1 of jωI − H: −h, plus jω in row k − 1.
+                let h = &self.h[(k - 1) * n..(k - 1) * n + k];
+                for i in 0..k {
+                    cr[i] += h[i] * yr;
+                    ci[i] += h[i] * yi;
+                }
+                cr[k - 1] += self.omega * yi;
+                ci[k - 1] -= self.omega * yr;
+            } else {
+                let (ur, ui) = (&self.u_re[k * n..k * n + k], &self.u_im[k * n..k * n + k]);
+                for i in 0..k {
+                    cr[i] -= ur[i] * yr - ui[i] * yi;
+                    ci[i] -= ur[i] * yi + ui[i] * yr;
+                }
+            }
+        }
+        // F_k: x_{k+1} −= l_k x_k, then swap x_k and x_{k+1} if Π_k does; the entry moving on
+        // to step k + 1 is kept in (cr, ci).
+        let (mut cr, mut ci) = (x_re[0], x_im[0]);
+        for k in 0..n - 1 {
+            let (lr, li) = (self.l_re[k], self.l_im[k]);
+            let next_re = x_re[k + 1] - (lr * cr - li * ci);
+            let next_im = x_im[k + 1] - (lr * ci + li * cr);
+            if self.swap[k] {
+                x_re[k] = next_re;
+                x_im[k] = next_im;
+            } else {
+                x_re[k] = cr;
+                x_im[k] = ci;
+                (cr, ci) = (next_re, next_im);
+            }
+        }
+        x_re[n - 1] = cr;
+        x_im[n - 1] = ci;
+    }
+}
+
+/// jωI − A for a block upper triangular A = Q Ã Qᵀ: Q = diag(Q_i) orthogonal, the diagonal
+/// blocks Ã_ii = H_i upper Hessenberg (the finest blocks of [`block_splits`], e.g. the
+/// mechanical and the road-input states), solved by block back-substitution
+/// x̃_i = (jωI − H_i)⁻¹ (b̃_i + Σ_{j>i} Ã_ij x̃_j), starting at the last block in which b̃ is
+/// nonzero.
+struct ShiftedBlocks {
+    /// First row of each diagonal block, then n.
+    starts: Vec<usize>,
+    blocks: Vec<ShiftedHessenberg>,
+    /// (i, j, Ã_ij column-major) for the nonzero couplings, i < j.
+    couplings: Vec<(usize, usize, Vec<f64>)>,
+}
+
+impl ShiftedBlocks {
+    /// The blocks of the square, nonempty `a`, and Q.
+    fn new(a: &DMatrix<f64>) -> (Self, DMatrix<f64>) {
+        let n = a.nrows();
+        let mut starts = vec![0];
+        starts.extend(triangular_splits(a));
+        starts.push(n);
+        let mut q = DMatrix::zeros(n, n);
+        let mut blocks = Vec::new();
+        for w in starts.windows(2) {
+            let size = w[1] - w[0];
+            let (qi, hi) = hessenberg(&a.view((w[0], w[0]), (size, size)).into_owned());
+            q.view_mut((w[0], w[0]), (size, size)).copy_from(&qi);
+            blocks.push(ShiftedHessenberg::new(&hi));
+        }
+        let mut couplings = Vec::new();
+        for (i, wi) in starts.windows(2).enumerate() {
+            for (j, wj) in starts.windows(2).enumerate().skip(i + 1) {
+                let (ni, nj) = (wi[1] - wi[0], wj[1] - wj[0]);
+                let aij = a.view((wi[0], wj[0]), (ni, nj));
+                if aij.iter().any(|&v| v != 0.0) {
+                    let qi = q.view((wi[0], wi[0]), (ni, ni));
+                    let qj = q.view((wj[0], wj[0]), (nj, nj));
+                    couplings.push((i, j, column_major(&(qi.transpose() * aij * qj))));
+                }
+            }
+        }
+        (
+            ShiftedBlocks {
+                starts,
+                blocks,
+                couplings,
+            },
+            q,
+        )
+    }
+
+    fn n(&self) -> usize {
+        self.starts[self.starts.len() - 1]
+    }
+
+    /// Factors every diagonal block at ω; false if one is singular.
+    fn factor(&mut self, omega: f64) -> bool {
+        self.blocks.iter_mut().all(|b| b.factor(omega))
+    }
+
+    /// x ← (jωI − Ã)⁻¹ x for one complex column of length n; returns the number of leading
+    /// rows of the result that can be nonzero (the rest are zero).
+    fn solve(&self, x_re: &mut [f64], x_im: &mut [f64]) -> usize {
+        let Some(last) = (0..self.n())
+            .rev()
+            .find(|&i| x_re[i] != 0.0 || x_im[i] != 0.0)
+        else {
+            return 0;
+        };
+        let top = self.starts.partition_point(|&s| s <= last) - 1;
+        for i in (0..=top).rev() {
+            let (start, end) = (self.starts[i], self.starts[i + 1]);
+            let (head_re, tail_re) = x_re.split_at_mut(end);
+            let (head_im, tail_im) = x_im.split_at_mut(end);
+            let (xr, xi) = (&mut head_re[start..], &mut head_im[start..]);
+            for (_, j, aij) in self.couplings.iter().filter(|c| c.0 == i && c.1 <= top) {
+                let (s, e) = (self.starts[*j] - end, self.starts[j + 1] - end);
+                add_real_times_complex(aij, &tail_re[s..e], &tail_im[s..e], xr, xi);
+            }
+            self.blocks[i].solve(xr, xi);
+        }
+        self.starts[top + 1]
+    }
+
+    /// [`Self::solve`] for every column of the column-major X with n rows; the leading rows
+    /// that can be nonzero into `active`.
+    fn solve_columns(&self, x_re: &mut [f64], x_im: &mut [f64], active: &mut [usize]) {
+        let n = self.n();
+        for ((cr, ci), a) in x_re
+            .chunks_exact_mut(n)
+            .zip(x_im.chunks_exact_mut(n))
+            .zip(active.iter_mut())
+        {
+            *a = self.solve(cr, ci);
+        }
+    }
+}
+
+/// The entries of `m` column by column.
+fn column_major(m: &DMatrix<f64>) -> Vec<f64> {
+    m.iter().copied().collect()
+}
+
+/// Rows of [`add_real_times_complex`] whose sums are held in registers together.
+const ROW_BLOCK: usize = 8;
+
+/// z += M x for a real column-major M with `z.len()` rows and a complex x, [`ROW_BLOCK`]
+/// rows at a time.
+fn add_real_times_complex(
+    m: &[f64],
+    x_re: &[f64],
+    x_im: &[f64],
+    z_re: &mut [f64],
+    z_im: &mut [f64],
+) {
+    const BLOCK: usize = ROW_BLOCK;
+    let rows = z_re.len();
+    if rows == 0 {
+        return;
+    }
+    let columns = || m.chunks_exact(rows).zip(x_re.iter().zip(x_im));
+    let blocked = rows - rows % BLOCK;
+    for i0 in (0..blocked).step_by(BLOCK) {
+        let (mut sr, mut si) = ([0.0; BLOCK], [0.0; BLOCK]);
+        sr.copy_from_slice(&z_re[i0..i0 + BLOCK]);
+        si.copy_from_slice(&z_im[i0..i0 + BLOCK]);
+        for (column, (&xr, &xi)) in columns() {
+            let c = &column[i0..i0 + BLOCK];
+            for t in 0..BLOCK {
+                sr[t] += c[t] * xr;
+                si[t] += c[t] * xi;
+            }
+        }
+        z_re[i0..i0 + BLOCK].copy_from_slice(&sr);
+        z_im[i0..i0 + BLOCK].copy_from_slice(&si);
+    }
+    for i in blocked..rows {
+        let (mut sr, mut si) = (z_re[i], z_im[i]);
+        for (column, (&xr, &xi)) in columns() {
+            sr += column[i] * xr;
+            si += column[i] * xi;
+        }
+        z_re[i] = sr;
+        z_im[i] = si;
+    }
+}
+
+/// out_i += |z_i|².
+fn add_norm_sqr(z_re: &[f64], z_im: &[f64], out: &mut [f64]) {
+    for ((o, &a), &b) in out.iter_mut().zip(z_re).zip(z_im) {
+        *o += a * a + b * b;
+    }
+}
+
+/// The columns of `b` with a nonzero entry, and the others.
+fn driving_columns(b: &DMatrix<f64>) -> (Vec<usize>, Vec<usize>) {
+    (0..b.ncols()).partition(|&j| b.column(j).iter().any(|&v| v != 0.0))
+}
+
+/// Sizes of the per-frequency work (module doc) and its estimated count of complex
+/// multiply–adds (a real times a complex number counted as half).
+#[derive(Debug, Clone, Copy)]
+struct Work {
+    /// Order of the leading block (all of A_c without a split).
+    n1: usize,
+    /// Noise columns that drive the leading block.
+    direct: usize,
+    outputs: usize,
+    /// Order of the trailing block, coupling rank r, and the number of noise columns that
+    /// only drive the trailing block after compression (0, 0, 0 without a split).
+    n2: usize,
+    rank: usize,
+    shared: usize,
+}
+
+impl Work {
+    fn cost(&self) -> f64 {
+        let Work {
+            n1,
+            direct,
+            outputs,
+            n2,
+            rank,
+            shared,
+        } = *self;
+        let [n1, d, p, n2, r, k] = [n1, direct, outputs, n2, rank, shared].map(|v| v as f64);
+        let first = 0.5 * n1 * n1 * (1.0 + d + r) + 0.5 * p * n1 * (d + r);
+        if r == 0.0 {
+            return first;
+        }
+        let second = 0.5 * n2 * n2 * (1.0 + r) + 0.5 * r * n2 * (d + 0.5 * k);
+        first + second + r * r * k + p * r * (d + 0.5 * (r + 1.0))
+    }
+}
+
+/// A block split A_c = [A₁₁ A₁₂; 0 A₂₂] (order k of A₁₁) with [A₁₂; C₂] = [U₁; U₂] V of
+/// numerical rank r: V the right singular vectors of the singular values above
+/// max(rows, cols) ε σ_max, [U₁; U₂] = [A₁₂; C₂] Vᵀ.
+struct Split {
+    k: usize,
+    /// [U₁; U₂] ((k + outputs) × r).
+    u: DMatrix<f64>,
+    /// V (r × (n − k)).
+    v: DMatrix<f64>,
+    /// Noise columns that drive A₁₁ (nonzero in B₁), and the others.
+    direct: Vec<usize>,
+    shared: Vec<usize>,
+    work: Work,
+}
+
+impl Split {
+    /// None if the SVD does not converge.
+    fn new(cl: &LinearSystem, b: &DMatrix<f64>, k: usize) -> Option<Split> {
+        let (n, p) = (cl.a.nrows(), cl.c.nrows());
+        let mut coupling = DMatrix::zeros(k + p, n - k);
+        coupling
+            .view_mut((0, 0), (k, n - k))
+            .copy_from(&cl.a.view((0, k), (k, n - k)));
+        coupling
+            .view_mut((k, 0), (p, n - k))
+            .copy_from(&cl.c.view((0, k), (p, n - k)));
+        let size = coupling.nrows().max(coupling.ncols()) as f64;
+        let svd = nalgebra::SVD::try_new(coupling.clone(), false, true, f64::EPSILON, 10_000)?;
+        let sigma = &svd.singular_values;
+        let tolerance = size * f64::EPSILON * sigma.max();
+        let r = sigma.iter().filter(|&&s| s > tolerance).count();
+        let v = svd.v_t?.rows(0, r).into_owned();
+        // [A₁₂; C₂] Vᵀ keeps the zero rows of [A₁₂; C₂] exactly zero.
+        let u = coupling * v.transpose();
+        let (direct, shared) = driving_columns(&b.rows(0, k).into_owned());
+        let work = Work {
+            n1: k,
+            direct: direct.len(),
+            outputs: p,
+            n2: n - k,
+            rank: r,
+            shared: shared.len().min(n - k),
+        };
+        Some(Split {
+            k,
+            u,
+            v,
+            direct,
+            shared,
+            work,
+        })
+    }
+}
+
+/// The precomputed form of [`psd`] (module doc): the leading block A₁₁ (all of
+/// A_c when no split pays) and, for a split, the trailing block and the coupling factors.
+/// Complex arrays hold separate real and imaginary parts.
+struct FrequencyResponse {
+    first: ShiftedBlocks,
+    /// Q₁ᵀ [B₁ S^½ of the direct noise columns | U₁], column-major.
+    first_rhs: Vec<f64>,
+    /// Number of direct noise columns (the leading columns of `first_rhs`).
+    direct: usize,
+    /// C₁ Q₁, column-major (outputs × n₁).
+    output: Vec<f64>,
+    coupling: Option<Coupling>,
+    /// (jωI − Ã₁₁)⁻¹ `first_rhs`, and the leading rows of each column that can be nonzero.
+    x_re: Vec<f64>,
+    x_im: Vec<f64>,
+    active: Vec<usize>,
+    /// C₁ Q₁ times x: C₁ R₁ B₁ S^½ of the direct columns, then C₁ R₁ U₁ (+ U₂ once coupled).
+    z_re: Vec<f64>,
+    z_im: Vec<f64>,
+}
+
+/// The trailing block of a split, in the form [`ShiftedBlocks`] of A₂₂ᵀ = Q₂ Ã₂ Q₂ᵀ, so that
+/// V R₂ B₂ = Yᵀ (Q₂ᵀ B₂) with Y = (jωI − Ã₂)⁻¹ Q₂ᵀ Vᵀ.
+struct Coupling {
+    second: ShiftedBlocks,
+    rank: usize,
+    /// Q₂ᵀ Vᵀ, column-major (n₂ × r).
+    rhs: Vec<f64>,
+    /// Q₂ᵀ B₂ S^½ of the direct columns, column-major (n₂ × direct).
+    direct_input: Vec<f64>,
+    /// R of the QR factorisation of (Q₂ᵀ B₂ S^½ of the other columns)ᵀ, padded with zero rows
+    /// to whole [`ROW_BLOCK`]s, column-major (shared × n₂): Rᵀ is those columns times an
+    /// orthogonal matrix.
+    shared_input: Vec<f64>,
+    /// Rows of `shared_input`.
+    shared: usize,
+    /// U₂, column-major (outputs × r).
+    output: Vec<f64>,
+    y_re: Vec<f64>,
+    y_im: Vec<f64>,
+    y_active: Vec<usize>,
+    /// V R₂ B₂ S^½ of the direct columns, row-major (r × direct).
+    wd_re: Vec<f64>,
+    wd_im: Vec<f64>,
+    /// W = V R₂ Q₂ Rᵀ, row-major (r × shared); overwritten by the Q of its LQ factorisation.
+    w_re: Vec<f64>,
+    w_im: Vec<f64>,
+    /// L of the LQ factorisation, row-major (r × r).
+    l_re: Vec<f64>,
+    l_im: Vec<f64>,
+    /// One column of H.
+    h_re: Vec<f64>,
+    h_im: Vec<f64>,
+}
+
+impl FrequencyResponse {
+    /// None for a loop without states, noises or outputs (its PSD is zero).
+    fn new(cl: &LinearSystem) -> Option<Self> {
+        let (n, m, p) = (cl.a.nrows(), cl.b.ncols(), cl.c.nrows());
+        if n == 0 || m == 0 || p == 0 {
+            return None;
+        }
+        let b = DMatrix::from_fn(n, m, |r, c| {
+            cl.b[(r, c)] * (2.0 * cl.noise_intensity[c]).sqrt()
+        });
+        let (all, _) = driving_columns(&b);
+        let whole = Work {
+            n1: n,
+            direct: all.len(),
+            outputs: p,
+            n2: 0,
+            rank: 0,
+            shared: 0,
+        };
+        let split = cl
+            .triangular_splits()
+            .into_iter()
+            .filter_map(|k| Split::new(cl, &b, k))
+            .filter(|s| s.work.cost() < whole.cost())
+            .min_by(|x, y| x.work.cost().total_cmp(&y.work.cost()));
+        let Some(split) = split else {
+            let rhs = b.select_columns(&all);
+            return Some(Self::assemble(cl.a.clone(), &rhs, all.len(), &cl.c, None));
+        };
+        let (k, r, d) = (split.k, split.work.rank, split.direct.len());
+        let mut rhs = DMatrix::zeros(k, d + r);
+        rhs.columns_mut(0, d)
+            .copy_from(&b.rows(0, k).select_columns(&split.direct));
+        rhs.columns_mut(d, r).copy_from(&split.u.rows(0, k));
+        let c1 = cl.c.columns(0, k).into_owned();
+        let coupling = (r > 0).then(|| Coupling::new(cl, &b, &split));
+        Some(Self::assemble(
+            cl.a.view((0, 0), (k, k)).into_owned(),
+            &rhs,
+            d,
+            &c1,
+            coupling,
+        ))
+    }
+
+    /// Reduces `a11` to Hessenberg form and transforms the right-hand sides `rhs` (the
+    /// `direct` noise columns first) and the outputs `c1` with it.
+    fn assemble(
+        a11: DMatrix<f64>,
+        rhs: &DMatrix<f64>,
+        direct: usize,
+        c1: &DMatrix<f64>,
+        coupling: Option<Coupling>,
+    ) -> Self {
+        let (n1, columns, outputs) = (a11.nrows(), rhs.ncols(), c1.nrows());
+        let (first, q1) = ShiftedBlocks::new(&a11);
+        FrequencyResponse {
+            first,
+            first_rhs: column_major(&(q1.transpose() * rhs)),
+            direct,
+            output: column_major(&(c1 * &q1)),
+            coupling,
+            x_re: vec![0.0; n1 * columns],
+            x_im: vec![0.0; n1 * columns],
+            active: vec![0; columns],
+            z_re: vec![0.0; outputs * columns],
+            z_im: vec![0.0; outputs * columns],
+        }
+    }
+
+    /// S_z,ii(ω/2π) of every output into `out`; false if jωI − A_c is singular.
+    fn psd_at(&mut self, omega: f64, out: &mut [f64]) -> bool {
+        let p = out.len();
+        if !self.first.factor(omega) {
+            return false;
+        }
+        self.x_re.copy_from_slice(&self.first_rhs);
+        self.x_im.fill(0.0);
+        self.first
+            .solve_columns(&mut self.x_re, &mut self.x_im, &mut self.active);
+        self.z_re.fill(0.0);
+        self.z_im.fill(0.0);
+        let n1 = self.first.n();
+        for ((((xr, xi), zr), zi), &rows) in self
+            .x_re
+            .chunks_exact(n1)
+            .zip(self.x_im.chunks_exact(n1))
+            .zip(self.z_re.chunks_exact_mut(p))
+            .zip(self.z_im.chunks_exact_mut(p))
+            .zip(&self.active)
+        {
+            add_real_times_complex(&self.output[..rows * p], &xr[..rows], &xi[..rows], zr, zi);
+        }
+        out.fill(0.0);
+        let (direct_re, t_re) = self.z_re.split_at_mut(self.direct * p);
+        let (direct_im, t_im) = self.z_im.split_at_mut(self.direct * p);
+        match &mut self.coupling {
+            None => {
+                for (zr, zi) in direct_re.chunks_exact(p).zip(direct_im.chunks_exact(p)) {
+                    add_norm_sqr(zr, zi, out);
+                }
+                true
+            }
+            Some(coupling) => coupling.add_psd(omega, (direct_re, direct_im), (t_re, t_im), out),
+        }
+    }
+}
+
+impl Coupling {
+    fn new(cl: &LinearSystem, b: &DMatrix<f64>, split: &Split) -> Coupling {
+        let (n, p) = (cl.a.nrows(), cl.c.nrows());
+        let (k, r) = (split.k, split.work.rank);
+        let n2 = n - k;
+        let (second, q2) = ShiftedBlocks::new(&cl.a.view((k, k), (n2, n2)).transpose());
+        let q2t = q2.transpose();
+        let b2 = b.rows(k, n2);
+        // R, padded with zero rows to whole blocks of the product kernel (zero columns of W
+        // change no norm).
+        let shared = split.work.shared.div_ceil(ROW_BLOCK) * ROW_BLOCK;
+        let mut compressed = DMatrix::zeros(shared, n2);
+        if !split.shared.is_empty() {
+            let r = (&q2t * b2.select_columns(&split.shared))
+                .transpose()
+                .qr()
+                .r();
+            compressed.rows_mut(0, r.nrows()).copy_from(&r);
+        }
+        let shared_input = column_major(&compressed);
+        let d = split.direct.len();
+        Coupling {
+            second,
+            rank: r,
+            rhs: column_major(&(&q2t * split.v.transpose())),
+            direct_input: column_major(&(&q2t * b2.select_columns(&split.direct))),
+            shared_input,
+            shared,
+            output: column_major(&split.u.rows(k, p).into_owned()),
+            y_re: vec![0.0; n2 * r],
+            y_im: vec![0.0; n2 * r],
+            y_active: vec![0; r],
+            wd_re: vec![0.0; r * d],
+            wd_im: vec![0.0; r * d],
+            w_re: vec![0.0; r * shared],
+            w_im: vec![0.0; r * shared],
+            l_re: vec![0.0; r * r],
+            l_im: vec![0.0; r * r],
+            h_re: vec![0.0; p],
+            h_im: vec![0.0; p],
+        }
+    }
+
+    /// Adds Σ_j |H_ij|² to `out`, with H = C₁ R₁ B₁ S^½ + (C₁ R₁ U₁ + U₂) V R₂ B₂ S^½:
+    /// `direct` holds C₁ R₁ B₁ S^½ of the direct columns, `t` holds C₁ R₁ U₁ (both
+    /// column-major with `out.len()` rows; U₂ is added to `t` here). The other columns enter
+    /// only through ‖T_i W‖ with W = V R₂ B₂ S^½ (compressed), which equals ‖T_i L‖ for the
+    /// LQ factorisation W = L Q (modified Gram–Schmidt, whose L is backward stable).
+    /// False if jωI − A₂₂ is singular.
+    fn add_psd(
+        &mut self,
+        omega: f64,
+        direct: (&[f64], &[f64]),
+        t: (&mut [f64], &mut [f64]),
+        out: &mut [f64],
+    ) -> bool {
+        if !self.second.factor(omega) {
+            return false;
+        }
+        let (n2, r, k, p) = (self.second.n(), self.rank, self.shared, out.len());
+        self.y_re.copy_from_slice(&self.rhs);
+        self.y_im.fill(0.0);
+        self.second
+            .solve_columns(&mut self.y_re, &mut self.y_im, &mut self.y_active);
+        let (t_re, t_im) = t;
+        for (t, &u) in t_re.iter_mut().zip(&self.output) {
+            *t += u;
+        }
+        let d = self.wd_re.len() / r;
+        // W of the direct columns, and H of each direct column.
+        for (a, (yr, yi)) in self
+            .y_re
+            .chunks_exact(n2)
+            .zip(self.y_im.chunks_exact(n2))
+            .enumerate()
+        {
+            for (s, column) in self.direct_input.chunks_exact(n2).enumerate() {
+                let (mut sr, mut si) = (0.0, 0.0);
+                for l in 0..n2 {
+                    sr += yr[l] * column[l];
+                    si += yi[l] * column[l];
+                }
+                self.wd_re[a * d + s] = sr;
+                self.wd_im[a * d + s] = si;
+            }
+        }
+        let (h_re, h_im) = (&mut self.h_re, &mut self.h_im);
+        for s in 0..d {
+            h_re.copy_from_slice(&direct.0[s * p..(s + 1) * p]);
+            h_im.copy_from_slice(&direct.1[s * p..(s + 1) * p]);
+            for a in 0..r {
+                let (wr, wi) = (self.wd_re[a * d + s], self.wd_im[a * d + s]);
+                add_complex_times_complex(
+                    &t_re[a * p..(a + 1) * p],
+                    &t_im[a * p..(a + 1) * p],
+                    (wr, wi),
+                    h_re,
+                    h_im,
+                );
+            }
+            add_norm_sqr(h_re, h_im, out);
+        }
+        if k == 0 {
+            return true;
+        }
+        // W of the other columns: row a = (compressed input)ᵀ y_a.
+        self.w_re.fill(0.0);
+        self.w_im.fill(0.0);
+        for (a, ((yr, yi), &rows)) in self
+            .y_re
+            .chunks_exact(n2)
+            .zip(self.y_im.chunks_exact(n2))
+            .zip(&self.y_active)
+            .enumerate()
+        {
+            add_real_times_complex(
+                &self.shared_input[..rows * k],
+                &yr[..rows],
+                &yi[..rows],
+                &mut self.w_re[a * k..(a + 1) * k],
+                &mut self.w_im[a * k..(a + 1) * k],
+            );
+        }
+        lq_in_place(
+            &mut self.w_re,
+            &mut self.w_im,
+            r,
+            &mut self.l_re,
+            &mut self.l_im,
+        );
+        // ‖T_i L‖²: column a of T L is Σ_{b ≥ a} T_b L_ba.
+        for a in 0..r {
+            h_re.fill(0.0);
+            h_im.fill(0.0);
+            for b in a..r {
+                let l = (self.l_re[b * r + a], self.l_im[b * r + a]);
+                add_complex_times_complex(
+                    &t_re[b * p..(b + 1) * p],
+                    &t_im[b * p..(b + 1) * p],
+                    l,
+                    h_re,
+                    h_im,
+                );
+            }
+            add_norm_sqr(h_re, h_im, out);
+        }
+        true
+    }
+}
+
+/// h += t · w for a complex vector t and a complex number w.
+fn add_complex_times_complex(
+    t_re: &[f64],
+    t_im: &[f64],
+    (wr, wi): (f64, f64),
+    h_re: &mut [f64],
+    h_im: &mut [f64],
+) {
+    let n = h_re.len();
+    let (t_re, t_im, h_im) = (&t_re[..n], &t_im[..n], &mut h_im[..n]);
+    for i in 0..n {
+        h_re[i] += t_re[i] * wr - t_im[i] * wi;
+        h_im[i] += t_re[i] * wi + t_im[i] * wr;
+    }
+}
+
+/// W = L Q for the `rows` rows of the row-major complex W (modified Gram–Schmidt): L lower
+/// triangular into `l` (row-major rows × rows), Q's orthonormal rows over W. A zero row gives
+/// a zero column of L.
+fn lq_in_place(
+    w_re: &mut [f64],
+    w_im: &mut [f64],
+    rows: usize,
+    l_re: &mut [f64],
+    l_im: &mut [f64],
+) {
+    let k = w_re.len() / rows;
+    l_re.fill(0.0);
+    l_im.fill(0.0);
+    for a in 0..rows {
+        let (head_re, tail_re) = w_re.split_at_mut((a + 1) * k);
+        let (head_im, tail_im) = w_im.split_at_mut((a + 1) * k);
+        let (qr, qi) = (&mut head_re[a * k..], &mut head_im[a * k..]);
+        let norm = qr
+            .iter()
+            .chain(qi.iter())
+            .map(|v| v * v)
+            .sum::<f64>()
+            .sqrt();
+        l_re[a * rows + a] = norm;
+        if norm == 0.0 {
+            continue;
+        }
+        for v in qr.iter_mut().chain(qi.iter_mut()) {
+            *v /= norm;
+        }
+        for (b, (wr, wi)) in tail_re
+            .chunks_exact_mut(k)
+            .zip(tail_im.chunks_exact_mut(k))
+            .enumerate()
+        {
+            // l_ba = w_b · conj(q_a).
+            let (mut sr, mut si) = (0.0, 0.0);
+            for j in 0..k {
+                sr += wr[j] * qr[j] + wi[j] * qi[j];
+                si += wi[j] * qr[j] - wr[j] * qi[j];
+            }
+            l_re[(a + 1 + b) * rows + a] = sr;
+            l_im[(a + 1 + b) * rows + a] = si;
+            for j in 0..k {
+                wr[j] -= sr * qr[j] - si * qi[j];
+                wi[j] -= sr * qi[j] + si * qr[j];
+            }
+        }
+    }
+}
+
+/// The structure [`psd`] found: the diagonal blocks of the leading part (their start indices
+/// and the end), the noise columns solved directly, and the split's coupling if one paid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Structure {
+    pub first_blocks: Vec<usize>,
+    pub direct: usize,
+    pub coupling: Option<CouplingStructure>,
+}
+
+/// The trailing block of a split: its diagonal blocks and the rank of the coupling.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CouplingStructure {
+    pub second_blocks: Vec<usize>,
+    pub rank: usize,
+}
+
+/// The structure [`psd`] uses for `system` (None for a system without states, noises or
+/// outputs).
+pub fn structure(system: &LinearSystem) -> Option<Structure> {
+    let response = FrequencyResponse::new(system)?;
+    Some(Structure {
+        first_blocks: response.first.starts.clone(),
+        direct: response.direct,
+        coupling: response.coupling.as_ref().map(|c| CouplingStructure {
+            second_blocks: c.second.starts.clone(),
+            rank: c.rank,
+        }),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::DMatrix;
+    use num_complex::Complex64;
+
+    use super::psd;
+    use crate::error::Error;
+    use crate::linalg::system::LinearSystem;
+
+    /// An undamped mode on a grid frequency is named as an error, not returned as infinity.
+    #[test]
+    fn eigenvalue_on_the_imaginary_axis_is_an_error() {
+        let w = std::f64::consts::TAU;
+        let system = LinearSystem::new(
+            DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -w * w, 0.0]),
+            DMatrix::from_row_slice(2, 1, &[0.0, 1.0]),
+            vec![1.0],
+            DMatrix::from_row_slice(1, 2, &[1.0, 0.0]),
+        );
+        assert!(system.psd(&[0.5, 2.0]).is_ok());
+        assert!(matches!(
+            system.psd(&[0.5, 1.0]),
+            Err(Error::Unstable { .. })
+        ));
+    }
+
+    /// A random stable block upper-triangular system with a low-rank coupling and noises on
+    /// both blocks: the structured PSD equals the dense complex solve.
+    #[test]
+    fn structured_psd_matches_a_dense_solve() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let (n1, n2, p) = (9, 7, 4);
+        let n = n1 + n2;
+        let mut a = DMatrix::from_fn(n, n, |_, _| next());
+        for r in n1..n {
+            for c in 0..n1 {
+                a[(r, c)] = 0.0;
+            }
+        }
+        // Rank-2 coupling A₁₂ = u vᵀ.
+        let (u, v) = (
+            DMatrix::from_fn(n1, 2, |_, _| next()),
+            DMatrix::from_fn(2, n2, |_, _| next()),
+        );
+        a.view_mut((0, n1), (n1, n2)).copy_from(&(u * v));
+        for i in 0..n {
+            a[(i, i)] -= 4.0;
+        }
+        let b = DMatrix::from_fn(n, 3, |r, c| if c == 2 && r < n1 { 0.0 } else { next() });
+        let c = DMatrix::from_fn(p, n, |_, _| next());
+        let system = LinearSystem::new(a.clone(), b.clone(), vec![0.5, 2.0, 1.5], c.clone());
+        let f = [0.01, 0.3, 1.0, 3.7, 20.0];
+        let fast = psd(&system, &f).unwrap();
+        for (k, &fk) in f.iter().enumerate() {
+            let w = std::f64::consts::TAU * fk;
+            let m = DMatrix::<Complex64>::identity(n, n) * Complex64::new(0.0, w)
+                - a.map(Complex64::from);
+            let x = m.lu().solve(&b.map(Complex64::from)).unwrap();
+            let h = c.map(Complex64::from) * x;
+            for i in 0..p {
+                let want: f64 = (0..3)
+                    .map(|j| 2.0 * system.noise_intensity[j] * h[(i, j)].norm_sqr())
+                    .sum();
+                assert!(
+                    (fast[i][k] / want - 1.0).abs() < 1e-10,
+                    "output {i} at {fk} Hz: {} vs {want}",
+                    fast[i][k]
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,229 @@
+//! A linear time-invariant system driven by white noise, the one type every model of the crate
+//! is a value of (the passive vehicle on its road, the closed loops of the active suspensions):
+//!
+//! ```text
+//! ẋ = A x + B w + B_u u,     y = C x + D_u u,     E[w_j(t) w_k(τ)] = W_j δ_jk δ(t − τ)
+//! ```
+//!
+//! with optional control inputs u (B_u, D_u with zero columns when there are none). Implemented
+//! once here for every such system:
+//! - stationary covariance X from A X + X Aᵀ + B W Bᵀ = 0 ([`super::lyapunov`]), using an exact
+//!   block-triangular structure A = [A₁₁ A₁₂; 0 A₂₂] with the noise entering the trailing block
+//!   only (the road driving the mechanics) when there is one; its relative residual;
+//! - output mean squares E\[y_i²\] = (C X Cᵀ)_ii;
+//! - poles with natural frequencies and damping ratios ([`super::eigen`]);
+//! - single-sided output PSDs per Hz ([`super::frequency_response`]).
+
+use nalgebra::DMatrix;
+
+use super::eigen::{check_stable, damp, distinct_poles, eigenvalues, Pole};
+use super::lyapunov::{
+    relative_residual, solve_lyapunov, solve_lyapunov_block_triangular, LyapunovSolution,
+};
+use crate::error::Result;
+
+/// ẋ = A x + B w + B_u u, y = C x + D_u u (module doc).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearSystem {
+    /// A (n × n).
+    pub a: DMatrix<f64>,
+    /// B (n × m), one column per white noise.
+    pub b: DMatrix<f64>,
+    /// Intensity W_j of each white noise (m values).
+    pub noise_intensity: Vec<f64>,
+    /// C (p × n).
+    pub c: DMatrix<f64>,
+    /// B_u (n × k): how control inputs enter the states (k = 0 without).
+    pub b_u: DMatrix<f64>,
+    /// D_u (p × k): the feed-through of the control inputs into the outputs.
+    pub d_u: DMatrix<f64>,
+}
+
+/// Stationary covariance of the states and the mean squares of the outputs.
+#[derive(Debug, Clone)]
+pub struct Covariance {
+    /// X, symmetric positive semidefinite (n × n).
+    pub state: DMatrix<f64>,
+    /// E\[y_i²\] of every output.
+    pub mean_squares: Vec<f64>,
+    /// Relative residual of the Lyapunov solution ([`super::lyapunov`]).
+    pub relative_residual: f64,
+}
+
+impl LinearSystem {
+    /// The system (A, B, W, C) without control inputs.
+    pub fn new(
+        a: DMatrix<f64>,
+        b: DMatrix<f64>,
+        noise_intensity: Vec<f64>,
+        c: DMatrix<f64>,
+    ) -> Self {
+        let (n, p) = (a.nrows(), c.nrows());
+        LinearSystem {
+            a,
+            b,
+            noise_intensity,
+            c,
+            b_u: DMatrix::zeros(n, 0),
+            d_u: DMatrix::zeros(p, 0),
+        }
+    }
+
+    /// Adds control inputs with input matrix `b_u` and output feed-through `d_u`.
+    pub fn with_control(mut self, b_u: DMatrix<f64>, d_u: DMatrix<f64>) -> Self {
+        self.b_u = b_u;
+        self.d_u = d_u;
+        self
+    }
+
+    /// Number of states n.
+    pub fn states(&self) -> usize {
+        self.a.nrows()
+    }
+
+    /// Number of outputs p.
+    pub fn outputs(&self) -> usize {
+        self.c.nrows()
+    }
+
+    /// B W Bᵀ, the noise term of the Lyapunov equation.
+    pub fn noise_covariance(&self) -> DMatrix<f64> {
+        noise_term(&self.b, &self.noise_intensity)
+    }
+
+    /// Every k with A[k.., ..k] = 0 exactly ([`triangular_splits`]).
+    pub fn triangular_splits(&self) -> Vec<usize> {
+        triangular_splits(&self.a)
+    }
+
+    /// The stationary state covariance: A X + X Aᵀ + B W Bᵀ = 0. With a triangular split k
+    /// whose leading block the noise does not enter (B[..k, :] = 0), the block-triangular
+    /// solver works on the Schur forms of the two diagonal blocks (the split of least
+    /// k³ + (n − k)³ is taken); otherwise the dense solver. An error if A is not stable or the
+    /// residual exceeds the solver's bound.
+    pub fn state_covariance(&self) -> Result<LyapunovSolution> {
+        let n = self.states();
+        let quiet_leading = |k: usize| self.b.rows(0, k).iter().all(|v| *v == 0.0);
+        let cube = |k: usize| (k.pow(3) + (n - k).pow(3)) as f64;
+        let split = self
+            .triangular_splits()
+            .into_iter()
+            .filter(|&k| quiet_leading(k))
+            .min_by(|&x, &y| cube(x).total_cmp(&cube(y)));
+        match split {
+            Some(k) => {
+                let q22 = noise_term(&self.b.rows(k, n - k).into_owned(), &self.noise_intensity);
+                solve_lyapunov_block_triangular(&self.a, k, &q22)
+            }
+            None => solve_lyapunov(&self.a, &self.noise_covariance()),
+        }
+    }
+
+    /// The state covariance with the mean squares of every output.
+    pub fn covariance(&self) -> Result<Covariance> {
+        let solution = self.state_covariance()?;
+        Ok(Covariance {
+            mean_squares: self.output_mean_squares(&solution.x),
+            state: solution.x,
+            relative_residual: solution.relative_residual,
+        })
+    }
+
+    /// Relative residual of a covariance `x` of this system:
+    /// ‖A X + X Aᵀ + B W Bᵀ‖_F / (2 ‖A‖_F ‖X‖_F + ‖B W Bᵀ‖_F).
+    pub fn covariance_residual(&self, x: &DMatrix<f64>) -> f64 {
+        relative_residual(&self.a, &self.noise_covariance(), x)
+    }
+
+    /// E\[y_i²\] = (C X Cᵀ)_ii for a state covariance `x`.
+    pub fn output_mean_squares(&self, x: &DMatrix<f64>) -> Vec<f64> {
+        output_mean_squares(&self.c, x)
+    }
+
+    /// The poles (one of each complex pair, every real one) with f_n and ζ, sorted by natural
+    /// frequency; an error if the system is not asymptotically stable.
+    pub fn poles(&self) -> Result<Vec<Pole>> {
+        let eig = eigenvalues(&self.a)?;
+        check_stable(&eig)?;
+        Ok(distinct_poles(&eig)
+            .into_iter()
+            .map(|l| Pole::new(l, damp(l)))
+            .collect())
+    }
+
+    /// Single-sided PSD per Hz of every output on `frequency_hz`: `psd[output][point]`
+    /// ([`super::frequency_response::psd`]).
+    pub fn psd(&self, frequency_hz: &[f64]) -> Result<Vec<Vec<f64>>> {
+        super::frequency_response::psd(self, frequency_hz)
+    }
+}
+
+/// Every k with A[k.., ..k] = 0 exactly: A is block upper triangular with a leading block of
+/// order k.
+pub fn triangular_splits(a: &DMatrix<f64>) -> Vec<usize> {
+    let n = a.nrows();
+    let mut reach = 0;
+    let mut splits = Vec::new();
+    for k in 1..n {
+        let last = (0..n).rev().find(|&r| a[(r, k - 1)] != 0.0).unwrap_or(0);
+        reach = reach.max(last);
+        if reach < k {
+            splits.push(k);
+        }
+    }
+    splits
+}
+
+/// Σ_j W_j b_j b_jᵀ for the columns b_j of `b`.
+fn noise_term(b: &DMatrix<f64>, intensity: &[f64]) -> DMatrix<f64> {
+    let mut q = DMatrix::zeros(b.nrows(), b.nrows());
+    for (j, w) in intensity.iter().enumerate() {
+        let column = b.column(j);
+        q += column * column.transpose() * *w;
+    }
+    q
+}
+
+/// Mean squares of the rows of `c` for covariance `x`: diag(C X Cᵀ), clipped at zero.
+pub fn output_mean_squares(c: &DMatrix<f64>, x: &DMatrix<f64>) -> Vec<f64> {
+    let cx = c * x;
+    (0..c.nrows())
+        .map(|i| cx.row(i).dot(&c.row(i)).max(0.0))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A mass on a spring and damper under white-noise force: E[x²] = W / (2 c k),
+    /// E[ẋ²] = W / (2 c m) (with unit mass here), from either solver path.
+    #[test]
+    fn oscillator_covariance_is_the_textbook_one() {
+        let (k, c, w) = (40.0, 3.0, 2.0);
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -k, -c]);
+        let b = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
+        let sys = LinearSystem::new(a, b, vec![w], DMatrix::identity(2, 2));
+        let cov = sys.covariance().unwrap();
+        assert!((cov.mean_squares[0] / (w / (2.0 * c * k)) - 1.0).abs() < 1e-12);
+        assert!((cov.mean_squares[1] / (w / (2.0 * c)) - 1.0).abs() < 1e-12);
+        assert!(cov.relative_residual < 1e-14);
+        let poles = sys.poles().unwrap();
+        assert_eq!(poles.len(), 1);
+        assert!((poles[0].damping_ratio - c / (2.0 * k.sqrt())).abs() < 1e-12);
+    }
+
+    /// A block-triangular system (a first-order filter driving the oscillator) is solved on its
+    /// split and agrees with the dense solve.
+    #[test]
+    fn triangular_split_agrees_with_the_dense_solve() {
+        let a = DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 0.0, -40.0, -3.0, 40.0, 0.0, 0.0, -2.0]);
+        let b = DMatrix::from_row_slice(3, 1, &[0.0, 0.0, 1.0]);
+        let sys = LinearSystem::new(a.clone(), b.clone(), vec![0.7], DMatrix::identity(3, 3));
+        assert_eq!(sys.triangular_splits(), vec![2]);
+        let split = sys.state_covariance().unwrap().x;
+        let dense = solve_lyapunov(&a, &sys.noise_covariance()).unwrap().x;
+        assert!((&split - &dense).norm() < 1e-13 * dense.norm());
+        assert!(sys.covariance_residual(&split) < 1e-14);
+    }
+}
