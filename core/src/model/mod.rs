@@ -1,13 +1,16 @@
 //! The physics of the tractor-semitrailer (docs/model.md §1–§9): the vehicle's parameters, its
 //! equations of motion, the road and how it reaches the wheels, the state-space model and its
-//! response variables, covariance, frequency response, modes, statics and the CONCAVE road test.
+//! response variables, covariance, frequency response, modes, statics, the CONCAVE road test,
+//! the side view of the vehicle and its simulated ride over a sampled road (§16).
 
 pub mod concave;
 pub mod frequency;
 pub mod inputs;
 pub mod mechanics;
 pub mod modes;
+pub mod ride;
 pub mod road;
+pub mod side_view;
 pub mod state_space;
 pub mod statics;
 pub mod variables;

@@ -32,6 +32,10 @@ pub struct Mode {
     pub label: String,
     /// Kinetic-energy share of each coordinate (sums to 1), thesis order.
     pub participation: [f64; DOF],
+    /// Complex displacement shape φ of each coordinate as [re, im] (m for bounce, rad for
+    /// pitch), normalised by [`mode_shape`]: the coordinate of largest kinetic energy is 1 + 0j.
+    /// The motion of the mode is r(t) = Re(φ e^{λt}).
+    pub shape: Vec<[f64; 2]>,
 }
 
 /// All modes of `mech` sorted by natural frequency; an error if any eigenvalue has Re λ ≥ 0.
@@ -87,6 +91,7 @@ fn describe(mech: &Mechanics, lambda: Complex64) -> Mode {
         overdamped,
         label,
         participation,
+        shape: shape.iter().map(|x| [x.re, x.im]).collect(),
     }
 }
 
@@ -114,4 +119,57 @@ pub fn mode_shape(mech: &Mechanics, lambda: Complex64) -> DVector<Complex64> {
         .unwrap_or(0);
     let pivot = v[k];
     v.map(|x| x / pivot)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::inputs::{InputModel, RoadInput};
+    use crate::model::road::Road;
+    use crate::model::state_space::{mechanical_block, state_space};
+    use crate::model::vehicle::Vehicle;
+
+    #[test]
+    fn shapes_solve_the_quadratic_pencil() {
+        let vehicle = Vehicle::thesis_optimum();
+        let mech = Mechanics::new(&vehicle);
+        let road = Road::preset("smooth").unwrap();
+        let input = RoadInput::new(InputModel::Pade(1), road, 25.0, &vehicle.geometry_m);
+        let block = mechanical_block(&state_space(&mech, &input).unwrap());
+        for m in modes(&mech, &block).unwrap() {
+            assert_eq!(m.shape.len(), DOF);
+            let l = Complex64::new(m.eigenvalue[0], m.eigenvalue[1]);
+            let phi: Vec<Complex64> = m
+                .shape
+                .iter()
+                .map(|&[re, im]| Complex64::new(re, im))
+                .collect();
+            // (λ²M + λC + K) φ = 0, relative to the size of the terms.
+            let mut worst: f64 = 0.0;
+            for r in 0..DOF {
+                let (mut sum, mut size) = (Complex64::new(0.0, 0.0), 0.0);
+                for c in 0..DOF {
+                    let term = (l * l * mech.mass[(r, c)]
+                        + l * mech.damping[(r, c)]
+                        + mech.stiffness[(r, c)])
+                        * phi[c];
+                    sum += term;
+                    size += term.norm();
+                }
+                if size > 0.0 {
+                    worst = worst.max(sum.norm() / size);
+                }
+            }
+            assert!(worst < 1e-6, "{}: residual {worst}", m.label);
+            // The coordinate of largest kinetic energy is 1 + 0j.
+            let k = (0..DOF)
+                .max_by(|&a, &b| m.participation[a].total_cmp(&m.participation[b]))
+                .unwrap();
+            assert!(
+                (phi[k] - Complex64::new(1.0, 0.0)).norm() < 1e-12,
+                "{}",
+                m.label
+            );
+        }
+    }
 }

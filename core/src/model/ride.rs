@@ -1,0 +1,466 @@
+//! Time-domain ride over a sampled road (docs/model.md §16): one realisation of the scenario's
+//! random road, driven over at the scenario's speed by the passive vehicle.
+//!
+//! - The road profile is sampled in space from the first-order spectrum of docs/model.md §3,
+//!   whose spatial correlation is σ² e^{−α|Δx|}: the Ornstein–Uhlenbeck process in distance,
+//!   sampled exactly at spacing h by the AR(1) recursion
+//!   q_{i+1} = ρ q_i + σ √(1 − ρ²) w_i, ρ = e^{−α h}, w_i independent N(0, 1), q_0 ~ N(0, σ²).
+//!   Between samples the profile is linear.
+//! - Correlated inputs (Padé-N or exact delays in the scenario) put every wheel on the same
+//!   profile, wheel n at its distance L_n behind wheel 1 (exact delays Δn = L_n / v); the
+//!   uncorrelated model gives every wheel a profile of its own.
+//! - The mechanics M r̈ + C ṙ + K r = K_q q (docs/model.md §1) are integrated exactly for
+//!   wheel inputs that are linear over each time step (first-order hold): with y = [ṙ; r],
+//!   ẏ = A y + B q, the exponential of the augmented matrix
+//!   exp([[A h, B h, 0], [0, 0, I], [0, 0, 0]]) = [[Φ, Γa, Γb], [·, I, I], [·, 0, I]] gives
+//!   y_{k+1} = Φ y_k + Γa q_k + Γb (q_{k+1} − q_k).
+//! - The ride starts at rest in static equilibrium on the road under the wheels at t = 0
+//!   (K r = K_q q, ṙ = 0), so that it shows no start-up jolt.
+//!
+//! The random numbers come from a small hand-written generator (xoshiro256++ seeded through
+//! SplitMix64, normals by Box–Muller) rather than the `rand` crates: the realisation must be the
+//! same for a seed on every platform and in every version, and core builds for wasm32 without
+//! `getrandom`.
+
+use nalgebra::{DMatrix, SMatrix, SVector};
+use serde::Serialize;
+
+use crate::analysis::scenario::Scenario;
+use crate::error::{check_above, check_range, Error, Result};
+use crate::linalg::eigen::{check_stable, eigenvalues};
+use crate::model::inputs::InputModel;
+use crate::model::mechanics::{Mechanics, DOF};
+use crate::model::road::Road;
+use crate::model::vehicle::AXLES;
+
+/// Most time steps of one ride.
+pub const MAX_RIDE_STEPS: usize = 2_000_000;
+/// Longest ride, s.
+pub const MAX_RIDE_DURATION_S: f64 = 3600.0;
+/// Accepted sample rates, Hz.
+pub const RIDE_SAMPLE_RATE_RANGE_HZ: (f64, f64) = (10.0, 10_000.0);
+
+const STATES: usize = 2 * DOF;
+type StateMatrix = SMatrix<f64, STATES, STATES>;
+type InputMatrix = SMatrix<f64, STATES, AXLES>;
+type State = SVector<f64, STATES>;
+
+/// A deterministic generator of uniform and normal numbers (xoshiro256++, seeded by SplitMix64).
+#[derive(Debug, Clone)]
+pub struct Rng {
+    s: [u64; 4],
+    spare: Option<f64>,
+}
+
+impl Rng {
+    /// The generator of `seed`.
+    pub fn new(seed: u64) -> Rng {
+        let mut x = seed;
+        let mut splitmix = || {
+            x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = x;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        };
+        Rng {
+            s: [splitmix(), splitmix(), splitmix(), splitmix()],
+            spare: None,
+        }
+    }
+
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        let s = &mut self.s;
+        let result = s[0].wrapping_add(s[3]).rotate_left(23).wrapping_add(s[0]);
+        let t = s[1] << 17;
+        s[2] ^= s[0];
+        s[3] ^= s[1];
+        s[1] ^= s[2];
+        s[0] ^= s[3];
+        s[2] ^= t;
+        s[3] = s[3].rotate_left(45);
+        result
+    }
+
+    /// Uniform in (0, 1].
+    pub fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) + 1) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+
+    /// Standard normal, by the Box–Muller transform (two per pair of uniforms).
+    pub fn normal(&mut self) -> f64 {
+        if let Some(z) = self.spare.take() {
+            return z;
+        }
+        let radius = (-2.0 * self.uniform().ln()).sqrt();
+        let angle = std::f64::consts::TAU * self.uniform();
+        self.spare = Some(radius * angle.sin());
+        radius * angle.cos()
+    }
+}
+
+/// A road profile sampled at equal spacing, linear in between.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RoadProfile {
+    /// Distance of the first sample, m.
+    pub start_m: f64,
+    /// Sample spacing, m.
+    pub spacing_m: f64,
+    /// Elevation of each sample, m.
+    pub elevation_m: Vec<f64>,
+}
+
+impl RoadProfile {
+    /// `count` samples of the road's Ornstein–Uhlenbeck profile by the exact AR(1) recursion.
+    pub fn sample(road: &Road, start_m: f64, spacing_m: f64, count: usize, rng: &mut Rng) -> Self {
+        let rho = (-road.alpha_per_m * spacing_m).exp();
+        let innovation = road.sigma_m * (1.0 - rho * rho).sqrt();
+        let mut q = road.sigma_m * rng.normal();
+        let elevation_m = (0..count)
+            .map(|_| {
+                let now = q;
+                q = rho * q + innovation * rng.normal();
+                now
+            })
+            .collect();
+        RoadProfile {
+            start_m,
+            spacing_m,
+            elevation_m,
+        }
+    }
+
+    /// A flat road (zero elevation) of `count` samples.
+    pub fn flat(start_m: f64, spacing_m: f64, count: usize) -> Self {
+        RoadProfile {
+            start_m,
+            spacing_m,
+            elevation_m: vec![0.0; count],
+        }
+    }
+
+    /// The elevation at `x_m`, linear between samples and constant beyond the ends.
+    pub fn at(&self, x_m: f64) -> f64 {
+        let e = &self.elevation_m;
+        let u = (x_m - self.start_m) / self.spacing_m;
+        if e.is_empty() {
+            return 0.0;
+        }
+        if u <= 0.0 {
+            return e[0];
+        }
+        let i = u.floor() as usize;
+        if i + 1 >= e.len() {
+            return e[e.len() - 1];
+        }
+        let f = u - i as f64;
+        e[i] + f * (e[i + 1] - e[i])
+    }
+}
+
+/// How long, how finely and with which random numbers to ride.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RideSettings {
+    /// Length of the ride, s, in (0, [`MAX_RIDE_DURATION_S`]].
+    pub duration_s: f64,
+    /// Time steps per second, Hz (the road is sampled every v / rate metres).
+    pub sample_rate_hz: f64,
+    /// Seed of the road realisation.
+    pub seed: u64,
+}
+
+impl RideSettings {
+    /// Checks the ranges; errors name `ride.duration_s`, `ride.sample_rate_hz`.
+    pub fn validate(&self) -> Result<()> {
+        check_above(
+            "ride.duration_s",
+            self.duration_s,
+            0.0,
+            MAX_RIDE_DURATION_S,
+            "s",
+        )?;
+        let (lo, hi) = RIDE_SAMPLE_RATE_RANGE_HZ;
+        check_range("ride.sample_rate_hz", self.sample_rate_hz, lo, hi, "Hz")?;
+        if self.steps() > MAX_RIDE_STEPS {
+            return Err(Error::invalid(
+                "ride.duration_s",
+                format!(
+                    "{} s at {} Hz is {} time steps, more than the {MAX_RIDE_STEPS} allowed",
+                    self.duration_s,
+                    self.sample_rate_hz,
+                    self.steps()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Number of time steps.
+    pub fn steps(&self) -> usize {
+        (self.duration_s * self.sample_rate_hz).ceil() as usize
+    }
+
+    /// The time step, s.
+    pub fn step_s(&self) -> f64 {
+        1.0 / self.sample_rate_hz
+    }
+}
+
+/// The exact first-order-hold stepper of the mechanics (see the module doc).
+#[derive(Debug, Clone)]
+pub struct Simulator {
+    phi: StateMatrix,
+    gamma_a: InputMatrix,
+    gamma_b: InputMatrix,
+    mech: Mechanics,
+    /// y = [ṙ; r].
+    state: State,
+}
+
+impl Simulator {
+    /// The stepper of `mech` for time step `step_s`; an error for an unstable vehicle.
+    pub fn new(mech: &Mechanics, step_s: f64) -> Result<Simulator> {
+        let mut a = DMatrix::zeros(STATES, STATES);
+        let mut b = DMatrix::zeros(STATES, AXLES);
+        for i in 0..DOF {
+            let inv_mass = 1.0 / mech.mass[(i, i)];
+            for j in 0..DOF {
+                a[(i, j)] = -inv_mass * mech.damping[(i, j)];
+                a[(i, DOF + j)] = -inv_mass * mech.stiffness[(i, j)];
+            }
+            a[(DOF + i, i)] = 1.0;
+        }
+        for (w, kt) in mech.tire_stiffness.iter().enumerate() {
+            let row = DOF - AXLES + w;
+            b[(row, w)] = kt / mech.mass[(row, row)];
+        }
+        check_stable(&eigenvalues(&a)?)?;
+        let n = STATES + 2 * AXLES;
+        let mut augmented = DMatrix::zeros(n, n);
+        augmented
+            .view_mut((0, 0), (STATES, STATES))
+            .copy_from(&(&a * step_s));
+        augmented
+            .view_mut((0, STATES), (STATES, AXLES))
+            .copy_from(&(&b * step_s));
+        for w in 0..AXLES {
+            augmented[(STATES + w, STATES + AXLES + w)] = 1.0;
+        }
+        let e = augmented.exp();
+        if e.iter().any(|v| !v.is_finite()) {
+            return Err(Error::numerical(
+                "ride discretisation",
+                "the matrix exponential is not finite",
+            ));
+        }
+        Ok(Simulator {
+            phi: StateMatrix::from_fn(|r, c| e[(r, c)]),
+            gamma_a: InputMatrix::from_fn(|r, c| e[(r, STATES + c)]),
+            gamma_b: InputMatrix::from_fn(|r, c| e[(r, STATES + AXLES + c)]),
+            mech: mech.clone(),
+            state: State::zeros(),
+        })
+    }
+
+    /// Puts the vehicle at rest in static equilibrium on wheel elevations `q`: K r = K_q q.
+    pub fn rest_on(&mut self, q: &[f64; AXLES]) -> Result<()> {
+        let mut force = SVector::<f64, DOF>::zeros();
+        for (w, kt) in self.mech.tire_stiffness.iter().enumerate() {
+            force[DOF - AXLES + w] = kt * q[w];
+        }
+        let r = self
+            .mech
+            .stiffness
+            .cholesky()
+            .ok_or_else(|| Error::Unstable {
+                reason: "the stiffness matrix is singular: the vehicle has no static equilibrium"
+                    .into(),
+            })?
+            .solve(&force);
+        self.state = State::zeros();
+        self.state.fixed_rows_mut::<DOF>(DOF).copy_from(&r);
+        Ok(())
+    }
+
+    /// Sets the state y = [ṙ; r] directly.
+    pub fn set_state(&mut self, velocities: &[f64; DOF], coordinates: &[f64; DOF]) {
+        for i in 0..DOF {
+            self.state[i] = velocities[i];
+            self.state[DOF + i] = coordinates[i];
+        }
+    }
+
+    /// Advances one time step with wheel elevations `q0` at its start and `q1` at its end.
+    pub fn step(&mut self, q0: &[f64; AXLES], q1: &[f64; AXLES]) {
+        let q0 = SVector::<f64, AXLES>::from_column_slice(q0);
+        let dq = SVector::<f64, AXLES>::from_column_slice(q1) - q0;
+        self.state = self.phi * self.state + self.gamma_a * q0 + self.gamma_b * dq;
+    }
+
+    /// The coordinates r = [z_t, θ_t, z_s, θ_s, u_1..u_5].
+    pub fn coordinates(&self) -> [f64; DOF] {
+        std::array::from_fn(|i| self.state[DOF + i])
+    }
+
+    /// The velocities ṙ.
+    pub fn velocities(&self) -> [f64; DOF] {
+        std::array::from_fn(|i| self.state[i])
+    }
+
+    /// The accelerations r̈ = M⁻¹ (K_q q − C ṙ − K r) on wheel elevations `q`.
+    pub fn accelerations(&self, q: &[f64; AXLES]) -> [f64; DOF] {
+        let m = &self.mech;
+        let v = self.state.fixed_rows::<DOF>(0);
+        let r = self.state.fixed_rows::<DOF>(DOF);
+        let mut f = -(m.damping * v + m.stiffness * r);
+        for (w, kt) in m.tire_stiffness.iter().enumerate() {
+            f[DOF - AXLES + w] += kt * q[w];
+        }
+        std::array::from_fn(|i| f[i] / m.mass[(i, i)])
+    }
+}
+
+/// The road seen by the wheels at each time step.
+#[derive(Debug, Clone)]
+pub enum WheelRoads {
+    /// One profile; wheel n is `lag_samples[n]` samples behind the front of the vehicle.
+    Correlated {
+        profile: RoadProfile,
+        lag_samples: [f64; AXLES],
+    },
+    /// A profile per wheel, sampled once per time step.
+    Uncorrelated { profiles: Vec<RoadProfile> },
+}
+
+impl WheelRoads {
+    /// The wheel elevations at time step `k`.
+    pub fn at_step(&self, k: usize) -> [f64; AXLES] {
+        match self {
+            WheelRoads::Correlated {
+                profile,
+                lag_samples,
+            } => std::array::from_fn(|n| {
+                profile.at(profile.start_m + (k as f64 + lag_samples[n]) * profile.spacing_m)
+            }),
+            WheelRoads::Uncorrelated { profiles } => {
+                std::array::from_fn(|n| profiles[n].elevation_m.get(k).copied().unwrap_or(0.0))
+            }
+        }
+    }
+}
+
+/// A simulated ride.
+#[derive(Debug, Clone, Serialize)]
+pub struct Ride {
+    /// Time of each sample, s (0, h, 2h, …).
+    pub time_s: Vec<f64>,
+    /// Coordinates r at each sample (m, rad), thesis order.
+    pub coordinates: Vec<[f64; DOF]>,
+    /// Road elevation under each wheel at each sample, m.
+    pub wheel_elevation_m: Vec<[f64; AXLES]>,
+    /// Distance of each wheel behind wheel 1, m.
+    pub wheel_distance_m: [f64; AXLES],
+    pub speed_m_per_s: f64,
+    /// True when every wheel rides the same profile (the correlated input models).
+    pub correlated: bool,
+    /// The profile wheel 1 rides, in distance travelled by wheel 1 (the vehicle starts with
+    /// wheel 1 at 0 and the last wheel at −L_max).
+    pub profile: RoadProfile,
+}
+
+/// The wheel roads of a ride at `speed_m_per_s` over `steps` steps of `step_s`.
+pub fn wheel_roads(
+    road: &Road,
+    model: InputModel,
+    wheel_distance_m: &[f64; AXLES],
+    speed_m_per_s: f64,
+    step_s: f64,
+    steps: usize,
+    seed: u64,
+) -> WheelRoads {
+    let mut rng = Rng::new(seed);
+    let spacing = speed_m_per_s * step_s;
+    if model == InputModel::Uncorrelated {
+        let profiles = (0..AXLES)
+            .map(|_| RoadProfile::sample(road, 0.0, spacing, steps + 1, &mut rng))
+            .collect();
+        return WheelRoads::Uncorrelated { profiles };
+    }
+    let longest = wheel_distance_m.iter().cloned().fold(0.0, f64::max);
+    let behind = (longest / spacing).ceil() as usize;
+    let start = -(behind as f64) * spacing;
+    let profile = RoadProfile::sample(road, start, spacing, behind + steps + 2, &mut rng);
+    let lag_samples = wheel_distance_m.map(|l| (behind as f64) - l / spacing);
+    WheelRoads::Correlated {
+        profile,
+        lag_samples,
+    }
+}
+
+/// Integrates `steps` steps over `roads` from static equilibrium; calls `visit(k, sim, q)` at
+/// every sample k = 0..=steps.
+pub fn integrate(
+    mech: &Mechanics,
+    roads: &WheelRoads,
+    step_s: f64,
+    steps: usize,
+    mut visit: impl FnMut(usize, &Simulator, &[f64; AXLES]),
+) -> Result<()> {
+    let mut sim = Simulator::new(mech, step_s)?;
+    let mut q = roads.at_step(0);
+    sim.rest_on(&q)?;
+    visit(0, &sim, &q);
+    for k in 1..=steps {
+        let next = roads.at_step(k);
+        sim.step(&q, &next);
+        q = next;
+        visit(k, &sim, &q);
+    }
+    Ok(())
+}
+
+/// One ride of the scenario's passive vehicle on a realisation of its road (the scenario's
+/// control, if any, is not simulated).
+pub fn ride(scenario: &Scenario, settings: &RideSettings) -> Result<Ride> {
+    scenario.validate()?;
+    settings.validate()?;
+    let road = scenario.road.resolve()?;
+    let mech = Mechanics::new(&scenario.vehicle);
+    let speed = scenario.speed_m_per_s();
+    let wheel_distance_m = scenario.vehicle.geometry_m.wheel_distances_m();
+    let (steps, step_s) = (settings.steps(), settings.step_s());
+    let roads = wheel_roads(
+        &road,
+        scenario.inputs,
+        &wheel_distance_m,
+        speed,
+        step_s,
+        steps,
+        settings.seed,
+    );
+    let mut time_s = Vec::with_capacity(steps + 1);
+    let mut coordinates = Vec::with_capacity(steps + 1);
+    let mut wheel_elevation_m = Vec::with_capacity(steps + 1);
+    integrate(&mech, &roads, step_s, steps, |k, sim, q| {
+        time_s.push(k as f64 * step_s);
+        coordinates.push(sim.coordinates());
+        wheel_elevation_m.push(*q);
+    })?;
+    let (correlated, profile) = match roads {
+        WheelRoads::Correlated { profile, .. } => (true, profile),
+        WheelRoads::Uncorrelated { mut profiles } => (false, profiles.swap_remove(0)),
+    };
+    Ok(Ride {
+        time_s,
+        coordinates,
+        wheel_elevation_m,
+        wheel_distance_m,
+        speed_m_per_s: speed,
+        correlated,
+        profile,
+    })
+}
+
+#[cfg(test)]
+mod tests;

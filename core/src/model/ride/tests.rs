@@ -1,0 +1,326 @@
+use super::*;
+use crate::analysis::analyze;
+use crate::model::variables::{output_maps, PERFORMANCE_COUNT};
+use crate::model::vehicle::Vehicle;
+
+fn thesis() -> Mechanics {
+    Mechanics::new(&Vehicle::thesis_optimum())
+}
+
+#[test]
+fn generator_is_deterministic_with_standard_normals() {
+    let mut a = Rng::new(7);
+    let mut b = Rng::new(7);
+    assert_eq!(a.next_u64(), b.next_u64());
+    assert_ne!(Rng::new(7).next_u64(), Rng::new(8).next_u64());
+    let n = 200_000;
+    let z: Vec<f64> = (0..n).map(|_| a.normal()).collect();
+    let mean = z.iter().sum::<f64>() / n as f64;
+    let var = z.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
+    // Standard errors: 1/√n = 0.0022 for the mean, √(2/n) = 0.0032 for the variance.
+    assert!(mean.abs() < 0.01, "{mean}");
+    assert!((var - 1.0).abs() < 0.015, "{var}");
+}
+
+#[test]
+fn profile_has_the_road_variance_and_correlation() {
+    let road = Road::preset("rough").unwrap();
+    let spacing = 0.5;
+    let p = RoadProfile::sample(&road, 0.0, spacing, 400_000, &mut Rng::new(3));
+    let e = &p.elevation_m;
+    let n = e.len() as f64;
+    let var = e.iter().map(|x| x * x).sum::<f64>() / n;
+    let lag = e.windows(2).map(|w| w[0] * w[1]).sum::<f64>() / (n - 1.0);
+    // Correlation length 1/α = 2.5 m = 5 samples: about 400 000 / 10 independent samples, so
+    // the variance is known to about √(2/40 000) = 0.7 %.
+    assert!((var / road.sigma_m.powi(2) - 1.0).abs() < 0.03, "{var}");
+    let rho = (-road.alpha_per_m * spacing).exp();
+    assert!((lag / var - rho).abs() < 0.01, "{} vs {rho}", lag / var);
+    assert_eq!(p.at(0.25), 0.5 * (e[0] + e[1]));
+    assert_eq!(p.at(-1.0), e[0]);
+}
+
+#[test]
+fn a_flat_road_leaves_the_vehicle_at_rest_and_motion_decays() {
+    let mech = thesis();
+    let steps = 2000;
+    let flat = WheelRoads::Uncorrelated {
+        profiles: vec![RoadProfile::flat(0.0, 0.1, steps + 1); AXLES],
+    };
+    let mut largest: f64 = 0.0;
+    integrate(&mech, &flat, 0.005, steps, |_, sim, _| {
+        for v in sim.coordinates().iter().chain(sim.velocities().iter()) {
+            largest = largest.max(v.abs());
+        }
+    })
+    .unwrap();
+    assert_eq!(largest, 0.0);
+    // A displaced vehicle on a flat road comes to rest (the slowest mode decays as e^{−2.41 t}).
+    let mut sim = Simulator::new(&mech, 0.005).unwrap();
+    sim.set_state(
+        &[0.0; DOF],
+        &[0.05, 0.01, -0.03, 0.002, 0.0, 0.0, 0.0, 0.0, 0.0],
+    );
+    let zero = [0.0; AXLES];
+    for _ in 0..2000 {
+        sim.step(&zero, &zero);
+    }
+    let left = sim
+        .coordinates()
+        .iter()
+        .map(|v| v.abs())
+        .fold(0.0, f64::max);
+    assert!(left < 1e-6, "{left}");
+}
+
+#[test]
+fn static_equilibrium_stays_put() {
+    let mech = thesis();
+    let mut sim = Simulator::new(&mech, 0.01).unwrap();
+    let q = [0.01, -0.02, 0.005, 0.0, 0.03];
+    sim.rest_on(&q).unwrap();
+    let r0 = sim.coordinates();
+    for _ in 0..100 {
+        sim.step(&q, &q);
+    }
+    for (a, b) in sim.coordinates().iter().zip(&r0) {
+        assert!((a - b).abs() < 1e-12 * r0.iter().map(|v| v.abs()).fold(0.0, f64::max));
+    }
+    assert!(sim.accelerations(&q).iter().all(|a| a.abs() < 1e-9));
+}
+
+/// y' = A y + B q(t) by classical Runge–Kutta with `sub` substeps per step, q linear in a step.
+fn rk4_step(
+    mech: &Mechanics,
+    y: &mut [f64; 2 * DOF],
+    q0: &[f64; AXLES],
+    q1: &[f64; AXLES],
+    h: f64,
+    sub: usize,
+) {
+    let mut sim = Simulator::new(mech, h).unwrap();
+    let f = |sim: &mut Simulator, y: &[f64; 2 * DOF], t: f64| -> [f64; 2 * DOF] {
+        let q: [f64; AXLES] = std::array::from_fn(|w| q0[w] + t / h * (q1[w] - q0[w]));
+        let v: [f64; DOF] = std::array::from_fn(|i| y[i]);
+        let r: [f64; DOF] = std::array::from_fn(|i| y[DOF + i]);
+        sim.set_state(&v, &r);
+        let a = sim.accelerations(&q);
+        std::array::from_fn(|i| if i < DOF { a[i] } else { v[i - DOF] })
+    };
+    let dt = h / sub as f64;
+    for s in 0..sub {
+        let t = s as f64 * dt;
+        let add = |y: &[f64; 2 * DOF], k: &[f64; 2 * DOF], c: f64| -> [f64; 2 * DOF] {
+            std::array::from_fn(|i| y[i] + c * k[i])
+        };
+        let k1 = f(&mut sim, y, t);
+        let k2 = f(&mut sim, &add(y, &k1, dt / 2.0), t + dt / 2.0);
+        let k3 = f(&mut sim, &add(y, &k2, dt / 2.0), t + dt / 2.0);
+        let k4 = f(&mut sim, &add(y, &k3, dt), t + dt);
+        for i in 0..2 * DOF {
+            y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+    }
+}
+
+#[test]
+fn exact_hold_matches_fine_runge_kutta() {
+    let mech = thesis();
+    let h = 0.01;
+    let mut sim = Simulator::new(&mech, h).unwrap();
+    let mut y = [0.0; 2 * DOF];
+    let q = |k: usize| -> [f64; AXLES] {
+        let t = k as f64 * h;
+        std::array::from_fn(|w| {
+            0.01 * (7.0 * t - w as f64).sin() + 0.004 * (61.0 * t + w as f64).cos()
+        })
+    };
+    for k in 0..100 {
+        sim.step(&q(k), &q(k + 1));
+        rk4_step(&mech, &mut y, &q(k), &q(k + 1), h, 200);
+    }
+    let (v, r) = (sim.velocities(), sim.coordinates());
+    let scale = y.iter().map(|x| x.abs()).fold(0.0, f64::max);
+    for i in 0..DOF {
+        assert!(
+            (v[i] - y[i]).abs() < 1e-8 * scale,
+            "velocity {i}: {} vs {}",
+            v[i],
+            y[i]
+        );
+        assert!(
+            (r[i] - y[DOF + i]).abs() < 1e-8 * scale,
+            "coordinate {i}: {} vs {}",
+            r[i],
+            y[DOF + i]
+        );
+    }
+}
+
+/// Long-run mean squares of the 14 performance variables and their standard errors by batch
+/// means, after a settling time.
+fn simulated_mean_squares(
+    scenario: &Scenario,
+    seconds: f64,
+    rate: f64,
+    seed: u64,
+) -> (Vec<f64>, Vec<f64>) {
+    let mech = Mechanics::new(&scenario.vehicle);
+    let maps = output_maps(&mech);
+    let road = scenario.road.resolve().unwrap();
+    let distances = scenario.vehicle.geometry_m.wheel_distances_m();
+    let step = 1.0 / rate;
+    let steps = (seconds * rate) as usize;
+    let roads = wheel_roads(
+        &road,
+        scenario.inputs,
+        &distances,
+        scenario.speed_m_per_s(),
+        step,
+        steps,
+        seed,
+    );
+    let settle = (10.0 * rate) as usize;
+    let batches = 20;
+    let per_batch = (steps - settle) / batches;
+    let mut sums = vec![vec![0.0; PERFORMANCE_COUNT]; batches];
+    integrate(&mech, &roads, step, steps, |k, sim, q| {
+        if k <= settle || k > settle + per_batch * batches {
+            return;
+        }
+        let batch = (k - settle - 1) / per_batch;
+        let (r, a) = (sim.coordinates(), sim.accelerations(q));
+        for (v, map) in maps.iter().take(PERFORMANCE_COUNT).enumerate() {
+            let z: f64 = (0..DOF)
+                .map(|j| map.acceleration[j] * a[j] + map.displacement[j] * r[j])
+                .sum::<f64>()
+                + (0..AXLES).map(|w| map.road[w] * q[w]).sum::<f64>();
+            sums[batch][v] += z * z;
+        }
+    })
+    .unwrap();
+    let means: Vec<Vec<f64>> = sums
+        .iter()
+        .map(|b| b.iter().map(|s| s / per_batch as f64).collect())
+        .collect();
+    let overall: Vec<f64> = (0..PERFORMANCE_COUNT)
+        .map(|v| means.iter().map(|b| b[v]).sum::<f64>() / batches as f64)
+        .collect();
+    let se = (0..PERFORMANCE_COUNT)
+        .map(|v| {
+            let var = means
+                .iter()
+                .map(|b| (b[v] - overall[v]).powi(2))
+                .sum::<f64>()
+                / (batches - 1) as f64;
+            (var / batches as f64).sqrt()
+        })
+        .collect();
+    (overall, se)
+}
+
+/// The simulated mean squares agree with the frequency-domain ones within four standard errors
+/// of the batch means (2000 s in 20 batches) plus a discretisation allowance of 2 % (the profile is linear between
+/// samples 5 cm apart at 90 km/h and 500 Hz, which removes about α h / 3 of the road variance at
+/// wavelengths the tires follow).
+fn check_against(scenario: &Scenario, reference: &[f64], label: &str) {
+    let (ms, se) = simulated_mean_squares(scenario, 2000.0, 500.0, 11);
+    for v in 0..PERFORMANCE_COUNT {
+        let tolerance = 4.0 * se[v] + 0.02 * reference[v];
+        assert!(
+            (ms[v] - reference[v]).abs() <= tolerance,
+            "{label}, variable {v}: simulated {:.4e} ± {:.1e}, expected {:.4e}",
+            ms[v],
+            se[v],
+            reference[v]
+        );
+        // The statistical error itself is small: the test can fail.
+        assert!(
+            se[v] < 0.025 * reference[v],
+            "{label}, variable {v}: standard error {:.1e}",
+            se[v]
+        );
+    }
+}
+
+#[test]
+fn long_run_mean_squares_match_the_lyapunov_solution_for_uncorrelated_wheels() {
+    let scenario =
+        Scenario::from_json(r#"{"vehicle": "thesis-optimum", "inputs": "uncorrelated"}"#).unwrap();
+    let reference = analyze(&scenario).unwrap().mean_squares;
+    check_against(&scenario, &reference, "uncorrelated");
+}
+
+#[test]
+fn long_run_mean_squares_match_the_exact_delay_spectra_for_one_profile() {
+    let scenario =
+        Scenario::from_json(r#"{"vehicle": "thesis-optimum", "inputs": "exact"}"#).unwrap();
+    let reference = analyze(&scenario).unwrap().mean_squares;
+    check_against(&scenario, &reference, "exact delays");
+}
+
+#[test]
+fn ride_samples_and_bad_settings() {
+    let scenario = Scenario::default();
+    let settings = RideSettings {
+        duration_s: 2.0,
+        sample_rate_hz: 100.0,
+        seed: 1,
+    };
+    let a = ride(&scenario, &settings).unwrap();
+    assert_eq!(a.time_s.len(), 201);
+    assert_eq!(a.coordinates.len(), 201);
+    assert!(a.correlated);
+    // Wheel 1 rides the profile at v t; wheel 5 at v t − L_5.
+    let v = a.speed_m_per_s;
+    assert!((a.wheel_elevation_m[100][0] - a.profile.at(v * 1.0)).abs() < 1e-15);
+    assert!((a.wheel_elevation_m[100][4] - a.profile.at(v * 1.0 - 17.3)).abs() < 1e-12);
+    assert_eq!(
+        ride(&scenario, &settings).unwrap().coordinates,
+        a.coordinates,
+        "deterministic"
+    );
+    let other = ride(
+        &scenario,
+        &RideSettings {
+            seed: 2,
+            ..settings
+        },
+    )
+    .unwrap();
+    assert_ne!(other.coordinates, a.coordinates);
+    for (bad, field) in [
+        (
+            RideSettings {
+                duration_s: 0.0,
+                ..settings
+            },
+            "ride.duration_s",
+        ),
+        (
+            RideSettings {
+                duration_s: f64::NAN,
+                ..settings
+            },
+            "ride.duration_s",
+        ),
+        (
+            RideSettings {
+                sample_rate_hz: 1.0,
+                ..settings
+            },
+            "ride.sample_rate_hz",
+        ),
+        (
+            RideSettings {
+                duration_s: 3600.0,
+                sample_rate_hz: 10_000.0,
+                ..settings
+            },
+            "ride.duration_s",
+        ),
+    ] {
+        let e = ride(&scenario, &bad).unwrap_err().to_string();
+        assert!(e.contains(field), "{e}");
+    }
+}
