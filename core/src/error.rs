@@ -84,3 +84,17 @@ pub fn check_above(field: &str, value: f64, min: f64, max: f64, unit: &str) -> R
         ))
     }
 }
+
+/// Checks that the text `value` has at most `max_chars` characters (names and descriptions are
+/// shown and shared; a bound keeps a file, a link or a page from carrying megabytes of text).
+pub fn check_text(field: &str, value: &str, max_chars: usize) -> Result<()> {
+    let n = value.chars().count();
+    if n <= max_chars {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            field,
+            format!("is {n} characters long; at most {max_chars} are allowed"),
+        ))
+    }
+}

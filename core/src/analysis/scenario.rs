@@ -17,6 +17,8 @@ use crate::model::inputs::InputModel;
 use crate::model::road::{Road, ROAD_PRESETS};
 use crate::model::vehicle::Vehicle;
 
+/// Largest scenario file, bytes (a full vehicle object takes about 2 KB).
+pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
 /// Highest accepted speed, km/h.
 pub const MAX_SPEED_KMH: f64 = 300.0;
 /// Default speed, km/h.
@@ -110,6 +112,15 @@ fn field<T: for<'de> Deserialize<'de>>(obj: &Map<String, Value>, name: &str) -> 
 impl Scenario {
     /// Parses and validates a scenario from JSON text.
     pub fn from_json(text: &str) -> Result<Scenario> {
+        if text.len() > MAX_SCENARIO_BYTES {
+            return Err(Error::invalid(
+                "scenario",
+                format!(
+                    "is {} bytes; at most {MAX_SCENARIO_BYTES} bytes (1 MiB) are allowed",
+                    text.len()
+                ),
+            ));
+        }
         let value: Value = serde_json::from_str(text)
             .map_err(|e| Error::invalid("scenario", format!("malformed JSON: {e}")))?;
         Scenario::from_value(&value)
@@ -223,6 +234,15 @@ mod tests {
                 .contains("frequency.points")
         );
         assert!(err("{").contains("malformed JSON"));
+        let huge = format!(
+            r#"{{"vehicle": "thesis-optimum", "road": "{}"}}"#,
+            "x".repeat(MAX_SCENARIO_BYTES)
+        );
+        assert!(
+            err(&huge).contains("at most 1048576 bytes"),
+            "{}",
+            err(&huge)
+        );
         let mut v = serde_json::to_value(Vehicle::thesis_optimum()).unwrap();
         v["axles"][1]["unsprung_mass_kg"] = serde_json::json!(0.0);
         let text = serde_json::json!({ "vehicle": v }).to_string();

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_above, check_range, Error, Result};
+use crate::error::{check_above, check_range, check_text, Error, Result};
 use crate::model::concave::MeasuredResponse;
 
 /// Number of axles (and axle suspensions) of the model.
@@ -108,6 +108,11 @@ pub struct Vehicle {
     pub source: String,
 }
 
+/// Longest vehicle or axle name, characters.
+pub const MAX_NAME_CHARS: usize = 100;
+/// Longest description, source or other free text, characters.
+pub const MAX_TEXT_CHARS: usize = 2000;
+
 /// Names of the built-in presets.
 pub const PRESETS: [&str; 2] = ["thesis-optimum", "concave-test-vehicle"];
 
@@ -160,6 +165,21 @@ impl Vehicle {
     /// Checks every parameter against its physical range; the error names the field.
     /// Stability is checked separately, by the analysis ([`crate::model::modes`]).
     pub fn validate(&self) -> Result<()> {
+        check_text("name", &self.name, MAX_NAME_CHARS)?;
+        check_text("description", &self.description, MAX_TEXT_CHARS)?;
+        check_text("source", &self.source, MAX_TEXT_CHARS)?;
+        if let Some(m) = &self.measured {
+            check_text("measured.road", &m.road, MAX_TEXT_CHARS)?;
+            if m.other_cab_floor_peaks_hz.len() > 100 {
+                return Err(Error::invalid(
+                    "measured.other_cab_floor_peaks_hz",
+                    format!(
+                        "has {} entries; at most 100 are allowed",
+                        m.other_cab_floor_peaks_hz.len()
+                    ),
+                ));
+            }
+        }
         for (body, b) in [
             ("tractor", &self.tractor),
             ("semitrailer", &self.semitrailer),
@@ -184,6 +204,7 @@ impl Vehicle {
         }
         for (i, a) in self.axles.iter().enumerate() {
             let f = |name: &str| format!("axles[{i}].{name}");
+            check_text(&f("name"), &a.name, MAX_NAME_CHARS)?;
             check_above(&f("unsprung_mass_kg"), a.unsprung_mass_kg, 0.0, 1e5, "kg")?;
             check_above(
                 &f("tire_stiffness_n_per_m"),
@@ -274,6 +295,20 @@ mod tests {
         v.axles.pop();
         assert!(v.validate().unwrap_err().to_string().contains("exactly 5"));
         assert!(Vehicle::preset("nope").is_err());
+        let mut v = Vehicle::thesis_optimum();
+        v.description = "x".repeat(MAX_TEXT_CHARS + 1);
+        let e = v.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("description") && e.contains("at most 2000"),
+            "{e}"
+        );
+        let mut v = Vehicle::thesis_optimum();
+        v.axles[3].name = "é".repeat(MAX_NAME_CHARS + 1);
+        assert!(v
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("axles[3].name"));
     }
 
     #[test]
