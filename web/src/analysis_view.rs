@@ -8,6 +8,7 @@ use truckride::analysis::scenario::Scenario;
 use truckride::analysis::{analyze, MeanSquareMethod};
 use truckride::control::ControlOutcome;
 use truckride::model::modes::Mode;
+use truckride::model::side_view::side_view;
 use truckride::model::vehicle::AXLES;
 use wasm_bindgen::prelude::*;
 
@@ -90,6 +91,12 @@ impl AnalysisView {
     /// PSD arrays.
     pub fn summary(&self) -> String {
         self.summary_json()
+    }
+
+    /// Where the axles, the bodies' centres of gravity and the fifth wheel are, m behind axle 1,
+    /// with the coordinates that move each part, as JSON (core's `SideView`).
+    pub fn side_view(&self) -> String {
+        serde_json::to_string(&side_view(&self.scenario.vehicle)).expect("the side view serializes")
     }
 
     /// The analysis frequency grid, Hz.

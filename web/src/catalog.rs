@@ -2,7 +2,7 @@
 //! a range or a unit.
 
 use serde::Serialize;
-use truckride::analysis::scenario::{Scenario, MAX_SPEED_KMH};
+use truckride::analysis::scenario::{Scenario, MAX_SCENARIO_BYTES, MAX_SPEED_KMH};
 use truckride::control::h2::SENSOR_NOISE_RANGE;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
 use truckride::control::weights::{RHO_RANGE, WEIGHT_PRESETS};
@@ -58,6 +58,8 @@ struct Catalog {
     concave_test: TestConditions,
     control: ControlOptions,
     default_scenario: Scenario,
+    /// Largest scenario file accepted, bytes.
+    max_scenario_bytes: usize,
 }
 
 fn build() -> Catalog {
@@ -102,6 +104,7 @@ fn build() -> Catalog {
             sensor_noise_range: SENSOR_NOISE_RANGE,
         },
         default_scenario: Scenario::default(),
+        max_scenario_bytes: MAX_SCENARIO_BYTES,
     }
 }
 

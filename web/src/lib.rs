@@ -6,18 +6,23 @@
 //! - [`normalize_scenario`]: scenario validation exactly as the `report` binary does it.
 //! - [`AnalysisView`]: one passive analysis (tables, PSDs, exports).
 //! - [`ContourJob`]: a (k, c) grid of mean squares computed one damping column per call.
-//! - [`PadeComparison`]: Padé-N and uncorrelated inputs against exact delays.
+//! - [`PadeComparison`]: Padé-N and uncorrelated inputs against exact delays, in steps.
+//! - [`RideView`]: a simulated ride over a sampled road.
+//! - [`scenario_problems`]: which of several scenarios core refuses, and why (the page asks it
+//!   which controls combine instead of knowing the rules).
 
 mod analysis_view;
 mod catalog;
 mod contour;
 mod csv;
 mod pade;
+mod ride;
 
 pub use analysis_view::AnalysisView;
 pub use catalog::catalog;
 pub use contour::ContourJob;
 pub use pade::PadeComparison;
+pub use ride::RideView;
 
 use truckride::analysis::scenario::Scenario;
 use wasm_bindgen::prelude::*;
@@ -38,6 +43,60 @@ pub(crate) fn parse_scenario(json: &str) -> truckride::Result<Scenario> {
 pub fn normalize_scenario(json: &str) -> Result<String, JsError> {
     let scenario = parse_scenario(json).map_err(js_error)?;
     Ok(scenario_json(&scenario))
+}
+
+/// What is wrong with scenario JSON `json` as `{"field", "message"}`, or `None` when core accepts
+/// it; `field` is the dotted path of the error (`control`, `vehicle.axles[2].name`), `scenario`
+/// for malformed text.
+fn problem(json: &serde_json::Value) -> serde_json::Value {
+    match Scenario::from_value(json) {
+        Ok(_) => serde_json::Value::Null,
+        Err(e) => {
+            let field = match &e {
+                truckride::Error::Invalid { field, .. } => field.clone(),
+                _ => "scenario".into(),
+            };
+            serde_json::json!({ "field": field, "message": e.to_string() })
+        }
+    }
+}
+
+/// For a JSON array of scenarios, a JSON array holding for each `null` (valid) or
+/// `{"field", "message"}` (the core's error); a single scenario gives a single answer.
+#[wasm_bindgen]
+pub fn scenario_problems(json: &str) -> String {
+    let answer = match serde_json::from_str::<serde_json::Value>(json) {
+        Ok(serde_json::Value::Array(list)) => list.iter().map(problem).collect(),
+        Ok(one) => problem(&one),
+        Err(e) => serde_json::json!({
+            "field": "scenario",
+            "message": format!("invalid scenario: malformed JSON: {e}"),
+        }),
+    };
+    answer.to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn problems_name_the_field_or_are_null() {
+        let answer: serde_json::Value = serde_json::from_str(&scenario_problems(
+            r#"[{"vehicle": "thesis-optimum"}, {"vehicle": "thesis-optimum", "speed_kmh": 0},
+                {"vehicle": "thesis-optimum", "inputs": "exact", "control": {"kind": "lqg"}}]"#,
+        ))
+        .unwrap();
+        assert!(answer[0].is_null());
+        assert_eq!(answer[1]["field"], "speed_kmh");
+        // Whatever core decides about this combination is what the page shows.
+        let core = Scenario::from_json(
+            r#"{"vehicle": "thesis-optimum", "inputs": "exact", "control": {"kind": "lqg"}}"#,
+        );
+        assert_eq!(answer[2].is_null(), core.is_ok());
+        let one: serde_json::Value = serde_json::from_str(&scenario_problems("{")).unwrap();
+        assert_eq!(one["field"], "scenario");
+    }
 }
 
 /// The scenario in the format the `report` binary reads, pretty-printed.

@@ -1,34 +1,31 @@
-//! Padé-1 against exact delays: core's Padé error table (Padé-1…10 and uncorrelated inputs
-//! against exact-delay mean squares) and the PSDs of both input models for one scenario's
-//! passive vehicle.
+//! Padé-1 against exact delays, computed in steps so that a worker can report progress and be
+//! stopped between them: core's Padé error table (exact-delay mean squares, then one row per
+//! input model of `pade_table_models`) and the PSDs of both input models for the passive vehicle.
 
 use truckride::analysis::scenario::Scenario;
-use truckride::analysis::sweep::{pade_error_table, PadeErrorTable, SweepBase};
+use truckride::analysis::sweep::{
+    mean_squares_with, pade_error_row, pade_table_models, PadeErrorTable, SweepBase,
+};
 use truckride::analysis::{analyze, Analysis};
 use truckride::model::inputs::InputModel;
 use wasm_bindgen::prelude::*;
 
 use crate::{js_error, parse_scenario};
 
-/// The comparison of input models for one vehicle, road and speed.
+/// The comparison of input models for one vehicle, road and speed, filled step by step.
 #[wasm_bindgen]
 pub struct PadeComparison {
+    scenario: Scenario,
+    base: SweepBase,
+    models: Vec<InputModel>,
     table: PadeErrorTable,
-    pade1: Analysis,
-    exact: Analysis,
+    psd: Option<(Analysis, Analysis)>,
 }
 
 impl PadeComparison {
-    /// Compares the input models for the passive vehicle of `scenario` (its own input model and
-    /// control are ignored: exact delays have no state-space form to control).
+    /// The comparison for the passive vehicle of `scenario` (its own input model and control are
+    /// ignored: exact delays have no state-space form to control); nothing is computed yet.
     pub fn create(scenario: &Scenario) -> truckride::Result<PadeComparison> {
-        let with = |inputs| {
-            analyze(&Scenario {
-                inputs,
-                control: None,
-                ..scenario.clone()
-            })
-        };
         let base = SweepBase {
             vehicle: scenario.vehicle.clone(),
             road: scenario.road.resolve()?,
@@ -36,20 +33,65 @@ impl PadeComparison {
             inputs: scenario.inputs,
         };
         Ok(PadeComparison {
-            table: pade_error_table(&base)?,
-            pade1: with(InputModel::Pade(1))?,
-            exact: with(InputModel::Exact)?,
+            scenario: Scenario {
+                control: None,
+                ..scenario.clone()
+            },
+            base,
+            models: pade_table_models(),
+            table: PadeErrorTable {
+                exact: Vec::new(),
+                rows: Vec::new(),
+            },
+            psd: None,
         })
+    }
+
+    /// Computes the next part: the exact-delay mean squares, a table row, or the two PSDs last.
+    /// `Ok(true)` while parts remain.
+    pub fn compute_step(&mut self) -> truckride::Result<bool> {
+        if self.table.exact.is_empty() {
+            self.table.exact = mean_squares_with(&self.base, InputModel::Exact)?;
+        } else if let Some(&model) = self.models.get(self.table.rows.len()) {
+            let row = pade_error_row(&self.base, model, &self.table.exact)?;
+            self.table.rows.push(row);
+        } else if self.psd.is_none() {
+            let with = |inputs| {
+                analyze(&Scenario {
+                    inputs,
+                    ..self.scenario.clone()
+                })
+            };
+            self.psd = Some((with(InputModel::Pade(1))?, with(InputModel::Exact)?));
+        }
+        Ok(self.steps_done() < self.total_steps())
     }
 }
 
 #[wasm_bindgen]
 impl PadeComparison {
-    /// Runs the comparison for `scenario_json`; throws the core's message on invalid input.
+    /// The comparison for `scenario_json`; throws the core's message on invalid input.
     #[wasm_bindgen(constructor)]
     pub fn new(scenario_json: &str) -> Result<PadeComparison, JsError> {
         let scenario = parse_scenario(scenario_json).map_err(js_error)?;
         PadeComparison::create(&scenario).map_err(js_error)
+    }
+
+    /// Computes the next part; returns true while parts remain.
+    pub fn step(&mut self) -> Result<bool, JsError> {
+        self.compute_step().map_err(js_error)
+    }
+
+    /// Parts computed so far.
+    pub fn steps_done(&self) -> usize {
+        usize::from(!self.table.exact.is_empty())
+            + self.table.rows.len()
+            + usize::from(self.psd.is_some())
+    }
+
+    /// Parts in all: the exact mean squares, the rows, the PSDs.
+    pub fn total_steps(&self) -> usize {
+        self.models.len() + 2
     }
 
     /// The error table as JSON: `exact` (mean squares of every variable) and `rows`, each with
@@ -58,19 +100,28 @@ impl PadeComparison {
         serde_json::to_string(&self.table).expect("the table serializes")
     }
 
-    /// The frequency grid of both PSDs, Hz.
+    /// The frequency grid of both PSDs, Hz (empty until computed).
     pub fn frequency_hz(&self) -> Vec<f64> {
-        self.exact.frequency_hz.clone()
+        self.psd
+            .as_ref()
+            .map(|(_, exact)| exact.frequency_hz.clone())
+            .unwrap_or_default()
     }
 
     /// PSD per Hz of variable `index` with Padé-1 delays; empty for an index out of range.
     pub fn psd_pade1(&self, index: usize) -> Vec<f64> {
-        self.pade1.psd.get(index).cloned().unwrap_or_default()
+        self.psd
+            .as_ref()
+            .and_then(|(p, _)| p.psd.get(index).cloned())
+            .unwrap_or_default()
     }
 
     /// PSD per Hz of variable `index` with exact delays; empty for an index out of range.
     pub fn psd_exact(&self, index: usize) -> Vec<f64> {
-        self.exact.psd.get(index).cloned().unwrap_or_default()
+        self.psd
+            .as_ref()
+            .and_then(|(_, e)| e.psd.get(index).cloned())
+            .unwrap_or_default()
     }
 }
 
@@ -80,16 +131,24 @@ mod tests {
 
     #[test]
     fn table_rows_agree_with_analyses() {
-        let c = PadeComparison::create(&Scenario::default()).unwrap();
+        let mut c = PadeComparison::create(&Scenario::default()).unwrap();
+        let mut steps = 0;
+        while c.compute_step().unwrap() {
+            steps += 1;
+            assert_eq!(c.steps_done(), steps);
+        }
+        assert_eq!(c.steps_done(), c.total_steps());
+        assert!(!c.compute_step().unwrap(), "nothing is left");
         let table: serde_json::Value = serde_json::from_str(&c.table()).unwrap();
         assert_eq!(table["rows"][0]["inputs"], "pade1");
         assert_eq!(table["rows"].as_array().unwrap().len(), 11);
+        let (pade1, exact) = c.psd.as_ref().unwrap();
         // The Padé-1 row is the thesis' model, whose mean squares the Padé-1 analysis gives.
         for v in 0..14 {
             let row = table["rows"][0]["mean_squares"][v].as_f64().unwrap();
-            assert!((row / c.pade1.mean_squares[v] - 1.0).abs() < 1e-12);
-            let exact = table["exact"][v].as_f64().unwrap();
-            assert!((exact / c.exact.mean_squares[v] - 1.0).abs() < 1e-12);
+            assert!((row / pade1.mean_squares[v] - 1.0).abs() < 1e-12);
+            let e = table["exact"][v].as_f64().unwrap();
+            assert!((e / exact.mean_squares[v] - 1.0).abs() < 1e-12);
         }
         assert_eq!(c.psd_exact(0).len(), c.frequency_hz().len());
     }

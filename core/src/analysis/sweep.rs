@@ -208,29 +208,41 @@ pub struct PadeErrorTable {
     pub rows: Vec<InputModelRow>,
 }
 
+/// The input models of the Padé error table, in its row order: Padé-1..10, uncorrelated.
+pub fn pade_table_models() -> Vec<InputModel> {
+    (1..=MAX_PADE_ORDER)
+        .map(InputModel::Pade)
+        .chain([InputModel::Uncorrelated])
+        .collect()
+}
+
+/// The mean squares of `base` (vehicle, road, speed) under input model `inputs`.
+pub fn mean_squares_with(base: &SweepBase, inputs: InputModel) -> Result<Vec<f64>> {
+    SweepBase {
+        inputs,
+        ..base.clone()
+    }
+    .mean_squares_of(&base.vehicle)
+}
+
+/// The row of input model `model` against the exact-delay mean squares `exact`.
+pub fn pade_error_row(base: &SweepBase, model: InputModel, exact: &[f64]) -> Result<InputModelRow> {
+    let ms = mean_squares_with(base, model)?;
+    let relative_error = ms.iter().zip(exact).map(|(a, e)| (a - e) / e).collect();
+    Ok(InputModelRow {
+        inputs: model.label(),
+        mean_squares: ms,
+        relative_error,
+    })
+}
+
 /// The Padé error table of `base` (its input model is ignored). The error need not fall
 /// monotonically with N: it is a ratio of truncated series evaluated far beyond ωΔ ≈ 2N.
 pub fn pade_error_table(base: &SweepBase) -> Result<PadeErrorTable> {
-    let with = |inputs| {
-        SweepBase {
-            inputs,
-            ..base.clone()
-        }
-        .mean_squares_of(&base.vehicle)
-    };
-    let exact = with(InputModel::Exact)?;
-    let rows = (1..=MAX_PADE_ORDER)
-        .map(InputModel::Pade)
-        .chain([InputModel::Uncorrelated])
-        .map(|m| {
-            let ms = with(m)?;
-            let relative_error = ms.iter().zip(&exact).map(|(a, e)| (a - e) / e).collect();
-            Ok(InputModelRow {
-                inputs: m.label(),
-                mean_squares: ms,
-                relative_error,
-            })
-        })
+    let exact = mean_squares_with(base, InputModel::Exact)?;
+    let rows = pade_table_models()
+        .into_iter()
+        .map(|m| pade_error_row(base, m, &exact))
         .collect::<Result<_>>()?;
     Ok(PadeErrorTable { exact, rows })
 }
