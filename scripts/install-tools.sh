@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what building the dashboard and running the browser test need, idempotently:
-# the wasm32 target, trunk, wasm-bindgen-cli of the version in Cargo.lock, Debian's chromium,
-# and npm's playwright-core (in tests/browser). Each step is skipped when already present.
+# the wasm32 target, trunk, wasm-bindgen-cli of the version in Cargo.lock, npm's binaryen
+# (wasm-opt, in tools/node_modules, pinned by tools/package-lock.json), Debian's chromium, and
+# npm's playwright-core (in tests/browser). Each step is skipped when already present.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -24,6 +25,12 @@ fi
 if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WB_VERSION" ]; then
   # --locked fails for some releases (their lock pins a yanked dependency), so resolve afresh.
   cargo install wasm-bindgen-cli --version "$WB_VERSION"
+fi
+
+# wasm-opt of the version Trunk.toml names (trunk finds it on PATH; the build scripts put tools/node_modules/.bin there).
+WASM_OPT_VERSION=$(awk -F'"' '/^wasm_opt *=/ {sub(/^version_/, "", $2); print $2}' Trunk.toml)
+if [ "$(tools/node_modules/.bin/wasm-opt --version 2>/dev/null | awk '{print $3}')" != "$WASM_OPT_VERSION" ]; then
+  (cd tools && npm ci --no-audit --no-fund)
 fi
 
 if ! [ -x /usr/bin/chromium ]; then

@@ -134,8 +134,12 @@ test('opens on the default scenario, with the thesis numbers and of the native r
   assert.equal(Number(c['speed-value']), 90);
   assert.equal(c.road, 'smooth');
   assert.equal(c.inputs, 'pade1');
-  assert.deepEqual([1, 2, 3, 4, 5].map((i) => Number(c[`k${i}-value`])), [180000, 300000, 300000, 300000, 300000]);
-  assert.deepEqual([1, 2, 3, 4, 5].map((i) => Number(c[`c${i}-value`])), [11000, 22000, 22000, 33000, 33000]);
+  // Engineering units where people type: kN/m and kN·s/m.
+  assert.deepEqual([1, 2, 3, 4, 5].map((i) => Number(c[`k${i}-value`])), [180, 300, 300, 300, 300]);
+  assert.deepEqual([1, 2, 3, 4, 5].map((i) => Number(c[`c${i}-value`])), [11, 22, 22, 33, 33]);
+  assert.match(await page.textContent('label[for="k1"]'), /kN\/m/);
+  assert.match(await page.textContent('label[for="c1"]'), /kN·s\/m/);
+  assert.match(await page.textContent('#first-use'), /Drag a suspension slider/);
   const t = await tables();
   // docs/model.md §5 (thesis Table 3.4) and §7, independently of the native report.
   close(t.ms[0].ms.value, 1.976e-1, 1e-3, 'tractor bounce acceleration mean square');
@@ -152,21 +156,21 @@ test('sliders, the typed values and "move all axles together" change the scenari
     await page.focus('#k1');
     for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
   });
-  assert.equal(await page.inputValue('#k1-value'), '185000');
+  assert.equal(await page.inputValue('#k1-value'), '185');
   assert.notEqual(await psdPaths(), psd0, 'the PSD plot changed');
   const ms1 = (await tables()).ms;
   assert.notEqual(ms1[0].ms.value, ms0[0].ms.value, 'the tractor bounce mean square changed');
   assert.notEqual(ms1[0].change, '0.0 %', 'the change against the baseline is shown');
-  await andSettle(() => page.fill('#c3', '25000'));
-  assert.equal(await page.inputValue('#c3-value'), '25000');
+  await andSettle(() => page.fill('#c3', '25'));
+  assert.equal(await page.inputValue('#c3-value'), '25');
   await andSettle(async () => {
-    await page.fill('#k2-value', '250000');
+    await page.fill('#k2-value', '250');
     await page.press('#k2-value', 'Enter');
   });
-  assert.equal(await page.inputValue('#k2'), '250000');
+  assert.equal(await page.inputValue('#k2'), '250');
   await page.check('#link-axles');
-  await andSettle(() => page.fill('#c5', '30000'));
-  for (let i = 1; i <= 5; i++) assert.equal(await page.inputValue(`#c${i}-value`), '30000', `c${i} moved with c5`);
+  await andSettle(() => page.fill('#c5', '30'));
+  for (let i = 1; i <= 5; i++) assert.equal(await page.inputValue(`#c${i}-value`), '30', `c${i} moved with c5`);
   await page.uncheck('#link-axles');
   await matchesNative('sliders');
 });
@@ -182,7 +186,7 @@ test('switching roads, input models and presets updates the views as the native 
   psd = await psdPaths();
   await andSettle(() => page.selectOption('#vehicle', 'concave-test-vehicle'));
   assert.notEqual(await psdPaths(), psd, 'the PSD plot changed with the preset');
-  assert.equal(await page.inputValue('#k1-value'), '465300');
+  assert.equal(await page.inputValue('#k1-value'), '465.3');
   assert.ok(await page.isVisible('#concave-panel'), 'the CONCAVE overlay is offered for the road-tested vehicle');
   await andSettle(() => page.click('#concave-conditions'));
   assert.equal(await page.inputValue('#road'), 'medium');
@@ -199,7 +203,7 @@ test('switching roads, input models and presets updates the views as the native 
   await andSettle(() => page.selectOption('#inputs', 'pade1'));
 });
 
-test('active suspensions show the closed loop of the native report; a bad ρ is refused', async () => {
+test('active suspensions show the closed loop of the native report; a bad ρ is refused next to the field', async () => {
   await andSettle(() => page.selectOption('#control', 'lqg'));
   assert.ok(await page.isVisible('#control-panel'));
   assert.equal(await page.locator('#control-table tbody tr').count(), 14);
@@ -211,29 +215,46 @@ test('active suspensions show the closed loop of the native report; a bad ρ is 
   });
   const native = await matchesNative('h2-lsm2');
   assert.equal(native.control.measurements, 'lsm2');
-  const improvements = await page.$$eval('#control-table td.improvement', (tds) => tds.map((td) => Number(td.dataset.value)));
+  const improvements = await page.$$eval('#control-table td.improvement', (tds) => tds.map((td) => Number(td.dataset.improvement)));
   improvements.forEach((v, i) => close(v, native.control.improvement_percent[i], NUMERIC_REL, `improvement ${i + 1}`));
+  // One sign convention in every table: the change of the mean square, "+" larger.
+  const shown = await page.$$eval('#control-table td.improvement', (tds) => tds.map((td) => td.textContent));
+  shown.forEach((t, i) => assert.equal(t.startsWith('−'), native.control.improvement_percent[i] > 0.05, `sign of ${t}`));
+  assert.match(await page.textContent('#control-table thead'), /− smaller, better/);
+  assert.match(await page.textContent('#ms-table thead'), /\+ larger, worse/);
+  assert.doesNotMatch(await page.textContent('#control-summary'), /tables above/);
   const tablesBefore = await tables();
+  const failures = await page.evaluate(() => Number(document.body.dataset.failed ?? 0));
   await page.fill('#control-rho', '-1');
   await page.press('#control-rho', 'Enter');
-  await page.waitForSelector('#error-box:not([hidden])');
-  assert.match(await page.textContent('#error-text'), /control\.rho/);
-  assert.equal(await page.inputValue('#control-rho'), '1e-7', 'the last valid ρ is restored');
-  assert.deepEqual(await tables(), tablesBefore);
+  await page.waitForFunction((n) => Number(document.body.dataset.failed ?? 0) > n, failures);
+  // The message is next to the field, not at the top of the page.
+  assert.match(await page.textContent('#control-rho-error'), /control\.rho/);
+  assert.equal(await page.getAttribute('#control-rho', 'aria-invalid'), 'true');
+  const [field, message] = await Promise.all(['#control-rho', '#control-rho-error'].map((sel) => page.locator(sel).boundingBox()));
+  assert.ok(message.y - (field.y + field.height) < 60 && message.y > field.y, 'the message sits just below the field');
+  assert.ok(await page.isHidden('#error-box'));
+  assert.deepEqual(await tables(), tablesBefore, 'the views keep the last valid values');
+  await andSettle(async () => {
+    await page.fill('#control-rho', '1e-7');
+    await page.press('#control-rho', 'Enter');
+  });
+  assert.equal(await page.locator('#control-rho-error').count(), 0, 'a valid value clears the message');
   await andSettle(() => page.selectOption('#control', 'passive'));
   assert.ok(await page.isHidden('#control-panel'));
-  assert.ok(await page.isHidden('#error-box'));
 });
 
-test('the suspension map and the Padé comparison complete', async () => {
+test('the suspension map and the Padé comparison complete, the Padé plot with every variable shown', async () => {
   await page.waitForSelector('#contour-plot[data-state="done"]', { timeout: 120_000 });
   assert.match(await page.textContent('#contour-status'), /Grid minimum .* at k = .* kN\/m, c = .* kN·s\/m/);
   assert.equal(await page.locator('#contour-plot-cells rect').count(), 41 * 41);
-  await page.waitForSelector('#pade-plot[data-state="done"]');
+  await page.waitForSelector('#pade-plot[data-state="done"]', { timeout: 60_000 });
   assert.deepEqual(
     await page.$$eval('#pade-table tbody tr[data-inputs]', (rows) => rows.map((r) => r.dataset.inputs)),
     [...Array.from({ length: 10 }, (_, i) => `pade${i + 1}`), 'uncorrelated'],
   );
+  const shown = await page.$$eval('#psd-vars input:checked', (boxes) => boxes.length);
+  assert.equal(await page.locator('#pade-plot path[data-series]').count(), 2 * shown, 'Padé-1 and exact curves of every variable shown');
 });
 
 test('a shared URL restores the state', async () => {
@@ -275,7 +296,7 @@ test('a bad imported scenario shows an error and changes nothing; a good one is 
     ['negative-speed.json', '{"vehicle": "thesis-optimum", "speed_kmh": -5}', /speed_kmh/],
     ['typo.json', '{"vehicle": "thesis-optimum", "sped_kmh": 80}', /sped_kmh.*unknown field/],
     ['broken.json', '{"vehicle": ', /malformed JSON/],
-    ['axle.json', JSON.stringify({ vehicle: { ...JSON.parse(await downloadText('#export-scenario')).vehicle, axles: [] } }), /vehicle\.axles.*exactly 5/],
+    ['axle.json', JSON.stringify({ vehicle: { ...JSON.parse(await downloadText('#export-scenario')).vehicle, axles: [] } }), /vehicle\.axles/],
   ];
   for (const [name, text, message] of bad) {
     await page.setInputFiles('#import-file', { name, mimeType: 'application/json', buffer: Buffer.from(text) });
@@ -323,7 +344,7 @@ test('every control has a label and the sliders work from the keyboard', async (
     await page.focus('#c2');
     await page.keyboard.press('ArrowRight');
   });
-  assert.equal(Number(await page.inputValue('#c2-value')), Number(before) + 100);
+  close(Number(await page.inputValue('#c2-value')), Number(before) + 0.1, 1e-12, 'c2 moved by 0.1 kN·s/m');
   const ms = Number(await page.evaluate(() => document.body.dataset.updateMs));
   assert.ok(Number.isFinite(ms) && ms > 0, 'data-update-ms is set');
 });

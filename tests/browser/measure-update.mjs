@@ -1,16 +1,19 @@
-// Benchmark (not a test): moves a suspension slider N times in headless Chromium and prints the
-// median and 95th percentile of the page's data-update-ms (compute and render time of one
-// update) as JSON. The suspension map is left to finish first; it is progressive and exempt.
+// Benchmark (not a test): drags a suspension slider in headless Chromium with one input event
+// per animation frame, as a hand does, and prints as JSON the median and 95th percentile of the
+// gaps between frames (ms, paint included), the updates drawn per frame (body
+// data-update-count; 1 means every input was drawn) and the page's own data-update-ms, for the
+// passive vehicle and with H2-LSM2. The suspension map and the Padé comparison are left to
+// finish first (they run in workers and would share the two cores).
 //
-//   DASHBOARD_URL=http://127.0.0.1:8080/ node measure-update.mjs [--steps 200] [--slider k1]
+//   DASHBOARD_URL=http://127.0.0.1:8080/ node measure-update.mjs [--frames 300] [--slider k1]
 
 import { parseArgs } from 'node:util';
 import { launch, openDashboard } from './harness.mjs';
 
 const { values: args } = parseArgs({
-  options: { steps: { type: 'string', default: '200' }, slider: { type: 'string', default: 'k1' }, url: { type: 'string' } },
+  options: { frames: { type: 'string', default: '300' }, slider: { type: 'string', default: 'k1' }, url: { type: 'string' } },
 });
-const steps = Number(args.steps);
+const frames = Number(args.frames);
 const url = args.url ?? process.env.DASHBOARD_URL;
 if (!url) throw new Error('give --url or DASHBOARD_URL');
 
@@ -20,30 +23,65 @@ function quantile(sorted, q) {
   return sorted[lo] + (sorted[Math.ceil(i)] - sorted[lo]) * (i - lo);
 }
 
+/** Moves `slider` one step per animation frame for `n` frames; returns gaps and update counts. */
+function drag(page, slider, n) {
+  return page.evaluate(([id, count]) => new Promise((resolve) => {
+    const el = document.getElementById(id);
+    const step = Number(el.step) || 1;
+    const start = Number(el.value);
+    const updates0 = Number(document.body.dataset.updateCount);
+    const times = [];
+    const ms = [];
+    let lastCount = updates0;
+    const frame = (t) => {
+      times.push(t);
+      const c = Number(document.body.dataset.updateCount);
+      if (c !== lastCount) { ms.push(Number(document.body.dataset.updateMs)); lastCount = c; }
+      if (times.length > count) {
+        resolve({ gaps: times.slice(2).map((x, i) => x - times[i + 1]), updates: c - updates0, ms });
+        return;
+      }
+      // Up for the first half, back down for the second: the slider stays in its range.
+      const k = times.length;
+      el.value = String(start + step * (k <= count / 2 ? k : count - k));
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+      requestAnimationFrame(frame);
+    };
+    requestAnimationFrame(frame);
+  }), [slider, n]);
+}
+
+function summarise(label, r) {
+  const gaps = [...r.gaps].sort((a, b) => a - b);
+  const ms = [...r.ms].sort((a, b) => a - b);
+  return {
+    scenario: label,
+    frames: r.gaps.length,
+    median_frame_gap_ms: Number(quantile(gaps, 0.5).toFixed(2)),
+    p95_frame_gap_ms: Number(quantile(gaps, 0.95).toFixed(2)),
+    updates_per_frame: Number((r.updates / (r.gaps.length + 1)).toFixed(3)),
+    median_update_ms: ms.length ? Number(quantile(ms, 0.5).toFixed(2)) : null,
+  };
+}
+
+async function settle(page) {
+  await page.waitForSelector('#contour-plot[data-state="done"]', { timeout: 180_000 });
+  await page.waitForSelector('#pade-plot[data-state="done"]', { timeout: 180_000 });
+}
+
 const session = await launch();
 try {
   const { page, errors } = await openDashboard(session.context, url);
-  await page.waitForSelector('#contour-plot[data-state="done"]', { timeout: 120_000 });
-  const slider = page.locator(`#${args.slider}`);
-  await slider.focus();
-  const samples = [];
-  for (let i = 0; i < steps; i++) {
-    const before = await page.evaluate(() => Number(document.body.dataset.updateCount));
-    // Up for the first half, back down for the second: the slider stays in its range.
-    await page.keyboard.press(i < steps / 2 ? 'ArrowRight' : 'ArrowLeft');
-    await page.waitForFunction((n) => Number(document.body.dataset.updateCount) > n, before);
-    samples.push(await page.evaluate(() => Number(document.body.dataset.updateMs)));
-  }
-  const sorted = [...samples].sort((a, b) => a - b);
-  console.log(JSON.stringify({
-    slider: args.slider,
-    steps,
-    median_ms: Number(quantile(sorted, 0.5).toFixed(2)),
-    p95_ms: Number(quantile(sorted, 0.95).toFixed(2)),
-    min_ms: sorted[0],
-    max_ms: sorted[sorted.length - 1],
-    console_errors: errors.length,
-  }));
+  await settle(page);
+  const out = [summarise('passive', await drag(page, args.slider, frames))];
+  await page.selectOption('#control', 'h2-lsm2');
+  await page.waitForFunction(() => document.body.dataset.updateWhere !== undefined && document.getElementById('compute-status').hidden);
+  await page.waitForTimeout(500);
+  // One warm-up drag lets the page learn that H2-LSM2 is fast enough for its own thread.
+  await drag(page, args.slider, 10);
+  await settle(page);
+  out.push(summarise('h2-lsm2', await drag(page, args.slider, frames)));
+  console.log(JSON.stringify({ slider: args.slider, results: out, console_errors: errors.length }, null, 1));
 } finally {
   await session.close();
 }

@@ -1,60 +1,81 @@
 // The dashboard controller: reads the controls into a scenario, runs the core (WASM) on it and
 // redraws the views. All numbers come from the core; this file only moves and draws them.
+// Analyses known to take at most SYNC_MS run on the page's thread (one per animation frame,
+// so every input is drawn); slower ones, the suspension map, the Padé comparison and the ride
+// run in workers (jobs.js), cancellable, with progress.
 //
-// Test hooks (stable): ids k1…k5, c1…c5, speed, road, inputs, vehicle, control, psd-plot,
-// modes-table, ms-table; body data-ready="1" after start-up; body data-update-ms (compute and
-// render time of the last update, ms) and data-update-count after each update; body
-// data-url-update (the update count the URL was last written for); contour-plot data-state
-// ("running", "done"); pade-plot data-state ("done").
+// Test hooks (stable): ids k1…kN, c1…cN (from the vehicle's axles), speed, road, inputs,
+// vehicle, control, psd-plot, modes-table, ms-table, truck-view, ride-view, pin-scenario; body
+// data-ready="1" after start-up; body data-update-ms (compute and render time of the last
+// update, ms), data-update-count and data-update-where ("page" or "worker") after each update;
+// body data-url-update (the update count the URL was last written for); contour-plot and
+// pade-plot data-state ("running", "done"); truck-view data-frame (animation frames drawn),
+// data-mode and data-state ("mode", "ride").
 
 import { download, html } from './dom.js';
+import { clearFieldErrors, controlOf, fromKilo, showFieldError, toKilo } from './fields.js';
 import { exp3, sig4 } from './format.js';
-import { PALETTE, drawHeatMap, drawLogLog, drawPoles } from './plot.js';
+import * as jobs from './jobs.js';
+import { drawHeatMap, drawLogLog, drawPoles, enableReadout, PALETTE } from './plot.js';
 import {
-  clone, controlFromLabel, controlLabel, decodeState, DEFAULT_VIEW, encodeState, inputsLabel, inputsValue, presetOf,
+  clone, controlFromLabel, controlLabel, decodeState, DEFAULT_VIEW, encodeState, GRID_SIZES, inputsLabel, inputsValue, presetOf,
 } from './state.js';
-import { concaveRows, controlRows, MeanSquareTable, ModesTable, padeTable, StaticsTable } from './views.js';
+import { TruckView } from './truck.js';
+import { concaveRows, controlRows, keyNumbers, MeanSquareTable, ModesTable, padeTable, StaticsTable } from './views.js';
+import { loadWasm } from './wasm.js';
 
 const $ = (id) => document.getElementById(id);
-const AXLES = 5;
-const K_STEP = 1000; // slider step, N/m
-const C_STEP = 100; // slider step, N·s/m
-const DEFER_MS = 200; // quiet time before the URL, the suspension map and the Padé view follow
+const DEFER_MS = 200; // quiet time before the URL, the map, the Padé view and the ride follow
+const SYNC_MS = 30; // analyses measured faster than this run on the page's thread
+const CONTROL_LABELS = ['passive', 'lqg', 'h2-full', 'h2-lsm1', 'h2-lsm2'];
+const PIN_LETTERS = ['A', 'B', 'C'];
+const RIDE = { duration: 20, rate: 100, seed: 1 };
 
 let wasm;
 let catalog;
 let variableIndex; // key → index
 let state; // { scenario, preset, baselineVehicle, view }
 let lastGood; // the state of the last successful update
-let ranges; // slider ranges { k: [lo, hi], c: [lo, hi] }
-let current = null; // AnalysisView
-let baseline = null; // AnalysisView of the baseline vehicle
-let summary;
-let baseSummary;
-let frequency;
-let baselinePsd = new Map();
+let ranges; // slider ranges, N/m and N·s/m: { k: [lo, hi], c: [lo, hi] }
+let current = null; // Analysis (see wrapView)
+let baseline = null;
 let baselineGeneration = 0;
 let pending = 0;
 let frameRequested = false;
 let updateCount = 0;
+let updateGeneration = 0;
 let deferTimer = null;
 let tables;
+let truck;
+let axleCount = 0;
+let lastEdited = null; // id of the control changed last (analysis errors are shown there)
+let writtenHash = null;
+let pins = [];
+const cost = new Map(); // cost class → last analysis time, ms
 const BASELINE = 1;
 const CURRENT = 2;
 
 // ---------- start-up ----------
 
+loadWasm().then(({ bindings, module }) => {
+  jobs.setModule(module);
+  start(bindings);
+}).catch((e) => {
+  $('loading').textContent = `The model could not be loaded: ${e.message}`;
+});
+
 function start(bindings) {
-  if (wasm) return;
   wasm = bindings;
   catalog = JSON.parse(wasm.catalog());
   variableIndex = Object.fromEntries(catalog.variables.map((v, i) => [v.key, i]));
+  truck = new TruckView($('truck-view'), $('truck-status'));
   buildControls();
   tables = {
     ms: new MeanSquareTable($('ms-table'), catalog.variables, catalog.performance_count),
-    modes: new ModesTable($('modes-table'), catalog.coordinates),
+    modes: new ModesTable($('modes-table'), catalog.coordinates, selectMode),
     statics: new StaticsTable($('statics-table'), []),
   };
+  for (const id of ['psd-plot', 'pole-map', 'contour-plot', 'pade-plot']) enableReadout($(id));
   let initial;
   try {
     initial = location.hash.length > 1 ? decodeState(location.hash, catalog) : defaultState();
@@ -63,12 +84,15 @@ function start(bindings) {
     showError(`The link could not be used (${e.message}); showing the default scenario.`);
     initial = defaultState();
   }
-  state = initial;
-  if (state.preset !== 'custom') state.preset = presetOf(state.scenario.vehicle, catalog) ?? 'custom';
-  lastGood = clone(state);
-  syncControls();
+  applyState(initial);
   $('loading').hidden = true;
-  requestUpdate(BASELINE);
+  window.addEventListener('hashchange', followUrl);
+  window.addEventListener('popstate', followUrl);
+  let resizeTimer = null;
+  window.addEventListener('resize', () => {
+    clearTimeout(resizeTimer);
+    resizeTimer = setTimeout(() => { if (current) { render(); drawContour(); drawPade(); truck.build(); } }, 150);
+  });
 }
 
 function defaultState() {
@@ -76,8 +100,31 @@ function defaultState() {
   return { scenario, preset: scenario.vehicle.name, baselineVehicle: clone(scenario.vehicle), view: clone(DEFAULT_VIEW) };
 }
 
-window.addEventListener('TrunkApplicationStarted', () => start(window.wasmBindings));
-if (window.wasmBindings) start(window.wasmBindings);
+/** Makes `next` the state (from a link, an import or the default) and updates everything. */
+function applyState(next) {
+  state = next;
+  if (state.preset !== 'custom') state.preset = presetOf(state.scenario.vehicle, catalog) ?? 'custom';
+  lastGood = clone(state);
+  clearFieldErrors();
+  syncControls();
+  requestUpdate(BASELINE);
+}
+
+/** Follows a hash the user typed or Back/Forward brought. */
+function followUrl() {
+  if (location.hash === writtenHash || !catalog) return;
+  let next;
+  try {
+    next = location.hash.length > 1 ? decodeState(location.hash, catalog) : defaultState();
+    next.scenario = JSON.parse(wasm.normalize_scenario(JSON.stringify(next.scenario)));
+  } catch (e) {
+    showError(`The link could not be used (${e.message}); the view was not changed.`);
+    return;
+  }
+  hideError();
+  writtenHash = location.hash;
+  applyState(next);
+}
 
 // ---------- controls ----------
 
@@ -95,20 +142,18 @@ function buildControls() {
   const road = $('road');
   for (const r of catalog.roads) option(road, r.key, `${r.key}: ${r.description} (α ${r.alpha_per_m} 1/m, σ ${r.sigma_m} m)`);
   option(road, 'custom', 'custom α and σ');
-  road.addEventListener('change', () => {
+  road.addEventListener('change', () => change(BASELINE, 'road', (s) => {
     if (road.value === 'custom') {
       const r = resolvedRoad();
-      change(BASELINE, (s) => { s.scenario.road = { alpha_per_m: r.alpha_per_m, sigma_m: r.sigma_m }; });
+      s.scenario.road = { alpha_per_m: r.alpha_per_m, sigma_m: r.sigma_m };
     } else {
-      change(BASELINE, (s) => { s.scenario.road = road.value; });
+      s.scenario.road = road.value;
     }
-  });
+  }));
   for (const id of ['road-alpha', 'road-sigma']) {
-    $(id).addEventListener('change', () => {
-      const alpha = Number($('road-alpha').value);
-      const sigma = Number($('road-sigma').value);
-      change(BASELINE, (s) => { s.scenario.road = { alpha_per_m: alpha, sigma_m: sigma }; });
-    });
+    $(id).addEventListener('change', () => change(BASELINE, id, (s) => {
+      s.scenario.road = { alpha_per_m: Number($('road-alpha').value), sigma_m: Number($('road-sigma').value) };
+    }));
   }
 
   const inputs = $('inputs');
@@ -116,28 +161,14 @@ function buildControls() {
   for (let n = 2; n <= catalog.max_pade_order; n++) option(inputs, `pade${n}`, `Padé-${n} delays`);
   option(inputs, 'exact', 'exact delays');
   option(inputs, 'uncorrelated', 'uncorrelated wheels');
-  inputs.addEventListener('change', () => change(BASELINE, (s) => { s.scenario.inputs = inputsValue(inputs.value); }));
+  inputs.addEventListener('change', () => change(BASELINE, 'inputs', (s) => { s.scenario.inputs = inputsValue(inputs.value); }));
 
   buildControlOptions();
   $('speed').addEventListener('input', () => setSpeed(Number($('speed').value)));
   $('speed-value').addEventListener('change', () => setSpeed(Number($('speed-value').value)));
 
-  const box = $('axle-controls');
-  for (let i = 1; i <= AXLES; i++) {
-    const group = html('div', { class: 'axle', role: 'group', 'aria-labelledby': `axle${i}-title` }, null, box);
-    html('h3', { id: `axle${i}-title` }, `Axle ${i}`, group);
-    for (const [q, what, unit] of [['k', 'stiffness', 'N/m'], ['c', 'damping', 'N·s/m']]) {
-      const row = html('div', { class: 'row slider' }, null, group);
-      html('label', { for: `${q}${i}` }, `${q}${i}, ${what}, ${unit}`, row);
-      const range = html('input', { type: 'range', id: `${q}${i}`, step: q === 'k' ? K_STEP : C_STEP }, null, row);
-      html('label', { for: `${q}${i}-value`, class: 'visually-hidden' }, `${q}${i}, ${what}, ${unit}, typed`, row);
-      const typed = html('input', { type: 'number', id: `${q}${i}-value`, step: 'any', min: 0, inputmode: 'decimal' }, null, row);
-      range.addEventListener('input', () => setSuspension(i - 1, q, Number(range.value)));
-      typed.addEventListener('change', () => setSuspension(i - 1, q, Number(typed.value)));
-    }
-  }
   $('link-axles').addEventListener('change', () => { state.view.link = $('link-axles').checked; scheduleDeferred(); });
-  $('reset-suspensions').addEventListener('click', () => change(CURRENT, (s) => {
+  $('reset-suspensions').addEventListener('click', () => change(CURRENT, null, (s) => {
     s.baselineVehicle.axles.forEach((a, i) => {
       s.scenario.vehicle.axles[i].suspension_stiffness_n_per_m = a.suspension_stiffness_n_per_m;
       s.scenario.vehicle.axles[i].suspension_damping_ns_per_m = a.suspension_damping_ns_per_m;
@@ -153,26 +184,37 @@ function buildControls() {
       const chosen = catalog.variables.map((x) => x.key).filter((k) => $(`psd-var-${k}`).checked);
       if (chosen.length === 0) { box.checked = true; return; }
       state.view.psd = chosen;
+      lastGood.view.psd = chosen;
       renderPsd();
+      drawPade();
       scheduleDeferred();
     });
   });
 
   const mapVar = $('contour-var');
   for (const v of catalog.variables) option(mapVar, v.key, v.name);
-  mapVar.addEventListener('change', () => { state.view.map = mapVar.value; drawContour(); scheduleDeferred(); });
-  $('contour-axles').addEventListener('change', () => { state.view.sweep = $('contour-axles').value; contourCheck(); scheduleDeferred(); });
-  $('contour-n').addEventListener('change', () => { state.view.grid = Number($('contour-n').value); contourCheck(); scheduleDeferred(); });
+  mapVar.addEventListener('change', () => { state.view.map = mapVar.value; lastGood.view.map = mapVar.value; drawContour(); scheduleDeferred(); });
+  $('contour-axles').addEventListener('change', () => { state.view.sweep = $('contour-axles').value; lastGood.view.sweep = state.view.sweep; contourCheck(); scheduleDeferred(); });
+  $('contour-n').addEventListener('change', () => { state.view.grid = Number($('contour-n').value); lastGood.view.grid = state.view.grid; contourCheck(); scheduleDeferred(); });
+  $('contour-cancel').addEventListener('click', () => { jobs.cancel('map'); contourStopped('stopped; change a control to compute it again'); });
   $('pade-box').addEventListener('toggle', () => scheduleDeferred());
+  $('pade-cancel').addEventListener('click', () => { jobs.cancel('pade'); padeStatus('stopped'); });
+  $('compute-cancel').addEventListener('click', () => {
+    jobs.cancel('analysis');
+    computeStatus(null);
+    state = clone(lastGood);
+    syncControls();
+    status('Stopped; the last computed values are shown.');
+  });
 
-  $('concave-conditions').addEventListener('click', () => change(BASELINE, (s) => {
+  $('concave-conditions').addEventListener('click', () => change(BASELINE, null, (s) => {
     s.scenario.speed_kmh = catalog.concave_test.speed_kmh;
     s.scenario.road = catalog.concave_test.road;
   }));
 
-  $('export-scenario').addEventListener('click', () => current && download('truckride-scenario.json', 'application/json', current.scenario_json()));
-  $('export-results').addEventListener('click', () => current && download('truckride-results.json', 'application/json', current.results_json()));
-  $('export-csv').addEventListener('click', () => current && download('truckride-psd.csv', 'text/csv', current.psd_csv()));
+  $('export-scenario').addEventListener('click', () => exportText('scenario', 'truckride-scenario.json', 'application/json'));
+  $('export-results').addEventListener('click', () => exportText('results', 'truckride-results.json', 'application/json'));
+  $('export-csv').addEventListener('click', () => exportText('csv', 'truckride-psd.csv', 'text/csv'));
   $('export-svg').addEventListener('click', () => {
     const id = $('export-plot').value;
     const text = `<?xml version="1.0" encoding="UTF-8"?>\n${new XMLSerializer().serializeToString($(id))}\n`;
@@ -190,12 +232,48 @@ function buildControls() {
     }
   });
   $('error-dismiss').addEventListener('click', hideError);
+  $('announce').addEventListener('click', announce);
+  $('pin-scenario').addEventListener('click', pinScenario);
+  $('unpin-all').addEventListener('click', () => { pins = []; pinsChanged(); });
+  $('ride-view').addEventListener('click', () => {
+    const on = $('ride-view').getAttribute('aria-pressed') !== 'true';
+    $('ride-view').setAttribute('aria-pressed', String(on));
+    $('ride-view').textContent = on ? 'Show the selected mode' : 'Ride over the road';
+    if (on) startRide(); else { rideKey = null; truck.setRide(null); }
+  });
+  $('truck-play').addEventListener('click', () => {
+    const on = $('truck-play').getAttribute('aria-pressed') !== 'true';
+    $('truck-play').setAttribute('aria-pressed', String(on));
+    $('truck-play').textContent = on ? 'Pause' : 'Play';
+    truck.play(on);
+  });
+}
+
+/** The stiffness and damping rows of every axle of the vehicle (k1…kN, c1…cN), in kN/m and kN·s/m. */
+function buildAxleControls(count) {
+  if (count === axleCount) return;
+  axleCount = count;
+  const box = $('axle-controls');
+  box.replaceChildren();
+  for (let i = 1; i <= count; i++) {
+    const group = html('div', { class: 'axle', role: 'group', 'aria-labelledby': `axle${i}-title` }, null, box);
+    html('h3', { id: `axle${i}-title` }, `Axle ${i}`, group);
+    for (const [q, what, unit, step] of [['k', 'stiffness', 'kN/m', 1], ['c', 'damping', 'kN·s/m', 0.1]]) {
+      const row = html('div', { class: 'row slider' }, null, group);
+      html('label', { for: `${q}${i}` }, `${q}${i}, ${what}, ${unit}`, row);
+      const range = html('input', { type: 'range', id: `${q}${i}`, step }, null, row);
+      html('label', { for: `${q}${i}-value`, class: 'visually-hidden' }, `${q}${i}, ${what}, ${unit}, typed`, row);
+      const typed = html('input', { type: 'number', id: `${q}${i}-value`, step: 'any', min: 0, inputmode: 'decimal' }, null, row);
+      range.addEventListener('input', () => setSuspension(i - 1, q, fromKilo(Number(range.value)), range.id));
+      typed.addEventListener('change', () => setSuspension(i - 1, q, fromKilo(Number(typed.value)), typed.id));
+    }
+  }
 }
 
 /** The active-suspension controls: kind, weights, ρ, sensor noise, tuning. */
 function buildControlOptions() {
   const options = catalog.control;
-  $('control').addEventListener('change', () => change(CURRENT, (s) => {
+  $('control').addEventListener('change', () => change(CURRENT, 'control', (s) => {
     const control = controlFromLabel($('control').value, s.scenario.control, options);
     if (control) s.scenario.control = control;
     else delete s.scenario.control;
@@ -203,20 +281,20 @@ function buildControlOptions() {
   const weights = $('control-weights');
   for (const name of options.weight_presets) option(weights, name, name === 'table-4.1' ? 'thesis Table 4.1' : name);
   option(weights, 'custom', 'imported values', { disabled: '' });
-  weights.addEventListener('change', () => change(CURRENT, (s) => { s.scenario.control.weights = weights.value; }));
+  weights.addEventListener('change', () => change(CURRENT, 'control-weights', (s) => { s.scenario.control.weights = weights.value; }));
   $('control-rho').addEventListener('change', () => {
     const values = $('control-rho').value.split(',').map((t) => (t.trim() === '' ? NaN : Number(t)));
     if (values.some((v) => !Number.isFinite(v))) {
-      showError('ρ: enter one number, or five numbers separated by commas.');
-      syncControls();
+      clearFieldErrors();
+      showFieldError('control-rho', 'ρ: enter one number, or one per actuator separated by commas.');
       return;
     }
-    change(CURRENT, (s) => { s.scenario.control.rho = values.length === 1 ? values[0] : values; });
+    change(CURRENT, 'control-rho', (s) => { s.scenario.control.rho = values.length === 1 ? values[0] : values; });
   });
-  $('control-noise').addEventListener('change', () => change(CURRENT, (s) => {
+  $('control-noise').addEventListener('change', () => change(CURRENT, 'control-noise', (s) => {
     s.scenario.control.sensor_noise = Number($('control-noise').value);
   }));
-  $('control-tune').addEventListener('change', () => change(CURRENT, (s) => {
+  $('control-tune').addEventListener('change', () => change(CURRENT, 'control-tune', (s) => {
     if ($('control-tune').checked) s.scenario.control.tune = true;
     else delete s.scenario.control.tune;
   }));
@@ -230,8 +308,8 @@ function sliderRanges(vehicle) {
   const up = (x, step) => Math.ceil(x / step) * step;
   const down = (x, step) => Math.floor(x / step) * step;
   return {
-    k: [Math.min(r.stiffness_n_per_m[0], down(Math.min(...ks), K_STEP)), Math.max(r.stiffness_n_per_m[1], up(1.25 * Math.max(...ks), 10 * K_STEP))],
-    c: [Math.min(r.damping_ns_per_m[0], down(Math.min(...cs), C_STEP)), Math.max(r.damping_ns_per_m[1], up(1.25 * Math.max(...cs), 10 * C_STEP))],
+    k: [Math.min(r.stiffness_n_per_m[0], down(Math.min(...ks), 1000)), Math.max(r.stiffness_n_per_m[1], up(1.25 * Math.max(...ks), 10_000))],
+    c: [Math.min(r.damping_ns_per_m[0], down(Math.min(...cs), 100)), Math.max(r.damping_ns_per_m[1], up(1.25 * Math.max(...cs), 1000))],
   };
 }
 
@@ -240,21 +318,52 @@ function resolvedRoad() {
   return typeof r === 'string' ? catalog.roads.find((x) => x.key === r) : r;
 }
 
+/** Asks core which control and input options combine with the rest of the scenario. */
+function syncCombinations() {
+  const s = state.scenario;
+  const inputs = [...$('inputs').options].map((o) => o.value);
+  const candidates = [
+    ...CONTROL_LABELS.map((label) => {
+      const c = controlFromLabel(label, s.control, catalog.control);
+      const { control: _c, ...rest } = s;
+      return c ? { ...rest, control: c } : rest;
+    }),
+    ...inputs.map((label) => ({ ...s, inputs: inputsValue(label) })),
+  ];
+  const problems = JSON.parse(wasm.scenario_problems(JSON.stringify(candidates)));
+  const reasons = [];
+  const mark = (select, value, problem) => {
+    const o = [...select.options].find((x) => x.value === value);
+    const selected = select.value === value;
+    o.disabled = Boolean(problem) && !selected;
+    o.title = problem ? problem.message : '';
+    if (problem && !selected) reasons.push(`${o.textContent.replace(/ \(not available\)$/, '')}: ${problem.message.replace(/^invalid [^:]+: /, '')}`);
+    o.textContent = o.textContent.replace(/ \(not available\)$/, '') + (problem && !selected ? ' (not available)' : '');
+  };
+  CONTROL_LABELS.forEach((label, i) => mark($('control'), label, problems[i]));
+  inputs.forEach((label, i) => mark($('inputs'), label, problems[CONTROL_LABELS.length + i]));
+  $('combo-hint').textContent = reasons.length ? `Not available with the rest of this scenario: ${reasons.join(' ')}` : '';
+}
+
 /** Puts the state into every control. */
 function syncControls() {
   const s = state.scenario;
+  buildAxleControls(s.vehicle.axles.length);
   const vehicle = $('vehicle');
-  vehicle.querySelector('option[value="custom"]').disabled = state.preset !== 'custom';
+  const custom = vehicle.querySelector('option[value="custom"]');
+  custom.disabled = state.preset !== 'custom';
+  custom.textContent = state.preset === 'custom' ? `imported: ${state.baselineVehicle.name || 'unnamed vehicle'}` : 'imported vehicle';
   vehicle.value = state.preset;
+  $('truck-title').textContent = `The truck: ${s.vehicle.name || 'imported vehicle'}`;
   const ctl = s.control;
   $('control').value = controlLabel(ctl);
   $('control-options').hidden = !ctl;
   $('control-noise-row').hidden = ctl?.kind !== 'h2';
   if (ctl) {
     const weights = $('control-weights');
-    const custom = Array.isArray(ctl.weights);
-    weights.querySelector('option[value="custom"]').disabled = !custom;
-    weights.value = custom ? 'custom' : ctl.weights;
+    const customWeights = Array.isArray(ctl.weights);
+    weights.querySelector('option[value="custom"]').disabled = !customWeights;
+    weights.value = customWeights ? 'custom' : ctl.weights;
     $('control-rho').value = Array.isArray(ctl.rho) ? ctl.rho.join(', ') : String(ctl.rho);
     $('control-noise').value = ctl.kind === 'h2' ? String(ctl.sensor_noise) : '';
     $('control-tune').checked = Boolean(ctl.tune);
@@ -267,8 +376,10 @@ function syncControls() {
   road.value = typeof s.road === 'string' ? s.road : 'custom';
   $('custom-road').hidden = road.value !== 'custom';
   const r = resolvedRoad();
-  $('road-alpha').value = String(r.alpha_per_m);
-  $('road-sigma').value = String(r.sigma_m);
+  if (r) {
+    $('road-alpha').value = String(r.alpha_per_m);
+    $('road-sigma').value = String(r.sigma_m);
+  }
   $('inputs').value = inputsLabel(s.inputs);
   ranges = sliderRanges(state.baselineVehicle);
   s.vehicle.axles.forEach((a, i) => {
@@ -276,24 +387,23 @@ function syncControls() {
     title.textContent = a.name ? `Axle ${i + 1} (${a.name})` : `Axle ${i + 1}`;
     for (const [q, field] of [['k', 'suspension_stiffness_n_per_m'], ['c', 'suspension_damping_ns_per_m']]) {
       const range = $(`${q}${i + 1}`);
-      range.min = String(ranges[q][0]);
-      range.max = String(ranges[q][1]);
-      range.value = String(a[field]);
-      $(`${q}${i + 1}-value`).value = String(a[field]);
+      range.min = String(toKilo(ranges[q][0]));
+      range.max = String(toKilo(ranges[q][1]));
+      range.value = String(toKilo(a[field]));
+      $(`${q}${i + 1}-value`).value = String(toKilo(a[field]));
     }
   });
   $('link-axles').checked = state.view.link;
   for (const v of catalog.variables) $(`psd-var-${v.key}`).checked = state.view.psd.includes(v.key);
   $('contour-var').value = state.view.map;
-  const sweep = $('contour-axles');
-  sweep.value = state.view.sweep;
-  if (sweep.value !== state.view.sweep) { state.view.sweep = DEFAULT_VIEW.sweep; sweep.value = state.view.sweep; }
-  $('contour-n').value = String(state.view.grid);
+  $('contour-n').value = String(GRID_SIZES.includes(state.view.grid) ? state.view.grid : DEFAULT_VIEW.grid);
+  syncCombinations();
 }
 
-/** Applies `mutate` to the state and schedules an update of kind `kind`. */
-function change(kind, mutate) {
+/** Applies `mutate` to the state and schedules an update of kind `kind`; `source` is the control's id. */
+function change(kind, source, mutate) {
   hideError();
+  lastEdited = source;
   mutate(state);
   syncControls();
   requestUpdate(kind);
@@ -301,23 +411,25 @@ function change(kind, mutate) {
 
 function setSpeed(v) {
   hideError();
+  lastEdited = 'speed-value';
   state.scenario.speed_kmh = v;
   $('speed-value').value = String(v);
   if ($('speed').value !== String(v)) $('speed').value = String(v);
   requestUpdate(BASELINE);
 }
 
-/** Sets stiffness (q = 'k') or damping ('c') of suspension `axle` (0-based), of all when linked. */
-function setSuspension(axle, q, v) {
+/** Sets stiffness (q = 'k') or damping ('c', SI) of suspension `axle` (0-based), of all when linked. */
+function setSuspension(axle, q, v, source) {
   hideError();
+  lastEdited = source.replace(/^([kc]\d+)$/, '$1-value');
   const field = q === 'k' ? 'suspension_stiffness_n_per_m' : 'suspension_damping_ns_per_m';
-  const axles = state.view.link ? [0, 1, 2, 3, 4] : [axle];
+  const axles = state.view.link ? state.scenario.vehicle.axles.map((_, i) => i) : [axle];
   for (const i of axles) {
     state.scenario.vehicle.axles[i][field] = v;
     const range = $(`${q}${i + 1}`);
     const typed = $(`${q}${i + 1}-value`);
-    if (i !== axle || document.activeElement !== range) range.value = String(v);
-    if (document.activeElement !== typed) typed.value = String(v);
+    if (i !== axle || document.activeElement !== range) range.value = String(toKilo(v));
+    if (document.activeElement !== typed) typed.value = String(toKilo(v));
   }
   requestUpdate(CURRENT);
 }
@@ -325,7 +437,7 @@ function setSuspension(axle, q, v) {
 function choosePreset(name) {
   const v = catalog.vehicles.find((x) => x.name === name);
   if (!v) return;
-  change(BASELINE, (s) => {
+  change(BASELINE, 'vehicle', (s) => {
     s.preset = name;
     s.baselineVehicle = clone(v);
     s.scenario.vehicle = clone(v);
@@ -336,8 +448,13 @@ async function importScenario() {
   const input = $('import-file');
   const file = input.files[0];
   if (!file) return;
-  const text = await file.text();
   input.value = '';
+  const limit = catalog.max_scenario_bytes;
+  if (file.size > limit) {
+    showError(`Import of “${file.name}” refused, nothing was changed: the file is ${(file.size / 1048576).toFixed(1)} MiB; scenario files of at most ${(limit / 1048576).toFixed(0)} MiB are accepted.`);
+    return;
+  }
+  const text = await file.text();
   let scenario;
   try {
     scenario = JSON.parse(wasm.normalize_scenario(text));
@@ -346,12 +463,13 @@ async function importScenario() {
     return;
   }
   const preset = presetOf(scenario.vehicle, catalog);
-  state.scenario = scenario;
-  state.preset = preset ?? 'custom';
-  state.baselineVehicle = preset ? clone(catalog.vehicles.find((x) => x.name === preset)) : clone(scenario.vehicle);
   hideError();
-  syncControls();
-  requestUpdate(BASELINE);
+  applyState({
+    scenario,
+    preset: preset ?? 'custom',
+    baselineVehicle: preset ? clone(catalog.vehicles.find((x) => x.name === preset)) : clone(scenario.vehicle),
+    view: state.view,
+  });
 }
 
 // ---------- updates ----------
@@ -371,48 +489,118 @@ function baselineScenario() {
 }
 
 /** The scenario without its active suspension (the map and the Padé comparison are passive). */
-function passiveScenario() {
-  const { control: _control, ...rest } = state.scenario;
+function passiveScenario(s = state.scenario) {
+  const { control: _control, ...rest } = s;
   return rest;
+}
+
+/** What decides how long an analysis takes: input model, control, tuning, speed, grid size. */
+function costClass(s) {
+  const tune = s.control?.tune ? 'tune' : '';
+  return `${inputsLabel(s.inputs)}|${controlLabel(s.control)}|${tune}|${Math.round(Math.log2(s.speed_kmh))}|${s.frequency.points}`;
+}
+
+/** An analysis made on this thread: the summary parsed, PSDs fetched when drawn. */
+function wrapView(view) {
+  const cache = new Map();
+  return {
+    view,
+    summary: JSON.parse(view.summary()),
+    frequency: view.frequency_hz(),
+    sideView: JSON.parse(view.side_view()),
+    psd(i) {
+      if (!cache.has(i)) cache.set(i, view.psd(i));
+      return cache.get(i);
+    },
+    free() { view.free(); },
+  };
+}
+
+/** An analysis made in a worker. */
+function wrapResult(r) {
+  return { view: null, summary: JSON.parse(r.summary), frequency: r.frequency, sideView: JSON.parse(r.sideView), psd: (i) => r.psd[i], free() {} };
 }
 
 function runUpdate() {
   frameRequested = false;
   const kind = pending;
   pending = 0;
-  const t0 = performance.now();
-  let nextBaseline = null;
-  let next = null;
-  try {
-    if (kind & BASELINE || !baseline) nextBaseline = new wasm.AnalysisView(JSON.stringify(baselineScenario()));
-    next = new wasm.AnalysisView(JSON.stringify(state.scenario));
-  } catch (e) {
-    nextBaseline?.free();
-    if (!current) {
-      // Nothing valid was shown yet (a link to a vehicle that cannot be analysed): start over.
-      showError(`The link's scenario cannot be analysed (${e.message}); showing the default scenario.`);
-      state = defaultState();
-      lastGood = clone(state);
-      syncControls();
-      requestUpdate(BASELINE);
-      return;
-    }
-    showError(`${e.message}. The last valid values were restored.`);
-    state = clone(lastGood);
-    syncControls();
+  const text = JSON.stringify(state.scenario);
+  const problem = JSON.parse(wasm.scenario_problems(text));
+  if (problem) {
+    failed(problem.message, problem.field);
     return;
   }
-  if (nextBaseline) {
+  const needBase = Boolean(kind & BASELINE) || !baseline;
+  const known = cost.get(costClass(state.scenario));
+  const guessCheap = known === undefined && !state.scenario.control && state.scenario.inputs !== 'exact';
+  if ((known !== undefined && known <= SYNC_MS) || guessCheap) updateHere(text, needBase);
+  else updateInWorker(text, needBase);
+}
+
+function updateHere(text, needBase) {
+  const t0 = performance.now();
+  let nextBase = null;
+  let next = null;
+  try {
+    if (needBase) nextBase = wrapView(new wasm.AnalysisView(JSON.stringify(baselineScenario())));
+    const t1 = performance.now();
+    next = wrapView(new wasm.AnalysisView(text));
+    cost.set(costClass(state.scenario), performance.now() - t1);
+  } catch (e) {
+    nextBase?.free();
+    failed(e.message, null);
+    return;
+  }
+  jobs.cancel('analysis');
+  computeStatus(null);
+  updateGeneration += 1;
+  show(next, nextBase, t0, 'page');
+}
+
+function updateInWorker(text, needBase) {
+  const generation = ++updateGeneration;
+  const klass = costClass(state.scenario);
+  const t0 = performance.now();
+  computeStatus('Computing the analysis in the background…');
+  jobs.run('analysis', 'analysis', { scenario: text, baseline: needBase ? JSON.stringify(baselineScenario()) : null })
+    .then((r) => {
+      cost.set(klass, r.ms);
+      if (generation !== updateGeneration) return;
+      computeStatus(null);
+      show(wrapResult(r.current), r.baseline ? wrapResult(r.baseline) : null, t0, 'worker');
+    })
+    .catch((e) => {
+      if (e.cancelled || generation !== updateGeneration) return;
+      computeStatus(null);
+      failed(e.message, null);
+    });
+}
+
+/** An update failed: the message goes next to the control it is about, the views keep the last values. */
+function failed(message, field) {
+  if (!current) {
+    // Nothing valid was shown yet (a link to a vehicle that cannot be analysed): start over.
+    showError(`The link's scenario cannot be analysed (${message}); showing the default scenario.`);
+    applyState(defaultState());
+    return;
+  }
+  clearFieldErrors();
+  const id = (field && controlOf(field, state.scenario)) || lastEdited;
+  const text = `${message}. The views show the last valid values.`;
+  if (!id || !showFieldError(id, text)) showError(text);
+  document.body.dataset.failed = String(Number(document.body.dataset.failed ?? 0) + 1);
+}
+
+function show(next, nextBase, t0, where) {
+  clearFieldErrors();
+  if (nextBase) {
     baseline?.free();
-    baseline = nextBaseline;
-    baseSummary = JSON.parse(baseline.summary());
-    frequency = baseline.frequency_hz();
-    baselinePsd = new Map();
+    baseline = nextBase;
     baselineGeneration += 1;
   }
   current?.free();
   current = next;
-  summary = JSON.parse(current.summary());
   lastGood = clone(state);
   render();
   void document.body.offsetHeight; // style and layout of the new views count too
@@ -420,27 +608,49 @@ function runUpdate() {
   updateCount += 1;
   document.body.dataset.updateMs = ms.toFixed(2);
   document.body.dataset.updateCount = String(updateCount);
-  $('update-status').textContent = `Updated in ${ms.toFixed(1)} ms.`;
+  document.body.dataset.updateWhere = where;
   document.body.dataset.ready = '1';
   contourCheck();
   scheduleDeferred();
 }
 
 function render() {
+  const summary = current.summary;
+  const base = baseline.summary;
   renderPsd();
-  tables.ms.update(summary, baseSummary);
+  keyNumbers($('key-numbers'), shownIndices(), catalog.variables, summary, base, pins);
+  tables.ms.update(summary, base, pins);
   const method = summary.mean_square_method === 'lyapunov' ? 'Lyapunov covariance analysis' : 'integration of the exact-delay PSD';
-  $('ms-method').textContent = `Mean squares by ${method} (accuracy ${summary.mean_square_accuracy.toExponential(1)}); change against the preset's suspensions on the same road, speed and inputs.`;
-  tables.modes.update(summary.modes, baseSummary.modes);
-  drawPoles($('pole-map'), summary.modes, baseSummary.modes);
+  $('ms-method').textContent = `Mean squares by ${method} (accuracy ${summary.mean_square_accuracy.toExponential(1)}); change of the mean square against the preset's suspensions on the same road, speed and inputs (+ is larger).`;
+  tables.modes.update(summary.modes, base.modes, pins);
+  drawPoles($('pole-map'), summary.modes, base.modes, pins.map((p) => ({ letter: p.letter, modes: p.summary.modes })));
   tables.statics.setNames(state.scenario.vehicle.axles.map((a) => a.name));
-  tables.statics.update(summary);
+  tables.statics.update(summary, pins);
+  syncContourAxles(current.sideView);
+  truck.setVehicle(current.sideView);
+  const mode = Math.min(state.view.mode ?? 0, summary.modes.length - 1);
+  tables.modes.select(mode);
+  truck.setMode(summary.modes[mode], mode);
   renderConcave();
   renderControl();
   placeContourPoint();
 }
 
+function selectMode(i) {
+  state.view.mode = i;
+  if (lastGood) lastGood.view.mode = i;
+  tables.modes.select(i);
+  truck.setMode(current.summary.modes[i], i);
+  if ($('ride-view').getAttribute('aria-pressed') === 'true') $('ride-view').click();
+  scheduleDeferred();
+}
+
+function shownIndices() {
+  return state.view.psd.map((k) => variableIndex[k]);
+}
+
 function renderControl() {
+  const summary = current.summary;
   const c = summary.control;
   $('control-panel').hidden = !c;
   if (!c) return;
@@ -448,13 +658,9 @@ function renderControl() {
   const rho = c.rho.every((r) => r === c.rho[0]) ? String(c.rho[0]) : c.rho.join(', ');
   const filter = c.filter_riccati ? `, filter Riccati ${c.filter_riccati.relative_residual.toExponential(1)}` : '';
   const tuning = c.tuning ? ` Tuning: ${c.tuning.message} (${c.tuning.steps.length} designs).` : '';
-  $('control-summary').textContent = `${kind}; ρ = ${rho}. Relative residuals: control Riccati ${c.control_riccati.relative_residual.toExponential(1)}${filter}, closed-loop covariance ${c.covariance_residual.toExponential(1)}.${tuning} The tables above show the closed loop; the modes are the passive vehicle's.`;
-  controlRows($('control-table'), $('actuator-table'), c, summary, catalog.variables);
-}
-
-function baselineSeries(i) {
-  if (!baselinePsd.has(i)) baselinePsd.set(i, baseline.psd(i));
-  return baselinePsd.get(i);
+  $('control-summary').textContent = `${kind}; ρ = ${rho}. Relative residuals: control Riccati ${c.control_riccati.relative_residual.toExponential(1)}${filter}, closed-loop covariance ${c.covariance_residual.toExponential(1)}.${tuning} The PSD plot, the key numbers, the mean-square table below and this table show the closed loop; the modes, the map and the Padé comparison are the passive vehicle's.`;
+  const pinned = pins.filter((p) => p.summary.control);
+  controlRows($('control-table'), $('actuator-table'), c, summary, catalog.variables, pinned);
 }
 
 function measuredMarks() {
@@ -464,30 +670,39 @@ function measuredMarks() {
     { x: m.tractor_cab_floor_bounce_hz, label: `measured cab-floor bounce ${m.tractor_cab_floor_bounce_hz} Hz`, color: '#000', dash: '6 3' },
     { x: m.tractor_cab_floor_pitch_hz, label: `measured cab-floor pitch ${m.tractor_cab_floor_pitch_hz} Hz`, color: '#000', dash: '6 3' },
     ...m.other_cab_floor_peaks_hz.map((f) => ({ x: f, label: `measured cab-floor peak ${f} Hz`, color: '#555', dash: '2 3' })),
-    { x: m.thesis_model_tractor_bounce_hz, label: `thesis model tractor bounce ${m.thesis_model_tractor_bounce_hz} Hz`, color: '#999', dash: '1 2' },
-    { x: m.thesis_model_tractor_pitch_hz, label: `thesis model tractor pitch ${m.thesis_model_tractor_pitch_hz} Hz`, color: '#999', dash: '1 2' },
-    { x: m.thesis_model_front_axle_hz, label: `thesis model front axle ${m.thesis_model_front_axle_hz} Hz`, color: '#999', dash: '1 2' },
+    { x: m.thesis_model_tractor_bounce_hz, label: `thesis model tractor bounce ${m.thesis_model_tractor_bounce_hz} Hz`, color: '#666', dash: '1 2' },
+    { x: m.thesis_model_tractor_pitch_hz, label: `thesis model tractor pitch ${m.thesis_model_tractor_pitch_hz} Hz`, color: '#666', dash: '1 2' },
+    { x: m.thesis_model_front_axle_hz, label: `thesis model front axle ${m.thesis_model_front_axle_hz} Hz`, color: '#666', dash: '1 2' },
   ];
   const [b0, b1] = m.front_axle_resonance_band_hz;
   return { markers, bands: [{ x0: b0, x1: b1, label: 'measured front-axle resonance band', color: '#ff7f0e' }] };
 }
 
-/** PSD panels of the chosen variables, one panel per PSD unit. */
+function sameGrid(a, b) {
+  return a.length === b.length && a[0] === b[0] && a[a.length - 1] === b[b.length - 1];
+}
+
+/** PSD panels of the chosen variables, one panel per PSD unit, with the baseline and the pins. */
 function renderPsd() {
+  if (!current) return;
   const groups = new Map();
   state.view.psd.forEach((key, n) => {
     const i = variableIndex[key];
     const info = catalog.variables[i];
     if (!groups.has(info.psd_unit)) groups.set(info.psd_unit, []);
     const color = PALETTE[n % PALETTE.length];
-    groups.get(info.psd_unit).push(
-      { name: info.name, color, y: current.psd(i) },
-      { name: `${info.name}, baseline`, color, y: baselineSeries(i), faint: true, cacheKey: `baseline${baselineGeneration}:${i}` },
-    );
+    const series = groups.get(info.psd_unit);
+    series.push({ name: info.name, color, y: current.psd(i), width: 2.2 });
+    series.push({ name: `${info.name}, baseline`, color, y: baseline.psd(i), width: 1.1, cacheKey: `baseline${baselineGeneration}:${i}` });
+    for (const pin of pins) {
+      if (sameGrid(pin.frequency, current.frequency)) {
+        series.push({ name: `${info.name}, pinned ${pin.letter}`, color, y: pin.psd[i], width: 1.5, cacheKey: `pin${pin.letter}${pin.id}:${i}` });
+      }
+    }
   });
   const panels = [...groups].map(([unit, series]) => ({ yLabel: `PSD, ${unit}`, series }));
   const { markers, bands } = measuredMarks();
-  drawLogLog($('psd-plot'), { title: 'Response PSDs', x: frequency, panels, markers, bands });
+  drawLogLog($('psd-plot'), { title: 'Response PSDs', x: current.frequency, panels, markers, bands });
 }
 
 function renderConcave() {
@@ -500,11 +715,21 @@ function renderConcave() {
     (same ? 'The scenario has the test conditions.' : `The scenario runs at ${state.scenario.speed_kmh} km/h on the ${road} road.`) +
     ' On the PSD plot: black dashed lines, measured cab-floor peaks; grey dotted, the thesis model; orange band, the measured front-axle resonance.';
   $('concave-conditions').disabled = same;
-  concaveRows($('concave-table').tBodies[0], m, summary, variableIndex);
+  concaveRows($('concave-table').tBodies[0], m, current.summary, variableIndex);
 }
 
 function status(text) {
   $('update-status').textContent = text;
+}
+
+/** Puts the key numbers into the live region (on request, or once an update settles). */
+function announce() {
+  if (!current) return;
+  const parts = shownIndices().map((i) => {
+    const v = catalog.variables[i];
+    return `${v.name} RMS ${sig4(current.summary.variables[i].rms)} ${v.unit}`;
+  });
+  status(`Updated: ${parts.join('; ')}.`);
 }
 
 function showError(text) {
@@ -517,7 +742,69 @@ function hideError() {
   $('error-text').textContent = '';
 }
 
-// ---------- deferred work: the URL, the suspension map, the Padé comparison ----------
+function computeStatus(text) {
+  $('compute-status').hidden = !text;
+  if (text) $('compute-text').textContent = text;
+}
+
+async function exportText(what, name, type) {
+  if (!current) return;
+  if (current.view) {
+    const v = current.view;
+    download(name, type, what === 'scenario' ? v.scenario_json() : what === 'results' ? v.results_json() : v.psd_csv());
+    return;
+  }
+  try {
+    const r = await jobs.run('export', 'export', { scenario: JSON.stringify(lastGood.scenario), what });
+    download(name, type, r.text);
+  } catch (e) {
+    if (!e.cancelled) showError(`The export failed: ${e.message}`);
+  }
+}
+
+// ---------- pins ----------
+
+function pinLabel(s) {
+  const changed = s.vehicle.axles
+    .map((a, i) => (a.suspension_stiffness_n_per_m !== state.baselineVehicle.axles[i]?.suspension_stiffness_n_per_m
+      || a.suspension_damping_ns_per_m !== state.baselineVehicle.axles[i]?.suspension_damping_ns_per_m ? i + 1 : null))
+    .filter((i) => i !== null);
+  const road = typeof s.road === 'string' ? s.road : `α ${s.road.alpha_per_m}, σ ${s.road.sigma_m}`;
+  return `${s.vehicle.name || 'imported'}, ${s.speed_kmh} km/h, ${road}, ${inputsLabel(s.inputs)}, ${controlLabel(s.control)}${changed.length ? `, suspensions of axle ${changed.join(', ')} changed` : ''}`;
+}
+
+let pinIds = 0;
+
+function pinScenario() {
+  if (!current || pins.length >= PIN_LETTERS.length) return;
+  const letter = PIN_LETTERS.find((l) => !pins.some((p) => p.letter === l));
+  pins.push({
+    id: ++pinIds,
+    letter,
+    label: pinLabel(lastGood.scenario),
+    scenario: clone(lastGood.scenario),
+    summary: current.summary,
+    frequency: Float64Array.from(current.frequency),
+    psd: catalog.variables.map((_, i) => Float64Array.from(current.psd(i))),
+  });
+  pinsChanged();
+}
+
+function pinsChanged() {
+  const list = $('pin-list');
+  list.replaceChildren();
+  for (const pin of pins) {
+    const b = html('button', { type: 'button', class: 'unpin', 'data-letter': pin.letter, title: `Remove pin ${pin.letter}` }, `${pin.letter}: ${pin.label} ×`, list);
+    b.addEventListener('click', () => { pins = pins.filter((p) => p !== pin); pinsChanged(); });
+  }
+  $('pin-scenario').disabled = pins.length >= PIN_LETTERS.length;
+  $('pin-scenario').title = pins.length >= PIN_LETTERS.length ? 'At most three scenarios can be pinned; remove one first.' : '';
+  $('unpin-all').hidden = pins.length === 0;
+  if (current) render();
+  drawContour();
+}
+
+// ---------- deferred work: the URL, the suspension map, the Padé comparison, the ride ----------
 
 function scheduleDeferred() {
   clearTimeout(deferTimer);
@@ -527,26 +814,53 @@ function scheduleDeferred() {
 function runDeferred() {
   writeUrl();
   startContour();
-  renderPade();
+  startPade();
+  if ($('ride-view').getAttribute('aria-pressed') === 'true') startRide();
+  announce();
 }
 
 function writeUrl() {
-  const hash = `#${encodeState(state, catalog)}`;
-  if (location.hash !== hash) history.replaceState(null, '', hash);
+  const { hash, complete } = encodeState(lastGood, catalog);
+  const target = hash ? `#${hash}` : '';
+  if (location.hash !== target) history.replaceState(null, '', target || location.pathname + location.search);
+  writtenHash = location.hash;
   $('share-url').value = location.href;
+  $('link-note').textContent = complete ? '' : 'This imported vehicle is too large for a link: the link holds the rest of the view; share the vehicle with “Scenario JSON”.';
   document.body.dataset.urlUpdate = String(updateCount);
 }
 
-let contour = null; // { job, key, gen, k, c, axles, placeCurrent }
-let contourGen = 0;
+// The suspension map, computed in the 'map' worker.
+let contour = null; // { key, n, k, c, values[24], done, total, minima, t0 }
 
 function contourAxles() {
-  return state.view.sweep.split(',').map(Number);
+  const count = state.scenario.vehicle.axles.length;
+  const axles = state.view.sweep.split(',').map(Number).filter((a) => a < count);
+  return axles.length ? axles : state.scenario.vehicle.axles.map((_, i) => i);
+}
+
+/** The sweep choices for this vehicle: all axles, each body's axles, each axle. */
+function syncContourAxles(view) {
+  const select = $('contour-axles');
+  const all = view.axles.map((_, i) => i);
+  const choices = [[all.join(','), `all ${all.length} axles`]];
+  view.bodies.forEach((b, bi) => {
+    const own = view.axles.map((a, i) => (a.body === bi ? i : null)).filter((i) => i !== null);
+    if (own.length > 1) choices.push([own.join(','), `the ${b.name}'s axles (${own.map((i) => i + 1).join(', ')})`]);
+  });
+  all.forEach((i) => choices.push([String(i), `axle ${i + 1}`]));
+  const key = JSON.stringify(choices);
+  if (select.dataset.choices !== key) {
+    select.dataset.choices = key;
+    select.replaceChildren();
+    for (const [value, text] of choices) option(select, value, text);
+  }
+  if (!choices.some(([v]) => v === state.view.sweep)) state.view.sweep = all.join(',');
+  select.value = state.view.sweep;
 }
 
 /** What the map depends on: everything but the swept suspensions' own values. */
 function contourKey() {
-  const s = clone(passiveScenario());
+  const s = clone(passiveScenario(lastGood.scenario));
   for (const a of contourAxles()) {
     s.vehicle.axles[a].suspension_stiffness_n_per_m = 0;
     s.vehicle.axles[a].suspension_damping_ns_per_m = 0;
@@ -557,43 +871,49 @@ function contourKey() {
 /** Stops a map that no longer matches the controls. */
 function contourCheck() {
   if (contour && contour.key !== contourKey()) {
-    contourGen += 1;
-    contour.job.free();
+    jobs.cancel('map');
     contour = null;
     $('contour-plot').dataset.state = 'waiting';
     $('contour-status').textContent = 'waiting for the controls to settle…';
+    $('contour-cancel').hidden = true;
   }
+}
+
+function contourStopped(text) {
+  $('contour-status').textContent = text;
+  $('contour-cancel').hidden = true;
+  if (contour) contour.stopped = true;
 }
 
 function startContour() {
   contourCheck();
   if (contour) return;
-  const n = state.view.grid;
-  let job;
-  try {
-    job = new wasm.ContourJob(JSON.stringify(passiveScenario()), Uint32Array.from(contourAxles()), ranges.k[0], ranges.k[1], n, ranges.c[0], ranges.c[1], n);
-  } catch (e) {
-    $('contour-status').textContent = `The map could not be computed: ${e.message}`;
-    return;
-  }
-  contourGen += 1;
-  contour = { job, key: contourKey(), gen: contourGen, k: job.stiffness_n_per_m(), c: job.damping_ns_per_m(), t0: performance.now() };
+  const n = GRID_SIZES.includes(state.view.grid) ? state.view.grid : DEFAULT_VIEW.grid;
+  const key = contourKey();
+  const job = { key, n, k: null, c: null, values: catalog.variables.map(() => new Float64Array(n * n)), done: 0, total: n, minima: null, t0: performance.now() };
+  contour = job;
   $('contour-plot').dataset.state = 'running';
   $('contour-progress').value = 0;
-  const gen = contourGen;
-  const step = () => {
-    if (gen !== contourGen) return;
-    let more;
-    try {
-      more = contour.job.step();
-    } catch (e) {
-      $('contour-status').textContent = `The map stopped: ${e.message}`;
-      return;
-    }
+  $('contour-status').textContent = 'computing…';
+  $('contour-cancel').hidden = false;
+  const args = { scenario: JSON.stringify(passiveScenario(lastGood.scenario)), axles: contourAxles(), k: ranges.k, c: ranges.c, n };
+  jobs.run('map', 'contour', args, (p) => {
+    if (contour !== job) return;
+    job.k = p.stiffness;
+    job.c = p.damping;
+    p.values.forEach((v, i) => job.values[i].set(v, p.column * n));
+    job.done = p.done;
     drawContour();
-    if (more) setTimeout(step, 0);
-  };
-  setTimeout(step, 0);
+  }).then((r) => {
+    if (contour !== job) return;
+    job.minima = r.minima;
+    job.done = job.total;
+    $('contour-cancel').hidden = true;
+    drawContour();
+  }).catch((e) => {
+    if (e.cancelled || contour !== job) return;
+    contourStopped(`The map could not be computed: ${e.message}`);
+  });
 }
 
 /** The current point of the map: the first swept suspension's k and c. */
@@ -608,26 +928,28 @@ function contourPoint() {
 }
 
 function drawContour() {
-  if (!contour) return;
+  if (!contour?.k) return;
   const i = variableIndex[state.view.map];
   const info = catalog.variables[i];
-  const done = contour.job.columns_done();
-  const total = contour.c.length;
-  const minimum = JSON.parse(contour.job.minimum(i));
+  const { done, total, n } = contour;
+  const minimum = contour.minima?.[i] ?? null;
   const point = contourPoint();
+  const a = contourAxles()[0];
+  const pinned = pins.map((p) => ({ letter: p.letter, k: p.scenario.vehicle.axles[a]?.suspension_stiffness_n_per_m, c: p.scenario.vehicle.axles[a]?.suspension_damping_ns_per_m }));
   contour.placeCurrent = drawHeatMap($('contour-plot'), {
-    title: `${info.name} mean square over k and c`, k: contour.k, c: contour.c, values: contour.job.values(i),
-    unit: info.mean_square_unit, current: point, minimum,
+    title: `${info.name} mean square over k and c`, k: contour.k, c: contour.c, values: contour.values[i].subarray(0, done * n),
+    unit: info.mean_square_unit, current: point, minimum, pins: pinned,
   });
   $('contour-progress').value = done / total;
-  if (done < total) {
-    $('contour-status').textContent = `computing: ${done} of ${total} damping columns`;
+  if (!contour.minima) {
+    if (!contour.stopped) $('contour-status').textContent = `computing: ${done} of ${total} damping columns`;
     return;
   }
   $('contour-plot').dataset.state = 'done';
   const secs = ((performance.now() - contour.t0) / 1000).toFixed(2);
   const where = (point.same ? '' : ` The circle shows axle ${point.axle}; the swept suspensions differ.`)
-    + (state.scenario.control ? ' The map is of the passive vehicle.' : '');
+    + (state.scenario.control ? ' The map is of the passive vehicle.' : '')
+    + (pins.length ? ' Letters: the pinned scenarios\' suspensions.' : '');
   $('contour-status').textContent = minimum
     ? `Grid minimum ${exp3(minimum.mean_square)} ${info.mean_square_unit} at k = ${sig4(minimum.stiffness_n_per_m / 1000)} kN/m, c = ${sig4(minimum.damping_ns_per_m / 1000)} kN·s/m (${contour.k.length} × ${total} grid in ${secs} s).${where}`
     : '';
@@ -640,39 +962,82 @@ function placeContourPoint() {
   }
 }
 
-let pade = null; // { cmp, key }
+// The Padé comparison, computed in the 'pade' worker.
+let pade = null; // { key, result }
 
-function renderPade() {
+function padeStatus(text) {
+  $('pade-status').textContent = text;
+  $('pade-cancel').hidden = true;
+}
+
+function startPade() {
   if (!$('pade-box').open) return;
-  const key = JSON.stringify({ ...passiveScenario(), inputs: 'pade1' });
-  if (!pade || pade.key !== key) {
-    const t0 = performance.now();
-    let cmp;
-    try {
-      cmp = new wasm.PadeComparison(JSON.stringify(passiveScenario()));
-    } catch (e) {
-      $('pade-status').textContent = `The comparison could not be computed: ${e.message}`;
-      return;
-    }
-    pade?.cmp.free();
-    pade = { cmp, key, table: JSON.parse(cmp.table()), x: cmp.frequency_hz(), ms: performance.now() - t0 };
-  }
-  const shown = state.view.psd.map((k) => variableIndex[k]);
-  const first = shown[0];
-  const info = catalog.variables[first];
-  drawLogLog($('pade-plot'), {
-    title: `${info.name}: Padé-1 against exact delays`, x: pade.x,
-    panels: [{
-      yLabel: `PSD, ${info.psd_unit}`,
-      series: [
-        { name: `${info.name}, Padé-1`, color: '#1f77b4', y: pade.cmp.psd_pade1(first) },
-        { name: `${info.name}, exact delays`, color: '#d62728', y: pade.cmp.psd_exact(first), dash: '5 3' },
-      ],
-    }],
+  const scenario = passiveScenario(lastGood.scenario);
+  const key = JSON.stringify({ ...scenario, inputs: 'pade1' });
+  if (pade?.key === key) return;
+  const job = { key, result: null, t0: performance.now() };
+  pade = job;
+  $('pade-plot').dataset.state = 'running';
+  $('pade-progress').value = 0;
+  $('pade-status').textContent = 'computing…';
+  $('pade-cancel').hidden = false;
+  jobs.run('pade', 'pade', { scenario: JSON.stringify(scenario) }, (p) => {
+    if (pade !== job) return;
+    $('pade-progress').value = p.done / p.total;
+    $('pade-status').textContent = `computing: ${p.done} of ${p.total} parts`;
+  }).then((r) => {
+    if (pade !== job) return;
+    job.result = r;
+    job.ms = performance.now() - job.t0;
+    $('pade-progress').value = 1;
+    $('pade-cancel').hidden = true;
+    drawPade();
+  }).catch((e) => {
+    if (e.cancelled || pade !== job) return;
+    pade = null;
+    padeStatus(`The comparison could not be computed: ${e.message}`);
   });
-  padeTable($('pade-table'), pade.table, catalog.variables, shown);
+}
+
+/** Padé-1 and exact-delay PSDs of every variable shown, one panel per unit, and the error table. */
+function drawPade() {
+  const r = pade?.result;
+  if (!r) return;
+  const shown = shownIndices();
+  const groups = new Map();
+  shown.forEach((i, n) => {
+    const info = catalog.variables[i];
+    if (!groups.has(info.psd_unit)) groups.set(info.psd_unit, []);
+    const color = PALETTE[n % PALETTE.length];
+    groups.get(info.psd_unit).push(
+      { name: `${info.name}, Padé-1`, color, y: r.pade1[i], width: 2 },
+      { name: `${info.name}, exact delays`, color, y: r.exact[i], width: 1.4 },
+    );
+  });
+  drawLogLog($('pade-plot'), {
+    title: 'Padé-1 against exact delays', x: r.frequency,
+    panels: [...groups].map(([unit, series]) => ({ yLabel: `PSD, ${unit}`, series })),
+  });
+  padeTable($('pade-table'), r.table, catalog.variables, shown);
   const passive = state.scenario.control ? ' of the passive vehicle' : '';
-  $('pade-status').textContent = `Relative error of the mean squares${passive} against exact delays, for the variables shown above (computed in ${pade.ms.toFixed(0)} ms).`;
+  $('pade-status').textContent = `Relative error of the mean squares${passive} against exact delays, for the variables shown above (computed in ${(pade.ms / 1000).toFixed(2)} s).`;
   $('pade-plot').dataset.state = 'done';
 }
 
+// The ride view, simulated in the 'ride' worker.
+let rideKey = null;
+
+function startRide() {
+  const scenario = JSON.stringify(passiveScenario(lastGood.scenario));
+  if (rideKey === scenario) return;
+  rideKey = scenario;
+  $('truck-status').textContent = 'Simulating the ride…';
+  jobs.run('ride', 'ride', { scenario, ...RIDE }).then((r) => {
+    if (rideKey !== scenario || $('ride-view').getAttribute('aria-pressed') !== 'true') return;
+    truck.setRide(r);
+  }).catch((e) => {
+    if (e.cancelled) return;
+    rideKey = null;
+    $('truck-status').textContent = `The ride could not be simulated: ${e.message}`;
+  });
+}

@@ -1,11 +1,18 @@
-// The dashboard's state and its URL form. The URL is a hash of readable parameters, e.g.
-//   #vehicle=thesis-optimum&speed=90&road=smooth&inputs=pade1&k=180000,300000,…&c=11000,…
-//   &psd=tractor_bounce_acc,semitrailer_bounce_acc&map=tractor_bounce_acc&sweep=0,1,2,3,4&grid=41&link=0
-// An imported vehicle that is not a preset travels whole as `vehicle_json`; a road given by
-// coefficients as `road=α,σ`; a non-default frequency grid as `freq=min,max,points,spacing`
-// and gravity as `g`; an active suspension as `control=lqg|h2-full|h2-lsm1|h2-lsm2` with
-// `weights` (a preset or 14 numbers), `rho` (one or five numbers), `noise` (H2) and `tune`
-// (`1`, or max_iterations,factor). Scenarios decoded from a URL are validated by the core before use.
+// The dashboard's state and its URL form. The URL is a hash of readable parameters holding only
+// what differs from the default scenario, the preset and the default view, e.g.
+//   #speed=72&road=rough&k=,,310000,,&psd=tractor_bounce_acc,tire_1_force
+// `vehicle` names a preset other than the default; an imported vehicle travels as its
+// differences from a preset (`base=thesis-optimum&v.tractor.mass_kg=2100&v.name="My truck"`,
+// JSON values); `k`, `c` list the suspensions that differ from the vehicle's own (empty entries
+// are unchanged); a road given by coefficients is `road=α,σ`; a non-default frequency grid
+// `freq=min,max,points,spacing`, gravity `g`; an active suspension `control=lqg|h2-full|h2-lsm1|
+// h2-lsm2` with `weights` (a preset or 14 numbers), `rho` (one or five numbers), `noise` (H2)
+// and `tune` (`1`, or max_iterations,factor). A link longer than MAX_HASH (an imported vehicle
+// with much text) leaves the vehicle out and says so. Scenarios decoded from a URL are
+// validated by the core before use.
+
+/** Longest hash written, characters. */
+export const MAX_HASH = 2000;
 
 export const DEFAULT_VIEW = Object.freeze({
   psd: ['tractor_bounce_acc', 'semitrailer_bounce_acc'],
@@ -13,6 +20,7 @@ export const DEFAULT_VIEW = Object.freeze({
   sweep: '0,1,2,3,4',
   grid: 41,
   link: false,
+  mode: 0,
 });
 
 export const GRID_SIZES = [11, 21, 41];
@@ -78,38 +86,110 @@ export function presetOf(v, catalog) {
   return p ? p.name : null;
 }
 
-/** The hash (without '#') of `state` = { scenario, preset, baselineVehicle, view }. */
+/** The differences of JSON value `b` from `a` as [path, JSON text] pairs (paths dotted). */
+export function jsonDiff(a, b, prefix = '', out = []) {
+  if (JSON.stringify(a) === JSON.stringify(b)) return out;
+  const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+  if (isObject(a) && isObject(b)) {
+    for (const key of new Set([...Object.keys(a), ...Object.keys(b)])) jsonDiff(a[key], b[key], prefix ? `${prefix}.${key}` : key, out);
+  } else if (Array.isArray(a) && Array.isArray(b) && a.length === b.length) {
+    a.forEach((_, i) => jsonDiff(a[i], b[i], prefix ? `${prefix}.${i}` : String(i), out));
+  } else {
+    out.push([prefix, b === undefined ? 'null' : JSON.stringify(b)]);
+  }
+  return out;
+}
+
+/** Applies [path, JSON text] pairs of jsonDiff to a copy of `base`; null removes a field. */
+export function applyDiff(base, pairs) {
+  const out = clone(base);
+  for (const [path, text] of pairs) {
+    let value;
+    try {
+      value = JSON.parse(text);
+    } catch {
+      throw new Error(`link parameter "v.${path}" is not a JSON value`);
+    }
+    const keys = path.split('.');
+    if (['__proto__', 'constructor', 'prototype'].some((k) => keys.includes(k))) throw new Error(`link parameter "v.${path}" is not a vehicle field`);
+    let node = out;
+    for (const k of keys.slice(0, -1)) {
+      if (node[k] === null || typeof node[k] !== 'object') node[k] = {};
+      node = node[k];
+    }
+    const last = keys[keys.length - 1];
+    if (value === null) delete node[last]; else node[last] = value;
+  }
+  return out;
+}
+
+/** The preset that `vehicle` differs least from: { name, diff }. */
+function nearestPreset(vehicle, catalog) {
+  return catalog.vehicles
+    .map((p) => ({ name: p.name, diff: jsonDiff(p, vehicle) }))
+    .sort((x, y) => JSON.stringify(x.diff).length - JSON.stringify(y.diff).length)[0];
+}
+
+/**
+ * The hash (without '#') of `state` = { scenario, preset, baselineVehicle, view }, and whether
+ * the vehicle had to be left out: { hash, complete }.
+ */
 export function encodeState(state, catalog) {
   const s = state.scenario;
+  const d = catalog.default_scenario;
   const p = new URLSearchParams();
-  p.set('vehicle', state.preset);
-  if (state.preset === 'custom') p.set('vehicle_json', JSON.stringify(state.baselineVehicle));
-  p.set('speed', String(s.speed_kmh));
-  p.set('road', typeof s.road === 'string' ? s.road : `${s.road.alpha_per_m},${s.road.sigma_m}`);
-  p.set('inputs', inputsLabel(s.inputs));
-  p.set('k', s.vehicle.axles.map((a) => a.suspension_stiffness_n_per_m).join(','));
-  p.set('c', s.vehicle.axles.map((a) => a.suspension_damping_ns_per_m).join(','));
+  let vehicleDiff = [];
+  if (state.preset === 'custom') {
+    const near = nearestPreset(state.baselineVehicle, catalog);
+    p.set('vehicle', 'custom');
+    p.set('base', near.name);
+    vehicleDiff = near.diff;
+  } else if (state.preset !== d.vehicle.name) {
+    p.set('vehicle', state.preset);
+  }
+  for (const [path, text] of vehicleDiff) p.set(`v.${path}`, text);
+  for (const [name, field] of [['k', 'suspension_stiffness_n_per_m'], ['c', 'suspension_damping_ns_per_m']]) {
+    const own = state.baselineVehicle.axles.map((a) => a[field]);
+    const now = s.vehicle.axles.map((a) => a[field]);
+    if (now.some((v, i) => v !== own[i])) p.set(name, now.map((v, i) => (v === own[i] ? '' : String(v))).join(','));
+  }
+  if (s.speed_kmh !== d.speed_kmh) p.set('speed', String(s.speed_kmh));
+  const road = typeof s.road === 'string' ? s.road : `${s.road.alpha_per_m},${s.road.sigma_m}`;
+  if (road !== d.road) p.set('road', road);
+  if (inputsLabel(s.inputs) !== inputsLabel(d.inputs)) p.set('inputs', inputsLabel(s.inputs));
   const f = s.frequency;
-  const df = catalog.default_scenario.frequency;
+  const df = d.frequency;
   if (f.min_hz !== df.min_hz || f.max_hz !== df.max_hz || f.points !== df.points || f.spacing !== df.spacing) {
     p.set('freq', `${f.min_hz},${f.max_hz},${f.points},${f.spacing}`);
   }
-  if (s.gravity_m_per_s2 !== catalog.default_scenario.gravity_m_per_s2) p.set('g', String(s.gravity_m_per_s2));
+  if (s.gravity_m_per_s2 !== d.gravity_m_per_s2) p.set('g', String(s.gravity_m_per_s2));
   const ctl = s.control;
   if (ctl) {
     p.set('control', controlLabel(ctl));
-    p.set('weights', Array.isArray(ctl.weights) ? ctl.weights.join(',') : ctl.weights);
-    p.set('rho', Array.isArray(ctl.rho) ? ctl.rho.join(',') : String(ctl.rho));
-    if (ctl.kind === 'h2') p.set('noise', String(ctl.sensor_noise));
+    const c = catalog.control;
+    const weights = Array.isArray(ctl.weights) ? ctl.weights.join(',') : ctl.weights;
+    if (weights !== c.weight_presets[0]) p.set('weights', weights);
+    const rho = Array.isArray(ctl.rho) ? ctl.rho.join(',') : String(ctl.rho);
+    if (rho !== String(c.default_rho)) p.set('rho', rho);
+    if (ctl.kind === 'h2' && ctl.sensor_noise !== c.default_sensor_noise) p.set('noise', String(ctl.sensor_noise));
     if (ctl.tune === true) p.set('tune', '1');
     else if (ctl.tune) p.set('tune', `${ctl.tune.max_iterations},${ctl.tune.factor}`);
   }
-  p.set('psd', state.view.psd.join(','));
-  p.set('map', state.view.map);
-  p.set('sweep', state.view.sweep);
-  p.set('grid', String(state.view.grid));
-  p.set('link', state.view.link ? '1' : '0');
-  return p.toString();
+  const v = state.view;
+  if (v.psd.join(',') !== DEFAULT_VIEW.psd.join(',')) p.set('psd', v.psd.join(','));
+  if (v.map !== DEFAULT_VIEW.map) p.set('map', v.map);
+  if (v.sweep !== DEFAULT_VIEW.sweep) p.set('sweep', v.sweep);
+  if (v.grid !== DEFAULT_VIEW.grid) p.set('grid', String(v.grid));
+  if (v.link) p.set('link', '1');
+  if (v.mode) p.set('mode', String(v.mode + 1));
+  // Commas read better unescaped, and URLSearchParams reads them back either way.
+  const text = () => p.toString().replace(/%2C/g, ',');
+  let hash = text();
+  if (hash.length <= MAX_HASH) return { hash, complete: true };
+  for (const [path] of vehicleDiff) p.delete(`v.${path}`);
+  p.set('vehicle', 'unlinked');
+  hash = text();
+  return { hash, complete: false };
 }
 
 function numbers(text, name, count) {
@@ -132,12 +212,14 @@ export function decodeState(hash, catalog) {
   const presetName = p.get('vehicle') ?? d.vehicle.name;
   let baselineVehicle;
   let preset = presetName;
+  if (presetName === 'unlinked') {
+    throw new Error('this link was made from an imported vehicle too large for a link; import its scenario file instead');
+  }
   if (presetName === 'custom') {
-    try {
-      baselineVehicle = JSON.parse(p.get('vehicle_json') ?? '');
-    } catch {
-      throw new Error('link parameter "vehicle_json" is not a JSON vehicle');
-    }
+    const base = catalog.vehicles.find((v) => v.name === (p.get('base') ?? d.vehicle.name));
+    if (!base) throw new Error(`link parameter "base": unknown preset "${p.get('base')}"`);
+    const pairs = [...p.entries()].filter(([k]) => k.startsWith('v.')).map(([k, v]) => [k.slice(2), v]);
+    baselineVehicle = applyDiff(base, pairs);
   } else {
     const found = catalog.vehicles.find((v) => v.name === presetName);
     if (!found) {
@@ -149,7 +231,12 @@ export function decodeState(hash, catalog) {
   const axles = Array.isArray(vehicle.axles) ? vehicle.axles : [];
   for (const [name, field] of [['k', 'suspension_stiffness_n_per_m'], ['c', 'suspension_damping_ns_per_m']]) {
     if (p.has(name)) {
-      numbers(p.get(name), name, axles.length).forEach((v, i) => { axles[i][field] = v; });
+      const parts = p.get(name).split(',');
+      if (parts.length !== axles.length) throw new Error(`link parameter "${name}" must have ${axles.length} entries separated by commas`);
+      parts.forEach((t, i) => {
+        if (t.trim() === '') return;
+        axles[i][field] = numbers(t, name, 1)[0];
+      });
     }
   }
   const scenario = clone(d);
@@ -202,8 +289,10 @@ export function decodeState(hash, catalog) {
     if (psd.length) view.psd = psd;
   }
   if (keys.has(p.get('map'))) view.map = p.get('map');
-  if (p.has('sweep') && /^[0-4](,[0-4])*$/.test(p.get('sweep'))) view.sweep = p.get('sweep');
+  if (p.has('sweep') && /^\d{1,2}(,\d{1,2})*$/.test(p.get('sweep'))) view.sweep = p.get('sweep');
   if (GRID_SIZES.includes(Number(p.get('grid')))) view.grid = Number(p.get('grid'));
   view.link = p.get('link') === '1';
+  const mode = Number(p.get('mode'));
+  if (Number.isInteger(mode) && mode >= 1 && mode <= 40) view.mode = mode - 1;
   return { scenario, preset, baselineVehicle, view };
 }

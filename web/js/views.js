@@ -1,5 +1,7 @@
 // The tables of the dashboard. Rows are built once and then only their text changes; every cell
-// with a number also carries it unrounded in data-value (for tests and copy-paste).
+// with a number also carries it unrounded in data-value (for tests and copy-paste). Pinned
+// scenarios (letters A, B, C) add a column each. Every relative change is of the mean square,
+// (this / reference − 1), so "+" is always "larger" (worse for ride, rattle space and tire load).
 
 import { clear, html } from './dom.js';
 import { change, eigenvalue, exp3, fixed, sig4 } from './format.js';
@@ -15,15 +17,37 @@ function setCell(td, text, value) {
   if (value !== undefined) td.dataset.value = String(value);
 }
 
-/** Mean squares, RMS and change against the baseline of every variable. */
+/** Replaces the pin columns (class `pin`) of `table`'s header with one per pin. */
+function pinHeaders(table, pins, title) {
+  const row = table.tHead.rows[0];
+  for (const th of [...row.querySelectorAll('th.pin')]) th.remove();
+  for (const pin of pins) html('th', { scope: 'col', class: 'pin' }, title(pin), row);
+}
+
+function pinCells(tr, pins, fill) {
+  for (const td of [...tr.querySelectorAll('td.pin')]) td.remove();
+  pins.forEach((pin) => {
+    const td = html('td', { class: 'pin num' }, '', tr);
+    fill(td, pin);
+  });
+}
+
+function mark(td, value, base) {
+  td.classList.toggle('worse', value > base * 1.0005);
+  td.classList.toggle('better', value < base * 0.9995);
+}
+
+/** Mean squares, RMS and change against the baseline of every variable, and the pinned scenarios. */
 export class MeanSquareTable {
   constructor(table, variables, performanceCount) {
+    this.table = table;
     this.body = table.tBodies[0];
     clear(this.body);
     this.rows = variables.map((v, i) => {
       const tr = html('tr', { 'data-key': v.key, class: i === performanceCount ? 'group-start' : '' }, null, this.body);
       html('th', { scope: 'row' }, v.name, tr);
       return {
+        tr,
         ms: cell(tr, 'ms num', ''),
         msUnit: cell(tr, 'unit', v.mean_square_unit),
         rms: cell(tr, 'rms num', ''),
@@ -32,9 +56,16 @@ export class MeanSquareTable {
         change: cell(tr, 'change num', ''),
       };
     });
+    this.pinKey = '';
   }
 
-  update(summary, baseline) {
+  update(summary, baseline, pins = []) {
+    const key = pins.map((p) => p.letter).join();
+    if (key !== this.pinKey) {
+      this.pinKey = key;
+      pinHeaders(this.table, pins, (p) => `pinned ${p.letter}: mean square (change against the current)`);
+      this.rows.forEach((r) => pinCells(r.tr, pins, () => {}));
+    }
     summary.variables.forEach((v, i) => {
       const r = this.rows[i];
       const b = baseline.variables[i].mean_square;
@@ -42,24 +73,53 @@ export class MeanSquareTable {
       setCell(r.rms, sig4(v.rms), v.rms);
       setCell(r.base, exp3(b), b);
       setCell(r.change, change(v.mean_square, b));
-      r.change.classList.toggle('better', v.mean_square < b * 0.9995);
-      r.change.classList.toggle('worse', v.mean_square > b * 1.0005);
+      mark(r.change, v.mean_square, b);
+      r.tr.querySelectorAll('td.pin').forEach((td, j) => {
+        const pm = pins[j].summary.variables[i].mean_square;
+        setCell(td, `${exp3(pm)} (${change(pm, v.mean_square)})`, pm);
+      });
     });
+  }
+}
+
+/** The key numbers beside the PSD plot: the shown variables' RMS and change. */
+export function keyNumbers(list, shown, variables, summary, baseline, pins) {
+  clear(list);
+  for (const i of shown) {
+    const v = variables[i];
+    const s = summary.variables[i];
+    const b = baseline.variables[i].mean_square;
+    const li = html('li', { 'data-key': v.key }, null, list);
+    html('span', { class: 'name' }, `${v.name}: `, li);
+    html('span', { class: 'value', 'data-value': String(s.rms) }, `RMS ${sig4(s.rms)} ${v.unit}`, li);
+    const c = html('span', { class: 'change' }, ` (${change(s.mean_square, b)} mean square against the baseline)`, li);
+    mark(c, s.mean_square, b);
+    for (const pin of pins) {
+      html('span', { class: 'pin' }, `; ${pin.letter}: ${sig4(pin.summary.variables[i].rms)} ${v.unit}`, li);
+    }
   }
 }
 
 /** The modes: eigenvalue, natural frequency, damping ratio, the baseline frequency, participation. */
 export class ModesTable {
-  constructor(table, coordinates) {
+  constructor(table, coordinates, onSelect) {
+    this.table = table;
     this.body = table.tBodies[0];
     this.coordinates = coordinates;
     this.rows = [];
+    this.selected = 0;
+    this.onSelect = onSelect;
+    this.pinKey = '';
   }
 
   build(count) {
     clear(this.body);
     this.rows = Array.from({ length: count }, (_, i) => {
-      const tr = html('tr', {}, null, this.body);
+      const tr = html('tr', { tabindex: '0', 'data-mode': String(i), 'aria-selected': 'false', title: 'Show this mode on the truck' }, null, this.body);
+      tr.addEventListener('click', () => this.onSelect(i));
+      tr.addEventListener('keydown', (e) => {
+        if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); this.onSelect(i); }
+      });
       html('td', { class: 'num' }, String(i + 1), tr);
       return {
         tr,
@@ -71,10 +131,25 @@ export class ModesTable {
         part: cell(tr, 'part', ''),
       };
     });
+    this.pinKey = '';
   }
 
-  update(modes, baselineModes) {
+  select(i) {
+    this.selected = i;
+    this.rows.forEach((r, j) => {
+      r.tr.classList.toggle('selected', j === i);
+      r.tr.setAttribute('aria-selected', String(j === i));
+    });
+  }
+
+  update(modes, baselineModes, pins = []) {
     if (this.rows.length !== modes.length) this.build(modes.length);
+    const key = pins.map((p) => p.letter).join();
+    if (key !== this.pinKey) {
+      this.pinKey = key;
+      pinHeaders(this.table, pins, (p) => `pinned ${p.letter}: f_n, Hz (ζ)`);
+      this.rows.forEach((r) => pinCells(r.tr, pins, () => {}));
+    }
     modes.forEach((m, i) => {
       const r = this.rows[i];
       const b = baselineModes[i];
@@ -89,7 +164,12 @@ export class ModesTable {
         .sort((x, y) => y[0] - x[0]);
       setCell(r.part, shares.filter(([p]) => p >= 0.1).map(([p, n]) => `${n} ${Math.round(p * 100)} %`).join(', '));
       r.part.title = shares.map(([p, n]) => `${n}: ${(p * 100).toFixed(1)} %`).join('\n');
+      r.tr.querySelectorAll('td.pin').forEach((td, j) => {
+        const pm = pins[j].summary.modes[i];
+        setCell(td, pm ? `${fixed(pm.natural_frequency_hz, 3)} (${fixed(pm.damping_ratio, 2)})` : '–', pm?.natural_frequency_hz);
+      });
     });
+    this.select(Math.min(this.selected, modes.length - 1));
   }
 }
 
@@ -100,6 +180,7 @@ export class StaticsTable {
     this.table = table;
     this.rows = [];
     this.names = [];
+    this.pinKey = '';
     this.setNames(axleNames);
   }
 
@@ -110,15 +191,26 @@ export class StaticsTable {
     this.rows = axleNames.map((name, i) => {
       const tr = html('tr', {}, null, this.body);
       html('th', { scope: 'row' }, name ? `${i + 1} (${name})` : String(i + 1), tr);
-      return { defl: cell(tr, 'num', ''), load: cell(tr, 'num', ''), dlc: cell(tr, 'num', '') };
+      return { tr, defl: cell(tr, 'num', ''), load: cell(tr, 'num', ''), dlc: cell(tr, 'num', '') };
     });
+    this.pinKey = '';
   }
 
-  update(summary) {
+  update(summary, pins = []) {
+    const key = pins.map((p) => p.letter).join();
+    if (key !== this.pinKey) {
+      this.pinKey = key;
+      pinHeaders(this.table, pins, (p) => `pinned ${p.letter}: dynamic load coefficient`);
+      this.rows.forEach((r) => pinCells(r.tr, pins, () => {}));
+    }
     this.rows.forEach((r, i) => {
       setCell(r.defl, fixed(summary.static_deflection_m[i], 4), summary.static_deflection_m[i]);
       setCell(r.load, sig4(summary.static_tire_load_n[i]), summary.static_tire_load_n[i]);
       setCell(r.dlc, fixed(summary.dynamic_load_coefficient[i], 4), summary.dynamic_load_coefficient[i]);
+      r.tr.querySelectorAll('td.pin').forEach((td, j) => {
+        const v = pins[j].summary.dynamic_load_coefficient[i];
+        setCell(td, fixed(v, 4), v);
+      });
     });
   }
 }
@@ -142,14 +234,14 @@ export function concaveRows(tbody, measured, summary, index) {
   }
 }
 
-/** The Padé error table: relative error of each input model against exact delays, in percent. */
+/** The Padé error table: relative error of each input model's mean square against exact delays, %. */
 export function padeTable(table, data, variables, shown) {
   const head = table.tHead;
   clear(head);
   clear(table.tBodies[0]);
   const hr = html('tr', {}, null, head);
   html('th', { scope: 'col' }, 'wheel inputs', hr);
-  for (const i of shown) html('th', { scope: 'col' }, `${variables[i].name}, error %`, hr);
+  for (const i of shown) html('th', { scope: 'col' }, `${variables[i].name}: error of the mean square, % (+ larger than exact)`, hr);
   const er = html('tr', { class: 'exact' }, null, table.tBodies[0]);
   html('th', { scope: 'row' }, 'exact delays: mean square', er);
   for (const i of shown) cell(er, 'num', `${exp3(data.exact[i])} ${variables[i].mean_square_unit}`, data.exact[i]);
@@ -163,8 +255,13 @@ export function padeTable(table, data, variables, shown) {
   }
 }
 
-/** The active suspension: passive and closed-loop mean squares with the improvement, and the actuator forces. */
-export function controlRows(table, actuatorTable, control, summary, variables) {
+/**
+ * The active suspension: passive and closed-loop mean squares with the change of the mean
+ * square against passive (− smaller, better; core's improvement in data-improvement), pinned
+ * scenarios' values, and the actuator forces.
+ */
+export function controlRows(table, actuatorTable, control, summary, variables, pins = []) {
+  pinHeaders(table, pins, (p) => `pinned ${p.letter}: mean square`);
   const body = table.tBodies[0];
   clear(body);
   control.passive_mean_square.forEach((passive, i) => {
@@ -174,9 +271,13 @@ export function controlRows(table, actuatorTable, control, summary, variables) {
     const closed = summary.variables[i].mean_square;
     cell(tr, 'num', exp3(closed), closed);
     cell(tr, 'unit', variables[i].mean_square_unit);
-    const pct = control.improvement_percent[i];
-    const td = cell(tr, 'num improvement', `${pct >= 0 ? '+' : '−'}${Math.abs(pct).toFixed(1)} %`, pct);
-    td.classList.add(pct >= 0 ? 'better' : 'worse');
+    const td = cell(tr, 'num improvement', change(closed, passive), (closed / passive - 1) * 100);
+    td.dataset.improvement = String(control.improvement_percent[i]);
+    mark(td, closed, passive);
+    for (const pin of pins) {
+      const v = pin.summary.variables[i].mean_square;
+      cell(tr, 'pin num', exp3(v), v);
+    }
   });
   const abody = actuatorTable.tBodies[0];
   clear(abody);

@@ -1,0 +1,65 @@
+// Messages next to the field they are about, and the unit conversions of the typed values.
+// Core names the field of every error as a dotted path (`control.rho`,
+// `vehicle.axles[2].suspension_damping_ns_per_m`); this file only knows which control shows it.
+
+import { html } from './dom.js';
+
+/** kN/m or kN·s/m as typed ↦ N/m or N·s/m (SI inside), without binary noise (11.1 → 11100). */
+export function fromKilo(v) {
+  return Number((v * 1000).toPrecision(12));
+}
+
+/** N/m or N·s/m ↦ kN/m or kN·s/m for the controls. */
+export function toKilo(v) {
+  return Number((v / 1000).toPrecision(12));
+}
+
+/** The id of the control showing core field `field` of scenario `scenario`, or null. */
+export function controlOf(field, scenario) {
+  if (field === 'speed_kmh') return 'speed-value';
+  if (field.startsWith('road')) {
+    if (typeof scenario.road === 'string') return 'road';
+    return field.endsWith('sigma_m') ? 'road-sigma' : 'road-alpha';
+  }
+  if (field === 'inputs') return 'inputs';
+  if (field.startsWith('control.rho')) return 'control-rho';
+  if (field.startsWith('control.sensor_noise')) return 'control-noise';
+  if (field.startsWith('control.weights')) return 'control-weights';
+  if (field.startsWith('control.tune')) return 'control-tune';
+  if (field.startsWith('control')) return 'control';
+  const m = /^vehicle\.axles\[(\d+)\]\.suspension_(stiffness|damping)/.exec(field);
+  if (m) return `${m[2] === 'stiffness' ? 'k' : 'c'}${Number(m[1]) + 1}-value`;
+  return null;
+}
+
+/** Shows `message` under the row of control `id` and marks the control invalid. */
+export function showFieldError(id, message) {
+  const el = document.getElementById(id);
+  if (!el) return false;
+  const anchor = el.closest('.row') ?? el;
+  let p = document.getElementById(`${id}-error`);
+  if (!p) {
+    p = html('p', { id: `${id}-error`, class: 'field-error', role: 'alert' });
+    anchor.after(p);
+  }
+  p.textContent = message;
+  el.setAttribute('aria-invalid', 'true');
+  const described = (el.getAttribute('aria-describedby') ?? '').split(' ').filter(Boolean);
+  if (!described.includes(p.id)) el.setAttribute('aria-describedby', [...described, p.id].join(' '));
+  return true;
+}
+
+/** Removes every field message. */
+export function clearFieldErrors() {
+  for (const p of [...document.querySelectorAll('.field-error')]) {
+    const id = p.id.replace(/-error$/, '');
+    const el = document.getElementById(id);
+    if (el) {
+      el.removeAttribute('aria-invalid');
+      const rest = (el.getAttribute('aria-describedby') ?? '').split(' ').filter((x) => x && x !== p.id);
+      if (rest.length) el.setAttribute('aria-describedby', rest.join(' '));
+      else el.removeAttribute('aria-describedby');
+    }
+    p.remove();
+  }
+}

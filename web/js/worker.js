@@ -1,0 +1,103 @@
+// The dashboard's worker: runs the heavy core computations (analyses that take more than a
+// frame, the suspension map, the Padé comparison, rides, exports of worker-made analyses) off
+// the page's thread. The page sends {type: 'init', module} once (a compiled WebAssembly.Module),
+// then {type: 'run', id, kind, args}; the worker answers {id, type: 'progress', done, total, …},
+// then {id, type: 'result', …} or {id, type: 'error', message}. A job is cancelled by
+// terminating the worker (the page then starts a new one).
+
+import init, * as wasm from '../truckride-web.js';
+
+let ready = null;
+let lastView = null; // the last analysis, for exports
+const VARIABLES = 24;
+
+function allPsd(view) {
+  return Array.from({ length: VARIABLES }, (_, i) => Float64Array.from(view.psd(i)));
+}
+
+const jobs = {
+  analysis({ scenario, baseline }) {
+    const t0 = performance.now();
+    const view = new wasm.AnalysisView(scenario);
+    const ms = performance.now() - t0;
+    const base = baseline ? new wasm.AnalysisView(baseline) : null;
+    const out = {
+      current: { summary: view.summary(), frequency: Float64Array.from(view.frequency_hz()), psd: allPsd(view), sideView: view.side_view() },
+      baseline: base ? { summary: base.summary(), frequency: Float64Array.from(base.frequency_hz()), psd: allPsd(base), sideView: base.side_view() } : null,
+      ms,
+    };
+    base?.free();
+    lastView?.free();
+    lastView = view;
+    return out;
+  },
+  export({ scenario, what }) {
+    if (!lastView || lastView.scenario_json() !== scenario) {
+      lastView?.free();
+      lastView = new wasm.AnalysisView(scenario);
+    }
+    if (what === 'scenario') return { text: lastView.scenario_json() };
+    if (what === 'results') return { text: lastView.results_json() };
+    return { text: lastView.psd_csv() };
+  },
+  contour({ scenario, axles, k, c, n }, progress) {
+    const job = new wasm.ContourJob(scenario, Uint32Array.from(axles), k[0], k[1], n, c[0], c[1], n);
+    const stiffness = Float64Array.from(job.stiffness_n_per_m());
+    const damping = Float64Array.from(job.damping_ns_per_m());
+    let more = true;
+    while (more) {
+      more = job.step();
+      const done = job.columns_done();
+      const values = Array.from({ length: VARIABLES }, (_, v) => Float64Array.from(job.values(v).slice((done - 1) * n, done * n)));
+      progress({ done, total: damping.length, column: done - 1, values, stiffness, damping });
+    }
+    const minima = Array.from({ length: VARIABLES }, (_, v) => JSON.parse(job.minimum(v)));
+    job.free();
+    return { minima, stiffness, damping };
+  },
+  pade({ scenario }, progress) {
+    const cmp = new wasm.PadeComparison(scenario);
+    const total = cmp.total_steps();
+    while (cmp.step()) progress({ done: cmp.steps_done(), total });
+    const out = {
+      table: JSON.parse(cmp.table()),
+      frequency: Float64Array.from(cmp.frequency_hz()),
+      pade1: Array.from({ length: VARIABLES }, (_, i) => Float64Array.from(cmp.psd_pade1(i))),
+      exact: Array.from({ length: VARIABLES }, (_, i) => Float64Array.from(cmp.psd_exact(i))),
+    };
+    cmp.free();
+    return out;
+  },
+  ride({ scenario, duration, rate, seed }) {
+    const r = new wasm.RideView(scenario, duration, rate, seed);
+    const out = {
+      time: Float64Array.from(r.time_s()),
+      coordinates: Float64Array.from(r.coordinates()),
+      wheels: Float64Array.from(r.wheel_elevation_m()),
+      profile: Float64Array.from(r.profile_m()),
+      start: r.profile_start_m(),
+      spacing: r.profile_spacing_m(),
+      speed: r.speed_m_per_s(),
+      correlated: r.correlated(),
+    };
+    r.free();
+    return out;
+  },
+};
+
+self.onmessage = async (e) => {
+  const msg = e.data;
+  if (msg.type === 'init') {
+    ready = init({ module_or_path: msg.module });
+    return;
+  }
+  const { id, kind, args } = msg;
+  try {
+    await ready;
+    const progress = (p) => self.postMessage({ id, type: 'progress', ...p });
+    const result = jobs[kind](args, progress);
+    self.postMessage({ id, type: 'result', ...result });
+  } catch (err) {
+    self.postMessage({ id, type: 'error', message: err?.message ?? String(err) });
+  }
+};
