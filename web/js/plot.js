@@ -199,7 +199,7 @@ export function drawLogLog(el, spec) {
   const width = plotWidth(el);
   const m = margins(width);
   const panelHeight = width < 520 ? 200 : 230;
-  const gap = 34;
+  const gap = 22;
   const n = Math.max(spec.panels.length, 1);
   const x = spec.x;
   const i0 = firstPositive(x);
@@ -211,13 +211,14 @@ export function drawLogLog(el, spec) {
   const legends = spec.panels.map((panel) => legendLayout(panel.series.map((s, k) => ({
     name: s.name, color: s.color, width: s.width ?? 2, dash: DASHES[k % DASHES.length],
   })), left, right));
+  // Below each panel: tick labels and the axis label (38 px), then its legend.
   const tops = [];
   let y = m.top;
   spec.panels.forEach((_, p) => {
     tops.push(y);
-    y += panelHeight + 24 + legends[p].height + gap;
+    y += panelHeight + 38 + legends[p].height + gap;
   });
-  const height = y - gap + m.bottom - 24 + 8;
+  const height = y - gap + 6;
   const scaleY = (p) => logScale(yRanges[p][0], yRanges[p][1], tops[p] + panelHeight, tops[p]);
   const readout = {
     x, i0, n: x.length, panels: spec.panels, sx, scaleY, tops, panelHeight, left, right,
@@ -288,7 +289,7 @@ export function drawLogLog(el, spec) {
       }, curves);
     });
     const lg = svg('g', { class: 'legend' }, g);
-    legends[p].place(lg, bottom + 34);
+    legends[p].place(lg, bottom + 38);
   });
   svg('g', { class: 'cursor' }, el);
   setReadout(el, logLogReadout(readout));
