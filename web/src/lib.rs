@@ -76,6 +76,11 @@ pub fn scenario_problems(json: &str) -> String {
     answer.to_string()
 }
 
+/// The scenario in the format the `report` binary reads, pretty-printed.
+pub(crate) fn scenario_json(scenario: &Scenario) -> String {
+    serde_json::to_string_pretty(scenario).expect("a scenario serializes")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -97,9 +102,4 @@ mod tests {
         let one: serde_json::Value = serde_json::from_str(&scenario_problems("{")).unwrap();
         assert_eq!(one["field"], "scenario");
     }
-}
-
-/// The scenario in the format the `report` binary reads, pretty-printed.
-pub(crate) fn scenario_json(scenario: &Scenario) -> String {
-    serde_json::to_string_pretty(scenario).expect("a scenario serializes")
 }
