@@ -35,15 +35,24 @@ async function andSettle(p, action) {
   await settled(p, n);
 }
 
-/** Gaps between animation frames (ms) over `ms` milliseconds. */
-function frameGaps(p, ms) {
+/**
+ * The longest task (ms) the page's thread ran during `ms` milliseconds (long-task timing counts
+ * tasks over 50 ms), and how many animation frames were drawn. Frame gaps themselves depend on
+ * the machine's load (raster and compositing share its two cores); blocking does not. The bound
+ * of the tests (800 ms) leaves room for a loaded machine and is far below what the page's thread
+ * spent before this work moved to workers (2–3 s per map column, 3.5 s per tuned design).
+ */
+function mainThreadBlocks(p, ms) {
   return p.evaluate((duration) => new Promise((resolve) => {
-    const times = [];
+    const tasks = [];
+    const observer = new PerformanceObserver((list) => { for (const e of list.getEntries()) tasks.push(e.duration); });
+    observer.observe({ type: 'longtask' });
+    let frames = 0;
     const t0 = performance.now();
     const tick = (t) => {
-      times.push(t);
+      frames += 1;
       if (t - t0 < duration) requestAnimationFrame(tick);
-      else resolve(times.slice(1).map((x, i) => x - times[i]));
+      else { observer.disconnect(); resolve({ longest: Math.max(0, ...tasks), frames }); }
     };
     requestAnimationFrame(tick);
   }), ms);
@@ -111,10 +120,10 @@ test('the link holds only what differs from the preset; oversized imports are re
   await p.waitForSelector('#error-box:not([hidden])');
   assert.match(await p.textContent('#error-text'), /vehicle\.description.*at most 2000/);
   // A 3 MB file: refused before it is read.
-  const t0 = Date.now();
   await setFile(p, 'huge.json', JSON.stringify({ vehicle: 'thesis-optimum', pad: 'y'.repeat(3_000_000) }));
+  const t0 = Date.now();
   await p.waitForFunction(() => document.getElementById('error-text').textContent.includes('huge.json'));
-  assert.ok(Date.now() - t0 < 3000, 'refused at once');
+  assert.ok(Date.now() - t0 < 1000, 'refused at once');
   assert.match(await p.textContent('#error-text'), /2\.9 MiB.*at most 1 MiB/);
   await andSettle(p, () => p.selectOption('#vehicle', 'thesis-optimum'));
 });
@@ -128,9 +137,9 @@ test('heavy work runs in workers: the page keeps drawing frames, shows progress 
     await p.press('#speed-value', 'Enter');
   });
   await p.waitForSelector('#contour-plot[data-state="running"]');
-  const gaps = (await frameGaps(p, 1500)).sort((a, b) => a - b);
-  const p95 = gaps[Math.floor(0.95 * (gaps.length - 1))];
-  assert.ok(p95 < 60, `frames keep coming while the map runs: p95 gap ${p95.toFixed(1)} ms`);
+  // On the page's thread one damping column took 2–3 s here.
+  const map = await mainThreadBlocks(p, 1500);
+  assert.ok(map.longest < 800 && map.frames > 10, `the page's thread is free while the map runs: ${JSON.stringify(map)}`);
   assert.ok(await p.isVisible('#contour-cancel'));
   assert.match(await p.textContent('#contour-status'), /computing/);
   await p.click('#contour-cancel');
@@ -141,8 +150,9 @@ test('heavy work runs in workers: the page keeps drawing frames, shows progress 
   await p.selectOption('#control-weights', 'AS5');
   await p.check('#control-tune');
   await p.waitForSelector('#compute-status:not([hidden])');
-  const during = (await frameGaps(p, 800)).sort((a, b) => a - b);
-  assert.ok(during[Math.floor(0.95 * (during.length - 1))] < 60, 'frames keep coming while the design is tuned');
+  // On the page's thread one update took 3.5 s.
+  const tuning = await mainThreadBlocks(p, 800);
+  assert.ok(tuning.longest < 800 && tuning.frames > 5, `the page's thread is free while the design is tuned: ${JSON.stringify(tuning)}`);
   await p.click('#compute-cancel');
   assert.ok(await p.isHidden('#compute-status'));
   assert.equal(await p.isChecked('#control-tune'), false, 'the controls return to the values shown');
@@ -400,7 +410,8 @@ test('at 390 px: readable plot text, targets of 24 px, nothing overlaps or widen
       const out = { small: [], tiny: [], overflow: [], width: document.documentElement.scrollWidth };
       for (const id of ['psd-plot', 'pole-map']) {
         for (const t of document.querySelectorAll(`#${id} text`)) {
-          const px = Number(t.getAttribute('font-size') ?? t.closest('svg').getAttribute('font-size') ?? 12) * t.getScreenCTM().a;
+          const m = t.getScreenCTM();
+          const px = Number(t.getAttribute('font-size') ?? t.closest('svg').getAttribute('font-size') ?? 12) * Math.hypot(m.a, m.b);
           if (px < 11) out.small.push(`${id}: ${t.textContent} ${px.toFixed(1)} px`);
         }
       }
@@ -443,7 +454,7 @@ test('the live region speaks when an update settles or on request, not on every 
 test('a Content-Security-Policy fits the static site and nothing violates it', async () => {
   const csp = await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', 'content');
   assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'/);
-  assert.doesNotMatch(csp, /unsafe-inline|unsafe-eval'/);
+  assert.doesNotMatch(csp, /'unsafe-inline'|'unsafe-eval'/);
   const other = await session.context.newPage();
   try {
     const violations = [];

@@ -14,14 +14,18 @@
 
 import { download, html } from './dom.js';
 import { clearFieldErrors, controlOf, fromKilo, showFieldError, toKilo } from './fields.js';
-import { exp3, sig4 } from './format.js';
+import {
+  contourCheck, contourStopped, drawContour, drawPade, mapSettled, placeContourPoint, setContext, startContour, startPade, startRide,
+  stopPade, stopRide, syncContourAxles,
+} from './background.js';
+import { sig4 } from './format.js';
 import * as jobs from './jobs.js';
-import { drawHeatMap, drawLogLog, drawPoles, enableReadout, PALETTE } from './plot.js';
+import { drawLogLog, drawPoles, enableReadout, PALETTE } from './plot.js';
 import {
   clone, controlFromLabel, controlLabel, decodeState, DEFAULT_VIEW, encodeState, GRID_SIZES, inputsLabel, inputsValue, presetOf,
 } from './state.js';
 import { TruckView } from './truck.js';
-import { concaveRows, controlRows, keyNumbers, MeanSquareTable, ModesTable, padeTable, StaticsTable } from './views.js';
+import { concaveRows, controlRows, keyNumbers, MeanSquareTable, ModesTable, StaticsTable } from './views.js';
 import { loadWasm } from './wasm.js';
 
 const $ = (id) => document.getElementById(id);
@@ -29,7 +33,6 @@ const DEFER_MS = 200; // quiet time before the URL, the map, the Padé view and 
 const SYNC_MS = 30; // analyses measured faster than this run on the page's thread
 const CONTROL_LABELS = ['passive', 'lqg', 'h2-full', 'h2-lsm1', 'h2-lsm2'];
 const PIN_LETTERS = ['A', 'B', 'C'];
-const RIDE = { duration: 20, rate: 100, seed: 1 };
 
 let wasm;
 let catalog;
@@ -69,6 +72,16 @@ function start(bindings) {
   catalog = JSON.parse(wasm.catalog());
   variableIndex = Object.fromEntries(catalog.variables.map((v, i) => [v.key, i]));
   truck = new TruckView($('truck-view'), $('truck-status'));
+  setContext({
+    get state() { return state; },
+    get lastGood() { return lastGood; },
+    get ranges() { return ranges; },
+    get pins() { return pins; },
+    catalog,
+    variableIndex,
+    truck,
+    shownIndices,
+  });
   buildControls();
   tables = {
     ms: new MeanSquareTable($('ms-table'), catalog.variables, catalog.performance_count),
@@ -196,9 +209,9 @@ function buildControls() {
   mapVar.addEventListener('change', () => { state.view.map = mapVar.value; lastGood.view.map = mapVar.value; drawContour(); scheduleDeferred(); });
   $('contour-axles').addEventListener('change', () => { state.view.sweep = $('contour-axles').value; lastGood.view.sweep = state.view.sweep; contourCheck(); scheduleDeferred(); });
   $('contour-n').addEventListener('change', () => { state.view.grid = Number($('contour-n').value); lastGood.view.grid = state.view.grid; contourCheck(); scheduleDeferred(); });
-  $('contour-cancel').addEventListener('click', () => { jobs.cancel('map'); contourStopped('stopped; change a control to compute it again'); });
+  $('contour-cancel').addEventListener('click', () => { jobs.cancel('background'); contourStopped('stopped; change a control to compute it again'); });
   $('pade-box').addEventListener('toggle', () => scheduleDeferred());
-  $('pade-cancel').addEventListener('click', () => { jobs.cancel('pade'); padeStatus('stopped'); });
+  $('pade-cancel').addEventListener('click', stopPade);
   $('compute-cancel').addEventListener('click', () => {
     jobs.cancel('analysis');
     computeStatus(null);
@@ -239,7 +252,7 @@ function buildControls() {
     const on = $('ride-view').getAttribute('aria-pressed') !== 'true';
     $('ride-view').setAttribute('aria-pressed', String(on));
     $('ride-view').textContent = on ? 'Show the selected mode' : 'Ride over the road';
-    if (on) startRide(); else { rideKey = null; truck.setRide(null); }
+    if (on) startRide(); else stopRide();
   });
   $('truck-play').addEventListener('click', () => {
     const on = $('truck-play').getAttribute('aria-pressed') !== 'true';
@@ -486,12 +499,6 @@ function requestUpdate(kind) {
 function baselineScenario() {
   const { control: _control, ...rest } = state.scenario;
   return { ...rest, vehicle: state.baselineVehicle };
-}
-
-/** The scenario without its active suspension (the map and the Padé comparison are passive). */
-function passiveScenario(s = state.scenario) {
-  const { control: _control, ...rest } = s;
-  return rest;
 }
 
 /** What decides how long an analysis takes: input model, control, tuning, speed, grid size. */
@@ -814,7 +821,7 @@ function scheduleDeferred() {
 function runDeferred() {
   writeUrl();
   startContour();
-  startPade();
+  if (mapSettled()) startPade();
   if ($('ride-view').getAttribute('aria-pressed') === 'true') startRide();
   announce();
 }
@@ -829,215 +836,3 @@ function writeUrl() {
   document.body.dataset.urlUpdate = String(updateCount);
 }
 
-// The suspension map, computed in the 'map' worker.
-let contour = null; // { key, n, k, c, values[24], done, total, minima, t0 }
-
-function contourAxles() {
-  const count = state.scenario.vehicle.axles.length;
-  const axles = state.view.sweep.split(',').map(Number).filter((a) => a < count);
-  return axles.length ? axles : state.scenario.vehicle.axles.map((_, i) => i);
-}
-
-/** The sweep choices for this vehicle: all axles, each body's axles, each axle. */
-function syncContourAxles(view) {
-  const select = $('contour-axles');
-  const all = view.axles.map((_, i) => i);
-  const choices = [[all.join(','), `all ${all.length} axles`]];
-  view.bodies.forEach((b, bi) => {
-    const own = view.axles.map((a, i) => (a.body === bi ? i : null)).filter((i) => i !== null);
-    if (own.length > 1) choices.push([own.join(','), `the ${b.name}'s axles (${own.map((i) => i + 1).join(', ')})`]);
-  });
-  all.forEach((i) => choices.push([String(i), `axle ${i + 1}`]));
-  const key = JSON.stringify(choices);
-  if (select.dataset.choices !== key) {
-    select.dataset.choices = key;
-    select.replaceChildren();
-    for (const [value, text] of choices) option(select, value, text);
-  }
-  if (!choices.some(([v]) => v === state.view.sweep)) state.view.sweep = all.join(',');
-  select.value = state.view.sweep;
-}
-
-/** What the map depends on: everything but the swept suspensions' own values. */
-function contourKey() {
-  const s = clone(passiveScenario(lastGood.scenario));
-  for (const a of contourAxles()) {
-    s.vehicle.axles[a].suspension_stiffness_n_per_m = 0;
-    s.vehicle.axles[a].suspension_damping_ns_per_m = 0;
-  }
-  return JSON.stringify({ s, axles: state.view.sweep, n: state.view.grid, ranges });
-}
-
-/** Stops a map that no longer matches the controls. */
-function contourCheck() {
-  if (contour && contour.key !== contourKey()) {
-    jobs.cancel('map');
-    contour = null;
-    $('contour-plot').dataset.state = 'waiting';
-    $('contour-status').textContent = 'waiting for the controls to settle…';
-    $('contour-cancel').hidden = true;
-  }
-}
-
-function contourStopped(text) {
-  $('contour-status').textContent = text;
-  $('contour-cancel').hidden = true;
-  if (contour) contour.stopped = true;
-}
-
-function startContour() {
-  contourCheck();
-  if (contour) return;
-  const n = GRID_SIZES.includes(state.view.grid) ? state.view.grid : DEFAULT_VIEW.grid;
-  const key = contourKey();
-  const job = { key, n, k: null, c: null, values: catalog.variables.map(() => new Float64Array(n * n)), done: 0, total: n, minima: null, t0: performance.now() };
-  contour = job;
-  $('contour-plot').dataset.state = 'running';
-  $('contour-progress').value = 0;
-  $('contour-status').textContent = 'computing…';
-  $('contour-cancel').hidden = false;
-  const args = { scenario: JSON.stringify(passiveScenario(lastGood.scenario)), axles: contourAxles(), k: ranges.k, c: ranges.c, n };
-  jobs.run('map', 'contour', args, (p) => {
-    if (contour !== job) return;
-    job.k = p.stiffness;
-    job.c = p.damping;
-    p.values.forEach((v, i) => job.values[i].set(v, p.column * n));
-    job.done = p.done;
-    drawContour();
-  }).then((r) => {
-    if (contour !== job) return;
-    job.minima = r.minima;
-    job.done = job.total;
-    $('contour-cancel').hidden = true;
-    drawContour();
-  }).catch((e) => {
-    if (e.cancelled || contour !== job) return;
-    contourStopped(`The map could not be computed: ${e.message}`);
-  });
-}
-
-/** The current point of the map: the first swept suspension's k and c. */
-function contourPoint() {
-  const axles = contourAxles();
-  const a = state.scenario.vehicle.axles[axles[0]];
-  const same = axles.every((i) => {
-    const b = state.scenario.vehicle.axles[i];
-    return b.suspension_stiffness_n_per_m === a.suspension_stiffness_n_per_m && b.suspension_damping_ns_per_m === a.suspension_damping_ns_per_m;
-  });
-  return { k: a.suspension_stiffness_n_per_m, c: a.suspension_damping_ns_per_m, same, axle: axles[0] + 1 };
-}
-
-function drawContour() {
-  if (!contour?.k) return;
-  const i = variableIndex[state.view.map];
-  const info = catalog.variables[i];
-  const { done, total, n } = contour;
-  const minimum = contour.minima?.[i] ?? null;
-  const point = contourPoint();
-  const a = contourAxles()[0];
-  const pinned = pins.map((p) => ({ letter: p.letter, k: p.scenario.vehicle.axles[a]?.suspension_stiffness_n_per_m, c: p.scenario.vehicle.axles[a]?.suspension_damping_ns_per_m }));
-  contour.placeCurrent = drawHeatMap($('contour-plot'), {
-    title: `${info.name} mean square over k and c`, k: contour.k, c: contour.c, values: contour.values[i].subarray(0, done * n),
-    unit: info.mean_square_unit, current: point, minimum, pins: pinned,
-  });
-  $('contour-progress').value = done / total;
-  if (!contour.minima) {
-    if (!contour.stopped) $('contour-status').textContent = `computing: ${done} of ${total} damping columns`;
-    return;
-  }
-  $('contour-plot').dataset.state = 'done';
-  const secs = ((performance.now() - contour.t0) / 1000).toFixed(2);
-  const where = (point.same ? '' : ` The circle shows axle ${point.axle}; the swept suspensions differ.`)
-    + (state.scenario.control ? ' The map is of the passive vehicle.' : '')
-    + (pins.length ? ' Letters: the pinned scenarios\' suspensions.' : '');
-  $('contour-status').textContent = minimum
-    ? `Grid minimum ${exp3(minimum.mean_square)} ${info.mean_square_unit} at k = ${sig4(minimum.stiffness_n_per_m / 1000)} kN/m, c = ${sig4(minimum.damping_ns_per_m / 1000)} kN·s/m (${contour.k.length} × ${total} grid in ${secs} s).${where}`
-    : '';
-}
-
-function placeContourPoint() {
-  if (contour?.placeCurrent) {
-    const p = contourPoint();
-    contour.placeCurrent(p.k, p.c);
-  }
-}
-
-// The Padé comparison, computed in the 'pade' worker.
-let pade = null; // { key, result }
-
-function padeStatus(text) {
-  $('pade-status').textContent = text;
-  $('pade-cancel').hidden = true;
-}
-
-function startPade() {
-  if (!$('pade-box').open) return;
-  const scenario = passiveScenario(lastGood.scenario);
-  const key = JSON.stringify({ ...scenario, inputs: 'pade1' });
-  if (pade?.key === key) return;
-  const job = { key, result: null, t0: performance.now() };
-  pade = job;
-  $('pade-plot').dataset.state = 'running';
-  $('pade-progress').value = 0;
-  $('pade-status').textContent = 'computing…';
-  $('pade-cancel').hidden = false;
-  jobs.run('pade', 'pade', { scenario: JSON.stringify(scenario) }, (p) => {
-    if (pade !== job) return;
-    $('pade-progress').value = p.done / p.total;
-    $('pade-status').textContent = `computing: ${p.done} of ${p.total} parts`;
-  }).then((r) => {
-    if (pade !== job) return;
-    job.result = r;
-    job.ms = performance.now() - job.t0;
-    $('pade-progress').value = 1;
-    $('pade-cancel').hidden = true;
-    drawPade();
-  }).catch((e) => {
-    if (e.cancelled || pade !== job) return;
-    pade = null;
-    padeStatus(`The comparison could not be computed: ${e.message}`);
-  });
-}
-
-/** Padé-1 and exact-delay PSDs of every variable shown, one panel per unit, and the error table. */
-function drawPade() {
-  const r = pade?.result;
-  if (!r) return;
-  const shown = shownIndices();
-  const groups = new Map();
-  shown.forEach((i, n) => {
-    const info = catalog.variables[i];
-    if (!groups.has(info.psd_unit)) groups.set(info.psd_unit, []);
-    const color = PALETTE[n % PALETTE.length];
-    groups.get(info.psd_unit).push(
-      { name: `${info.name}, Padé-1`, color, y: r.pade1[i], width: 2 },
-      { name: `${info.name}, exact delays`, color, y: r.exact[i], width: 1.4 },
-    );
-  });
-  drawLogLog($('pade-plot'), {
-    title: 'Padé-1 against exact delays', x: r.frequency,
-    panels: [...groups].map(([unit, series]) => ({ yLabel: `PSD, ${unit}`, series })),
-  });
-  padeTable($('pade-table'), r.table, catalog.variables, shown);
-  const passive = state.scenario.control ? ' of the passive vehicle' : '';
-  $('pade-status').textContent = `Relative error of the mean squares${passive} against exact delays, for the variables shown above (computed in ${(pade.ms / 1000).toFixed(2)} s).`;
-  $('pade-plot').dataset.state = 'done';
-}
-
-// The ride view, simulated in the 'ride' worker.
-let rideKey = null;
-
-function startRide() {
-  const scenario = JSON.stringify(passiveScenario(lastGood.scenario));
-  if (rideKey === scenario) return;
-  rideKey = scenario;
-  $('truck-status').textContent = 'Simulating the ride…';
-  jobs.run('ride', 'ride', { scenario, ...RIDE }).then((r) => {
-    if (rideKey !== scenario || $('ride-view').getAttribute('aria-pressed') !== 'true') return;
-    truck.setRide(r);
-  }).catch((e) => {
-    if (e.cancelled) return;
-    rideKey = null;
-    $('truck-status').textContent = `The ride could not be simulated: ${e.message}`;
-  });
-}

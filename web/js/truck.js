@@ -184,7 +184,7 @@ export class TruckView {
   }
 
   frame(now) {
-    const t = (now - this.t0) / 1000;
+    const t = Math.max(0, (now - this.t0) / 1000); // a frame may start before t0
     if (this.ride) this.rideFrame(t);
     else if (this.mode) this.modeFrame(t);
     this.frames += 1;
