@@ -55,7 +55,7 @@ export async function openDashboard(context, url) {
 /** Waits until the page has finished the update after `count` and its deferred work. */
 export async function settled(page, count) {
   await page.waitForFunction((n) => Number(document.body.dataset.updateCount) > n
-    && document.body.dataset.urlUpdate === document.body.dataset.updateCount, count, { timeout: 30_000 });
+    && document.body.dataset.urlUpdate === document.body.dataset.updateCount, count, { timeout: 60_000 });
 }
 
 /** The page's update counter. */

@@ -1,7 +1,8 @@
 // Benchmark (not a test): drags a suspension slider in headless Chromium with one input event
 // per animation frame, as a hand does, and prints as JSON the median and 95th percentile of the
 // gaps between frames (ms, paint included), the updates drawn per frame (body
-// data-update-count; 1 means every input was drawn) and the page's own data-update-ms, for the
+// data-update-count; 1 means every input was drawn), the page's own data-update-ms (analysis and
+// drawing) and data-compute-ms (the analysis alone, when made on the page's thread), for the
 // passive vehicle and with H2-LSM2. The suspension map and the Padé comparison are left to
 // finish first (they run in workers and would share the two cores).
 //
@@ -32,13 +33,18 @@ function drag(page, slider, n) {
     const updates0 = Number(document.body.dataset.updateCount);
     const times = [];
     const ms = [];
+    const compute = [];
     let lastCount = updates0;
     const frame = (t) => {
       times.push(t);
       const c = Number(document.body.dataset.updateCount);
-      if (c !== lastCount) { ms.push(Number(document.body.dataset.updateMs)); lastCount = c; }
+      if (c !== lastCount) {
+        ms.push(Number(document.body.dataset.updateMs));
+        compute.push(Number(document.body.dataset.computeMs));
+        lastCount = c;
+      }
       if (times.length > count) {
-        resolve({ gaps: times.slice(2).map((x, i) => x - times[i + 1]), updates: c - updates0, ms });
+        resolve({ gaps: times.slice(2).map((x, i) => x - times[i + 1]), updates: c - updates0, ms, compute });
         return;
       }
       // Up for the first half, back down for the second: the slider stays in its range.
@@ -54,6 +60,7 @@ function drag(page, slider, n) {
 function summarise(label, r) {
   const gaps = [...r.gaps].sort((a, b) => a - b);
   const ms = [...r.ms].sort((a, b) => a - b);
+  const compute = r.compute.filter(Number.isFinite).sort((a, b) => a - b);
   return {
     scenario: label,
     frames: r.gaps.length,
@@ -61,6 +68,7 @@ function summarise(label, r) {
     p95_frame_gap_ms: Number(quantile(gaps, 0.95).toFixed(2)),
     updates_per_frame: Number((r.updates / (r.gaps.length + 1)).toFixed(3)),
     median_update_ms: ms.length ? Number(quantile(ms, 0.5).toFixed(2)) : null,
+    median_analysis_ms: compute.length ? Number(quantile(compute, 0.5).toFixed(2)) : null,
   };
 }
 

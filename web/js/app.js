@@ -20,7 +20,7 @@ import {
 } from './background.js';
 import { sig4 } from './format.js';
 import * as jobs from './jobs.js';
-import { drawLogLog, drawPoles, enableReadout, PALETTE } from './plot.js';
+import { drawLogLog, drawPoles, enableReadout, forgetPlotWidths, PALETTE } from './plot.js';
 import {
   clone, controlFromLabel, controlLabel, decodeState, DEFAULT_VIEW, encodeState, GRID_SIZES, inputsLabel, inputsValue, presetOf,
 } from './state.js';
@@ -104,7 +104,10 @@ function start(bindings) {
   let resizeTimer = null;
   window.addEventListener('resize', () => {
     clearTimeout(resizeTimer);
-    resizeTimer = setTimeout(() => { if (current) { render(); drawContour(); drawPade(); truck.build(); } }, 150);
+    resizeTimer = setTimeout(() => {
+      forgetPlotWidths(['psd-plot', 'pole-map', 'contour-plot', 'pade-plot'].map($));
+      if (current) { render(); drawContour(); drawPade(); truck.build(); }
+    }, 150);
   });
 }
 
@@ -213,6 +216,8 @@ function buildControls() {
   $('pade-box').addEventListener('toggle', () => scheduleDeferred());
   $('pade-cancel').addEventListener('click', stopPade);
   $('compute-cancel').addEventListener('click', () => {
+    workerNext = null;
+    workerJob = null;
     jobs.cancel('analysis');
     computeStatus(null);
     state = clone(lastGood);
@@ -553,34 +558,70 @@ function updateHere(text, needBase) {
     if (needBase) nextBase = wrapView(new wasm.AnalysisView(JSON.stringify(baselineScenario())));
     const t1 = performance.now();
     next = wrapView(new wasm.AnalysisView(text));
-    cost.set(costClass(state.scenario), performance.now() - t1);
+    const ms = performance.now() - t1;
+    cost.set(costClass(state.scenario), ms);
+    document.body.dataset.computeMs = ms.toFixed(2);
   } catch (e) {
     nextBase?.free();
     failed(e.message, null);
     return;
   }
   jobs.cancel('analysis');
+  workerJob = null;
+  workerNext = null;
   computeStatus(null);
   updateGeneration += 1;
   show(next, nextBase, t0, 'page');
 }
 
+let workerJob = null; // { started } while an analysis runs in the worker
+let workerNext = null; // the newest request that waits for it: { text, needBase }
+const RESTART_MS = 500; // a worker analysis running longer than this is stopped for a newer one
+
+/**
+ * Runs the analysis in the worker. A newer request waits for a running analysis that started
+ * less than RESTART_MS ago (so a drag keeps getting drawn at the worker's pace) and replaces it
+ * otherwise (a slow design is not finished when the controls have moved on).
+ */
 function updateInWorker(text, needBase) {
+  if (workerJob && performance.now() - workerJob.started < RESTART_MS) {
+    workerNext = { text, needBase: needBase || workerNext?.needBase };
+    return;
+  }
+  workerNext = null;
   const generation = ++updateGeneration;
   const klass = costClass(state.scenario);
+  const snapshot = clone(state);
   const t0 = performance.now();
+  const job = { started: t0 };
+  workerJob = job;
   computeStatus('Computing the analysis in the background…');
+  const done = () => {
+    if (workerJob === job) workerJob = null;
+    if (workerNext && generation === updateGeneration) {
+      const next = workerNext;
+      workerNext = null;
+      updateInWorker(next.text, next.needBase);
+    } else if (!workerJob) {
+      computeStatus(null);
+    }
+  };
   jobs.run('analysis', 'analysis', { scenario: text, baseline: needBase ? JSON.stringify(baselineScenario()) : null })
     .then((r) => {
       cost.set(klass, r.ms);
       if (generation !== updateGeneration) return;
-      computeStatus(null);
+      const latest = state;
+      state = snapshot; // what was analysed
       show(wrapResult(r.current), r.baseline ? wrapResult(r.baseline) : null, t0, 'worker');
+      state = latest;
+      done();
     })
     .catch((e) => {
-      if (e.cancelled || generation !== updateGeneration) return;
-      computeStatus(null);
-      failed(e.message, null);
+      if (!e.cancelled && generation === updateGeneration) {
+        computeStatus(null);
+        failed(e.message, null);
+      }
+      done();
     });
 }
 

@@ -21,10 +21,20 @@ const MAX_WIDTH = 960;
 const signatures = new WeakMap(); // plot element → what its last full drawing showed
 const readouts = new WeakMap(); // plot element → { count, point(i), nearest(px, py) }
 
+const widths = new WeakMap(); // plot element → its width, measured once (measuring forces a layout)
+
 /** Width in pixels the plot gets: its container's, within [300, 960]. */
 function plotWidth(el) {
-  const w = el.parentElement?.clientWidth ?? 760;
-  return Math.round(Math.min(MAX_WIDTH, Math.max(MIN_WIDTH, w || 760)));
+  if (!widths.has(el)) {
+    const w = el.parentElement?.clientWidth ?? 760;
+    widths.set(el, Math.round(Math.min(MAX_WIDTH, Math.max(MIN_WIDTH, w || 760))));
+  }
+  return widths.get(el);
+}
+
+/** Forgets the measured widths (after the window changed size). */
+export function forgetPlotWidths(elements) {
+  for (const el of elements) widths.delete(el);
 }
 
 function margins(width) {

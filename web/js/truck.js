@@ -89,7 +89,7 @@ export class TruckView {
     const last = Math.max(...xs);
     const x0 = -SHAPES.tractor.front - 0.6;
     const x1 = last + SHAPES.semitrailer.rear + 0.6;
-    const width = Math.max(300, Math.min(960, el.parentElement?.clientWidth || 760));
+    const width = Math.max(300, Math.min(960, el.parentElement?.clientWidth || 760)); // built rarely: measuring is fine
     const scale = width / (x1 - x0); // px per m
     const height = Math.round(5.2 * scale + 30);
     el.setAttribute('viewBox', `0 0 ${width} ${height}`);
