@@ -148,7 +148,7 @@ test('heavy work runs in workers: the page keeps drawing frames, shows progress 
     await p.fill('#speed-value', '90');
     await p.press('#speed-value', 'Enter');
   });
-  await andSettle(p, () => p.selectOption('#inputs', 'pade1'));
+  await andSettle(p, () => p.selectOption('#inputs', 'pade10'));
   // A tuned design (H2 with Padé-10, AS5 and tuning took 3.5 s per update on the page's
   // thread): computed in a worker, with a Stop button.
   await andSettle(p, () => p.selectOption('#control', 'h2-full'));
@@ -162,6 +162,7 @@ test('heavy work runs in workers: the page keeps drawing frames, shows progress 
   assert.ok(await p.isHidden('#compute-status'));
   assert.equal(await p.isChecked('#control-tune'), false, 'the controls return to the values shown');
   await andSettle(p, () => p.selectOption('#control', 'passive'));
+  await andSettle(p, () => p.selectOption('#inputs', 'pade1'));
 });
 
 // ---------- results in view, errors where the eye is ----------
