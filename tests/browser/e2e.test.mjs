@@ -10,7 +10,7 @@ import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { after, before, test } from 'node:test';
 import { fileURLToPath } from 'node:url';
-import { baseUrl, launch, openDashboard, settled, updateCount } from './harness.mjs';
+import { andSettle as settle, baseUrl, downloadText as download, openDashboard, settled, startDashboard } from './harness.mjs';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
 const ROOT = join(HERE, '..', '..');
@@ -24,9 +24,7 @@ let page;
 let errors;
 
 before(async () => {
-  session = await launch();
-  ({ page, errors } = await openDashboard(session.context, baseUrl()));
-  await settled(page, 0);
+  ({ session, page, errors } = await startDashboard());
 });
 
 after(async () => {
@@ -49,17 +47,10 @@ function nativeResults(path) {
 }
 
 /** Clicks `selector` and returns the text of the file it downloads. */
-async function downloadText(selector) {
-  const [download] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
-  return readFileSync(await download.path(), 'utf8');
-}
+const downloadText = (selector) => download(page, selector);
 
 /** Runs `action`, then waits for the update it causes and for the deferred work after it. */
-async function andSettle(action) {
-  const before = await updateCount(page);
-  await action();
-  await settled(page, before);
-}
+const andSettle = (action) => settle(page, action);
 
 /** The numbers of the page's tables (unrounded data-value and the text shown). */
 function tables(p = page) {

@@ -1,7 +1,7 @@
 // Shared by the end-to-end test and the update benchmark: Debian's Chromium driven by
 // playwright-core, with a fresh profile, and a page that records console errors.
 
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
@@ -61,4 +61,25 @@ export async function settled(page, count) {
 /** The page's update counter. */
 export function updateCount(page) {
   return page.evaluate(() => Number(document.body.dataset.updateCount ?? 0));
+}
+
+/** A browser with the dashboard open and settled: { session, page, errors }. */
+export async function startDashboard() {
+  const session = await launch();
+  const { page, errors } = await openDashboard(session.context, baseUrl());
+  await settled(page, 0);
+  return { session, page, errors };
+}
+
+/** Runs `action` on `page`, then waits for the update it causes and for the deferred work after it. */
+export async function andSettle(page, action) {
+  const before = await updateCount(page);
+  await action();
+  await settled(page, before);
+}
+
+/** Clicks `selector` on `page` and returns the text of the file it downloads. */
+export async function downloadText(page, selector) {
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+  return readFileSync(await download.path(), 'utf8');
 }

@@ -7,11 +7,11 @@
 
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { baseUrl, launch, openDashboard, settled, updateCount } from './harness.mjs';
+import { andSettle, baseUrl, downloadText, openDashboard, settled, startDashboard, updateCount } from './harness.mjs';
 
 let session;
 let page;
@@ -19,21 +19,13 @@ let errors;
 const work = mkdtempSync(join(tmpdir(), 'truckride-instrument-'));
 
 before(async () => {
-  session = await launch();
-  ({ page, errors } = await openDashboard(session.context, baseUrl()));
-  await settled(page, 0);
+  ({ session, page, errors } = await startDashboard());
 });
 
 after(async () => {
   await session?.close();
   rmSync(work, { recursive: true, force: true });
 });
-
-async function andSettle(p, action) {
-  const n = await updateCount(p);
-  await action();
-  await settled(p, n);
-}
 
 /**
  * The longest task (ms) the page's thread ran during `ms` milliseconds (long-task timing counts
@@ -56,12 +48,6 @@ function mainThreadBlocks(p, ms) {
     };
     requestAnimationFrame(tick);
   }), ms);
-}
-
-/** Clicks `selector` and returns the text of the file it downloads. */
-async function downloadText(p, selector) {
-  const [download] = await Promise.all([p.waitForEvent('download'), p.click(selector)]);
-  return readFileSync(await download.path(), 'utf8');
 }
 
 function setFile(p, name, text) {

@@ -89,6 +89,7 @@ function start(bindings) {
     statics: new StaticsTable($('statics-table'), []),
   };
   for (const id of ['psd-plot', 'pole-map', 'contour-plot', 'pade-plot']) enableReadout($(id));
+  watchDetails();
   let initial;
   try {
     initial = location.hash.length > 1 ? decodeState(location.hash, catalog) : defaultState();
@@ -106,7 +107,7 @@ function start(bindings) {
     clearTimeout(resizeTimer);
     resizeTimer = setTimeout(() => {
       forgetPlotWidths(['psd-plot', 'pole-map', 'contour-plot', 'pade-plot'].map($));
-      if (current) { render(); drawContour(); drawPade(); truck.build(); }
+      if (current) { render(true); drawContour(); drawPade(); truck.build(); }
     }, 150);
   });
 }
@@ -662,11 +663,47 @@ function show(next, nextBase, t0, where) {
   scheduleDeferred();
 }
 
-function render() {
+/**
+ * Draws the current analysis: the results column at once; the tables and plots of the views
+ * below at once when any of them is on screen, else when the update settles (a drag then
+ * spends its frames on what is seen).
+ */
+function render(everything = false) {
+  const summary = current.summary;
+  const mode = Math.min(state.view.mode ?? 0, summary.modes.length - 1);
+  renderPsd();
+  keyNumbers($('key-numbers'), shownIndices(), catalog.variables, summary, baseline.summary, pins);
+  syncContourAxles(current.sideView);
+  truck.setVehicle(current.sideView);
+  truck.setMode(summary.modes[mode], mode);
+  detailsDirty = true;
+  if (everything || detailsOnScreen()) renderDetails();
+}
+
+let detailsDirty = false;
+const onScreen = new Set(); // sections of the views that intersect the viewport
+
+function detailsOnScreen() {
+  return onScreen.size > 0 || !('IntersectionObserver' in window);
+}
+
+/** Watches which sections of the views are on screen; one coming into view is brought up to date. */
+function watchDetails() {
+  if (!('IntersectionObserver' in window)) return;
+  const observer = new IntersectionObserver((entries) => {
+    for (const e of entries) {
+      if (e.isIntersecting) onScreen.add(e.target); else onScreen.delete(e.target);
+    }
+    if (detailsDirty && onScreen.size && current) renderDetails();
+  });
+  for (const section of document.querySelectorAll('.views > section')) observer.observe(section);
+}
+
+/** The tables, the pole map and the panels of the views below the results column. */
+function renderDetails() {
+  detailsDirty = false;
   const summary = current.summary;
   const base = baseline.summary;
-  renderPsd();
-  keyNumbers($('key-numbers'), shownIndices(), catalog.variables, summary, base, pins);
   tables.ms.update(summary, base, pins);
   const method = summary.mean_square_method === 'lyapunov' ? 'Lyapunov covariance analysis' : 'integration of the exact-delay PSD';
   $('ms-method').textContent = `Mean squares by ${method} (accuracy ${summary.mean_square_accuracy.toExponential(1)}); change of the mean square against the preset's suspensions on the same road, speed and inputs (+ is larger).`;
@@ -674,11 +711,7 @@ function render() {
   drawPoles($('pole-map'), summary.modes, base.modes, pins.map((p) => ({ letter: p.letter, modes: p.summary.modes })));
   tables.statics.setNames(state.scenario.vehicle.axles.map((a) => a.name));
   tables.statics.update(summary, pins);
-  syncContourAxles(current.sideView);
-  truck.setVehicle(current.sideView);
-  const mode = Math.min(state.view.mode ?? 0, summary.modes.length - 1);
-  tables.modes.select(mode);
-  truck.setMode(summary.modes[mode], mode);
+  tables.modes.select(Math.min(state.view.mode ?? 0, summary.modes.length - 1));
   renderConcave();
   renderControl();
   placeContourPoint();
@@ -848,7 +881,7 @@ function pinsChanged() {
   $('pin-scenario').disabled = pins.length >= PIN_LETTERS.length;
   $('pin-scenario').title = pins.length >= PIN_LETTERS.length ? 'At most three scenarios can be pinned; remove one first.' : '';
   $('unpin-all').hidden = pins.length === 0;
-  if (current) render();
+  if (current) render(true);
   drawContour();
 }
 
@@ -860,6 +893,7 @@ function scheduleDeferred() {
 }
 
 function runDeferred() {
+  if (detailsDirty && current) renderDetails();
   writeUrl();
   startContour();
   if (mapSettled()) startPade();
