@@ -139,14 +139,21 @@ test('heavy work runs in workers: the page keeps drawing frames, shows progress 
   // thread): computed in a worker, with a Stop button.
   await andSettle(p, () => p.selectOption('#control', 'h2-full'));
   await p.selectOption('#control-weights', 'AS5');
+  const before = await updateCount(p);
   await p.check('#control-tune');
   await p.waitForSelector('#compute-status:not([hidden])');
-  // On the page's thread one update took 3.5 s.
-  const tuning = await mainThreadBlocks(p, 800);
-  assert.ok(tuning.longest < 800 && tuning.frames > 5, `the page's thread is free while the design is tuned: ${JSON.stringify(tuning)}`);
+  // Stopped at once: the tuned design is still running in the worker.
   await p.click('#compute-cancel');
   assert.ok(await p.isHidden('#compute-status'));
   assert.equal(await p.isChecked('#control-tune'), false, 'the controls return to the values shown');
+  assert.equal(await updateCount(p), before, 'nothing of the stopped design was drawn');
+  // Run to the end, the design leaves the page's thread free (on it one update took 3.5 s).
+  await p.check('#control-tune');
+  const tuning = await mainThreadBlocks(p, 800);
+  assert.ok(tuning.longest < 800 && tuning.frames > 5, `the page's thread is free while the design is tuned: ${JSON.stringify(tuning)}`);
+  await p.waitForFunction((n) => Number(document.body.dataset.updateCount) > n && document.getElementById('compute-status').hidden, before, { timeout: 60_000 });
+  assert.equal(await p.getAttribute('body', 'data-update-where'), 'worker');
+  assert.match(await p.textContent('#control-summary'), /Tuning/);
   await andSettle(p, () => p.selectOption('#control', 'passive'));
   await andSettle(p, () => p.selectOption('#inputs', 'pade1'));
 });
