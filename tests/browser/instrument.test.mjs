@@ -151,7 +151,7 @@ test('heavy work runs in workers: the page keeps drawing frames, shows progress 
   await p.check('#control-tune');
   const tuning = await mainThreadBlocks(p, 800);
   assert.ok(tuning.longest < 800 && tuning.frames > 5, `the page's thread is free while the design is tuned: ${JSON.stringify(tuning)}`);
-  await p.waitForFunction((n) => Number(document.body.dataset.updateCount) > n && document.getElementById('compute-status').hidden, before, { timeout: 60_000 });
+  await settled(p, before);
   assert.equal(await p.getAttribute('body', 'data-update-where'), 'worker');
   assert.match(await p.textContent('#control-summary'), /Tuning/);
   await andSettle(p, () => p.selectOption('#control', 'passive'));
