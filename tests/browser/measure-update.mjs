@@ -2,7 +2,7 @@
 // per animation frame, as a hand does, and prints as JSON the median and 95th percentile of the
 // gaps between frames (ms, paint included), the updates drawn per frame (body
 // data-update-count; 1 means every input was drawn), the page's own data-update-ms (analysis and
-// drawing) and data-compute-ms (the analysis alone, when made on the page's thread), for the
+// drawing), data-compute-ms (the analysis alone) and how many updates the worker made, for the
 // passive vehicle and with H2-LSM2. The suspension map and the Padé comparison are left to
 // finish first (they run in workers and would share the two cores).
 //
@@ -34,6 +34,7 @@ function drag(page, slider, n) {
     const times = [];
     const ms = [];
     const compute = [];
+    let inWorker = 0;
     let lastCount = updates0;
     const frame = (t) => {
       times.push(t);
@@ -41,10 +42,11 @@ function drag(page, slider, n) {
       if (c !== lastCount) {
         ms.push(Number(document.body.dataset.updateMs));
         compute.push(Number(document.body.dataset.computeMs));
+        if (document.body.dataset.updateWhere === 'worker') inWorker += 1;
         lastCount = c;
       }
       if (times.length > count) {
-        resolve({ gaps: times.slice(2).map((x, i) => x - times[i + 1]), updates: c - updates0, ms, compute });
+        resolve({ gaps: times.slice(2).map((x, i) => x - times[i + 1]), updates: c - updates0, ms, compute, inWorker });
         return;
       }
       // Up for the first half, back down for the second: the slider stays in its range.
@@ -69,6 +71,7 @@ function summarise(label, r) {
     updates_per_frame: Number((r.updates / (r.gaps.length + 1)).toFixed(3)),
     median_update_ms: ms.length ? Number(quantile(ms, 0.5).toFixed(2)) : null,
     median_analysis_ms: compute.length ? Number(quantile(compute, 0.5).toFixed(2)) : null,
+    updates_in_worker: r.inWorker,
   };
 }
 

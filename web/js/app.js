@@ -7,7 +7,8 @@
 // Test hooks (stable): ids k1…kN, c1…cN (from the vehicle's axles), speed, road, inputs,
 // vehicle, control, psd-plot, modes-table, ms-table, truck-view, ride-view, pin-scenario; body
 // data-ready="1" after start-up; body data-update-ms (compute and render time of the last
-// update, ms), data-update-count and data-update-where ("page" or "worker") after each update;
+// update, ms), data-compute-ms (its analysis alone, on the page or in the worker),
+// data-update-count and data-update-where ("page" or "worker") after each update;
 // body data-url-update (the update count the URL was last written for); contour-plot and
 // pade-plot data-state ("running", "done"); truck-view data-frame (animation frames drawn),
 // data-mode and data-state ("mode", "ride").
@@ -611,6 +612,7 @@ function updateInWorker(text, needBase) {
     .then((r) => {
       cost.set(klass, r.ms);
       if (generation !== updateGeneration) return;
+      document.body.dataset.computeMs = r.ms.toFixed(2);
       const latest = state;
       state = snapshot; // what was analysed
       show(wrapResult(r.current), r.baseline ? wrapResult(r.baseline) : null, t0, 'worker');
