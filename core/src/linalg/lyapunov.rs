@@ -29,7 +29,7 @@ pub struct LyapunovSolution {
 /// if the Schur iteration fails, or if the residual exceeds [`MAX_RELATIVE_RESIDUAL`].
 pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<LyapunovSolution> {
     let x = lyapunov_in_schur_basis(&real_schur(a)?, q)?;
-    checked(a, q, x)
+    check_solution(a, q, x)
 }
 
 /// X of A X + X Aᵀ + Q = 0 given the Schur form of A (unchecked).
@@ -74,11 +74,23 @@ pub fn solve_lyapunov_block_triangular(
     let mut q = DMatrix::zeros(n, n);
     q.view_mut((split, split), (n - split, n - split))
         .copy_from(q22);
-    checked(a, &q, x)
+    check_solution(a, &q, x)
 }
 
-/// The solution with its relative residual, or an error if the residual is too large.
-fn checked(a: &DMatrix<f64>, q: &DMatrix<f64>, x: DMatrix<f64>) -> Result<LyapunovSolution> {
+/// Overwrites the symmetric `rhs` (R) with the Y solving T Y + Y Tᵀ = R, T the quasi-triangular
+/// factor of a real Schur form (the Schur-basis step of [`solve_lyapunov`], for callers that
+/// build their right-hand side in that basis).
+pub fn solve_in_schur_basis(t: &DMatrix<f64>, rhs: &mut DMatrix<f64>) -> Result<()> {
+    solve_quasi_triangular(t, t, rhs, true)
+}
+
+/// The symmetric solution `x` of A X + X Aᵀ + Q = 0 with its relative residual, or an error
+/// if the residual is not finite or exceeds [`MAX_RELATIVE_RESIDUAL`].
+pub fn check_solution(
+    a: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    x: DMatrix<f64>,
+) -> Result<LyapunovSolution> {
     let relative_residual = relative_residual(a, q, &x);
     if !relative_residual.is_finite() || relative_residual > MAX_RELATIVE_RESIDUAL {
         return Err(Error::numerical(
@@ -106,7 +118,7 @@ pub fn relative_residual(a: &DMatrix<f64>, q: &DMatrix<f64>, x: &DMatrix<f64>) -
 }
 
 /// Diagonal blocks of a quasi-triangular T as (start, size).
-fn diagonal_blocks(t: &DMatrix<f64>) -> Vec<(usize, usize)> {
+pub(crate) fn diagonal_blocks(t: &DMatrix<f64>) -> Vec<(usize, usize)> {
     let n = t.nrows();
     let mut blocks = Vec::new();
     let mut i = 0;

@@ -8,9 +8,14 @@
 //! - [`lyapunov`]: A X + X Aᵀ + Q = 0 by Bartels–Stewart, with a residual check.
 //! - [`riccati`]: the continuous algebraic Riccati equations of control and filtering.
 //! - [`quadrature`]: adaptive Gauss–Kronrod integration of vector-valued spectra over [0, ∞).
+//! - [`expm`]: e^{T h} of a quasi-triangular Schur factor by Padé-13 scaling and squaring.
+//! - [`delayed`]: the stationary covariance of a system driven by delayed copies of one white
+//!   noise, in closed form.
 
+pub mod delayed;
 pub mod dense;
 pub mod eigen;
+pub mod expm;
 pub mod frequency_response;
 pub mod grids;
 pub mod hessenberg;
