@@ -113,7 +113,10 @@ fn scenario_tables(a: &Analysis) -> Vec<Table> {
     };
     let method = match a.mean_square_method {
         MeanSquareMethod::Lyapunov => "Lyapunov covariance (relative residual)",
-        MeanSquareMethod::PsdIntegral => "adaptive PSD integral (relative error estimate)",
+        MeanSquareMethod::DelayedLyapunov => {
+            "closed-form delayed covariance, exact delays (relative residual)"
+        }
+        MeanSquareMethod::Quadrature => "adaptive PSD quadrature (relative error estimate)",
     };
     let mut scenario = Table::new("Scenario", &["quantity", "value"]);
     let vehicle = if v.description.is_empty() {

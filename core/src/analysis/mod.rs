@@ -7,5 +7,6 @@ pub mod scenario;
 pub mod sweep;
 
 pub use passive::{
-    analyze, dynamic_load_coefficients, mean_squares, Analysis, MeanSquareMethod, EXACT_REL_TOL,
+    analyze, dynamic_load_coefficients, mean_squares, mean_squares_by, Analysis, MeanSquareMethod,
+    EXACT_REL_TOL,
 };

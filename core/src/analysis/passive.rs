@@ -1,31 +1,34 @@
 //! The passive analysis of one scenario: modes, PSDs with their peaks, mean squares (Lyapunov,
-//! or the PSD integral for exact delays), static deflections and dynamic load coefficients.
+//! or the closed-form delayed covariance for exact delays, with quadrature of the PSD as a
+//! cross-check), static deflections and dynamic load coefficients.
 
 use crate::analysis::scenario::Scenario;
 use crate::control::{evaluate_control, ControlOutcome};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::linalg::quadrature::integrate_psd;
-
 use crate::model::frequency::{psd_peaks_hz, FrequencyModel};
 use crate::model::inputs::{InputModel, RoadInput};
 use crate::model::mechanics::Mechanics;
 use crate::model::modes::{modes, Mode};
-use crate::model::state_space::{mechanical_block, state_space};
+use crate::model::state_space::{delayed_wheel_inputs, mechanical_block, state_space};
 use crate::model::statics::{static_state, StaticState};
 use crate::model::variables::{variable_index, PERFORMANCE_COUNT};
 use crate::model::vehicle::AXLES;
 
-/// Relative accuracy of exact-delay mean squares (the analysis promises 0.1 %).
+/// Relative accuracy asked of the PSD quadrature (the analysis promises 0.1 %).
 pub const EXACT_REL_TOL: f64 = 1e-4;
 
 /// How the mean squares were obtained.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum MeanSquareMethod {
-    /// Lyapunov covariance analysis of the state-space model.
+    /// Lyapunov covariance analysis of the state-space model (Padé-N or uncorrelated inputs).
     Lyapunov,
-    /// Adaptive integration of the exact-delay PSD.
-    PsdIntegral,
+    /// Closed-form covariance of the truck driven by exactly delayed road copies
+    /// (docs/model.md §14).
+    DelayedLyapunov,
+    /// Adaptive quadrature of the PSD ([`crate::integrate`]), any input model.
+    Quadrature,
 }
 
 /// Everything the passive analysis computes for a scenario.
@@ -53,29 +56,56 @@ pub struct Analysis {
     pub control: Option<ControlOutcome>,
 }
 
-/// Mean squares of `mech` under `input`: Lyapunov for finite realizations, else the integral.
+/// Mean squares of `mech` under `input` by the default method: Lyapunov for finite
+/// realizations, the delayed-covariance closed form for exact delays.
 /// Returns (mean squares, method, accuracy).
 pub fn mean_squares(
     mech: &Mechanics,
     input: &RoadInput,
 ) -> Result<(Vec<f64>, MeanSquareMethod, f64)> {
-    if input.model == InputModel::Exact {
-        let integral = integrate_psd(&FrequencyModel::new(mech, input), EXACT_REL_TOL)?;
-        let worst = integral
-            .values
-            .iter()
-            .zip(&integral.error_estimates)
-            .map(|(v, e)| e / v.abs().max(f64::MIN_POSITIVE))
-            .fold(0.0, f64::max);
-        Ok((integral.values, MeanSquareMethod::PsdIntegral, worst))
-    } else {
-        let cov = state_space(mech, input)?.covariance()?;
-        Ok((
-            cov.mean_squares,
-            MeanSquareMethod::Lyapunov,
-            cov.relative_residual,
-        ))
-    }
+    let method = match input.model {
+        InputModel::Exact => MeanSquareMethod::DelayedLyapunov,
+        _ => MeanSquareMethod::Lyapunov,
+    };
+    mean_squares_by(mech, input, method)
+}
+
+/// Mean squares of `mech` under `input` by `method`: `Lyapunov` needs a finite realization
+/// (not exact delays), `DelayedLyapunov` exact delays, `Quadrature` takes any input model.
+/// The accuracy is the relative residual of the Lyapunov equation, or the largest relative
+/// error estimate of the quadrature.
+pub fn mean_squares_by(
+    mech: &Mechanics,
+    input: &RoadInput,
+    method: MeanSquareMethod,
+) -> Result<(Vec<f64>, MeanSquareMethod, f64)> {
+    let exact = input.model == InputModel::Exact;
+    let cov = match method {
+        MeanSquareMethod::Quadrature => {
+            let integral = integrate_psd(&FrequencyModel::new(mech, input), EXACT_REL_TOL)?;
+            let worst = integral
+                .values
+                .iter()
+                .zip(&integral.error_estimates)
+                .map(|(v, e)| e / v.abs().max(f64::MIN_POSITIVE))
+                .fold(0.0, f64::max);
+            return Ok((integral.values, method, worst));
+        }
+        MeanSquareMethod::Lyapunov if !exact => state_space(mech, input)?.covariance()?,
+        MeanSquareMethod::DelayedLyapunov if exact => {
+            delayed_wheel_inputs(mech, input).delayed_covariance(&input.delays_s)?
+        }
+        _ => {
+            return Err(Error::invalid(
+                "inputs",
+                format!(
+                    "mean squares by {method:?} do not apply to inputs \"{}\" (Lyapunov: Padé-N or uncorrelated; DelayedLyapunov: exact; Quadrature: any)",
+                    input.model.label()
+                ),
+            ))
+        }
+    };
+    Ok((cov.mean_squares, method, cov.relative_residual))
 }
 
 /// RMS dynamic tire force / static tire load per axle, from the mean squares of all variables.

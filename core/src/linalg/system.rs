@@ -10,17 +10,20 @@
 //! - stationary covariance X from A X + X Aᵀ + B W Bᵀ = 0 ([`super::lyapunov`]), using an exact
 //!   block-triangular structure A = [A₁₁ A₁₂; 0 A₂₂] with the noise entering the trailing block
 //!   only (the road driving the mechanics) when there is one; its relative residual;
+//! - the same covariance when the columns of B are one white noise at different delays,
+//!   ẋ = A x + Σ_j b_j w(t − τ_j), in closed form ([`super::delayed`]);
 //! - output mean squares E\[y_i²\] = (C X Cᵀ)_ii;
 //! - poles with natural frequencies and damping ratios ([`super::eigen`]);
 //! - single-sided output PSDs per Hz ([`super::frequency_response`]).
 
 use nalgebra::DMatrix;
 
+use super::delayed::delayed_covariance;
 use super::eigen::{check_stable, damp, distinct_poles, eigenvalues, Pole};
 use super::lyapunov::{
     relative_residual, solve_lyapunov, solve_lyapunov_block_triangular, LyapunovSolution,
 };
-use crate::error::Result;
+use crate::error::{Error, Result};
 
 /// ẋ = A x + B w + B_u u, y = C x + D_u u (module doc).
 #[derive(Debug, Clone, PartialEq)]
@@ -129,6 +132,26 @@ impl LinearSystem {
         })
     }
 
+    /// The state covariance and output mean squares when the columns b_j of B are copies of one
+    /// white noise delayed by `delays_s[j]` (s, ≥ 0), ẋ = A x + Σ_j b_j w(t − τ_j)
+    /// ([`super::delayed::delayed_covariance`]; the residual is that of its Lyapunov equation).
+    /// Every column must carry the same intensity W.
+    pub fn delayed_covariance(&self, delays_s: &[f64]) -> Result<Covariance> {
+        let w = self.noise_intensity.first().copied().unwrap_or(0.0);
+        if self.noise_intensity.iter().any(|v| *v != w) {
+            return Err(Error::invalid(
+                "noise_intensity",
+                "delayed copies of one white noise need the same intensity in every column of B",
+            ));
+        }
+        let solution = delayed_covariance(&self.a, &self.b, delays_s, w)?;
+        Ok(Covariance {
+            mean_squares: self.output_mean_squares(&solution.x),
+            state: solution.x,
+            relative_residual: solution.relative_residual,
+        })
+    }
+
     /// Relative residual of a covariance `x` of this system:
     /// ‖A X + X Aᵀ + B W Bᵀ‖_F / (2 ‖A‖_F ‖X‖_F + ‖B W Bᵀ‖_F).
     pub fn covariance_residual(&self, x: &DMatrix<f64>) -> f64 {
@@ -211,6 +234,33 @@ mod tests {
         let poles = sys.poles().unwrap();
         assert_eq!(poles.len(), 1);
         assert!((poles[0].damping_ratio - c / (2.0 * k.sqrt())).abs() < 1e-12);
+    }
+
+    /// Two copies of one noise into a filter-driven oscillator: with zero delays the covariance
+    /// of their sum; unequal intensities are refused by name.
+    #[test]
+    fn delayed_copies_of_one_noise() {
+        let a = DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 0.0, -40.0, -3.0, 40.0, 0.0, 0.0, -2.0]);
+        let b = DMatrix::from_row_slice(3, 2, &[0.0, 0.0, 1.0, 0.0, 0.5, 1.0]);
+        let sys = LinearSystem::new(a.clone(), b.clone(), vec![0.7; 2], DMatrix::identity(3, 3));
+        let column = DMatrix::from_column_slice(3, 1, b.column_sum().as_slice());
+        let sum = LinearSystem::new(a, column, vec![0.7], DMatrix::identity(3, 3));
+        let (delayed, direct) = (
+            sys.delayed_covariance(&[0.0, 0.0]).unwrap(),
+            sum.covariance().unwrap(),
+        );
+        assert!((&delayed.state - &direct.state).norm() < 1e-13 * direct.state.norm());
+        assert!(
+            sys.delayed_covariance(&[0.0, 0.3]).unwrap().mean_squares[0] != direct.mean_squares[0]
+        );
+        let uneven = LinearSystem {
+            noise_intensity: vec![0.7, 0.8],
+            ..sys
+        };
+        match uneven.delayed_covariance(&[0.0, 0.3]) {
+            Err(Error::Invalid { field, .. }) => assert_eq!(field, "noise_intensity"),
+            other => panic!("{other:?}"),
+        }
     }
 
     /// A block-triangular system (a first-order filter driving the oscillator) is solved on its

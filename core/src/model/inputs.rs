@@ -234,7 +234,21 @@ impl RoadInput {
         RoadVectors { columns, count }
     }
 
-    /// The state-space realization, or an error for exact delays (no finite realization).
+    /// One first-order road filter per wheel, q̇_n = −αv q_n + ξ_n: A_q = −αv I₅, B_q = I₅,
+    /// C_q = I₅. Column n of B_q is wheel n's own white noise for uncorrelated inputs, and the
+    /// one road noise delayed by Δn for exact delays (docs/model.md §14), where the delays stay
+    /// outside the state.
+    pub fn wheel_filters(&self) -> RoadDynamics {
+        let av = self.road.pole_rad_per_s(self.speed_m_per_s);
+        RoadDynamics {
+            a: DMatrix::from_diagonal_element(AXLES, AXLES, -av),
+            b: DMatrix::identity(AXLES, AXLES),
+            c: DMatrix::identity(AXLES, AXLES),
+        }
+    }
+
+    /// The state-space realization, or an error for exact delays (no finite realization; see
+    /// [`RoadInput::wheel_filters`] for the realization with delayed inputs).
     ///
     /// Padé-1 uses the thesis' states x_q = q (Eq. 2.8): q̇1 = −αv q1 + ξ,
     /// q̇n = (αv + 2/Δn) q1 − (2/Δn) qn − ξ. Padé-N ≥ 2 uses x_q = [q1; w2; …; w5], each w_n
@@ -247,11 +261,7 @@ impl RoadInput {
                 "inputs",
                 "exact delays have no finite state-space realization; use {\"pade\": N} for covariance analysis",
             )),
-            InputModel::Uncorrelated => Ok(RoadDynamics {
-                a: DMatrix::from_diagonal_element(AXLES, AXLES, -av),
-                b: DMatrix::identity(AXLES, AXLES),
-                c: DMatrix::identity(AXLES, AXLES),
-            }),
+            InputModel::Uncorrelated => Ok(self.wheel_filters()),
             InputModel::Pade(1) => {
                 let mut a = DMatrix::zeros(AXLES, AXLES);
                 let mut b = DMatrix::zeros(AXLES, 1);

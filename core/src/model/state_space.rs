@@ -5,7 +5,7 @@ use nalgebra::DMatrix;
 
 use crate::error::Result;
 use crate::linalg::system::LinearSystem;
-use crate::model::inputs::RoadInput;
+use crate::model::inputs::{RoadDynamics, RoadInput};
 use crate::model::mechanics::{Mechanics, DOF};
 use crate::model::variables::output_maps;
 
@@ -17,7 +17,19 @@ pub const MECHANICAL_STATES: usize = 2 * DOF;
 /// [`crate::model::variables::variable_infos`], control inputs B_u from actuator forces in
 /// parallel with the suspensions (Eq. 4.10) with their feed-through D into the accelerations.
 pub fn state_space(mech: &Mechanics, input: &RoadInput) -> Result<LinearSystem> {
-    let road = input.dynamics()?;
+    Ok(assemble(mech, &input.dynamics()?, input.noise_intensity()))
+}
+
+/// The system with one road filter per wheel ([`RoadInput::wheel_filters`]) whose noise column n
+/// is the one road white noise delayed by `input.delays_s[n]` (docs/model.md §14): with those
+/// delays ([`LinearSystem::delayed_covariance`]) the exact-delay truck, whatever `input.model`.
+pub fn delayed_wheel_inputs(mech: &Mechanics, input: &RoadInput) -> LinearSystem {
+    assemble(mech, &input.wheel_filters(), input.noise_intensity())
+}
+
+/// The system of `mech` driven through the road realization `road` by white noise(s) of
+/// intensity `noise_intensity` each.
+fn assemble(mech: &Mechanics, road: &RoadDynamics, noise_intensity: f64) -> LinearSystem {
     let nq = road.a.nrows();
     let n = MECHANICAL_STATES + nq;
     let inv_mass: [f64; DOF] = std::array::from_fn(|i| 1.0 / mech.mass[(i, i)]);
@@ -71,7 +83,7 @@ pub fn state_space(mech: &Mechanics, input: &RoadInput) -> Result<LinearSystem> 
             }
         }
     }
-    Ok(LinearSystem::new(a, b, vec![input.noise_intensity(); noises], c).with_control(b_u, d))
+    LinearSystem::new(a, b, vec![noise_intensity; noises], c).with_control(b_u, d)
 }
 
 /// The mechanical block of A ([ṙ; r], 2 × DOF states), whose eigenvalues are the vehicle's
