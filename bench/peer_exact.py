@@ -17,30 +17,38 @@ For d >= 0 the integral runs over s >= 0 and factors as X_ij expm(A^T d); for d 
 s >= -d and factors as expm(-A d) X_ij.
 
 This is the straightforward pairwise form a SciPy user would write (25 Sylvester solves with
-scipy.linalg.solve_sylvester, one scipy.linalg.expm per distinct delay difference); it shares no
-code with the project's Rust implementation. `--verify` checks it against adaptive quadrature of
+scipy.linalg.solve_continuous_lyapunov, which accepts a non-symmetric right-hand side, and one
+scipy.linalg.expm per distinct delay difference); it shares no code with the project's Rust
+implementation. `--verify` checks it against adaptive quadrature of
 the exact-delay PSD, (W / pi) int_0^inf |C_z (j w I - A)^-1 sum_i b_i e^{-j w tau_i}|^2 dw, with
 scipy.integrate.quad_vec (QUADPACK's Gauss-Kronrod-21 rule on vector integrands) on a fine
 piecewise split of [0, inf).
 
 Prints the 24 mean squares (14 performance variables, 5 axle accelerations, 5 dynamic tire
 forces, in the project's variable order) as JSON; with `--bench`, {"exact_ms": median seconds}
-of the closed form (model assembly included, 5 repeats after one warm-up).
+of the closed form from the parameters (state space, solves, exponentials, outputs; the file is
+read once outside the timing), 5 repeats after one warm-up, single-thread BLAS.
 
     python3 bench/peer_exact.py [--vehicle core/data/concave-vehicle.json] [--speed-kmh 90]
                                 [--road smooth] [--verify] [--bench]
 """
 
-import argparse
-import json
-import statistics
-import sys
-import time
-from pathlib import Path
+import os
 
-import numpy as np
-import scipy.integrate
-import scipy.linalg
+# Single-thread BLAS/LAPACK, as the other peers; must be set before numpy is imported.
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_var] = "1"
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import statistics  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+import scipy.integrate  # noqa: E402
+import scipy.linalg  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from peer import N_DOF, VEHICLE_JSON, deflection_rows, load_vehicle, mechanics  # noqa: E402
@@ -102,13 +110,13 @@ def exact_delay_system(veh, v, alpha):
 
 
 def closed_form_covariance(a, b, tau, w):
-    """P = sum_ij M_ij (module docstring): pairwise Sylvester solves and matrix exponentials."""
+    """P = sum_ij M_ij (module docstring): 25 Sylvester solves and the matrix exponentials."""
     n, count = b.shape
     p = np.zeros((n, n))
     exps = {}
     for i in range(count):
         for j in range(count):
-            x = scipy.linalg.solve_sylvester(a, a.T, -w * np.outer(b[:, i], b[:, j]))
+            x = scipy.linalg.solve_continuous_lyapunov(a, -w * np.outer(b[:, i], b[:, j]))
             d = tau[i] - tau[j]
             if d == 0.0:
                 p += x
@@ -168,7 +176,7 @@ def main():
     alpha, sigma = road(args.road)
 
     if args.bench:
-        work = lambda: closed_form_mean_squares(load_vehicle(args.vehicle), v, alpha, sigma)  # noqa: E731
+        work = lambda: closed_form_mean_squares(veh, v, alpha, sigma)  # noqa: E731
         work()
         times = []
         for _ in range(5):

@@ -1,5 +1,8 @@
-//! Standard workloads of the benchmark definitions (`analyze`, `sweep41`, `exact_ms`, `h2_full`,
-//! `h2_lsm2`) and the report's build time (`report`): prints one JSON object of median seconds.
+//! Standard workloads of the benchmark definitions (`analyze`, `sweep41`, `exact_ms`,
+//! `exact_sweep41`, `h2_full`, `h2_lsm2`) and the report's build time (`report`): prints one
+//! JSON object of median seconds. `exact_ms` is the closed-form delayed covariance (the
+//! library's default for exact delays); `exact_ms_quadrature` the same mean squares by adaptive
+//! quadrature of the PSD (the cross-check method), timed in the same run for the ratio.
 //!
 //! `cargo run --release --bin bench [-- --repeats N]`
 
@@ -7,7 +10,9 @@ use std::time::Instant;
 
 use truckride::analysis::scenario::Scenario;
 use truckride::analysis::sweep::{sweep_suspensions, SweepBase};
-use truckride::analysis::{analyze, mean_squares, EXACT_REL_TOL};
+use truckride::analysis::{
+    analyze, mean_squares, mean_squares_by, MeanSquareMethod, EXACT_REL_TOL,
+};
 use truckride::control::h2::{design_h2, H2Spec, Measurements};
 use truckride::control::weights::{preset_mu, ControlWeights};
 use truckride::linalg::grids::linspace;
@@ -63,6 +68,21 @@ fn main() {
     let exact_s = median_seconds(repeats, || {
         std::hint::black_box(mean_squares(&mech, &exact).expect("exact mean squares"));
     });
+    let exact_quadrature_s = median_seconds(repeats, || {
+        std::hint::black_box(
+            mean_squares_by(&mech, &exact, MeanSquareMethod::Quadrature)
+                .expect("exact mean squares by quadrature"),
+        );
+    });
+    let exact_base = SweepBase {
+        inputs: InputModel::Exact,
+        ..base.clone()
+    };
+    let exact_sweep_s = median_seconds(repeats.min(5), || {
+        std::hint::black_box(
+            sweep_suspensions(&exact_base, &[0, 1, 2, 3, 4], &k, &c).expect("exact sweep"),
+        );
+    });
     let evaluations = integrate_psd(&FrequencyModel::new(&mech, &exact), EXACT_REL_TOL)
         .expect("exact mean squares")
         .evaluations;
@@ -99,7 +119,9 @@ fn main() {
             "h2_lsm2": h2_lsm2_s,
             "report": report_s,
             "exact_ms": exact_s,
-            "exact_ms_psd_evaluations": evaluations,
+            "exact_ms_quadrature": exact_quadrature_s,
+            "exact_ms_quadrature_psd_evaluations": evaluations,
+            "exact_sweep41": exact_sweep_s,
             "repeats": repeats,
         })
     );

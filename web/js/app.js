@@ -707,7 +707,11 @@ function renderDetails() {
   const summary = current.summary;
   const base = baseline.summary;
   tables.ms.update(summary, base, pins);
-  const method = summary.mean_square_method === 'lyapunov' ? 'Lyapunov covariance analysis' : 'integration of the exact-delay PSD';
+  const method = {
+    lyapunov: 'Lyapunov covariance analysis',
+    'delayed-lyapunov': 'the closed-form covariance with exact delays',
+    quadrature: 'integration of the PSD',
+  }[summary.mean_square_method];
   $('ms-method').textContent = `Mean squares by ${method} (accuracy ${summary.mean_square_accuracy.toExponential(1)}); change of the mean square against the preset's suspensions on the same road, speed and inputs (+ is larger).`;
   tables.modes.update(summary.modes, base.modes, pins);
   drawPoles($('pole-map'), summary.modes, base.modes, pins.map((p) => ({ letter: p.letter, modes: p.summary.modes })));

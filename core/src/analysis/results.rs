@@ -32,7 +32,8 @@ pub struct Results {
     pub modes: Vec<Mode>,
     pub frequency_hz: Vec<f64>,
     pub mean_square_method: MeanSquareMethod,
-    /// Lyapunov relative residual, or largest relative error estimate of the PSD integral.
+    /// Relative residual of the Lyapunov equation solved, or the largest relative error estimate
+    /// of the PSD quadrature.
     pub mean_square_accuracy: f64,
     pub variables: Vec<VariableResult>,
     pub static_deflection_m: [f64; AXLES],

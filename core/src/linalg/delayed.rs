@@ -41,7 +41,8 @@
 //! error of P is these backward errors times the condition of the problem (that of the
 //! Lyapunov operator and of the exponentials); the tests bound the outcome against a pairwise
 //! evaluation of Σ M_ij, against adaptive quadrature of the exact-delay PSD and against an
-//! independent SciPy implementation (agreement to 1e-12 relative on the truck).
+//! independent SciPy implementation (agreement to 2e-12 relative on the truck at highway speed,
+//! 2e-10 at 5 km/h, where the body accelerations cancel in their output rows).
 
 use nalgebra::linalg::balancing::balance_parlett_reinsch;
 use nalgebra::{DMatrix, DVector};

@@ -1,5 +1,6 @@
-//! Mean squares with exact delays, E\[z_i²\] = ∫₀^∞ S_i(f) df, by adaptive Gauss–Kronrod
-//! quadrature of the PSD of every variable at once.
+//! Mean squares E\[z_i²\] = ∫₀^∞ S_i(f) df by adaptive Gauss–Kronrod quadrature of the PSD of
+//! every variable at once: the cross-check of the covariance methods (exact delays have a closed
+//! form, [`crate::linalg::delayed`]), for any input model.
 //!
 //! [0, F_tail] with F_tail = 256 Hz is first cut into panels no wider than 0.25 Hz below 8 Hz and
 //! a doubling sequence above, so that each panel holds well under one period of the
@@ -7,9 +8,11 @@
 //! by f = F_tail/t, where every PSD (decaying at least as f⁻²) stays bounded. Each panel gets a
 //! 7-point Gauss / 15-point Kronrod pair; the panel with the largest error estimate, relative to
 //! the running total of each variable, is bisected until for every variable the sum of the
-//! estimates |K15 − G7| is at most `rel_tol` of its integral. That sum bounds the error of the
-//! Kronrod result from above for integrands smooth on the panel scale, as these are; the tests
-//! check the bound against the Lyapunov mean squares of Padé-1 inputs, integrated the same way.
+//! estimates |K15 − G7| is at most `rel_tol` of its integral. That sum is an estimate, not a
+//! bound: against the closed-form exact-delay mean squares the true error of single variables
+//! was up to 6 times their estimate (thesis vehicle at 90 and 200 km/h, the accelerations), all
+//! still below 3.5e-5 relative at `rel_tol` = 1e-4; the tests check the result against the
+//! Lyapunov mean squares of Padé-N inputs and against the closed form, integrated the same way.
 
 use std::collections::BinaryHeap;
 

@@ -1,13 +1,13 @@
 //! Figure 5: contour maps of each performance variable's mean square over the suspension design
 //! ranges (thesis Fig. 3.3–3.7 and Table 3.2): all five suspensions set to one stiffness k and
 //! one damping c, the mean square E\[z²\] of every variable at each grid point by Lyapunov
-//! covariance (docs/model.md §5), on a log colour scale, with the scenario's suspensions and the grid
-//! minimum marked.
+//! covariance (docs/model.md §5; the closed-form delayed covariance of docs/model.md §14 for
+//! exact delays), on a log colour scale, with the scenario's suspensions and the grid minimum
+//! marked.
 
 use plotters::prelude::*;
 use truckride::analysis::sweep::{sweep_suspensions, SuspensionGrid};
 use truckride::linalg::grids::linspace;
-use truckride::model::inputs::InputModel;
 use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
 use truckride::model::vehicle::AXLES;
 
@@ -18,14 +18,8 @@ use crate::isolines::isoline;
 use crate::plot::{self, Area, Axis, Figure, Key, PanelSpec, FONT};
 use crate::section::{Context, Section};
 
-/// Grid points per axis: 41 (1681 covariance solutions); 21 with exact delays, whose mean
-/// squares each need an adaptive PSD integral.
-pub fn grid_points(inputs: InputModel) -> usize {
-    match inputs {
-        InputModel::Exact => 21,
-        _ => 41,
-    }
-}
+/// Grid points per axis: 41 (1681 covariance solutions, closed-form ones for exact delays).
+const GRID_POINTS: usize = 41;
 
 /// Number of contour levels drawn between the grid's smallest and largest value.
 const LEVELS: usize = 8;
@@ -218,7 +212,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let vehicle = &ctx.analysis.scenario.vehicle;
     let ranges = vehicle.ranges();
     let inputs = ctx.analysis.scenario.inputs;
-    let n = grid_points(inputs);
+    let n = GRID_POINTS;
     let k = linspace(ranges.stiffness_n_per_m[0], ranges.stiffness_n_per_m[1], n);
     let c = linspace(ranges.damping_ns_per_m[0], ranges.damping_ns_per_m[1], n);
     let grid = sweep_suspensions(&ctx.sweep_base(), &[0, 1, 2, 3, 4], &k, &c)

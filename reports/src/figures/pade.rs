@@ -158,8 +158,9 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         );
         t.row(row);
     }
-    t.note = "Exact mean squares by adaptive integration of the exact-delay PSD (relative \
-              accuracy 1e-4); Padé-N and uncorrelated ones by Lyapunov covariance."
+    t.note = "Exact mean squares by the closed-form covariance of the truck driven by exactly \
+              delayed road copies (docs/model.md §14); Padé-N and uncorrelated ones by Lyapunov \
+              covariance."
         .into();
     Ok(Section {
         id: "pade".into(),
