@@ -75,7 +75,7 @@ def road(name):
 
 
 def delays(veh, v):
-    """tau_i = L_i / v, L_i the distance of axle i behind axle 1 (MODEL.md section 3)."""
+    """tau_i = L_i / v, L_i the distance of axle i behind axle 1 (docs/model.md §3)."""
     tractor_to_trailer = veh["A1"] + veh["B5"] + veh["A2"]
     lengths = np.array([
         0.0, veh["A1"] + veh["B1"], veh["A1"] + veh["B2"],

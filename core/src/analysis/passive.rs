@@ -27,7 +27,7 @@ pub enum MeanSquareMethod {
     /// Closed-form covariance of the truck driven by exactly delayed road copies
     /// (docs/model.md §14).
     DelayedLyapunov,
-    /// Adaptive quadrature of the PSD ([`crate::integrate`]), any input model.
+    /// Adaptive quadrature of the PSD ([`crate::linalg::quadrature`]), any input model.
     Quadrature,
 }
 

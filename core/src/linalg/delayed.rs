@@ -1,6 +1,8 @@
 //! Stationary covariance of a stable linear system driven by delayed copies of one white noise,
 //!
-//!     ẋ = A x + Σ_i b_i w(t − τ_i),   E[w(t) w(t′)] = W δ(t − t′),   τ_i ≥ 0,
+//! ```text
+//! ẋ = A x + Σ_i b_i w(t − τ_i),   E[w(t) w(t′)] = W δ(t − t′),   τ_i ≥ 0,
+//! ```
 //!
 //! in closed form: one real Schur form of A, one matrix exponential per gap between distinct
 //! delays, one Lyapunov solve. Nothing here knows about vehicles: A may be a truck with one road
@@ -15,7 +17,9 @@
 //! exponential) and s_k = Σ_{l<k} e^{A(t_k − t_l)} β_l, i.e. s_1 = 0,
 //! s_{k+1} = e^{A(t_{k+1} − t_k)} (s_k + β_k), the pairs add up by linearity of X to
 //!
-//!     A P + P Aᵀ + Q = 0,   Q = W Σ_k (β_k β_kᵀ + β_k s_kᵀ + s_k β_kᵀ),
+//! ```text
+//! A P + P Aᵀ + Q = 0,   Q = W Σ_k (β_k β_kᵀ + β_k s_kᵀ + s_k β_kᵀ),
+//! ```
 //!
 //! a single Lyapunov equation whose symmetric, generally indefinite Q carries the delays; with
 //! all τ_i = 0 it is the fully correlated Q = W (Σ b_i)(Σ b_i)ᵀ.
@@ -23,8 +27,8 @@
 //! Computation. A is first balanced by a diagonal similarity of powers of two, Ã = D⁻¹ A D
 //! (Parlett–Reinsch, nalgebra's `balance_parlett_reinsch`; exact in floating point, b̃ = D⁻¹ b,
 //! P = D P̃ D): for the truck it lowers ‖A‖₁ from 1.2·10⁵ to about 10³ 1/s against a spectral
-//! radius of 292 1/s, which shortens the squaring phase of every exponential from 10–14 to 3–6
-//! squarings and keeps its rounding error at 5e-14. Everything then runs in the Schur basis
+//! radius of 292 1/s, which shortens the squaring phase of every exponential (at 90 km/h from
+//! 10–14 to 3–6 squarings; 2–10 over 5 to 200 km/h) and keeps its rounding error at 5e-14. Everything then runs in the Schur basis
 //! Ã = U T Uᵀ: β̃_k = Uᵀ D⁻¹ β_k, s̃_{k+1} = e^{T(t_{k+1} − t_k)} (s̃_k + β̃_k)
 //! ([`crate::linalg::expm`]), T Y + Y Tᵀ = −Q̃ by the Bartels–Stewart kernel of
 //! [`crate::linalg::lyapunov`], P̃ = U Y Uᵀ. When A is block upper triangular (A21 = 0 exactly, as for a

@@ -22,8 +22,8 @@
 //!
 //! | Schur factor of | this module | nalgebra `exp` |
 //! |---|---|---|
-//! | A as assembled (‖A‖₁ = 1.2·10⁵ 1/s, s = 10–14) | ≤ 7.4e-12 | ≤ 2.5e-13 |
-//! | A balanced (‖T‖₁ = 556 1/s, s = 3–6) | ≤ 5.2e-14 | ≤ 5.2e-14 |
+//! | A as assembled (‖T‖₁ = 1.1·10⁵ 1/s, s = 9–18) | ≤ 7.4e-12 | ≤ 2.5e-13 |
+//! | A balanced (‖T‖₁ = 606 1/s, s = 2–10) | ≤ 5.2e-14 | ≤ 5.2e-14 |
 //!
 //! and per exponential about 260 000 instructions here against 435 000 for nalgebra's on the
 //! balanced factor (356 000 against 449 000 unbalanced; callgrind, x86-64 release build):
