@@ -1,7 +1,56 @@
 //! The one error type of the library: every failure names what is wrong and, for input, the
 //! field and its allowed range, so that a caller can show it to a user as it is.
+//!
+//! A message is one line of bounded length: text from the input is echoed through [`echo`] (at
+//! most [`ECHO_CHARS`] characters, control characters escaped), and [`Error::invalid`] caps the
+//! field path and the reason as a last resort, so that a megabyte-long key or value can never
+//! make a megabyte-long error.
 
 use std::fmt;
+
+use serde_json::Value;
+
+/// Most characters of the input that an error message echoes.
+pub const ECHO_CHARS: usize = 80;
+/// Longest field path of an error, characters.
+const MAX_FIELD_CHARS: usize = 200;
+/// Longest reason of an error, characters.
+const MAX_REASON_CHARS: usize = 600;
+
+/// `text` cut to `max` characters (with `…` when cut) and with control characters escaped, so
+/// that it stays on one line.
+fn bounded(text: &str, max: usize) -> String {
+    let mut out = String::new();
+    let mut shown = 0;
+    for c in text.chars() {
+        let piece: Vec<char> = if c.is_control() {
+            c.escape_default().collect()
+        } else {
+            vec![c]
+        };
+        if shown + piece.len() > max {
+            out.push('…');
+            break;
+        }
+        shown += piece.len();
+        out.extend(piece);
+    }
+    out
+}
+
+/// A text of the input as an error shows it: quoted, at most [`ECHO_CHARS`] characters.
+pub fn echo(text: &str) -> String {
+    format!("\"{}\"", bounded(text, ECHO_CHARS))
+}
+
+/// A JSON value of the input as an error shows it: compact JSON, at most [`ECHO_CHARS`]
+/// characters.
+pub fn echo_value(value: &Value) -> String {
+    match value {
+        Value::String(s) => echo(s),
+        other => bounded(&other.to_string(), ECHO_CHARS),
+    }
+}
 
 /// What went wrong.
 #[derive(Debug, Clone, PartialEq)]
@@ -18,10 +67,11 @@ pub enum Error {
 
 impl Error {
     /// An invalid-input error for `field`.
+    /// Both are cut to a bounded length (module doc).
     pub fn invalid(field: impl Into<String>, reason: impl Into<String>) -> Self {
         Error::Invalid {
-            field: field.into(),
-            reason: reason.into(),
+            field: bounded(&field.into(), MAX_FIELD_CHARS),
+            reason: bounded(&reason.into(), MAX_REASON_CHARS),
         }
     }
 
@@ -38,7 +88,7 @@ impl Error {
     pub fn within(self, parent: &str) -> Self {
         match self {
             Error::Invalid { field, reason } => Error::Invalid {
-                field: format!("{parent}.{field}"),
+                field: bounded(&format!("{parent}.{field}"), MAX_FIELD_CHARS),
                 reason,
             },
             other => other,
@@ -96,5 +146,23 @@ pub fn check_text(field: &str, value: &str, max_chars: usize) -> Result<()> {
             field,
             format!("is {n} characters long; at most {max_chars} are allowed"),
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn echoes_are_short_and_on_one_line() {
+        assert_eq!(echo("smooth"), "\"smooth\"");
+        let long = "x".repeat(10_000);
+        let shown = echo(&long);
+        assert_eq!(shown.chars().count(), ECHO_CHARS + 3);
+        assert!(shown.ends_with("…\""));
+        assert_eq!(echo("a\nb"), "\"a\\nb\"");
+        assert_eq!(echo_value(&serde_json::json!([1, 2])), "[1,2]");
+        let e = Error::invalid("k".repeat(1000), "r\n".repeat(1000)).to_string();
+        assert!(e.chars().count() < 1000 && !e.contains('\n'), "{e}");
     }
 }

@@ -1,6 +1,7 @@
 //! Scenarios in, results out: the scenario file, the passive analysis of one scenario, the
 //! parameter sweeps and the `results.json` document.
 
+pub mod json_input;
 pub mod passive;
 pub mod results;
 pub mod scenario;

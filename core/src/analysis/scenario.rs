@@ -1,5 +1,6 @@
 //! The scenario file: which vehicle, at what speed, on which road, with which input model and
-//! frequency grid. Parsing names the offending field of any error; unknown fields are errors.
+//! frequency grid. Parsing names the JSON path of the offending value in every error; unknown
+//! fields and duplicate keys are errors (see [`crate::analysis::json_input`]).
 //!
 //! ```json
 //! { "vehicle": "thesis-optimum", "speed_kmh": 90, "road": "smooth", "inputs": "pade1",
@@ -7,18 +8,26 @@
 //!   "gravity_m_per_s2": 9.81 }
 //! ```
 
-use serde::{Deserialize, Serialize};
+use serde::de::DeserializeOwned;
+use serde::Serialize;
 use serde_json::{Map, Value};
 
+use crate::analysis::json_input::{join_key, parse_strict, typed};
 use crate::control::ControlSpec;
-use crate::error::{check_above, Error, Result};
+use crate::error::{check_above, check_range, echo, echo_value, Error, Result};
 use crate::model::frequency::FrequencyGrid;
 use crate::model::inputs::InputModel;
 use crate::model::road::{Road, ROAD_PRESETS};
 use crate::model::vehicle::Vehicle;
 
-/// Largest scenario file, bytes (a full vehicle object takes about 2 KB).
-pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
+pub use crate::analysis::json_input::MAX_SCENARIO_BYTES;
+
+/// Lowest accepted speed, km/h. The model's tire touches the road at a point; a truck tire's
+/// contact patch (about 0.25 m long) averages out road wavelengths shorter than itself. At
+/// 10 km/h the axle-hop resonances (9–12 Hz) are excited by wavelengths of 0.23–0.31 m, the
+/// patch length: below it the point-contact model no longer describes the wheel input (and the
+/// wheel delays, over 6 s, outgrow every time scale of the vehicle).
+pub const MIN_SPEED_KMH: f64 = 10.0;
 /// Highest accepted speed, km/h.
 pub const MAX_SPEED_KMH: f64 = 300.0;
 /// Default speed, km/h.
@@ -26,8 +35,25 @@ pub const DEFAULT_SPEED_KMH: f64 = 90.0;
 /// Default gravity, m/s².
 pub const DEFAULT_GRAVITY: f64 = 9.81;
 
+/// Checks a speed against [`MIN_SPEED_KMH`] and [`MAX_SPEED_KMH`], saying why the lower bound.
+pub fn check_speed(field: &str, speed_kmh: f64) -> Result<()> {
+    check_range(field, speed_kmh, MIN_SPEED_KMH, MAX_SPEED_KMH, "km/h").map_err(|e| match e {
+        Error::Invalid { field, reason } => Error::invalid(
+            field,
+            format!(
+                "{reason} (below {MIN_SPEED_KMH} km/h the road wavelengths that excite the axle hop are shorter than a tire's contact patch, which the point-contact tire model does not describe)"
+            ),
+        ),
+        other => other,
+    })
+}
+
+/// The accepted forms of `road`, for errors.
+const ROAD_FORMS: &str =
+    "a preset name (\"smooth\", \"medium\", \"rough\") or {\"alpha_per_m\": α, \"sigma_m\": σ}";
+
 /// A road given by preset name or by its coefficients.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum RoadSpec {
     Preset(String),
@@ -43,7 +69,8 @@ impl RoadSpec {
                 Error::invalid(
                     "road",
                     format!(
-                        "unknown road \"{name}\"; the roads are {}",
+                        "unknown road {}; the roads are {}, or give {{\"alpha_per_m\": α, \"sigma_m\": σ}}",
+                        echo(name),
                         names.join(", ")
                     ),
                 )
@@ -52,6 +79,37 @@ impl RoadSpec {
                 road.validate("road")?;
                 Ok(*road)
             }
+        }
+    }
+
+    /// Reads the `road` field: a preset name or an object of the two coefficients; other forms
+    /// are refused with the accepted ones listed.
+    pub fn from_value(value: &Value) -> Result<RoadSpec> {
+        match value {
+            Value::String(name) => Ok(RoadSpec::Preset(name.clone())),
+            Value::Object(obj) => {
+                for key in obj.keys() {
+                    if !["alpha_per_m", "sigma_m"].contains(&key.as_str()) {
+                        return Err(Error::invalid(
+                            join_key("road", key),
+                            format!("unknown field; the road is {ROAD_FORMS}"),
+                        ));
+                    }
+                }
+                for key in ["alpha_per_m", "sigma_m"] {
+                    if !obj.contains_key(key) {
+                        return Err(Error::invalid(
+                            format!("road.{key}"),
+                            format!("is required; the road is {ROAD_FORMS}"),
+                        ));
+                    }
+                }
+                typed(value, "road").map(RoadSpec::Custom)
+            }
+            other => Err(Error::invalid(
+                "road",
+                format!("must be {ROAD_FORMS}, not {}", echo_value(other)),
+            )),
         }
     }
 
@@ -103,37 +161,33 @@ const FIELDS: [&str; 7] = [
     "control",
 ];
 
-fn field<T: for<'de> Deserialize<'de>>(obj: &Map<String, Value>, name: &str) -> Result<Option<T>> {
-    obj.get(name)
-        .map(|v| serde_json::from_value(v.clone()).map_err(|e| Error::invalid(name, e.to_string())))
-        .transpose()
+fn field<T: DeserializeOwned>(obj: &Map<String, Value>, name: &str) -> Result<Option<T>> {
+    obj.get(name).map(|v| typed(v, name)).transpose()
 }
 
 impl Scenario {
-    /// Parses and validates a scenario from JSON text.
+    /// Parses and validates a scenario from JSON text (at most [`MAX_SCENARIO_BYTES`]; a UTF-8
+    /// byte-order mark is skipped; duplicate keys are refused).
     pub fn from_json(text: &str) -> Result<Scenario> {
-        if text.len() > MAX_SCENARIO_BYTES {
-            return Err(Error::invalid(
-                "scenario",
-                format!(
-                    "is {} bytes; at most {MAX_SCENARIO_BYTES} bytes (1 MiB) are allowed",
-                    text.len()
-                ),
-            ));
-        }
-        let value: Value = serde_json::from_str(text)
-            .map_err(|e| Error::invalid("scenario", format!("malformed JSON: {e}")))?;
-        Scenario::from_value(&value)
+        Scenario::from_value(&parse_strict(text)?)
     }
 
     /// Parses and validates a scenario from a JSON value.
     pub fn from_value(value: &Value) -> Result<Scenario> {
         let obj = value
             .as_object()
-            .ok_or_else(|| Error::invalid("scenario", "must be a JSON object"))?;
+            .ok_or_else(|| {
+                Error::invalid(
+                    "scenario",
+                    format!(
+                        "must be a JSON object such as {{\"vehicle\": \"thesis-optimum\"}}, not {}",
+                        echo_value(value)
+                    ),
+                )
+            })?;
         if let Some(unknown) = obj.keys().find(|k| !FIELDS.contains(&k.as_str())) {
             return Err(Error::invalid(
-                unknown.as_str(),
+                join_key("", unknown),
                 format!("unknown field; the fields are {}", FIELDS.join(", ")),
             ));
         }
@@ -145,12 +199,14 @@ impl Scenario {
                 ))
             }
             Some(Value::String(name)) => Vehicle::preset(name)?,
-            Some(v @ Value::Object(_)) => serde_json::from_value::<Vehicle>(v.clone())
-                .map_err(|e| Error::invalid("vehicle", e.to_string()))?,
-            Some(_) => {
+            Some(v @ Value::Object(_)) => typed::<Vehicle>(v, "vehicle")?,
+            Some(other) => {
                 return Err(Error::invalid(
                     "vehicle",
-                    "must be a preset name or a vehicle object",
+                    format!(
+                        "must be a preset name or a vehicle object, not {}",
+                        echo_value(other)
+                    ),
                 ))
             }
         };
@@ -159,7 +215,11 @@ impl Scenario {
         let scenario = Scenario {
             vehicle,
             speed_kmh: field(obj, "speed_kmh")?.unwrap_or(defaults.speed_kmh),
-            road: field(obj, "road")?.unwrap_or(defaults.road),
+            road: obj
+                .get("road")
+                .map(RoadSpec::from_value)
+                .transpose()?
+                .unwrap_or(defaults.road),
             inputs: field(obj, "inputs")?.unwrap_or(defaults.inputs),
             frequency: field(obj, "frequency")?.unwrap_or(defaults.frequency),
             gravity_m_per_s2: field(obj, "gravity_m_per_s2")?.unwrap_or(defaults.gravity_m_per_s2),
@@ -175,7 +235,7 @@ impl Scenario {
     /// Checks every field (the vehicle too).
     pub fn validate(&self) -> Result<()> {
         self.vehicle.validate().map_err(|e| e.within("vehicle"))?;
-        check_above("speed_kmh", self.speed_kmh, 0.0, MAX_SPEED_KMH, "km/h")?;
+        check_speed("speed_kmh", self.speed_kmh)?;
         self.road.resolve()?;
         self.inputs.validate("inputs")?;
         self.frequency.validate("frequency")?;

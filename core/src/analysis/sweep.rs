@@ -4,10 +4,12 @@
 
 use serde::Serialize;
 
+use crate::analysis::scenario::check_speed;
 use crate::analysis::{dynamic_load_coefficients, mean_squares};
-use crate::error::{Error, Result};
+use crate::error::{check_range, Error, Result};
 use crate::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
 use crate::model::mechanics::Mechanics;
+use crate::model::parameter_ranges::{SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M};
 use crate::model::road::Road;
 use crate::model::statics::static_state;
 use crate::model::variables::{variable_infos, VARIABLE_COUNT};
@@ -77,7 +79,8 @@ fn check_axles(axles: &[usize]) -> Result<()> {
     Ok(())
 }
 
-/// Mean squares of every variable on the grid `k × c` for suspensions `axles`.
+/// Mean squares of every variable on the grid `k × c` for suspensions `axles`; every k and c
+/// must lie within the suspension's parameter ranges.
 pub fn sweep_suspensions(
     base: &SweepBase,
     axles: &[usize],
@@ -85,6 +88,24 @@ pub fn sweep_suspensions(
     damping_ns_per_m: &[f64],
 ) -> Result<SuspensionGrid> {
     check_axles(axles)?;
+    for (name, values, (min, max), unit) in [
+        (
+            "stiffness_n_per_m",
+            stiffness_n_per_m,
+            SUSPENSION_STIFFNESS_N_PER_M,
+            "N/m",
+        ),
+        (
+            "damping_ns_per_m",
+            damping_ns_per_m,
+            SUSPENSION_DAMPING_NS_PER_M,
+            "N·s/m",
+        ),
+    ] {
+        for (i, &v) in values.iter().enumerate() {
+            check_range(&format!("{name}[{i}]"), v, min, max, unit)?;
+        }
+    }
     let mut ms =
         vec![vec![vec![0.0; damping_ns_per_m.len()]; stiffness_n_per_m.len()]; VARIABLE_COUNT];
     for (ik, &k) in stiffness_n_per_m.iter().enumerate() {
@@ -148,13 +169,8 @@ pub fn sweep_speed(
     let statics = static_state(&base.vehicle, gravity_m_per_s2)?;
     let mut ms = vec![Vec::new(); VARIABLE_COUNT];
     let mut dlc = vec![Vec::new(); AXLES];
-    for &kmh in speeds_kmh {
-        if !(kmh.is_finite() && kmh > 0.0) {
-            return Err(Error::invalid(
-                "speed_kmh",
-                format!("{kmh} km/h must be positive"),
-            ));
-        }
+    for (i, &kmh) in speeds_kmh.iter().enumerate() {
+        check_speed(&format!("speed_kmh[{i}]"), kmh)?;
         let at = SweepBase {
             speed_m_per_s: kmh / 3.6,
             ..base.clone()

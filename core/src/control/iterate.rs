@@ -8,8 +8,9 @@
 //! dividing ρ by that number; without the rescaling the raised weights would make control ever
 //! cheaper, and with cheap control (table-4.1 weights, ρ = 1e-8) the worse set just moves from
 //! variant to variant. With it, the thesis-optimum preset reaches all 14 improved within about
-//! ten steps for ρ from 1e-12 to 1e-6. The result lists every step's weights and improvements,
-//! and says why it stopped.
+//! ten steps for ρ from 1e-12 to 1e-6. The procedure also stops before a step that would take
+//! a weight out of its accepted range ([`super::weights::mu_range`]). The result lists every
+//! step's weights and improvements, and says why it stopped.
 
 use serde::Serialize;
 
@@ -18,10 +19,13 @@ use crate::model::variables::PERFORMANCE_COUNT;
 
 use super::weights::ControlWeights;
 
+/// Most re-solves accepted for `max_iterations`.
+pub const MAX_TUNE_ITERATIONS: usize = 200;
+
 /// Bounds and step of the procedure.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TuneSpec {
-    /// Most re-solves after the first design (1..=200).
+    /// Most re-solves after the first design (1..=[`MAX_TUNE_ITERATIONS`]).
     pub max_iterations: usize,
     /// Factor f > 1 (at most 10) applied to the weights of the variants not improved.
     pub factor: f64,
@@ -39,11 +43,11 @@ impl Default for TuneSpec {
 impl TuneSpec {
     /// Checks the bounds; `field` is e.g. `control.tune`.
     pub fn validate(&self, field: &str) -> Result<()> {
-        if !(1..=200).contains(&self.max_iterations) {
+        if !(1..=MAX_TUNE_ITERATIONS).contains(&self.max_iterations) {
             return Err(Error::invalid(
                 format!("{field}.max_iterations"),
                 format!(
-                    "{} is outside the allowed range 1 to 200",
+                    "{} is outside the allowed range 1 to {MAX_TUNE_ITERATIONS}",
                     self.max_iterations
                 ),
             ));
@@ -138,12 +142,25 @@ pub fn tune_weights(
                 ),
             });
         }
+        let mut next = weights;
         for &i in &worse {
-            weights.mu[i] *= spec.factor;
+            next.mu[i] *= spec.factor;
         }
-        let scale = target / passive_cost(&weights.mu);
-        for m in &mut weights.mu {
+        let scale = target / passive_cost(&next.mu);
+        for m in &mut next.mu {
             *m *= scale;
         }
+        if let Err(Error::Invalid { field, .. }) = next.validate("control") {
+            let message = format!(
+                "stopped after {} re-solves: the next step would take {field} out of its accepted range",
+                steps.len() - 1
+            );
+            return Ok(Tuning {
+                steps,
+                all_improved: false,
+                message,
+            });
+        }
+        weights = next;
     }
 }

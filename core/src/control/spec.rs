@@ -7,7 +7,7 @@
 //! ```
 //!
 //! `kind` is required. `weights` (default `"table-4.1"`) is a preset name of
-//! [`WEIGHT_PRESETS`] or 14 positive numbers μ_i; `rho` (default 1e-8) one number for all five
+//! [`WEIGHT_PRESETS`] or 14 numbers μ_i, each within [`super::weights::mu_range`]; `rho` (default 1e-8) one number for all five
 //! actuators or five numbers, each within [`super::weights::RHO_RANGE`]. For `h2`, `measurements` (`full`,
 //! `lsm1`, `lsm2`; default `full`) and `sensor_noise` (the intensity v of V = v I, default 1e-6,
 //! within [`super::h2::SENSOR_NOISE_RANGE`]). `tune` (`true`, or an object with `max_iterations` and
@@ -17,12 +17,13 @@
 use serde::{Serialize, Serializer};
 use serde_json::{json, Map, Value};
 
-use crate::error::{Error, Result};
+use crate::analysis::json_input::join_key;
+use crate::error::{echo, echo_value, Error, Result};
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
 use super::h2::{validate_sensor_noise, Measurements};
-use super::iterate::TuneSpec;
+use super::iterate::{TuneSpec, MAX_TUNE_ITERATIONS};
 use super::weights::{preset_mu, ControlWeights, WEIGHT_PRESETS};
 
 /// Default actuator weight ρ.
@@ -71,7 +72,7 @@ const H2_FIELDS: [&str; 6] = [
 fn number(value: &Value, field: &str) -> Result<f64> {
     value
         .as_f64()
-        .ok_or_else(|| Error::invalid(field, format!("must be a number, not {value}")))
+        .ok_or_else(|| Error::invalid(field, format!("must be a number, not {}", echo_value(value))))
 }
 
 fn numbers<const N: usize>(value: &Value, field: &str, what: &str) -> Result<[f64; N]> {
@@ -102,7 +103,7 @@ impl ControlSpec {
             Some(other) => {
                 return Err(Error::invalid(
                     "control.kind",
-                    format!("must be \"lqg\" or \"h2\", not {other}"),
+                    format!("must be \"lqg\" or \"h2\", not {}", echo_value(other)),
                 ))
             }
             None => {
@@ -118,13 +119,13 @@ impl ControlSpec {
             other => {
                 return Err(Error::invalid(
                     "control.kind",
-                    format!("unknown kind \"{other}\"; the kinds are lqg, h2"),
+                    format!("unknown kind {}; the kinds are lqg, h2", echo(other)),
                 ))
             }
         };
         if let Some(unknown) = obj.keys().find(|k| !allowed.contains(&k.as_str())) {
             return Err(Error::invalid(
-                format!("control.{unknown}"),
+                join_key("control", unknown),
                 format!(
                     "unknown field for kind \"{kind_name}\"; the fields are {}",
                     allowed.join(", ")
@@ -137,13 +138,19 @@ impl ControlSpec {
                 Some(Value::String(m)) => Measurements::from_key(m).ok_or_else(|| {
                     Error::invalid(
                         "control.measurements",
-                        format!("unknown measurement set \"{m}\"; the sets are full, lsm1, lsm2"),
+                        format!(
+                            "unknown measurement set {}; the sets are full, lsm1, lsm2",
+                            echo(m)
+                        ),
                     )
                 })?,
                 Some(other) => {
                     return Err(Error::invalid(
                         "control.measurements",
-                        format!("must be \"full\", \"lsm1\" or \"lsm2\", not {other}"),
+                        format!(
+                            "must be \"full\", \"lsm1\" or \"lsm2\", not {}",
+                            echo_value(other)
+                        ),
                     ))
                 }
             };
@@ -171,8 +178,9 @@ impl ControlSpec {
                 return Err(Error::invalid(
                     "control.weights",
                     format!(
-                        "must be a preset name ({}) or 14 numbers, not {other}",
-                        WEIGHT_PRESETS.join(", ")
+                        "must be a preset name ({}) or 14 numbers, not {}",
+                        WEIGHT_PRESETS.join(", "),
+                        echo_value(other)
                     ),
                 ))
             }
@@ -184,7 +192,7 @@ impl ControlSpec {
                 [number(v, "control.rho").map_err(|_| {
                     Error::invalid(
                         "control.rho",
-                        format!("must be a number or 5 numbers, not {v}"),
+                        format!("must be a number or 5 numbers, not {}", echo_value(v)),
                     )
                 })?; AXLES]
             }
@@ -198,19 +206,26 @@ impl ControlSpec {
                     .find(|k| !["max_iterations", "factor"].contains(&k.as_str()))
                 {
                     return Err(Error::invalid(
-                        format!("control.tune.{unknown}"),
+                        join_key("control.tune", unknown),
                         "unknown field; the fields are max_iterations, factor",
                     ));
                 }
                 let defaults = TuneSpec::default();
                 let max_iterations = match t.get("max_iterations") {
                     None => defaults.max_iterations,
-                    Some(v) => v.as_u64().map(|n| n as usize).ok_or_else(|| {
-                        Error::invalid(
-                            "control.tune.max_iterations",
-                            format!("must be a whole number from 1 to 200, not {v}"),
-                        )
-                    })?,
+                    // Range-checked as u64 before the conversion, which truncates on wasm32.
+                    Some(v) => match v.as_u64() {
+                        Some(n) if (1..=MAX_TUNE_ITERATIONS as u64).contains(&n) => n as usize,
+                        _ => {
+                            return Err(Error::invalid(
+                                "control.tune.max_iterations",
+                                format!(
+                                    "must be a whole number from 1 to {MAX_TUNE_ITERATIONS}, not {}",
+                                    echo_value(v)
+                                ),
+                            ))
+                        }
+                    },
                 };
                 let factor = t
                     .get("factor")
@@ -226,8 +241,9 @@ impl ControlSpec {
                 return Err(Error::invalid(
                     "control.tune",
                     format!(
-                    "must be true, false or {{\"max_iterations\": N, \"factor\": f}}, not {other}"
-                ),
+                        "must be true, false or {{\"max_iterations\": N, \"factor\": f}}, not {}",
+                        echo_value(other)
+                    ),
                 ))
             }
         };

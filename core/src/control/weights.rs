@@ -6,7 +6,7 @@
 
 use serde::Serialize;
 
-use crate::error::{Error, Result};
+use crate::error::{echo, Error, Result};
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
@@ -14,8 +14,30 @@ use crate::model::vehicle::AXLES;
 pub const WEIGHT_PRESETS: [&str; 6] = ["table-4.1", "AS1", "AS2", "AS3", "AS4", "AS5"];
 /// Smallest and largest accepted ρ (the range the Riccati solver is tested over).
 pub const RHO_RANGE: (f64, f64) = (1e-12, 1e4);
-/// Largest accepted μ.
-pub const MAX_MU: f64 = 1e15;
+/// Smallest and largest accepted μ of the four body accelerations, 1/(m/s²)² or 1/(rad/s²)².
+pub const MU_RANGE_ACCELERATION: (f64, f64) = (1e-12, 1e6);
+/// Smallest and largest accepted μ of the ten deflections, 1/m².
+pub const MU_RANGE_DEFLECTION: (f64, f64) = (1e-12, 1e12);
+/// Performance variables (the first ones) whose rows of D are non-zero: the accelerations.
+const ACCELERATIONS: usize = 4;
+
+/// The accepted range of μ_i (0-based `i`).
+///
+/// The gain depends only on the ratios of the weights (J and a positive multiple of it have
+/// the same minimiser), so scaling Q and R together changes nothing, and the limits are limits
+/// on ratios to ρ: an acceleration weight enters R̃ = R + Dᵀ Q D (D ≈ 1 / mass on the
+/// acceleration rows), and above μ = 1e6 with ρ = 1e-12 the condition number of R̃ passes
+/// 1e15, where no Riccati solution in double precision meets the residual bound. Deflections
+/// do not enter R̃; above 1e12 (with ρ = 1e-12) control is so cheap that the residual stalls.
+/// Every combination of μ in these ranges with ρ in [`RHO_RANGE`] solves (tests/control.rs
+/// designs the ends).
+pub fn mu_range(i: usize) -> (f64, f64) {
+    if i < ACCELERATIONS {
+        MU_RANGE_ACCELERATION
+    } else {
+        MU_RANGE_DEFLECTION
+    }
+}
 
 const WEIGHTS_JSON: &str = include_str!("../../data/control-weights.json");
 
@@ -27,14 +49,22 @@ pub struct ControlWeights {
 }
 
 impl ControlWeights {
-    /// Checks every μ_i > 0 (at most [`MAX_MU`]) and ρ_j within [`RHO_RANGE`]; `field` prefixes
+    /// Checks every μ_i within [`mu_range`] and ρ_j within [`RHO_RANGE`]; `field` prefixes
     /// the error paths (`control.weights[3]`, `control.rho[0]`).
     pub fn validate(&self, field: &str) -> Result<()> {
         for (i, &m) in self.mu.iter().enumerate() {
-            if !(m.is_finite() && m > 0.0 && m <= MAX_MU) {
+            let (lo, hi) = mu_range(i);
+            if !(m.is_finite() && m >= lo && m <= hi) {
+                let kind = if i < ACCELERATIONS {
+                    "an acceleration"
+                } else {
+                    "a deflection"
+                };
                 return Err(Error::invalid(
                     format!("{field}.weights[{i}]"),
-                    format!("{m} must be greater than 0 and at most {MAX_MU:e}"),
+                    format!(
+                        "{m} is outside the allowed range {lo:e} to {hi:e} for the weight of {kind} (larger ratios to ρ are beyond double precision)"
+                    ),
                 ));
             }
         }
@@ -66,7 +96,8 @@ pub fn preset_mu(name: &str, field: &str) -> Result<[f64; PERFORMANCE_COUNT]> {
             return Err(Error::invalid(
                 field,
                 format!(
-                    "unknown weight preset \"{other}\"; the presets are {} (or give 14 numbers)",
+                    "unknown weight preset {}; the presets are {} (or give 14 numbers)",
+                    echo(other),
                     WEIGHT_PRESETS.join(", ")
                 ),
             ))

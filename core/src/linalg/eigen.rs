@@ -30,14 +30,23 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>> {
     Ok(eig)
 }
 
-/// Errors with the first offending eigenvalue unless every Re λ < −margin·max|λ|.
+/// Errors with the least stable eigenvalue unless every Re λ < −margin·max|λ|.
 pub fn check_stable(eig: &[Complex64]) -> Result<()> {
     let scale = eig.iter().map(|l| l.norm()).fold(0.0, f64::max);
     let bound = -STABILITY_MARGIN * scale;
-    if let Some(l) = eig.iter().find(|l| l.re >= bound) {
+    let worst = eig
+        .iter()
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+        .filter(|l| !(l.re < bound));
+    if let Some(l) = worst {
+        let why = if l.re >= 0.0 {
+            "a suspension or the fifth wheel without stiffness or damping?"
+        } else {
+            "damping this light beside the fastest pole cannot be told from none"
+        };
         return Err(Error::Unstable {
             reason: format!(
-                "eigenvalue {:.4} {:+.4}j has a real part not below the stability margin {bound:.3e} 1/s (a suspension or the fifth wheel without stiffness or damping?)",
+                "eigenvalue {:.4} {:+.4}j has a real part not below the stability margin {bound:.3e} 1/s ({STABILITY_MARGIN:e} of the largest |λ|, {scale:.4e} 1/s; {why})",
                 l.re, l.im
             ),
         });

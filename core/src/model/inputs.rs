@@ -10,7 +10,7 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::error::{Error, Result};
+use crate::error::{echo, Error, Result};
 use crate::model::road::Road;
 use crate::model::vehicle::{Geometry, AXLES};
 
@@ -39,10 +39,9 @@ impl InputModel {
     /// Checks the Padé order.
     pub fn validate(&self, field: &str) -> Result<()> {
         match *self {
-            InputModel::Pade(n) if !(1..=MAX_PADE_ORDER).contains(&n) => Err(Error::invalid(
-                field,
-                format!("Padé order {n} is outside the allowed range 1 to {MAX_PADE_ORDER}"),
-            )),
+            InputModel::Pade(n) => pade_order_problem(n).map_or(Ok(()), |reason| {
+                Err(Error::invalid(field, reason))
+            }),
             _ => Ok(()),
         }
     }
@@ -63,6 +62,12 @@ impl InputModel {
             _ => 1,
         }
     }
+}
+
+/// What is wrong with Padé order `n`, if anything.
+fn pade_order_problem(n: usize) -> Option<String> {
+    (!(1..=MAX_PADE_ORDER).contains(&n))
+        .then(|| format!("Padé order {n} is outside the allowed range 1 to {MAX_PADE_ORDER}"))
 }
 
 impl Serialize for InputModel {
@@ -104,14 +109,14 @@ impl<'de> Deserialize<'de> for InputModel {
                 "exact" => Ok(InputModel::Exact),
                 "uncorrelated" => Ok(InputModel::Uncorrelated),
                 other => Err(serde::de::Error::custom(format!(
-                    "unknown input model \"{other}\"; expected {expected}"
+                    "unknown input model {}; expected {expected}",
+                    echo(other)
                 ))),
             },
-            Raw::Pade(PadeOrder { pade }) => {
-                let m = InputModel::Pade(pade);
-                m.validate("inputs").map_err(serde::de::Error::custom)?;
-                Ok(m)
-            }
+            Raw::Pade(PadeOrder { pade }) => match pade_order_problem(pade) {
+                Some(reason) => Err(serde::de::Error::custom(reason)),
+                None => Ok(InputModel::Pade(pade)),
+            },
         }
     }
 }

@@ -9,6 +9,7 @@ pub mod inputs;
 pub mod mechanics;
 pub mod modes;
 pub mod ride;
+pub mod parameter_ranges;
 pub mod road;
 pub mod side_view;
 pub mod state_space;

@@ -48,7 +48,7 @@ pub fn static_state(v: &Vehicle, gravity_m_per_s2: f64) -> Result<StaticState> {
         let k = axle.suspension_stiffness_n_per_m;
         if k <= 0.0 {
             return Err(Error::invalid(
-                format!("axles[{i}].suspension_stiffness_n_per_m"),
+                format!("vehicle.axles[{i}].suspension_stiffness_n_per_m"),
                 "a static deflection needs a positive stiffness",
             ));
         }

@@ -3,8 +3,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_above, check_range, check_text, Error, Result};
+use crate::error::{check_above, check_range, check_text, echo, Error, Result};
 use crate::model::concave::MeasuredResponse;
+use crate::model::parameter_ranges::{
+    BODY_MASS_KG, FIFTH_WHEEL_DAMPING_NS_PER_M, FIFTH_WHEEL_STIFFNESS_N_PER_M, PITCH_INERTIA_KGM2,
+    SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M, TIRE_STIFFNESS_N_PER_M,
+    UNSPRUNG_MASS_KG,
+};
 
 /// Number of axles (and axle suspensions) of the model.
 pub const AXLES: usize = 5;
@@ -129,7 +134,8 @@ impl Vehicle {
                 return Err(Error::invalid(
                     "vehicle",
                     format!(
-                        "unknown preset \"{name}\"; the presets are {}",
+                        "unknown preset {}; the presets are {}",
+                        echo(name),
                         PRESETS.join(", ")
                     ),
                 ))
@@ -162,7 +168,8 @@ impl Vehicle {
         }
     }
 
-    /// Checks every parameter against its physical range; the error names the field.
+    /// Checks every parameter against its range ([`crate::model::parameter_ranges`]); the error
+    /// names the field.
     /// Stability is checked separately, by the analysis ([`crate::model::modes`]).
     pub fn validate(&self) -> Result<()> {
         check_text("name", &self.name, MAX_NAME_CHARS)?;
@@ -180,16 +187,18 @@ impl Vehicle {
                 ));
             }
         }
+        let check = |field: &str, value: f64, (min, max): (f64, f64), unit: &str| {
+            check_range(field, value, min, max, unit)
+        };
         for (body, b) in [
             ("tractor", &self.tractor),
             ("semitrailer", &self.semitrailer),
         ] {
-            check_above(&format!("{body}.mass_kg"), b.mass_kg, 0.0, 1e6, "kg")?;
-            check_above(
+            check(&format!("{body}.mass_kg"), b.mass_kg, BODY_MASS_KG, "kg")?;
+            check(
                 &format!("{body}.pitch_inertia_kgm2"),
                 b.pitch_inertia_kgm2,
-                0.0,
-                1e8,
+                PITCH_INERTIA_KGM2,
                 "kg·m²",
             )?;
         }
@@ -205,41 +214,36 @@ impl Vehicle {
         for (i, a) in self.axles.iter().enumerate() {
             let f = |name: &str| format!("axles[{i}].{name}");
             check_text(&f("name"), &a.name, MAX_NAME_CHARS)?;
-            check_above(&f("unsprung_mass_kg"), a.unsprung_mass_kg, 0.0, 1e5, "kg")?;
-            check_above(
+            check(&f("unsprung_mass_kg"), a.unsprung_mass_kg, UNSPRUNG_MASS_KG, "kg")?;
+            check(
                 &f("tire_stiffness_n_per_m"),
                 a.tire_stiffness_n_per_m,
-                0.0,
-                1e9,
+                TIRE_STIFFNESS_N_PER_M,
                 "N/m",
             )?;
-            check_range(
+            check(
                 &f("suspension_stiffness_n_per_m"),
                 a.suspension_stiffness_n_per_m,
-                0.0,
-                1e9,
+                SUSPENSION_STIFFNESS_N_PER_M,
                 "N/m",
             )?;
-            check_range(
+            check(
                 &f("suspension_damping_ns_per_m"),
                 a.suspension_damping_ns_per_m,
-                0.0,
-                1e8,
+                SUSPENSION_DAMPING_NS_PER_M,
                 "N·s/m",
             )?;
         }
-        check_above(
+        check(
             "fifth_wheel.stiffness_n_per_m",
             self.fifth_wheel.stiffness_n_per_m,
-            0.0,
-            1e10,
+            FIFTH_WHEEL_STIFFNESS_N_PER_M,
             "N/m",
         )?;
-        check_range(
+        check(
             "fifth_wheel.damping_ns_per_m",
             self.fifth_wheel.damping_ns_per_m,
-            0.0,
-            1e9,
+            FIFTH_WHEEL_DAMPING_NS_PER_M,
             "N·s/m",
         )?;
         let g = &self.geometry_m;
@@ -255,17 +259,30 @@ impl Vehicle {
             check_range(&format!("geometry_m.{name}"), v, 0.0, 50.0, "m")?;
         }
         if let Some(r) = &self.suspension_ranges {
-            for (name, [lo, hi]) in [
-                ("stiffness_n_per_m", r.stiffness_n_per_m),
-                ("damping_ns_per_m", r.damping_ns_per_m),
+            for (name, [lo, hi], (min, max), unit) in [
+                (
+                    "stiffness_n_per_m",
+                    r.stiffness_n_per_m,
+                    SUSPENSION_STIFFNESS_N_PER_M,
+                    "N/m",
+                ),
+                (
+                    "damping_ns_per_m",
+                    r.damping_ns_per_m,
+                    SUSPENSION_DAMPING_NS_PER_M,
+                    "N·s/m",
+                ),
             ] {
-                if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo < hi) {
+                if !(lo.is_finite() && hi.is_finite() && min <= lo && lo < hi && hi <= max) {
                     return Err(Error::invalid(
                         format!("suspension_ranges.{name}"),
-                        format!("[{lo}, {hi}] must be finite with 0 <= min < max"),
+                        format!("[{lo}, {hi}] {unit} must satisfy {min} <= min < max <= {max}"),
                     ));
                 }
             }
+        }
+        if let Some(m) = &self.measured {
+            m.validate().map_err(|e| e.within("measured"))?;
         }
         Ok(())
     }
@@ -290,7 +307,10 @@ mod tests {
         v.axles[2].tire_stiffness_n_per_m = -1.0;
         let e = v.validate().unwrap_err().to_string();
         assert!(e.contains("axles[2].tire_stiffness_n_per_m"), "{e}");
-        assert!(e.contains("greater than 0"), "{e}");
+        assert_eq!(
+            e,
+            "invalid axles[2].tire_stiffness_n_per_m: -1 N/m is outside the allowed range 10000 to 1000000000 N/m"
+        );
         let mut v = Vehicle::thesis_optimum();
         v.axles.pop();
         assert!(v.validate().unwrap_err().to_string().contains("exactly 5"));
