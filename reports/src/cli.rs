@@ -7,9 +7,10 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use truckride::analysis::analyze;
-use truckride::analysis::scenario::Scenario;
+use truckride::analysis::scenario::{Scenario, MAX_SCENARIO_BYTES};
 
 use crate::error::ReportError;
+use crate::input_file::read_text;
 use crate::measured;
 use crate::output::write_files;
 use crate::report::build;
@@ -54,13 +55,15 @@ pub fn parse_args(args: impl IntoIterator<Item = String>) -> Result<Args, Report
             Some((f, v)) if f.starts_with("--") => (f.to_string(), Some(v.to_string())),
             _ => (arg.clone(), None),
         };
-        let mut value = |name: &str| {
-            inline
-                .clone()
-                .or_else(|| it.next())
-                .filter(|v| !v.is_empty())
-                .map(PathBuf::from)
-                .ok_or_else(|| ReportError::Usage(format!("{name} needs a value")))
+        let mut value = |name: &str| match inline.clone().or_else(|| it.next()) {
+            None => Err(ReportError::Usage(format!("{name} needs a value"))),
+            Some(v) if v.is_empty() => Err(ReportError::Usage(format!("{name} needs a value"))),
+            // A flag is not a file name: `--out --time` forgot the directory. A path that
+            // starts with two dashes can be written `./--name`.
+            Some(v) if v.starts_with("--") && inline.is_none() => Err(ReportError::Usage(format!(
+                "{name} needs a value, not the flag \"{v}\" (write ./{v} for a path of that name)"
+            ))),
+            Some(v) => Ok(PathBuf::from(v)),
         };
         let slot = match flag.as_str() {
             "--scenario" => &mut parsed.scenario,
@@ -84,11 +87,11 @@ pub fn parse_args(args: impl IntoIterator<Item = String>) -> Result<Args, Report
     Ok(parsed)
 }
 
-/// Reads and validates the scenario file at `path`.
+/// Reads and validates the scenario file at `path` (at most [`MAX_SCENARIO_BYTES`]).
 pub fn read_scenario(path: &Path) -> Result<Scenario, ReportError> {
-    let text = std::fs::read_to_string(path).map_err(|e| ReportError::Io {
+    let text = read_text(path, MAX_SCENARIO_BYTES).map_err(|m| ReportError::Io {
         path: path.display().to_string(),
-        message: format!("cannot read the scenario: {e}"),
+        message: format!("the scenario {m}"),
     })?;
     Scenario::from_json(&text).map_err(|error| ReportError::Scenario {
         path: path.display().to_string(),
@@ -199,6 +202,13 @@ mod tests {
         assert!(args(&["--out", "a", "--out", "b"]).is_err());
         assert!(args(&["--bogus"]).is_err());
         assert!(args(&["--time=1"]).is_err());
+        let e = args(&["--out", "--time"]).unwrap_err().to_string();
+        assert!(e.contains("not the flag \"--time\""), "{e}");
+        assert_eq!(
+            args(&["--out=--x"]).unwrap().out,
+            Some(PathBuf::from("--x"))
+        );
+        assert!(args(&["--scenario", "--out", "o"]).is_err());
         assert_eq!(args(&["--bogus"]).unwrap_err().exit_code(), 2);
     }
 }

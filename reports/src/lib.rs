@@ -13,6 +13,7 @@ pub mod error;
 pub mod figures;
 pub mod format;
 pub mod html;
+pub mod input_file;
 pub mod isolines;
 pub mod measured;
 pub mod output;

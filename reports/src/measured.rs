@@ -12,6 +12,7 @@ use truckride::model::frequency::MAX_GRID_POINTS;
 use truckride::model::variables::variable_infos;
 
 use crate::error::ReportError;
+use crate::input_file::read_text;
 
 /// A measured PSD of one response variable.
 #[derive(Debug, Clone, PartialEq)]
@@ -179,18 +180,16 @@ pub fn parse(text: &str) -> Result<MeasuredCurve, CsvError> {
     })
 }
 
-/// Reads and parses the measured PSD at `path`.
+/// Largest measured-PSD file, bytes: [`MAX_GRID_POINTS`] lines of up to 160 characters.
+pub const MAX_CSV_BYTES: usize = 16 << 20;
+
+/// Reads and parses the measured PSD at `path` (at most [`MAX_CSV_BYTES`]).
 pub fn read(path: &Path) -> Result<MeasuredCurve, ReportError> {
     let shown = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| ReportError::Measured {
+    let text = read_text(path, MAX_CSV_BYTES).map_err(|message| ReportError::Measured {
         path: shown.clone(),
         line: 0,
-        message: e.to_string(),
-    })?;
-    let text = String::from_utf8(bytes).map_err(|_| ReportError::Measured {
-        path: shown.clone(),
-        line: 0,
-        message: "is not UTF-8 text".into(),
+        message,
     })?;
     parse(&text).map_err(|e| ReportError::Measured {
         path: shown,

@@ -1,10 +1,12 @@
 //! The (k, c) contour map computed in steps: each call of [`ContourJob::step`] evaluates one
 //! damping column of the grid with `truckride::analysis::sweep::sweep_suspensions`, so the page can draw
-//! progress and stay responsive between calls.
+//! progress and stay responsive between calls. The scenario is validated and the grid must lie
+//! within the vehicle parameter ranges of the suspensions.
 
 use truckride::analysis::scenario::Scenario;
 use truckride::analysis::sweep::{grid_minima, sweep_suspensions, SweepBase};
 use truckride::linalg::grids::linspace;
+use truckride::model::parameter_ranges::{SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M};
 use truckride::model::variables::VARIABLE_COUNT;
 use wasm_bindgen::prelude::*;
 
@@ -34,11 +36,21 @@ impl ContourJob {
         c_range: [f64; 2],
         nc: usize,
     ) -> truckride::Result<ContourJob> {
-        for (field, [lo, hi], n) in [("stiffness", k_range, nk), ("damping", c_range, nc)] {
-            if !(lo.is_finite() && hi.is_finite() && 0.0 < lo && lo < hi) {
+        scenario.validate()?;
+        for (field, [lo, hi], n, (min, max), unit) in [
+            (
+                "stiffness",
+                k_range,
+                nk,
+                SUSPENSION_STIFFNESS_N_PER_M,
+                "N/m",
+            ),
+            ("damping", c_range, nc, SUSPENSION_DAMPING_NS_PER_M, "N·s/m"),
+        ] {
+            if !(lo.is_finite() && hi.is_finite() && min <= lo && lo < hi && hi <= max) {
                 return Err(truckride::Error::invalid(
                     format!("contour.{field}"),
-                    format!("[{lo}, {hi}] must be finite with 0 < min < max"),
+                    format!("[{lo}, {hi}] {unit} must satisfy {min} <= min < max <= {max}"),
                 ));
             }
             if !(2..=201).contains(&n) {
@@ -185,5 +197,15 @@ mod tests {
             .err()
             .unwrap();
         assert!(e.to_string().contains("contour.stiffness"), "{e}");
+        for (k, c) in [([0.0, 3e5], [1e4, 3e4]), ([1e5, 1e300], [1e4, 3e4]), ([1e5, 3e5], [-1.0, 3e4])] {
+            let e = ContourJob::create(&s, &[0], k, 3, c, 2).err().unwrap();
+            assert!(e.to_string().contains("must satisfy"), "{e}");
+        }
+        let mut bad = Scenario::default();
+        bad.vehicle.tractor.mass_kg = 1e-300;
+        let e = ContourJob::create(&bad, &[0], [1e5, 3e5], 3, [1e4, 3e4], 2)
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains("vehicle.tractor.mass_kg"), "{e}");
     }
 }
