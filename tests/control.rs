@@ -10,7 +10,9 @@ use truckride::analysis::scenario::Scenario;
 use truckride::control::h2::{h2_closed_loop, kalman_filter, measurement_matrix};
 use truckride::control::lqg::{lqg_closed_loop, lqg_gain};
 use truckride::control::sweeps::sensor_noise_sweep;
-use truckride::control::weights::preset_mu;
+use truckride::control::weights::{
+    mu_range, preset_mu, MU_RANGE_ACCELERATION, MU_RANGE_DEFLECTION, RHO_RANGE,
+};
 use truckride::control::{design_h2, design_lqg, ControlWeights, H2Spec, Measurements};
 use truckride::linalg::grids::logspace;
 use truckride::linalg::riccati::MAX_RELATIVE_RESIDUAL;
@@ -502,4 +504,59 @@ fn sensor_noise_sweep_has_the_thesis_shape() {
             curve.measurements
         );
     }
+}
+
+/// The ends of the accepted weights: every μ at its top or bottom, one acceleration or
+/// deflection weight alone at its top (the hardest cases: R̃ = R + DᵀQD nearly singular, or
+/// control nearly free), each with ρ at both ends, solve within the residual bound; just
+/// outside, the weight is refused by name.
+#[test]
+fn weight_range_ends_solve() {
+    let ss = thesis();
+    let top: [f64; P] = std::array::from_fn(|i| mu_range(i).1);
+    let bottom = [MU_RANGE_ACCELERATION.0; P];
+    assert_eq!(MU_RANGE_ACCELERATION.0, MU_RANGE_DEFLECTION.0);
+    let mut cases = Vec::new();
+    for rho in [RHO_RANGE.0, RHO_RANGE.1] {
+        cases.push((top, rho));
+        cases.push((bottom, rho));
+    }
+    for i in [0, 1, 3, 4, 9, 13] {
+        let mut alone = bottom;
+        alone[i] = top[i];
+        cases.push((alone, RHO_RANGE.0));
+        let mut all_but = top;
+        all_but[i] = bottom[i];
+        cases.push((all_but, RHO_RANGE.0));
+    }
+    for (mu, rho) in cases {
+        let w = ControlWeights { mu, rho: [rho; 5] };
+        let d = design_lqg(&ss, &w).unwrap_or_else(|e| panic!("μ {mu:?}, ρ {rho}: {e}"));
+        assert!(d.riccati.relative_residual <= MAX_RELATIVE_RESIDUAL);
+        assert!(d.performance.mean_squares.iter().all(|m| m.is_finite()));
+    }
+    let hardest = H2Spec {
+        weights: ControlWeights {
+            mu: top,
+            rho: [RHO_RANGE.0; 5],
+        },
+        measurements: Measurements::Lsm2,
+        sensor_noise: 1e-10,
+    };
+    design_h2(&ss, &hardest).unwrap();
+    let mut beyond = top;
+    beyond[0] *= 1.01;
+    let e = ControlWeights {
+        mu: beyond,
+        rho: [1e-8; 5],
+    }
+    .validate("control")
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with(
+            "invalid control.weights[0]: 1010000 is outside the allowed range 1e-12 to 1e6"
+        ),
+        "{e}"
+    );
 }

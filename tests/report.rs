@@ -190,7 +190,7 @@ fn bad_scenarios_fail_cleanly() {
     let cases: [(&str, &[&str]); 5] = [
         (
             r#"{"vehicle": "thesis-optimum", "speed_kmh": -5}"#,
-            &["speed_kmh", "greater than 0"],
+            &["speed_kmh", "outside the allowed range 10 to 300 km/h"],
         ),
         (
             r#"{"vehicle": "thesis-optimum", "speeed_kmh": 80}"#,
@@ -214,12 +214,33 @@ fn bad_scenarios_fail_cleanly() {
         let e = expect_clean_failure(&case, &["--scenario", path.to_str().unwrap()], needles);
         assert_eq!(e.exit_code(), 1);
     }
+    // Files that are not scenarios: endless, a directory, another encoding.
+    let hostile = dir.join("hostile");
+    fs::create_dir_all(&hostile).unwrap();
+    let utf16 = hostile.join("utf16.json");
+    fs::write(&utf16, [0xff, 0xfe, b'{', 0, b'}', 0]).unwrap();
+    for (path, needle) in [
+        ("/dev/zero", "the scenario is larger than 1048576 bytes"),
+        (hostile.to_str().unwrap(), "the scenario is a directory"),
+        (utf16.to_str().unwrap(), "the scenario is UTF-16 text"),
+    ] {
+        if Path::new(path).exists() {
+            expect_clean_failure(&hostile, &["--scenario", path], &[path, needle]);
+        }
+    }
+    if Path::new("/dev/zero").exists() {
+        expect_clean_failure(
+            &hostile,
+            &["--measured", "/dev/zero"],
+            &["measured PSD /dev/zero", "is larger than 16777216 bytes"],
+        );
+    }
     let missing = dir.join("missing");
     fs::create_dir_all(&missing).unwrap();
     expect_clean_failure(
         &missing,
         &["--scenario", "/nonexistent/scenario.json"],
-        &["/nonexistent/scenario.json", "cannot read"],
+        &["/nonexistent/scenario.json", "cannot be read"],
     );
     fs::remove_dir_all(&dir).unwrap();
 }
@@ -229,10 +250,11 @@ fn an_unstable_vehicle_is_reported_as_such() {
     let dir = scratch("unstable");
     let mut vehicle =
         serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
+    // No damper anywhere: a static state exists, but no steady state.
     for axle in vehicle["axles"].as_array_mut().unwrap() {
-        axle["suspension_stiffness_n_per_m"] = serde_json::json!(0.0);
         axle["suspension_damping_ns_per_m"] = serde_json::json!(0.0);
     }
+    vehicle["fifth_wheel"]["damping_ns_per_m"] = serde_json::json!(0.0);
     let path = dir.join("scenario.json");
     fs::write(&path, serde_json::json!({ "vehicle": vehicle }).to_string()).unwrap();
     expect_clean_failure(
@@ -316,4 +338,33 @@ fn command_line_errors_exit_with_2() {
         assert_eq!(e.exit_code(), 2, "{e}");
     }
     assert!(matches!(report(&["--help"]).unwrap(), Outcome::Help));
+}
+
+#[test]
+fn a_flag_is_not_a_directory_and_errors_name_the_users_path() {
+    let e = report(&["--out", "--time"]).unwrap_err();
+    assert_eq!(e.exit_code(), 2);
+    assert!(e.to_string().contains("not the flag \"--time\""), "{e}");
+    assert!(!Path::new("--time").exists());
+    #[cfg(target_os = "linux")]
+    {
+        // No directory can be made in /proc: the error names the path given, not a staging one.
+        let e = report(&["--out", "/proc/truckride-out"])
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("/proc/truckride-out: "), "{e}");
+        assert!(!e.contains("partial"), "{e}");
+    }
+}
+
+#[test]
+fn a_byte_order_mark_is_accepted() {
+    let dir = scratch("bom");
+    let (plain, bom) = (dir.join("plain.json"), dir.join("bom.json"));
+    let text = r#"{"vehicle": "thesis-optimum", "speed_kmh": 80}"#;
+    fs::write(&plain, text).unwrap();
+    fs::write(&bom, format!("\u{feff}{text}")).unwrap();
+    let read = truckride_reports::cli::read_scenario;
+    assert_eq!(read(&bom).unwrap(), read(&plain).unwrap());
+    fs::remove_dir_all(&dir).unwrap();
 }

@@ -111,6 +111,17 @@ impl std::error::Error for Error {}
 /// Result with the library's error.
 pub type Result<T> = std::result::Result<T, Error>;
 
+/// `x` as errors show numbers: as written for integers and ordinary magnitudes, in exponent
+/// form below 1e-4 and from 1e16 on (`1e-300`, not three hundred digits).
+pub fn number(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-4..1e16).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// Checks that `value` is finite and within `[min, max]`; `unit` is shown in the message.
 pub fn check_range(field: &str, value: f64, min: f64, max: f64, unit: &str) -> Result<()> {
     if value.is_finite() && value >= min && value <= max {
@@ -118,7 +129,12 @@ pub fn check_range(field: &str, value: f64, min: f64, max: f64, unit: &str) -> R
     } else {
         Err(Error::invalid(
             field,
-            format!("{value} {unit} is outside the allowed range {min} to {max} {unit}"),
+            format!(
+                "{} {unit} is outside the allowed range {} to {} {unit}",
+                number(value),
+                number(min),
+                number(max)
+            ),
         ))
     }
 }
@@ -130,7 +146,12 @@ pub fn check_above(field: &str, value: f64, min: f64, max: f64, unit: &str) -> R
     } else {
         Err(Error::invalid(
             field,
-            format!("{value} {unit} must be greater than {min} and at most {max} {unit}"),
+            format!(
+                "{} {unit} must be greater than {} and at most {} {unit}",
+                number(value),
+                number(min),
+                number(max)
+            ),
         ))
     }
 }
@@ -162,6 +183,12 @@ mod tests {
         assert!(shown.ends_with("…\""));
         assert_eq!(echo("a\nb"), "\"a\\nb\"");
         assert_eq!(echo_value(&serde_json::json!([1, 2])), "[1,2]");
+        assert_eq!(number(1e-300), "1e-300");
+        assert_eq!(number(-2.5e20), "-2.5e20");
+        assert_eq!(number(2000.0), "2000");
+        assert_eq!(number(0.05), "0.05");
+        assert_eq!(number(0.0), "0");
+        assert_eq!(number(f64::NAN), "NaN");
         let e = Error::invalid("k".repeat(1000), "r\n".repeat(1000)).to_string();
         assert!(e.chars().count() < 1000 && !e.contains('\n'), "{e}");
     }

@@ -49,7 +49,9 @@ mod tests {
         let path = dir.join("a.txt");
         std::fs::write(&path, "héllo").unwrap();
         assert_eq!(read_text(&path, 100).unwrap(), "héllo");
-        assert!(read_text(&path, 3).unwrap_err().contains("larger than 3 bytes"));
+        assert!(read_text(&path, 3)
+            .unwrap_err()
+            .contains("larger than 3 bytes"));
         std::fs::write(&path, [0xff, 0xfe, b'{', 0]).unwrap();
         assert!(read_text(&path, 100).unwrap_err().contains("UTF-16"));
         std::fs::write(&path, [b'{', 0xc3]).unwrap();

@@ -249,7 +249,9 @@ fn symlink(target: &Path, at: &Path) -> io::Result<()> {
 
 #[cfg(not(unix))]
 fn symlink(_target: &Path, _at: &Path) -> io::Result<()> {
-    Err(io::Error::other("symbolic links are not carried over on this system"))
+    Err(io::Error::other(
+        "symbolic links are not carried over on this system",
+    ))
 }
 
 /// Puts `staging` in the place of `target`; returns where the old directory is now.
@@ -424,7 +426,11 @@ mod tests {
         // A user's file of a name the report now writes is not overwritten.
         fs::write(dir.join("c.txt"), b"mine").unwrap();
         let e = write_files(&dir, &[file("a.txt", "3"), file("c.txt", "3")]).unwrap_err();
-        assert!(e.to_string().starts_with(&format!("{}: c.txt", dir.display())), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with(&format!("{}: c.txt", dir.display())),
+            "{e}"
+        );
         assert_eq!(fs::read(dir.join("a.txt")).unwrap(), b"2");
         assert_eq!(fs::read(dir.join("c.txt")).unwrap(), b"mine");
         assert_eq!(names(&base), [".out.lock", "out"]);

@@ -2,7 +2,7 @@
 //! a range or a unit.
 
 use serde::Serialize;
-use truckride::analysis::scenario::{Scenario, MAX_SCENARIO_BYTES, MAX_SPEED_KMH};
+use truckride::analysis::scenario::{Scenario, MAX_SCENARIO_BYTES, MAX_SPEED_KMH, MIN_SPEED_KMH};
 use truckride::control::h2::SENSOR_NOISE_RANGE;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
 use truckride::control::weights::{RHO_RANGE, WEIGHT_PRESETS};
@@ -52,6 +52,8 @@ struct Catalog {
     inputs: Vec<String>,
     max_pade_order: usize,
     coordinates: [&'static str; DOF],
+    /// Lowest accepted speed (the point-contact tire's limit), km/h.
+    min_speed_kmh: f64,
     max_speed_kmh: f64,
     /// The design ranges of a vehicle that gives none (thesis Table 2.2).
     default_suspension_ranges: SuspensionRanges,
@@ -89,6 +91,7 @@ fn build() -> Catalog {
         .collect(),
         max_pade_order: MAX_PADE_ORDER,
         coordinates: COORDINATE_NAMES,
+        min_speed_kmh: MIN_SPEED_KMH,
         max_speed_kmh: MAX_SPEED_KMH,
         default_suspension_ranges: SuspensionRanges::default(),
         concave_test: TestConditions {
@@ -131,6 +134,7 @@ mod tests {
             serde_json::json!(["pade1", "exact", "uncorrelated"])
         );
         assert_eq!(v["default_scenario"]["speed_kmh"], 90.0);
+        assert_eq!(v["min_speed_kmh"], 10.0);
         assert_eq!(
             v["control"]["measurements"],
             serde_json::json!(["full", "lsm1", "lsm2"])

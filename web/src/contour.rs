@@ -5,8 +5,11 @@
 
 use truckride::analysis::scenario::Scenario;
 use truckride::analysis::sweep::{grid_minima, sweep_suspensions, SweepBase};
+use truckride::error::number;
 use truckride::linalg::grids::linspace;
-use truckride::model::parameter_ranges::{SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M};
+use truckride::model::parameter_ranges::{
+    SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M,
+};
 use truckride::model::variables::VARIABLE_COUNT;
 use wasm_bindgen::prelude::*;
 
@@ -50,7 +53,11 @@ impl ContourJob {
             if !(lo.is_finite() && hi.is_finite() && min <= lo && lo < hi && hi <= max) {
                 return Err(truckride::Error::invalid(
                     format!("contour.{field}"),
-                    format!("[{lo}, {hi}] {unit} must satisfy {min} <= min < max <= {max}"),
+                    format!(
+                        "[{}, {}] {unit} must satisfy {min} <= min < max <= {max}",
+                        number(lo),
+                        number(hi)
+                    ),
                 ));
             }
             if !(2..=201).contains(&n) {
@@ -197,7 +204,11 @@ mod tests {
             .err()
             .unwrap();
         assert!(e.to_string().contains("contour.stiffness"), "{e}");
-        for (k, c) in [([0.0, 3e5], [1e4, 3e4]), ([1e5, 1e300], [1e4, 3e4]), ([1e5, 3e5], [-1.0, 3e4])] {
+        for (k, c) in [
+            ([0.0, 3e5], [1e4, 3e4]),
+            ([1e5, 1e300], [1e4, 3e4]),
+            ([1e5, 3e5], [-1.0, 3e4]),
+        ] {
             let e = ContourJob::create(&s, &[0], k, 3, c, 2).err().unwrap();
             assert!(e.to_string().contains("must satisfy"), "{e}");
         }

@@ -267,7 +267,10 @@ mod tests {
             "invalid speed_kmh: duplicate key (line 1, column 31); each key may appear only once in an object"
         );
         let e = err(r#"{"vehicle": {"axles": [{}, {"name": "a", "name": "b"}]}}"#);
-        assert!(e.starts_with("invalid vehicle.axles[1].name: duplicate key"), "{e}");
+        assert!(
+            e.starts_with("invalid vehicle.axles[1].name: duplicate key"),
+            "{e}"
+        );
         // The same key in different objects is fine.
         let v = parse_strict(r#"{"a": {"x": 1}, "b": {"x": 2}, "c": [{"x": 3}, {"x": 4}]}"#);
         assert_eq!(v.unwrap()["c"][1]["x"], 4);
@@ -275,7 +278,8 @@ mod tests {
 
     #[test]
     fn the_same_value_as_serde_json() {
-        let text = r#"{"a": [1, -2, 3.5, 1e300, 18446744073709551615], "b": null, "c": true, "d": "é"}"#;
+        let text =
+            r#"{"a": [1, -2, 3.5, 1e300, 18446744073709551615], "b": null, "c": true, "d": "é"}"#;
         let strict = parse_strict(text).unwrap();
         let plain: Value = serde_json::from_str(text).unwrap();
         assert_eq!(strict, plain);

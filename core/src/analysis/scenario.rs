@@ -174,17 +174,15 @@ impl Scenario {
 
     /// Parses and validates a scenario from a JSON value.
     pub fn from_value(value: &Value) -> Result<Scenario> {
-        let obj = value
-            .as_object()
-            .ok_or_else(|| {
-                Error::invalid(
-                    "scenario",
-                    format!(
-                        "must be a JSON object such as {{\"vehicle\": \"thesis-optimum\"}}, not {}",
-                        echo_value(value)
-                    ),
-                )
-            })?;
+        let obj = value.as_object().ok_or_else(|| {
+            Error::invalid(
+                "scenario",
+                format!(
+                    "must be a JSON object such as {{\"vehicle\": \"thesis-optimum\"}}, not {}",
+                    echo_value(value)
+                ),
+            )
+        })?;
         if let Some(unknown) = obj.keys().find(|k| !FIELDS.contains(&k.as_str())) {
             return Err(Error::invalid(
                 join_key("", unknown),

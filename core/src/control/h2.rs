@@ -38,7 +38,7 @@
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result};
+use crate::error::{number, Error, Result};
 use crate::linalg::lyapunov::{
     solve_lyapunov, LyapunovSolution, MAX_RELATIVE_RESIDUAL as MAX_LYAPUNOV_RESIDUAL,
 };
@@ -135,8 +135,10 @@ pub fn validate_sensor_noise(field: &str, v: f64) -> Result<()> {
         Err(Error::invalid(
             field,
             format!(
-                "{v} is outside the allowed range {:e} to {:e} (sensor noise intensity must be positive)",
-                SENSOR_NOISE_RANGE.0, SENSOR_NOISE_RANGE.1
+                "{} is outside the allowed range {:e} to {:e} (sensor noise intensity must be positive)",
+                number(v),
+                SENSOR_NOISE_RANGE.0,
+                SENSOR_NOISE_RANGE.1
             ),
         ))
     }

@@ -14,7 +14,7 @@
 
 use serde::Serialize;
 
-use crate::error::{Error, Result};
+use crate::error::{number, Error, Result};
 use crate::model::variables::PERFORMANCE_COUNT;
 
 use super::weights::ControlWeights;
@@ -55,7 +55,10 @@ impl TuneSpec {
         if !(self.factor.is_finite() && self.factor > 1.0 && self.factor <= 10.0) {
             return Err(Error::invalid(
                 format!("{field}.factor"),
-                format!("{} must be greater than 1 and at most 10", self.factor),
+                format!(
+                    "{} must be greater than 1 and at most 10",
+                    number(self.factor)
+                ),
             ));
         }
         Ok(())
@@ -162,5 +165,36 @@ pub fn tune_weights(
             });
         }
         weights = next;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::vehicle::AXLES;
+
+    /// A weight at the top of its range that the next step would raise further: the procedure
+    /// stops there and says which weight, instead of designing with a refused weight.
+    #[test]
+    fn stops_before_a_weight_leaves_its_range() {
+        let mut mu = [1.0; PERFORMANCE_COUNT];
+        mu[0] = super::super::weights::MU_RANGE_ACCELERATION.1;
+        let start = ControlWeights {
+            mu,
+            rho: [1e-8; AXLES],
+        };
+        let passive = [1.0; PERFORMANCE_COUNT];
+        let mut closed = [0.5; PERFORMANCE_COUNT];
+        closed[0] = 2.0;
+        let tuning = tune_weights(&start, &passive, &TuneSpec::default(), |_| {
+            Ok(closed.to_vec())
+        })
+        .unwrap();
+        assert!(!tuning.all_improved);
+        assert_eq!(tuning.steps.len(), 1);
+        assert_eq!(
+            tuning.message,
+            "stopped after 0 re-solves: the next step would take control.weights[0] out of its accepted range"
+        );
     }
 }

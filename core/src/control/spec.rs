@@ -70,9 +70,12 @@ const H2_FIELDS: [&str; 6] = [
 ];
 
 fn number(value: &Value, field: &str) -> Result<f64> {
-    value
-        .as_f64()
-        .ok_or_else(|| Error::invalid(field, format!("must be a number, not {}", echo_value(value))))
+    value.as_f64().ok_or_else(|| {
+        Error::invalid(
+            field,
+            format!("must be a number, not {}", echo_value(value)),
+        )
+    })
 }
 
 fn numbers<const N: usize>(value: &Value, field: &str, what: &str) -> Result<[f64; N]> {
@@ -216,15 +219,13 @@ impl ControlSpec {
                     // Range-checked as u64 before the conversion, which truncates on wasm32.
                     Some(v) => match v.as_u64() {
                         Some(n) if (1..=MAX_TUNE_ITERATIONS as u64).contains(&n) => n as usize,
-                        _ => {
-                            return Err(Error::invalid(
-                                "control.tune.max_iterations",
-                                format!(
-                                    "must be a whole number from 1 to {MAX_TUNE_ITERATIONS}, not {}",
-                                    echo_value(v)
-                                ),
-                            ))
-                        }
+                        _ => return Err(Error::invalid(
+                            "control.tune.max_iterations",
+                            format!(
+                                "must be a whole number from 1 to {MAX_TUNE_ITERATIONS}, not {}",
+                                echo_value(v)
+                            ),
+                        )),
                     },
                 };
                 let factor = t

@@ -6,7 +6,7 @@
 
 use serde::Serialize;
 
-use crate::error::{echo, Error, Result};
+use crate::error::{echo, number, Error, Result};
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
@@ -29,8 +29,9 @@ const ACCELERATIONS: usize = 4;
 /// acceleration rows), and above μ = 1e6 with ρ = 1e-12 the condition number of R̃ passes
 /// 1e15, where no Riccati solution in double precision meets the residual bound. Deflections
 /// do not enter R̃; above 1e12 (with ρ = 1e-12) control is so cheap that the residual stalls.
-/// Every combination of μ in these ranges with ρ in [`RHO_RANGE`] solves (tests/control.rs
-/// designs the ends).
+/// For the thesis vehicle every combination of μ in these ranges with ρ in [`RHO_RANGE`]
+/// solves (`tests/control.rs` designs the ends); a vehicle far from it may still meet a
+/// numerical limit inside them, which is then reported as the Riccati solver's.
 pub fn mu_range(i: usize) -> (f64, f64) {
     if i < ACCELERATIONS {
         MU_RANGE_ACCELERATION
@@ -63,7 +64,8 @@ impl ControlWeights {
                 return Err(Error::invalid(
                     format!("{field}.weights[{i}]"),
                     format!(
-                        "{m} is outside the allowed range {lo:e} to {hi:e} for the weight of {kind} (larger ratios to ρ are beyond double precision)"
+                        "{} is outside the allowed range {lo:e} to {hi:e} for the weight of {kind} (larger ratios to ρ are beyond double precision)",
+                        number(m)
                     ),
                 ));
             }
@@ -73,8 +75,10 @@ impl ControlWeights {
                 return Err(Error::invalid(
                     format!("{field}.rho[{j}]"),
                     format!(
-                        "{r} is outside the allowed range {:e} to {:e} (ρ must be positive: only four rows of D are non-zero, so ρ = 0 is singular)",
-                        RHO_RANGE.0, RHO_RANGE.1
+                        "{} is outside the allowed range {:e} to {:e} (ρ must be positive: only four rows of D are non-zero, so ρ = 0 is singular)",
+                        number(r),
+                        RHO_RANGE.0,
+                        RHO_RANGE.1
                     ),
                 ));
             }

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_above, Error, Result};
+use crate::error::{check_above, number, Error, Result};
 
 /// Highest frequency a measured resonance may have, Hz (the top of the frequency grid).
 const MAX_MEASURED_HZ: f64 = 10_000.0;
@@ -38,16 +38,16 @@ impl MeasuredResponse {
     /// Checks the test speed (0, 300] km/h, every frequency (0, 10 000] Hz and the band's
     /// order; errors name the field (`front_axle_resonance_band_hz[1]`).
     pub fn validate(&self) -> Result<()> {
-        check_above(
-            "speed_kmh",
-            self.speed_kmh,
-            0.0,
-            MAX_TEST_SPEED_KMH,
-            "km/h",
-        )?;
+        check_above("speed_kmh", self.speed_kmh, 0.0, MAX_TEST_SPEED_KMH, "km/h")?;
         let hz = |field: &str, v: f64| check_above(field, v, 0.0, MAX_MEASURED_HZ, "Hz");
-        hz("tractor_cab_floor_bounce_hz", self.tractor_cab_floor_bounce_hz)?;
-        hz("tractor_cab_floor_pitch_hz", self.tractor_cab_floor_pitch_hz)?;
+        hz(
+            "tractor_cab_floor_bounce_hz",
+            self.tractor_cab_floor_bounce_hz,
+        )?;
+        hz(
+            "tractor_cab_floor_pitch_hz",
+            self.tractor_cab_floor_pitch_hz,
+        )?;
         for (i, &f) in self.other_cab_floor_peaks_hz.iter().enumerate() {
             hz(&format!("other_cab_floor_peaks_hz[{i}]"), f)?;
         }
@@ -57,7 +57,11 @@ impl MeasuredResponse {
         if high <= low {
             return Err(Error::invalid(
                 "front_axle_resonance_band_hz[1]",
-                format!("{high} Hz must be above the band's low end ({low} Hz)"),
+                format!(
+                    "{} Hz must be above the band's low end ({} Hz)",
+                    number(high),
+                    number(low)
+                ),
             ));
         }
         hz(
@@ -68,7 +72,10 @@ impl MeasuredResponse {
             "thesis_model_tractor_pitch_hz",
             self.thesis_model_tractor_pitch_hz,
         )?;
-        hz("thesis_model_front_axle_hz", self.thesis_model_front_axle_hz)
+        hz(
+            "thesis_model_front_axle_hz",
+            self.thesis_model_front_axle_hz,
+        )
     }
 }
 

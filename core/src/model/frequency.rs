@@ -11,7 +11,7 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result};
+use crate::error::{number, Error, Result};
 use crate::linalg::grids::{linspace, logspace};
 use crate::model::inputs::RoadInput;
 use crate::model::mechanics::{Mechanics, BODY_DOF, DOF};
@@ -85,7 +85,7 @@ impl FrequencyGrid {
         if !(self.min_hz.is_finite() && min_ok) {
             return Err(Error::invalid(
                 format!("{field}.min_hz"),
-                format!("{} Hz must be at least {lower}", self.min_hz),
+                format!("{} Hz must be at least {lower}", number(self.min_hz)),
             ));
         }
         if !(self.max_hz.is_finite() && self.max_hz > self.min_hz && self.max_hz <= 10_000.0) {
@@ -93,7 +93,8 @@ impl FrequencyGrid {
                 format!("{field}.max_hz"),
                 format!(
                     "{} Hz must be greater than min_hz ({} Hz) and at most 10000 Hz",
-                    self.max_hz, self.min_hz
+                    number(self.max_hz),
+                    number(self.min_hz)
                 ),
             ));
         }

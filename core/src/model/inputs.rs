@@ -39,9 +39,9 @@ impl InputModel {
     /// Checks the Padé order.
     pub fn validate(&self, field: &str) -> Result<()> {
         match *self {
-            InputModel::Pade(n) => pade_order_problem(n).map_or(Ok(()), |reason| {
-                Err(Error::invalid(field, reason))
-            }),
+            InputModel::Pade(n) => {
+                pade_order_problem(n).map_or(Ok(()), |reason| Err(Error::invalid(field, reason)))
+            }
             _ => Ok(()),
         }
     }

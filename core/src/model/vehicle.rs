@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_above, check_range, check_text, echo, Error, Result};
+use crate::error::{check_above, check_range, check_text, echo, number, Error, Result};
 use crate::model::concave::MeasuredResponse;
 use crate::model::parameter_ranges::{
     BODY_MASS_KG, FIFTH_WHEEL_DAMPING_NS_PER_M, FIFTH_WHEEL_STIFFNESS_N_PER_M, PITCH_INERTIA_KGM2,
@@ -276,7 +276,11 @@ impl Vehicle {
                 if !(lo.is_finite() && hi.is_finite() && min <= lo && lo < hi && hi <= max) {
                     return Err(Error::invalid(
                         format!("suspension_ranges.{name}"),
-                        format!("[{lo}, {hi}] {unit} must satisfy {min} <= min < max <= {max}"),
+                        format!(
+                            "[{}, {}] {unit} must satisfy {min} <= min < max <= {max}",
+                            number(lo),
+                            number(hi)
+                        ),
                     ));
                 }
             }

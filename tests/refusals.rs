@@ -1,0 +1,273 @@
+//! Bad scenarios and the exact message each is refused with: one line that names the JSON path
+//! of the offending value and, for numbers, the allowed range with its unit. One row per case
+//! of a hostile-user review (wrong types, missing and extra keys, duplicate keys, absurd but
+//! once accepted values, oversized text); the test prints every row that moved.
+
+use serde_json::{json, Value};
+use truckride::analysis::scenario::{Scenario, MAX_SCENARIO_BYTES};
+
+/// The thesis vehicle in the file form with `geometry_m`.
+fn vehicle() -> Value {
+    json!({
+        "name": "thesis-optimum",
+        "tractor": {"mass_kg": 2000.0, "pitch_inertia_kgm2": 10000.0},
+        "semitrailer": {"mass_kg": 14000.0, "pitch_inertia_kgm2": 300000.0},
+        "axles": [
+            {"name": "steer", "unsprung_mass_kg": 270.0, "tire_stiffness_n_per_m": 788000.0,
+             "suspension_stiffness_n_per_m": 180000.0, "suspension_damping_ns_per_m": 11000.0},
+            {"name": "drive 1", "unsprung_mass_kg": 520.0, "tire_stiffness_n_per_m": 1576000.0,
+             "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 22000.0},
+            {"name": "drive 2", "unsprung_mass_kg": 520.0, "tire_stiffness_n_per_m": 1576000.0,
+             "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 22000.0},
+            {"name": "trailer 1", "unsprung_mass_kg": 340.0, "tire_stiffness_n_per_m": 1576000.0,
+             "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 33000.0},
+            {"name": "trailer 2", "unsprung_mass_kg": 340.0, "tire_stiffness_n_per_m": 1576000.0,
+             "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 33000.0}
+        ],
+        "fifth_wheel": {"stiffness_n_per_m": 2.0e7, "damping_ns_per_m": 2.0e5},
+        "geometry_m": {"A1": 1.5, "B1": 2.8, "B2": 4.5, "B5": 3.0, "A2": 6.0, "B3": 5.6, "B4": 6.8}
+    })
+}
+
+/// A scenario with the vehicle object changed by `edit`.
+fn with_vehicle(edit: impl FnOnce(&mut Value)) -> String {
+    let mut v = vehicle();
+    edit(&mut v);
+    json!({ "vehicle": v }).to_string()
+}
+
+/// A scenario of the preset vehicle with `extra` fields (a JSON object's inside).
+fn preset(extra: &str) -> String {
+    format!(r#"{{"vehicle": "thesis-optimum", {extra}}}"#)
+}
+
+const RANGE_NOTE: &str = "(below 10 km/h the road wavelengths that excite the axle hop are shorter than a tire's contact patch, which the point-contact tire model does not describe)";
+const ROAD_FORMS: &str =
+    r#"a preset name ("smooth", "medium", "rough") or {"alpha_per_m": α, "sigma_m": σ}"#;
+
+fn cases() -> Vec<(String, String)> {
+    let long = "x".repeat(100_000);
+    let shown: String = "x".repeat(80);
+    let deep_duplicate = with_vehicle(|v| v["axles"][2]["name"] = json!("x")).replacen(
+        r#""name":"x""#,
+        r#""name":"x","name":"y""#,
+        1,
+    );
+    let oversized = format!(
+        r#"{{"vehicle": "thesis-optimum", "gravity_m_per_s2": 9.81{}}}"#,
+        " ".repeat(MAX_SCENARIO_BYTES)
+    );
+    let mu = |first: f64| {
+        let mut w = vec![1.0; 14];
+        w[0] = first;
+        serde_json::to_string(&w).unwrap()
+    };
+    vec![
+        // Duplicate keys, at the top and deep inside.
+        (
+            r#"{"vehicle": "thesis-optimum", "speed_kmh": 5000, "speed_kmh": 90}"#.into(),
+            // Column 60 holds the closing quote of the second "speed_kmh".
+            "invalid speed_kmh: duplicate key (line 1, column 60); each key may appear only once in an object".into(),
+        ),
+        (
+            deep_duplicate.clone(),
+            format!("invalid vehicle.axles[2].name: duplicate key (line 1, column {}); each key may appear only once in an object", deep_duplicate.find(r#""name":"y""#).unwrap() + 6),
+        ),
+        // Wrong types and missing or extra keys, with the path of the value.
+        (
+            with_vehicle(|v| v["tractor"]["mass_kg"] = json!("2000")),
+            r#"invalid vehicle.tractor.mass_kg: invalid type: string "2000", expected a number"#.into(),
+        ),
+        (
+            with_vehicle(|v| {
+                v["semitrailer"].as_object_mut().unwrap().remove("mass_kg");
+            }),
+            "invalid vehicle.semitrailer.mass_kg: is required".into(),
+        ),
+        (
+            with_vehicle(|v| v["axles"][4]["damping"] = json!(1)),
+            "invalid vehicle.axles[4].damping: unknown field; the fields are name, unsprung_mass_kg, tire_stiffness_n_per_m, suspension_stiffness_n_per_m, suspension_damping_ns_per_m".into(),
+        ),
+        (
+            preset(r#""road": {"alpha_per_m": 0.2}"#),
+            format!("invalid road.sigma_m: is required; the road is {ROAD_FORMS}"),
+        ),
+        (
+            preset(r#""road": {"alpha_per_m": 0.2, "sigma_m": 0.01, "class": "A"}"#),
+            format!("invalid road.class: unknown field; the road is {ROAD_FORMS}"),
+        ),
+        (
+            preset(r#""road": 3"#),
+            format!("invalid road: must be {ROAD_FORMS}, not 3"),
+        ),
+        (
+            preset(r#""road": {"alpha_per_m": "0.2", "sigma_m": 0.01}"#),
+            r#"invalid road.alpha_per_m: invalid type: string "0.2", expected a number"#.into(),
+        ),
+        (
+            preset(r#""inputs": {"pade": 11}"#),
+            "invalid inputs: Padé order 11 is outside the allowed range 1 to 10".into(),
+        ),
+        (
+            preset(r#""inputs": "pade2""#),
+            r#"invalid inputs: unknown input model "pade2"; expected "pade1", {"pade": N} with N from 1 to 10, "exact" or "uncorrelated""#.into(),
+        ),
+        (
+            preset(r#""frequency": {"points": "many"}"#),
+            r#"invalid frequency.points: invalid type: string "many", expected a whole number"#.into(),
+        ),
+        // Absurd values once accepted: the physical ranges, with units.
+        (
+            with_vehicle(|v| v["tractor"]["pitch_inertia_kgm2"] = json!(1e-300)),
+            "invalid vehicle.tractor.pitch_inertia_kgm2: 1e-300 kg·m² is outside the allowed range 10 to 100000000 kg·m²".into(),
+        ),
+        (
+            with_vehicle(|v| v["axles"][0]["suspension_stiffness_n_per_m"] = json!(1e-300)),
+            "invalid vehicle.axles[0].suspension_stiffness_n_per_m: 1e-300 N/m is outside the allowed range 10000 to 1000000000 N/m".into(),
+        ),
+        (
+            with_vehicle(|v| v["axles"][3]["suspension_stiffness_n_per_m"] = json!(0)),
+            "invalid vehicle.axles[3].suspension_stiffness_n_per_m: 0 N/m is outside the allowed range 10000 to 1000000000 N/m".into(),
+        ),
+        (
+            with_vehicle(|v| v["axles"][1]["tire_stiffness_n_per_m"] = json!(0)),
+            "invalid vehicle.axles[1].tire_stiffness_n_per_m: 0 N/m is outside the allowed range 10000 to 1000000000 N/m".into(),
+        ),
+        (
+            with_vehicle(|v| v["semitrailer"]["mass_kg"] = json!(1e-300)),
+            "invalid vehicle.semitrailer.mass_kg: 1e-300 kg is outside the allowed range 100 to 1000000 kg".into(),
+        ),
+        (
+            with_vehicle(|v| v["axles"][2]["unsprung_mass_kg"] = json!(1)),
+            "invalid vehicle.axles[2].unsprung_mass_kg: 1 kg is outside the allowed range 10 to 100000 kg".into(),
+        ),
+        (
+            with_vehicle(|v| v["fifth_wheel"]["stiffness_n_per_m"] = json!(1000)),
+            "invalid vehicle.fifth_wheel.stiffness_n_per_m: 1000 N/m is outside the allowed range 100000 to 10000000000 N/m".into(),
+        ),
+        (
+            with_vehicle(|v| {
+                v["suspension_ranges"] =
+                    json!({"stiffness_n_per_m": [0, 5e5], "damping_ns_per_m": [0, 5e4]})
+            }),
+            "invalid vehicle.suspension_ranges.stiffness_n_per_m: [0, 500000] N/m must satisfy 10000 <= min < max <= 1000000000".into(),
+        ),
+        // The measured object is validated.
+        (
+            with_vehicle(|v| v["measured"] = measured(|m| m["front_axle_resonance_band_hz"] = json!([15, 12]))),
+            "invalid vehicle.measured.front_axle_resonance_band_hz[1]: 12 Hz must be above the band's low end (15 Hz)".into(),
+        ),
+        (
+            with_vehicle(|v| v["measured"] = measured(|m| m["other_cab_floor_peaks_hz"] = json!([7, -1]))),
+            "invalid vehicle.measured.other_cab_floor_peaks_hz[1]: -1 Hz must be greater than 0 and at most 10000 Hz".into(),
+        ),
+        (
+            with_vehicle(|v| v["measured"] = measured(|m| m["speed_kmh"] = json!("fast"))),
+            r#"invalid vehicle.measured.speed_kmh: invalid type: string "fast", expected a number"#.into(),
+        ),
+        // Speeds where the model stops holding.
+        (
+            preset(r#""speed_kmh": 0.05"#),
+            format!("invalid speed_kmh: 0.05 km/h is outside the allowed range 10 to 300 km/h {RANGE_NOTE}"),
+        ),
+        (
+            preset(r#""speed_kmh": 9.99, "inputs": "exact""#),
+            format!("invalid speed_kmh: 9.99 km/h is outside the allowed range 10 to 300 km/h {RANGE_NOTE}"),
+        ),
+        // Control weights beyond what double precision solves; wasm32's usize.
+        (
+            preset(&format!(r#""control": {{"kind": "lqg", "weights": {}}}"#, mu(1e15))),
+            "invalid control.weights[0]: 1000000000000000 is outside the allowed range 1e-12 to 1e6 for the weight of an acceleration (larger ratios to ρ are beyond double precision)".into(),
+        ),
+        (
+            preset(r#""control": {"kind": "lqg", "tune": {"max_iterations": 4294967301}}"#),
+            "invalid control.tune.max_iterations: must be a whole number from 1 to 200, not 4294967301".into(),
+        ),
+        // What an error echoes is bounded; what is read too.
+        (
+            format!(r#"{{"vehicle": "{long}"}}"#),
+            format!(r#"invalid vehicle: unknown preset "{shown}…"; the presets are thesis-optimum, concave-test-vehicle"#),
+        ),
+        (
+            format!(r#"{{"vehicle": "thesis-optimum", "{long}": 1}}"#),
+            format!(r#"invalid "{}…": unknown field; the fields are vehicle, speed_kmh, road, inputs, frequency, gravity_m_per_s2, control"#, "x".repeat(80)),
+        ),
+        (
+            preset(&format!(r#""road": "{long}""#)),
+            format!(r#"invalid road: unknown road "{shown}…"; the roads are smooth, medium, rough, or give {{"alpha_per_m": α, "sigma_m": σ}}"#),
+        ),
+        (
+            oversized.clone(),
+            format!("invalid scenario: is {} bytes; at most 1048576 bytes (1 MiB) are read", oversized.len()),
+        ),
+        (
+            "[1, 2, 3]".into(),
+            r#"invalid scenario: must be a JSON object such as {"vehicle": "thesis-optimum"}, not [1,2,3]"#.into(),
+        ),
+        (
+            "\u{feff}\u{feff}{}".into(),
+            "invalid scenario: malformed JSON: expected value at line 1 column 1".into(),
+        ),
+    ]
+}
+
+/// The CONCAVE preset's `measured` object changed by `edit`.
+fn measured(edit: impl FnOnce(&mut Value)) -> Value {
+    let mut m = json!({
+        "speed_kmh": 90, "road": "medium-rough",
+        "tractor_cab_floor_bounce_hz": 2.0, "tractor_cab_floor_pitch_hz": 3.1,
+        "other_cab_floor_peaks_hz": [7.0, 10.0], "front_axle_resonance_band_hz": [12.0, 15.0],
+        "thesis_model_tractor_bounce_hz": 1.9, "thesis_model_tractor_pitch_hz": 2.5,
+        "thesis_model_front_axle_hz": 10.3
+    });
+    edit(&mut m);
+    m
+}
+
+#[test]
+fn bad_scenarios_are_refused_with_the_exact_message() {
+    let mut moved = Vec::new();
+    for (text, expected) in cases() {
+        let got = match Scenario::from_json(&text) {
+            Ok(_) => "(accepted)".to_string(),
+            Err(e) => e.to_string(),
+        };
+        assert!(!got.contains('\n'), "not one line: {got}");
+        if got != expected {
+            moved.push(format!("expected: {expected}\n     got: {got}"));
+        }
+    }
+    assert!(moved.is_empty(), "{}", moved.join("\n"));
+}
+
+#[test]
+fn what_the_checks_must_not_refuse() {
+    // A byte-order mark, the vehicle object as given, and the ends of every range.
+    let bom = format!("\u{feff}{}", with_vehicle(|_| {}));
+    assert_eq!(
+        Scenario::from_json(&bom).unwrap().vehicle.tractor.mass_kg,
+        2000.0
+    );
+    let ends = [
+        preset(r#""speed_kmh": 10"#),
+        preset(r#""speed_kmh": 300"#),
+        with_vehicle(|v| {
+            v["tractor"]["mass_kg"] = json!(100);
+            v["tractor"]["pitch_inertia_kgm2"] = json!(10);
+            v["axles"][0]["unsprung_mass_kg"] = json!(10);
+            v["axles"][0]["tire_stiffness_n_per_m"] = json!(1e4);
+            v["axles"][0]["suspension_stiffness_n_per_m"] = json!(1e4);
+            v["axles"][0]["suspension_damping_ns_per_m"] = json!(0);
+            v["fifth_wheel"]["stiffness_n_per_m"] = json!(1e5);
+            v["measured"] = measured(|_| {});
+        }),
+        preset(
+            r#""control": {"kind": "lqg", "weights": [1e6, 1e6, 1e6, 1e6, 1e12, 1e12, 1e12, 1e12, 1e12, 1e12, 1e12, 1e12, 1e12, 1e12], "rho": 1e-12, "tune": {"max_iterations": 200}}"#,
+        ),
+    ];
+    for text in ends {
+        if let Err(e) = Scenario::from_json(&text) {
+            panic!("refused: {e}\n{text}");
+        }
+    }
+}
