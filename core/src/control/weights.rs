@@ -26,9 +26,9 @@ const ACCELERATIONS: usize = 4;
 /// The gain depends only on the ratios of the weights (J and a positive multiple of it have
 /// the same minimiser), so scaling Q and R together changes nothing, and the limits are limits
 /// on ratios to ρ: an acceleration weight enters R̃ = R + Dᵀ Q D (D ≈ 1 / mass on the
-/// acceleration rows), and above μ = 1e6 with ρ = 1e-12 the condition number of R̃ passes
-/// 1e15, where no Riccati solution in double precision meets the residual bound. Deflections
-/// do not enter R̃; above 1e12 (with ρ = 1e-12) control is so cheap that the residual stalls.
+/// acceleration rows); with ρ = 1e-12, μ_1 = 1e6 makes the condition number of R̃ 7.5e11 and
+/// solves, μ_1 = 1e7 makes it 7.5e12 and no iterate meets the residual bound. Deflections do
+/// not enter R̃; above 1e12 (with ρ = 1e-12) control is so cheap that the residual stalls.
 /// For the thesis vehicle every combination of μ in these ranges with ρ in [`RHO_RANGE`]
 /// solves (`tests/control.rs` designs the ends); a vehicle far from it may still meet a
 /// numerical limit inside them, which is then reported as the Riccati solver's.
