@@ -43,6 +43,20 @@ pub fn echo(text: &str) -> String {
     format!("\"{}\"", bounded(text, ECHO_CHARS))
 }
 
+/// `path` extended by the object key `key`: `.key`, or `."…"` for a key that is not a plain
+/// name (quoted and cut as errors echo input).
+pub fn join_key(path: &str, key: &str) -> String {
+    let plain = !key.is_empty()
+        && key.chars().count() <= ECHO_CHARS
+        && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    let key = if plain { key.to_string() } else { echo(key) };
+    if path.is_empty() {
+        key
+    } else {
+        format!("{path}.{key}")
+    }
+}
+
 /// A JSON value of the input as an error shows it: compact JSON, at most [`ECHO_CHARS`]
 /// characters.
 pub fn echo_value(value: &Value) -> String {

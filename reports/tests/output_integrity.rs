@@ -141,7 +141,7 @@ fn concurrent_runs_leave_one_whole_report_or_are_refused() {
             "trial {trial}: the directory is not the report of one successful run {winners:?}"
         );
         // Nothing but the lock file is left beside the directory.
-        let beside: Vec<String> = fs::read_dir(&shared.parent().unwrap())
+        let beside: Vec<String> = fs::read_dir(shared.parent().unwrap())
             .unwrap()
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
             .filter(|n| n.starts_with(".shared"))

@@ -17,24 +17,10 @@ use serde::de::{self, DeserializeOwned, DeserializeSeed, MapAccess, SeqAccess, V
 use serde_json::{Map, Value};
 use serde_path_to_error::Segment;
 
-use crate::error::{echo, Error, Result, ECHO_CHARS};
+use crate::error::{join_key, Error, Result, ECHO_CHARS};
 
 /// Largest scenario text, bytes (a full vehicle object takes about 2 KB).
 pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
-
-/// `path` extended by the object key `key`: `.key`, or `."…"` for a key that is not a plain
-/// name (quoted and cut as errors echo input).
-pub fn join_key(path: &str, key: &str) -> String {
-    let plain = !key.is_empty()
-        && key.chars().count() <= ECHO_CHARS
-        && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
-    let key = if plain { key.to_string() } else { echo(key) };
-    if path.is_empty() {
-        key
-    } else {
-        format!("{path}.{key}")
-    }
-}
 
 /// Parses `text` into a JSON value: at most [`MAX_SCENARIO_BYTES`], a leading byte-order mark
 /// skipped, every object's keys distinct.

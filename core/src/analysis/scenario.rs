@@ -12,9 +12,9 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 use serde_json::{Map, Value};
 
-use crate::analysis::json_input::{join_key, parse_strict, typed};
+use crate::analysis::json_input::{parse_strict, typed};
 use crate::control::ControlSpec;
-use crate::error::{check_above, check_range, echo, echo_value, Error, Result};
+use crate::error::{check_above, check_range, echo, echo_value, join_key, Error, Result};
 use crate::model::frequency::FrequencyGrid;
 use crate::model::inputs::InputModel;
 use crate::model::road::{Road, ROAD_PRESETS};

@@ -17,8 +17,7 @@
 use serde::{Serialize, Serializer};
 use serde_json::{json, Map, Value};
 
-use crate::analysis::json_input::join_key;
-use crate::error::{echo, echo_value, Error, Result};
+use crate::error::{echo, echo_value, join_key, Error, Result};
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
@@ -219,13 +218,15 @@ impl ControlSpec {
                     // Range-checked as u64 before the conversion, which truncates on wasm32.
                     Some(v) => match v.as_u64() {
                         Some(n) if (1..=MAX_TUNE_ITERATIONS as u64).contains(&n) => n as usize,
-                        _ => return Err(Error::invalid(
-                            "control.tune.max_iterations",
-                            format!(
+                        _ => {
+                            return Err(Error::invalid(
+                                "control.tune.max_iterations",
+                                format!(
                                 "must be a whole number from 1 to {MAX_TUNE_ITERATIONS}, not {}",
                                 echo_value(v)
                             ),
-                        )),
+                            ))
+                        }
                     },
                 };
                 let factor = t

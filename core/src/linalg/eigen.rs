@@ -37,7 +37,8 @@ pub fn check_stable(eig: &[Complex64]) -> Result<()> {
     let worst = eig
         .iter()
         .max_by(|a, b| a.re.total_cmp(&b.re))
-        .filter(|l| !(l.re < bound));
+        // NaN counts as not stable.
+        .filter(|l| l.re >= bound || l.re.is_nan());
     if let Some(l) = worst {
         let why = if l.re >= 0.0 {
             "a suspension or the fifth wheel without stiffness or damping?"
