@@ -24,10 +24,12 @@ report: the ride analysis of a tractor-semitrailer scenario as SVG figures, an H
 
 usage: report [--scenario FILE.json] [--out DIR] [--measured FILE.csv] [--time]
 
-  --scenario FILE.json  the scenario (default: the built-in thesis-optimum vehicle, 90 km/h,
-                        smooth road, Padé-1 inputs)
+  --scenario FILE.json  the scenario, at most 1 MiB (default: the built-in thesis-optimum
+                        vehicle, 90 km/h, smooth road, Padé-1 inputs)
   --out DIR             output directory (default: reports/out of the source tree); receives
-                        index.html, results.json and the fig*.svg files
+                        index.html, results.json and the fig*.svg files, all at once (the
+                        earlier report's files go, other files stay); must be new, empty or
+                        a report's; a second run into it while one writes is refused
   --measured FILE.csv   a measured PSD to overlay on the CONCAVE validation figure; first line
                         a header such as `frequency_hz,axle_1_acc (m/s²)²/Hz`, then lines
                         `frequency in Hz,PSD per Hz`

@@ -21,17 +21,28 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-fn spawn(args: &[&Path]) -> Child {
+/// `report --scenario SCENARIO --out OUT`, started.
+fn spawn(scenario: &Path, out: &Path) -> Child {
     Command::new(REPORT)
-        .args(args)
+        .arg("--scenario")
+        .arg(scenario)
+        .arg("--out")
+        .arg(out)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .unwrap()
 }
 
-fn run(args: &[&Path]) -> Output {
-    spawn(args).wait_with_output().unwrap()
+/// `report --scenario SCENARIO --out OUT`, finished.
+fn run(scenario: &Path, out: &Path) -> Output {
+    spawn(scenario, out).wait_with_output().unwrap()
+}
+
+/// The same, expected to succeed.
+fn run_ok(scenario: &Path, out: &Path) {
+    let o = run(scenario, out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
 /// Every file of `dir` (recursively, relative names), the lock and manifest excluded.
@@ -83,13 +94,7 @@ fn concurrent_runs_leave_one_whole_report_or_are_refused() {
             .entry(i)
             .or_insert_with(|| {
                 let out = dir.join(format!("ref{i}"));
-                let o = run(&[
-                    Path::new("--scenario"),
-                    &scenarios[i],
-                    Path::new("--out"),
-                    &out,
-                ]);
-                assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+                run_ok(&scenarios[i], &out);
                 contents(&out)
             })
             .clone()
@@ -100,19 +105,10 @@ fn concurrent_runs_leave_one_whole_report_or_are_refused() {
         assert_ne!(r0[name], r1[name], "{name}");
     }
     let shared = dir.join("shared");
-    let first = run(&[
-        Path::new("--scenario"),
-        &scenarios[0],
-        Path::new("--out"),
-        &shared,
-    ]);
-    assert!(first.status.success());
+    run_ok(&scenarios[0], &shared);
     fs::write(shared.join("keep.txt"), b"the user's").unwrap();
     for trial in 0..TRIALS {
-        let children: Vec<Child> = scenarios
-            .iter()
-            .map(|s| spawn(&[Path::new("--scenario"), s, Path::new("--out"), &shared]))
-            .collect();
+        let children: Vec<Child> = scenarios.iter().map(|s| spawn(s, &shared)).collect();
         let mut winners = Vec::new();
         for (i, child) in children.into_iter().enumerate() {
             let o = child.wait_with_output().unwrap();
@@ -156,14 +152,7 @@ fn a_failed_run_changes_nothing_and_a_new_run_leaves_no_stale_files() {
     let dir = scratch("failed");
     let scenarios = scenarios(&dir);
     let out = dir.join("out");
-    assert!(run(&[
-        Path::new("--scenario"),
-        &scenarios[0],
-        Path::new("--out"),
-        &out
-    ])
-    .status
-    .success());
+    run_ok(&scenarios[0], &out);
     fs::write(out.join("keep.txt"), b"k").unwrap();
     // A run that fails while writing (the user's file has the name of a report file the new
     // run wants to write) and one that fails in the analysis both leave the directory as it was.
@@ -178,12 +167,7 @@ fn a_failed_run_changes_nothing_and_a_new_run_leaves_no_stale_files() {
     fs::rename(out.join("fig1-road-psd.svg"), out.join("saved.svg")).unwrap();
     fs::write(out.join("fig1-road-psd.svg"), b"the user's figure").unwrap();
     let with_users = contents(&out);
-    let o = run(&[
-        Path::new("--scenario"),
-        &scenarios[1],
-        Path::new("--out"),
-        &out,
-    ]);
+    let o = run(&scenarios[1], &out);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(
         stderr.starts_with(&format!(
@@ -200,7 +184,7 @@ fn a_failed_run_changes_nothing_and_a_new_run_leaves_no_stale_files() {
     assert_eq!(contents(&out), before);
     let bad = dir.join("invalid.json");
     fs::write(&bad, r#"{"vehicle": "thesis-optimum", "speed_kmh": 1e9}"#).unwrap();
-    let o = run(&[Path::new("--scenario"), &bad, Path::new("--out"), &out]);
+    let o = run(&bad, &out);
     assert!(!o.status.success());
     assert_eq!(contents(&out), before);
     // A directory of an older report (no manifest) with a figure the new page does not show:
@@ -215,25 +199,11 @@ fn a_failed_run_changes_nothing_and_a_new_run_leaves_no_stale_files() {
     ] {
         fs::write(legacy.join(name), text).unwrap();
     }
-    assert!(run(&[
-        Path::new("--scenario"),
-        &scenarios[2],
-        Path::new("--out"),
-        &legacy
-    ])
-    .status
-    .success());
+    run_ok(&scenarios[2], &legacy);
     let mut got = contents(&legacy);
     assert_eq!(got.remove("notes.txt").as_deref(), Some(&b"n"[..]));
     let reference = dir.join("reference");
-    assert!(run(&[
-        Path::new("--scenario"),
-        &scenarios[2],
-        Path::new("--out"),
-        &reference
-    ])
-    .status
-    .success());
+    run_ok(&scenarios[2], &reference);
     assert_eq!(got, contents(&reference));
     fs::remove_dir_all(&dir).unwrap();
 }
