@@ -214,7 +214,12 @@ impl Vehicle {
         for (i, a) in self.axles.iter().enumerate() {
             let f = |name: &str| format!("axles[{i}].{name}");
             check_text(&f("name"), &a.name, MAX_NAME_CHARS)?;
-            check(&f("unsprung_mass_kg"), a.unsprung_mass_kg, UNSPRUNG_MASS_KG, "kg")?;
+            check(
+                &f("unsprung_mass_kg"),
+                a.unsprung_mass_kg,
+                UNSPRUNG_MASS_KG,
+                "kg",
+            )?;
             check(
                 &f("tire_stiffness_n_per_m"),
                 a.tire_stiffness_n_per_m,
