@@ -102,21 +102,32 @@ impl ContourJob {
 
 #[wasm_bindgen]
 impl ContourJob {
-    /// See [`ContourJob::create`]; `axles` are 0-based suspension indices.
+    /// See [`ContourJob::create`]; `axles` are 0-based suspension indices. Counts and indices
+    /// arrive as JavaScript numbers (f64) and are checked before any conversion, which for
+    /// `usize` or `u32` would wrap them (4294967301 would become 5).
     #[wasm_bindgen(constructor)]
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         scenario_json: &str,
-        axles: Vec<u32>,
+        axles: Vec<f64>,
         k_min: f64,
         k_max: f64,
-        nk: usize,
+        nk: f64,
         c_min: f64,
         c_max: f64,
-        nc: usize,
+        nc: f64,
     ) -> Result<ContourJob, JsError> {
         let scenario = parse_scenario(scenario_json).map_err(js_error)?;
-        let axles: Vec<usize> = axles.into_iter().map(|a| a as usize).collect();
+        let (nk, nc) = (
+            whole(nk, "contour.stiffness_points").map_err(js_error)?,
+            whole(nc, "contour.damping_points").map_err(js_error)?,
+        );
+        let axles = axles
+            .iter()
+            .enumerate()
+            .map(|(i, &a)| whole(a, &format!("contour.axles[{i}]")))
+            .collect::<truckride::Result<Vec<usize>>>()
+            .map_err(js_error)?;
         ContourJob::create(&scenario, &axles, [k_min, k_max], nk, [c_min, c_max], nc)
             .map_err(js_error)
     }
@@ -169,6 +180,23 @@ impl ContourJob {
     }
 }
 
+/// `x` as a count or index if it is a whole number from 0 to 2³²; an error naming `field`
+/// otherwise (the ranges of the values are checked where they are used).
+fn whole(x: f64, field: &str) -> truckride::Result<usize> {
+    if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x <= u32::MAX as f64 {
+        Ok(x as usize)
+    } else {
+        Err(truckride::Error::invalid(
+            field,
+            format!(
+                "{} must be a whole number from 0 to {}",
+                number(x),
+                u32::MAX
+            ),
+        ))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -193,6 +221,19 @@ mod tests {
         let min: serde_json::Value = serde_json::from_str(&job.minimum(0)).unwrap();
         let smallest = values.iter().cloned().fold(f64::INFINITY, f64::min);
         assert_eq!(min["mean_square"].as_f64().unwrap(), smallest);
+    }
+
+    #[test]
+    fn counts_are_checked_before_conversion() {
+        assert_eq!(whole(5.0, "n").unwrap(), 5);
+        assert!(whole(2.5, "n").is_err());
+        assert!(whole(-1.0, "n").is_err());
+        // Beyond u32: refused, not wrapped to 5.
+        let e = whole(4_294_967_301.0, "contour.stiffness_points").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid contour.stiffness_points: 4294967301 must be a whole number from 0 to 4294967295"
+        );
     }
 
     #[test]
