@@ -116,10 +116,10 @@ test('the link holds only what differs from the preset; oversized imports are re
 
 test('heavy work runs in workers: the page keeps drawing frames, shows progress and can stop it', async () => {
   const p = page;
-  // The (k, c) map with exact delays at a low speed (85 s in all when it ran on the page).
+  // The (k, c) map with exact delays at the lowest accepted speed, 10 km/h (the heaviest map).
   await andSettle(p, () => p.selectOption('#inputs', 'exact'));
   await andSettle(p, async () => {
-    await p.fill('#speed-value', '5');
+    await p.fill('#speed-value', '10');
     await p.press('#speed-value', 'Enter');
   });
   await p.waitForSelector('#contour-plot[data-state="running"]');
