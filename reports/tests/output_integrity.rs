@@ -187,6 +187,31 @@ fn a_failed_run_changes_nothing_and_a_new_run_leaves_no_stale_files() {
     let o = run(&bad, &out);
     assert!(!o.status.success());
     assert_eq!(contents(&out), before);
+    // A shorter report into the directory of a longer one: without suspension dampers the
+    // active-suspension designs fail and that section has no figures.
+    let undamped = dir.join("undamped.json");
+    let mut vehicle =
+        serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
+    for axle in vehicle["axles"].as_array_mut().unwrap() {
+        axle["suspension_damping_ns_per_m"] = serde_json::json!(0.0);
+    }
+    fs::write(
+        &undamped,
+        serde_json::json!({ "vehicle": vehicle }).to_string(),
+    )
+    .unwrap();
+    let short = dir.join("short");
+    run_ok(&undamped, &short);
+    let short_report = contents(&short);
+    let svgs = |c: &BTreeMap<String, Vec<u8>>| c.keys().filter(|n| n.ends_with(".svg")).count();
+    assert!(
+        svgs(&short_report) < svgs(&before),
+        "the undamped vehicle's report should have fewer figures"
+    );
+    run_ok(&undamped, &out);
+    let mut got = contents(&out);
+    assert_eq!(got.remove("keep.txt").as_deref(), Some(&b"k"[..]));
+    assert_eq!(got, short_report, "files of the longer report are left");
     // A directory of an older report (no manifest) with a figure the new page does not show:
     // the stale figure goes, the user's file stays.
     let legacy = dir.join("legacy");
@@ -201,6 +226,7 @@ fn a_failed_run_changes_nothing_and_a_new_run_leaves_no_stale_files() {
     }
     run_ok(&scenarios[2], &legacy);
     let mut got = contents(&legacy);
+    assert!(!got.contains_key("fig99-old.svg"));
     assert_eq!(got.remove("notes.txt").as_deref(), Some(&b"n"[..]));
     let reference = dir.join("reference");
     run_ok(&scenarios[2], &reference);
