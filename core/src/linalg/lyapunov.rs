@@ -32,6 +32,17 @@ pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<LyapunovSolu
     check_solution(a, q, x)
 }
 
+/// Solves A X + X Aᵀ + Q = 0 on a Schur form `schur` of A computed before (so that one Schur
+/// form serves several equations with the same A); checked like [`solve_lyapunov`].
+pub fn solve_lyapunov_with_schur(
+    a: &DMatrix<f64>,
+    schur: &RealSchur,
+    q: &DMatrix<f64>,
+) -> Result<LyapunovSolution> {
+    let x = lyapunov_in_schur_basis(schur, q)?;
+    check_solution(a, q, x)
+}
+
 /// X of A X + X Aᵀ + Q = 0 given the Schur form of A (unchecked).
 fn lyapunov_in_schur_basis(schur: &RealSchur, q: &DMatrix<f64>) -> Result<DMatrix<f64>> {
     let RealSchur { u, t } = schur;

@@ -6,6 +6,9 @@
 //!   double-shift QR) and eigenvalues.
 //! - [`dense`]: small dense inverses by Gauss–Jordan elimination.
 //! - [`lyapunov`]: A X + X Aᵀ + Q = 0 by Bartels–Stewart, with a residual check.
+//! - [`sensitivity`]: output mean squares of a system and their exact parameter gradients by
+//!   adjoint Lyapunov equations on one Schur form.
+//! - [`qp`]: dense strictly convex quadratic programmes (Goldfarb–Idnani dual active set).
 //! - [`riccati`]: the continuous algebraic Riccati equations of control and filtering.
 //! - [`quadrature`]: adaptive Gauss–Kronrod integration of vector-valued spectra over [0, ∞).
 //! - [`expm`]: e^{T h} of a quasi-triangular Schur factor by Padé-13 scaling and squaring.
@@ -20,7 +23,9 @@ pub mod frequency_response;
 pub mod grids;
 pub mod hessenberg;
 pub mod lyapunov;
+pub mod qp;
 pub mod quadrature;
 pub mod riccati;
 pub mod schur;
+pub mod sensitivity;
 pub mod system;

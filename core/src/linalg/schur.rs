@@ -63,6 +63,18 @@ impl RealSchur {
     pub fn eigenvalues(&self) -> Vec<Complex64> {
         block_eigenvalues(self.t.as_slice(), self.t.nrows())
     }
+
+    /// The real Schur form of Aᵀ from that of A, without a new QR iteration:
+    /// Aᵀ = U Tᵀ Uᵀ = (U J)(J Tᵀ J)(U J)ᵀ with J the reversal permutation. J Tᵀ J is upper
+    /// quasi-triangular with the same standardised 2×2 blocks (in reverse order), so every
+    /// solver that reads a Schur form takes it as it is.
+    pub fn of_transpose(&self) -> RealSchur {
+        let n = self.t.nrows();
+        RealSchur {
+            u: DMatrix::from_fn(n, n, |i, j| self.u[(i, n - 1 - j)]),
+            t: DMatrix::from_fn(n, n, |i, j| self.t[(n - 1 - j, n - 1 - i)]),
+        }
+    }
 }
 
 /// The real Schur decomposition of the square matrix `a`; an error if `a` is not square, has
@@ -936,6 +948,17 @@ mod tests {
         // Lower-triangular 2×2: rows and columns swapped.
         let s = check_decomposition(&DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 5.0, 2.0]));
         assert_eq!(s.t[(1, 0)], 0.0);
+    }
+
+    /// The Schur form of Aᵀ read off that of A reproduces Aᵀ and is quasi-triangular.
+    #[test]
+    fn schur_form_of_the_transpose() {
+        let a = truck_a();
+        let s = real_schur(&a).unwrap().of_transpose();
+        check_quasi_triangular(&s.t);
+        let back = &s.u * &s.t * s.u.transpose();
+        assert!((back - a.transpose()).norm() < 1e-12 * a.norm());
+        assert!((s.u.transpose() * &s.u - DMatrix::identity(a.nrows(), a.nrows())).norm() < 1e-12);
     }
 
     #[test]
