@@ -14,6 +14,7 @@
 
 pub mod analysis;
 pub mod control;
+pub mod design;
 pub mod error;
 pub mod linalg;
 pub mod model;

@@ -6,6 +6,7 @@ use serde::Serialize;
 use crate::analysis::scenario::Scenario;
 use crate::analysis::{dynamic_load_coefficients, Analysis, MeanSquareMethod};
 use crate::control::ControlOutcome;
+use crate::design::DesignOutcome;
 use crate::model::modes::Mode;
 use crate::model::variables::variable_infos;
 use crate::model::vehicle::AXLES;
@@ -43,6 +44,9 @@ pub struct Results {
     /// `dynamic_load_coefficient` are then the closed loop's.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub control: Option<ControlOutcome>,
+    /// The passive suspension design, if the scenario asks for one and it was run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design: Option<DesignOutcome>,
 }
 
 impl Results {
@@ -85,6 +89,13 @@ impl Results {
                 None => analysis.dynamic_load_coefficient,
             },
             control: analysis.control.clone(),
+            design: None,
         }
+    }
+
+    /// The document with the outcome of the scenario's design.
+    pub fn with_design(mut self, design: DesignOutcome) -> Self {
+        self.design = Some(design);
+        self
     }
 }

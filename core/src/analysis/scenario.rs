@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
 use crate::control::ControlSpec;
+use crate::design::DesignSpec;
 use crate::error::{check_above, Error, Result};
 use crate::model::frequency::FrequencyGrid;
 use crate::model::inputs::InputModel;
@@ -76,6 +77,9 @@ pub struct Scenario {
     /// Active suspension to design and evaluate (see [`crate::control::spec`]); none by default.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub control: Option<ControlSpec>,
+    /// Passive suspension design to run (see [`crate::design::spec`]); none by default.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design: Option<DesignSpec>,
 }
 
 impl Default for Scenario {
@@ -89,11 +93,12 @@ impl Default for Scenario {
             frequency: FrequencyGrid::default(),
             gravity_m_per_s2: DEFAULT_GRAVITY,
             control: None,
+            design: None,
         }
     }
 }
 
-const FIELDS: [&str; 7] = [
+const FIELDS: [&str; 8] = [
     "vehicle",
     "speed_kmh",
     "road",
@@ -101,6 +106,7 @@ const FIELDS: [&str; 7] = [
     "frequency",
     "gravity_m_per_s2",
     "control",
+    "design",
 ];
 
 fn field<T: for<'de> Deserialize<'de>>(obj: &Map<String, Value>, name: &str) -> Result<Option<T>> {
@@ -156,10 +162,16 @@ impl Scenario {
         };
         vehicle.validate().map_err(|e| e.within("vehicle"))?;
         let defaults = Scenario::default();
+        let speed_kmh = field(obj, "speed_kmh")?.unwrap_or(defaults.speed_kmh);
+        let road: RoadSpec = field(obj, "road")?.unwrap_or(defaults.road);
+        let design = match obj.get("design") {
+            None | Some(Value::Null) => None,
+            Some(v) => Some(DesignSpec::from_value(v, &vehicle, speed_kmh, &road)?),
+        };
         let scenario = Scenario {
             vehicle,
-            speed_kmh: field(obj, "speed_kmh")?.unwrap_or(defaults.speed_kmh),
-            road: field(obj, "road")?.unwrap_or(defaults.road),
+            speed_kmh,
+            road,
             inputs: field(obj, "inputs")?.unwrap_or(defaults.inputs),
             frequency: field(obj, "frequency")?.unwrap_or(defaults.frequency),
             gravity_m_per_s2: field(obj, "gravity_m_per_s2")?.unwrap_or(defaults.gravity_m_per_s2),
@@ -167,6 +179,7 @@ impl Scenario {
                 None | Some(Value::Null) => None,
                 Some(v) => Some(ControlSpec::from_value(v)?),
             },
+            design,
         };
         scenario.validate()?;
         Ok(scenario)

@@ -9,6 +9,7 @@
 //! - [`sensitivity`]: output mean squares of a system and their exact parameter gradients by
 //!   adjoint Lyapunov equations on one Schur form.
 //! - [`qp`]: dense strictly convex quadratic programmes (Goldfarb–Idnani dual active set).
+//! - [`sqp`]: smooth programmes with bounds by SQP (damped BFGS, ℓ1 merit, elastic mode), stepwise.
 //! - [`riccati`]: the continuous algebraic Riccati equations of control and filtering.
 //! - [`quadrature`]: adaptive Gauss–Kronrod integration of vector-valued spectra over [0, ∞).
 //! - [`expm`]: e^{T h} of a quasi-triangular Schur factor by Padé-13 scaling and squaring.
@@ -27,5 +28,6 @@ pub mod qp;
 pub mod quadrature;
 pub mod riccati;
 pub mod schur;
+pub mod sqp;
 pub mod sensitivity;
 pub mod system;

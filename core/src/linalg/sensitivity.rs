@@ -98,7 +98,20 @@ impl<'a> MeanSquareSensitivity<'a> {
 
     /// The adjoint S of `function`: Aᵀ S + S A + Q = 0, Q = Σ_r w_r c_rᵀ c_r.
     pub fn adjoint(&self, function: &MeanSquareSum) -> Result<DMatrix<f64>> {
-        let n = self.system.states();
+        let schur = self.schur.of_transpose();
+        let y = self.adjoint_in_schur_basis(&schur, function)?;
+        let s = &schur.u * y * schur.u.transpose();
+        Ok((&s + s.transpose()) * 0.5)
+    }
+
+    /// Y = U'ᵀ S U' of the adjoint on the Schur form (U', T') of Aᵀ, checked by its residual
+    /// ‖T'Y + YT'ᵀ + Q̃‖_F / (2‖T'‖_F‖Y‖_F + ‖Q̃‖_F), the relative residual of Aᵀ S + S A + Q
+    /// (U' is orthogonal).
+    fn adjoint_in_schur_basis(
+        &self,
+        schur: &RealSchur,
+        function: &MeanSquareSum,
+    ) -> Result<DMatrix<f64>> {
         let c = &self.system.c;
         if let Some(&(r, _)) = function.iter().find(|(r, _)| *r >= c.nrows()) {
             return Err(Error::numerical(
@@ -106,17 +119,15 @@ impl<'a> MeanSquareSensitivity<'a> {
                 format!("output {r} does not exist (the system has {})", c.nrows()),
             ));
         }
-        let schur = self.schur.of_transpose();
+        let n = self.system.states();
         let rows = DMatrix::from_fn(function.len(), n, |k, j| c[(function[k].0, j)]);
-        let weighted = DMatrix::from_fn(function.len(), n, |k, j| function[k].1 * rows[(k, j)]);
         let in_basis = &rows * &schur.u;
-        let q_schur = (&weighted * &schur.u).transpose() * &in_basis;
-        let mut y = -((&q_schur + q_schur.transpose()) * 0.5);
+        let weighted = DMatrix::from_fn(function.len(), n, |k, j| function[k].1 * in_basis[(k, j)]);
+        let q = weighted.transpose() * &in_basis;
+        let q = (&q + q.transpose()) * 0.5;
+        let mut y = -&q;
         solve_in_schur_basis(&schur.t, &mut y)?;
-        let s = &schur.u * y * schur.u.transpose();
-        let s = (&s + s.transpose()) * 0.5;
-        let q = weighted.transpose() * rows;
-        Ok(check_solution(&self.system.a.transpose(), &((&q + q.transpose()) * 0.5), s)?.x)
+        Ok(check_solution(&schur.t, &q, y)?.x)
     }
 
     /// dJ/dp of `function` for every parameter of `derivatives` (module doc), by one adjoint
@@ -126,32 +137,55 @@ impl<'a> MeanSquareSensitivity<'a> {
         function: &MeanSquareSum,
         derivatives: &[SystemDerivative],
     ) -> Result<Vec<f64>> {
-        let s = self.adjoint(function)?;
-        let sx = &s * &self.x;
-        let needs_b = derivatives.iter().any(|d| d.b.is_some());
-        let sbw = needs_b.then(|| {
-            let mut bw = self.system.b.clone();
-            for (j, w) in self.system.noise_intensity.iter().enumerate() {
-                bw.column_mut(j).scale_mut(*w);
-            }
-            &s * bw
-        });
-        Ok(derivatives
+        Ok(self.gradients(&[function], derivatives)?.remove(0))
+    }
+
+    /// The gradients of several functions, one adjoint solve each. With S = U' Y U'ᵀ,
+    /// ⟨A', S X⟩ = ⟨Y, U'ᵀ A' X U'⟩ and ⟨B', S B W⟩ = ⟨Y, U'ᵀ B W B'ᵀ U'⟩: those matrices are
+    /// formed once per parameter, so each further function costs its quasi-triangular solve
+    /// and one inner product per parameter.
+    pub fn gradients(
+        &self,
+        functions: &[&MeanSquareSum],
+        derivatives: &[SystemDerivative],
+    ) -> Result<Vec<Vec<f64>>> {
+        let schur = self.schur.of_transpose();
+        let u = &schur.u;
+        let xu = &self.x * u;
+        let mut bw = self.system.b.clone();
+        for (j, w) in self.system.noise_intensity.iter().enumerate() {
+            bw.column_mut(j).scale_mut(*w);
+        }
+        let projected: Vec<DMatrix<f64>> = derivatives
             .iter()
             .map(|d| {
-                let mut g = 2.0 * d.a.dot(&sx);
-                if let (Some(db), Some(sbw)) = (&d.b, &sbw) {
-                    g += 2.0 * db.dot(sbw);
+                let mut m = u.transpose() * &d.a * &xu;
+                if let Some(db) = &d.b {
+                    m += u.transpose() * (&bw * db.transpose()) * u;
                 }
-                if let Some(dc) = &d.c {
-                    g += function
-                        .iter()
-                        .map(|&(r, w)| 2.0 * w * dc.row(r).dot(&self.cx.row(r)))
-                        .sum::<f64>();
-                }
-                g
+                m
             })
-            .collect())
+            .collect();
+        functions
+            .iter()
+            .map(|function| {
+                let y = self.adjoint_in_schur_basis(&schur, function)?;
+                Ok(derivatives
+                    .iter()
+                    .zip(&projected)
+                    .map(|(d, m)| {
+                        let mut g = 2.0 * y.dot(m);
+                        if let Some(dc) = &d.c {
+                            g += function
+                                .iter()
+                                .map(|&(r, w)| 2.0 * w * dc.row(r).dot(&self.cx.row(r)))
+                                .sum::<f64>();
+                        }
+                        g
+                    })
+                    .collect())
+            })
+            .collect()
     }
 }
 

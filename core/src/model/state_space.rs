@@ -4,6 +4,7 @@
 use nalgebra::DMatrix;
 
 use crate::error::Result;
+use crate::linalg::sensitivity::SystemDerivative;
 use crate::linalg::system::LinearSystem;
 use crate::model::inputs::{RoadDynamics, RoadInput};
 use crate::model::mechanics::{Mechanics, DOF};
@@ -86,6 +87,41 @@ fn assemble(mech: &Mechanics, road: &RoadDynamics, noise_intensity: f64) -> Line
     LinearSystem::new(a, b, vec![noise_intensity; noises], c).with_control(b_u, d)
 }
 
+/// ∂/∂k and ∂/∂c of the state space of [`state_space`] (with `states` states) for the
+/// suspension of each axle: `[stiffness, damping]` per axle. K and C enter A only through its
+/// top rows, −M⁻¹K and −M⁻¹C, with ∂K/∂k_i = ∂C/∂c_i = g_i g_iᵀ (docs/model.md §1.4), and the
+/// outputs only through their accelerations, C_z row = aᵀ A_top + …, so
+/// ∂A_top/∂k_i = [0, −M⁻¹ g_i g_iᵀ, 0], ∂A_top/∂c_i = [−M⁻¹ g_i g_iᵀ, 0, 0] and
+/// ∂C_z row = aᵀ ∂A_top; B does not depend on either. Independent of the values of k and c.
+pub fn suspension_derivatives(mech: &Mechanics, states: usize) -> Vec<[SystemDerivative; 2]> {
+    let maps = output_maps(mech);
+    let derivative = |g: &crate::model::mechanics::Row9, offset: usize| {
+        let mut a = DMatrix::zeros(states, states);
+        for r in (0..DOF).filter(|&r| g[r] != 0.0) {
+            for j in (0..DOF).filter(|&j| g[j] != 0.0) {
+                a[(r, offset + j)] = -g[r] * g[j] / mech.mass[(r, r)];
+            }
+        }
+        let mut c = DMatrix::zeros(maps.len(), states);
+        for (row, map) in maps.iter().enumerate() {
+            for k in (0..DOF).filter(|&k| map.acceleration[k] != 0.0) {
+                for j in 0..states {
+                    c[(row, j)] += map.acceleration[k] * a[(k, j)];
+                }
+            }
+        }
+        SystemDerivative {
+            a,
+            b: None,
+            c: Some(c),
+        }
+    };
+    mech.suspension_rows
+        .iter()
+        .map(|g| [derivative(g, DOF), derivative(g, 0)])
+        .collect()
+}
+
 /// The mechanical block of A ([ṙ; r], 2 × DOF states), whose eigenvalues are the vehicle's
 /// modes.
 pub fn mechanical_block(system: &LinearSystem) -> DMatrix<f64> {
@@ -93,4 +129,45 @@ pub fn mechanical_block(system: &LinearSystem) -> DMatrix<f64> {
         .a
         .view((0, 0), (MECHANICAL_STATES, MECHANICAL_STATES))
         .into_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::road::Road;
+    use crate::model::vehicle::Vehicle;
+
+    /// A and C_z are affine in each k_i and c_i: a difference quotient reproduces the
+    /// derivatives to rounding, for every axle.
+    #[test]
+    fn suspension_derivatives_are_the_difference_quotients() {
+        let vehicle = Vehicle::thesis_optimum();
+        let input = RoadInput::new(
+            crate::model::inputs::InputModel::Pade(2),
+            Road::preset("smooth").unwrap(),
+            25.0,
+            &vehicle.geometry_m,
+        );
+        let base = state_space(&Mechanics::new(&vehicle), &input).unwrap();
+        let derivatives = suspension_derivatives(&Mechanics::new(&vehicle), base.states());
+        assert_eq!(derivatives.len(), vehicle.axles.len());
+        for (i, pair) in derivatives.iter().enumerate() {
+            for (which, d) in pair.iter().enumerate() {
+                let mut v = vehicle.clone();
+                let h = 1000.0;
+                if which == 0 {
+                    v.axles[i].suspension_stiffness_n_per_m += h;
+                } else {
+                    v.axles[i].suspension_damping_ns_per_m += h;
+                }
+                let moved = state_space(&Mechanics::new(&v), &input).unwrap();
+                let da = (&moved.a - &base.a) / h;
+                let dc = (&moved.c - &base.c) / h;
+                assert!((&da - &d.a).norm() <= 1e-9 * d.a.norm(), "axle {i} {which} A");
+                let c = d.c.as_ref().unwrap();
+                assert!((&dc - c).norm() <= 1e-9 * c.norm(), "axle {i} {which} C");
+                assert_eq!(moved.b, base.b);
+            }
+        }
+    }
 }

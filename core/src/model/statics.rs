@@ -12,6 +12,11 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::model::vehicle::{Vehicle, AXLES};
 
+/// The load-sharing groups of axles (0-based) that the statics assumes: the steer axle alone,
+/// the drive tandem and the trailer tandem, each tandem's axles carrying equal loads. The
+/// design optimiser ties the suspensions of a group together (`"suspensions": "tandems"`).
+pub const LOAD_SHARING_GROUPS: [&[usize]; 3] = [&[0], &[1, 2], &[3, 4]];
+
 /// Static loads and deflections.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StaticState {

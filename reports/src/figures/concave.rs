@@ -95,6 +95,7 @@ fn validation_scenario(ctx: &Context) -> Scenario {
         frequency: FrequencyGrid::default(),
         gravity_m_per_s2: ctx.analysis.scenario.gravity_m_per_s2,
         control: None,
+        design: None,
     }
 }
 

@@ -1,0 +1,427 @@
+//! Passive suspension design by constrained optimisation (docs/model.md §15): the springs and
+//! dampers that minimise a ride objective over one or several operating conditions within
+//! rattle-space, tire-load, static-deflection and road-friendliness limits.
+//!
+//! - [`spec`]: the scenario field `design` and its validation.
+//! - [`problem`]: the programme in scaled log variables with exact adjoint gradients.
+//! - [`quarter_vehicle`]: the road-friendly lower mode of an axle and its derivatives.
+//! - [`outcome`]: the `design` section of `results.json`.
+//!
+//! The programme is solved by SQP ([`crate::linalg::sqp`]) from several starts (the scenario's
+//! own suspensions, the centre of the bounds, then Halton points), in parallel natively and
+//! one after the other on wasm32, and the best feasible end point is the optimum (the least
+//! violating one if no start found a feasible point). A Pareto front re-solves the problem with
+//! the front's limit at each value, from the optimum. [`DesignRun`] advances all this one SQP
+//! iteration per call, for a caller that shows progress or may stop (the dashboard).
+
+pub mod outcome;
+pub mod problem;
+pub mod quarter_vehicle;
+pub mod spec;
+
+use serde::Serialize;
+
+use crate::analysis::scenario::Scenario;
+use crate::error::{Error, Result};
+use crate::linalg::sqp::{Sqp, SqpOptions, SqpStatus};
+use crate::model::inputs::InputModel;
+
+pub use outcome::DesignOutcome;
+use outcome::{suspensions_at, ConstraintResult, ExactCheck, ObjectiveResult, ParetoPoint, StartResult};
+use problem::DesignProblem;
+pub use spec::DesignSpec;
+
+/// The first primes, the bases of the Halton starting points (one per variable).
+const PRIMES: [u32; 20] = [
+    2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
+];
+
+/// Element `index` of the van der Corput sequence in `base`.
+fn van_der_corput(mut index: u32, base: u32) -> f64 {
+    let (mut value, mut scale) = (0.0, 1.0 / base as f64);
+    while index > 0 {
+        value += (index % base) as f64 * scale;
+        index /= base;
+        scale /= base as f64;
+    }
+    value
+}
+
+/// `count` starting points in [0, 1]^n: the baseline, the centre, then Halton points.
+fn starting_points(baseline: Vec<f64>, count: usize) -> Vec<Vec<f64>> {
+    let n = baseline.len();
+    let mut starts = vec![baseline, vec![0.5; n]];
+    let mut index = 1;
+    while starts.len() < count {
+        starts.push(
+            (0..n)
+                .map(|j| van_der_corput(index, PRIMES[j % PRIMES.len()]))
+                .collect(),
+        );
+        index += 1;
+    }
+    starts.truncate(count);
+    starts
+}
+
+/// `f` over `items`: in parallel natively, in order on wasm32.
+#[cfg(not(target_arch = "wasm32"))]
+fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {
+    use rayon::prelude::*;
+    items.par_iter().map(f).collect()
+}
+
+#[cfg(target_arch = "wasm32")]
+fn parallel_map<T, R>(items: &[T], f: impl Fn(&T) -> R) -> Vec<R> {
+    items.iter().map(f).collect()
+}
+
+/// How far a [`DesignRun`] has come.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignProgress {
+    /// `starts`, `pareto` or `done`.
+    pub stage: &'static str,
+    /// Local runs finished and planned (starts, then Pareto points).
+    pub runs_done: usize,
+    pub runs_total: usize,
+    /// SQP iterations of the run in progress.
+    pub iteration: usize,
+    /// The best feasible objective found so far (objective units), if any.
+    pub best_objective: Option<f64>,
+}
+
+/// A design in progress (module doc).
+#[derive(Debug, Clone)]
+pub struct DesignRun {
+    scenario: Scenario,
+    problem: DesignProblem,
+    options: SqpOptions,
+    starts: Vec<Vec<f64>>,
+    finished: Vec<Sqp>,
+    /// The front's constraint and its limits.
+    pareto: Option<(String, Vec<f64>)>,
+    pareto_finished: Vec<ParetoPoint>,
+    /// The run in progress and, for a Pareto point, its problem.
+    current: Option<(Sqp, Option<DesignProblem>)>,
+}
+
+impl DesignRun {
+    /// The design of `scenario`, which must have a `design` field.
+    pub fn new(scenario: &Scenario) -> Result<DesignRun> {
+        scenario.validate()?;
+        let spec = scenario
+            .design
+            .as_ref()
+            .ok_or_else(|| Error::invalid("design", "the scenario has no design field"))?;
+        let problem = DesignProblem::new(scenario, spec)?;
+        let starts = starting_points(problem.baseline_point(), spec.starts);
+        let pareto = spec.pareto.as_ref().map(|p| {
+            let [lo, hi] = p.range;
+            let limits = (0..p.points)
+                .map(|i| lo * (hi / lo).powf(i as f64 / (p.points - 1) as f64))
+                .collect();
+            (p.constraint.clone(), limits)
+        });
+        Ok(DesignRun {
+            scenario: scenario.clone(),
+            problem,
+            options: SqpOptions::default(),
+            starts,
+            finished: Vec::new(),
+            pareto,
+            pareto_finished: Vec::new(),
+            current: None,
+        })
+    }
+
+    fn pareto_total(&self) -> usize {
+        self.pareto.as_ref().map_or(0, |(_, l)| l.len())
+    }
+
+    /// Whether every run has finished.
+    pub fn done(&self) -> bool {
+        self.current.is_none()
+            && self.finished.len() == self.starts.len()
+            && self.pareto_finished.len() == self.pareto_total()
+    }
+
+    /// One SQP iteration (or the start of the next run); `Ok(true)` while work remains.
+    pub fn step(&mut self) -> Result<bool> {
+        if let Some((sqp, pareto_problem)) = &mut self.current {
+            let problem = pareto_problem.as_ref().unwrap_or(&self.problem);
+            if !sqp.step(problem)? {
+                let (sqp, pareto_problem) = self.current.take().expect("a current run");
+                match pareto_problem {
+                    None => self.finished.push(sqp),
+                    Some(p) => {
+                        let limit = self.pareto_limit(self.pareto_finished.len());
+                        self.pareto_finished.push(self.pareto_point(&p, &sqp, limit));
+                    }
+                }
+            }
+            return Ok(!self.done());
+        }
+        if self.finished.len() < self.starts.len() {
+            let y0 = &self.starts[self.finished.len()];
+            self.current = Some((self.begin(&self.problem, y0)?, None));
+        } else if self.pareto_finished.len() < self.pareto_total() {
+            let p = self.pareto_problem(self.pareto_finished.len());
+            let y0 = self.best().y().to_vec();
+            self.current = Some((self.begin(&p, &y0)?, Some(p)));
+        }
+        Ok(!self.done())
+    }
+
+    /// Runs everything: the starts in parallel, then the Pareto points in parallel (natively;
+    /// in order on wasm32).
+    pub fn run(&mut self) -> Result<()> {
+        if self.current.is_some() || !self.finished.is_empty() {
+            while self.step()? {}
+            return Ok(());
+        }
+        let problem = &self.problem;
+        let options = self.options;
+        self.finished = parallel_map(&self.starts, |y0| {
+            let mut sqp = Sqp::start(problem, y0, &vec![0.0; y0.len()], &vec![1.0; y0.len()], options)?;
+            sqp.run(problem)?;
+            Ok(sqp)
+        })
+        .into_iter()
+        .collect::<Result<_>>()?;
+        let best = self.best().y().to_vec();
+        let indices: Vec<usize> = (0..self.pareto_total()).collect();
+        let this = &*self;
+        let points = parallel_map(&indices, |&i| {
+            let p = this.pareto_problem(i);
+            let mut sqp = this.begin(&p, &best)?;
+            sqp.run(&p)?;
+            Ok(this.pareto_point(&p, &sqp, this.pareto_limit(i)))
+        })
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?;
+        self.pareto_finished = points;
+        Ok(())
+    }
+
+    fn begin(&self, problem: &DesignProblem, y0: &[f64]) -> Result<Sqp> {
+        let n = y0.len();
+        Sqp::start(problem, y0, &vec![0.0; n], &vec![1.0; n], self.options)
+    }
+
+    fn pareto_limit(&self, i: usize) -> f64 {
+        self.pareto.as_ref().map_or(f64::NAN, |(_, l)| l[i])
+    }
+
+    fn pareto_problem(&self, i: usize) -> DesignProblem {
+        let (key, limits) = self.pareto.as_ref().expect("a Pareto front");
+        self.problem.with_limit(key, limits[i])
+    }
+
+    fn pareto_point(&self, problem: &DesignProblem, sqp: &Sqp, limit: f64) -> ParetoPoint {
+        let (stiffness_n_per_m, damping_ns_per_m) = suspensions_at(problem, sqp.y());
+        ParetoPoint {
+            limit,
+            objective: sqp.point().objective * problem.baseline_objective,
+            stiffness_n_per_m,
+            damping_ns_per_m,
+            feasible: sqp.feasible(),
+            converged: sqp.status() == SqpStatus::Converged,
+        }
+    }
+
+    /// The best finished start: the feasible one of least objective, else the least violating.
+    fn best(&self) -> &Sqp {
+        let key = |s: &Sqp| {
+            if s.feasible() {
+                (0, s.point().objective)
+            } else {
+                (1, s.point().violation())
+            }
+        };
+        self.finished
+            .iter()
+            .min_by(|a, b| {
+                let (ka, kb) = (key(a), key(b));
+                ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
+            })
+            .expect("at least one start")
+    }
+
+    /// Where the run stands.
+    pub fn progress(&self) -> DesignProgress {
+        let runs_done = self.finished.len() + self.pareto_finished.len();
+        let best_objective = self
+            .finished
+            .iter()
+            .filter(|s| s.feasible())
+            .map(|s| s.point().objective * self.problem.baseline_objective)
+            .min_by(f64::total_cmp);
+        DesignProgress {
+            stage: if self.done() {
+                "done"
+            } else if self.finished.len() < self.starts.len() {
+                "starts"
+            } else {
+                "pareto"
+            },
+            runs_done,
+            runs_total: self.starts.len() + self.pareto_total(),
+            iteration: self.current.as_ref().map_or(0, |(s, _)| s.iterations()),
+            best_objective,
+        }
+    }
+
+    /// The outcome once [`DesignRun::done`]; an error before.
+    pub fn outcome(&self) -> Result<DesignOutcome> {
+        if !self.done() {
+            return Err(Error::numerical("design", "the optimisation has not finished"));
+        }
+        let problem = &self.problem;
+        let best = self.best();
+        let scale = problem.baseline_objective;
+        let at_optimum = problem.evaluate_point(best.y(), false)?;
+        let baseline = problem.evaluate_vehicle(&problem.vehicle, problem.inputs)?;
+        let (stiffness_n_per_m, damping_ns_per_m) = suspensions_at(problem, best.y());
+        let spec = &problem.objective_spec;
+        let starts = self
+            .starts
+            .iter()
+            .zip(&self.finished)
+            .map(|(y0, s)| {
+                let (k, c) = self.group_values(y0);
+                StartResult {
+                    start_stiffness_n_per_m: k,
+                    start_damping_ns_per_m: c,
+                    objective: s.point().objective * scale,
+                    feasible: s.feasible(),
+                    converged: s.status() == SqpStatus::Converged,
+                    iterations: s.iterations(),
+                }
+            })
+            .collect();
+        let mut outcome = DesignOutcome {
+            objective: ObjectiveResult {
+                name: spec.name(),
+                unit: spec.unit(),
+                value: at_optimum.objective,
+                baseline_value: baseline.objective,
+            },
+            stiffness_n_per_m,
+            damping_ns_per_m,
+            constraints: ConstraintResult::list(&at_optimum, best.multipliers(), scale),
+            baseline_constraints: ConstraintResult::list(&baseline, &[], 0.0),
+            iterations: self.finished.iter().map(Sqp::iterations).sum(),
+            evaluations: self.finished.iter().map(Sqp::evaluations).sum(),
+            converged: best.status() == SqpStatus::Converged,
+            feasible: best.feasible(),
+            free_suspensions: problem
+                .groups
+                .iter()
+                .map(|g| g.iter().map(|i| i + 1).collect())
+                .collect(),
+            inputs: problem.inputs,
+            starts,
+            pareto_constraint: self.pareto.as_ref().map(|(k, _)| k.clone()),
+            pareto: self.pareto_finished.clone(),
+            exact_delays: None,
+        };
+        if self.scenario.inputs == InputModel::Exact {
+            let optimum = outcome.optimised_vehicle(&problem.vehicle);
+            let exact = problem.evaluate_vehicle(&optimum, InputModel::Exact)?;
+            let exact_baseline = problem.evaluate_vehicle(&problem.vehicle, InputModel::Exact)?;
+            let constraints = ConstraintResult::list(&exact, &[], 0.0);
+            outcome.exact_delays = Some(ExactCheck {
+                objective: exact.objective,
+                baseline_objective: exact_baseline.objective,
+                feasible: constraints.iter().all(|c| c.slack >= -1e-6 * c.limit.abs()),
+                constraints,
+            });
+        }
+        Ok(outcome)
+    }
+
+    /// Stiffness and damping of each free group at y.
+    fn group_values(&self, y: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let p = &self.problem;
+        (0..p.groups.len())
+            .map(|g| (p.parameter(2 * g, y[2 * g]), p.parameter(2 * g + 1, y[2 * g + 1])))
+            .unzip()
+    }
+}
+
+/// The whole design of `scenario` ([`DesignRun::run`], then its outcome).
+pub fn optimise(scenario: &Scenario) -> Result<DesignOutcome> {
+    let mut run = DesignRun::new(scenario)?;
+    run.run()?;
+    run.outcome()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::sqp::Nlp;
+
+    fn scenario(design: serde_json::Value) -> Scenario {
+        Scenario::from_value(&serde_json::json!({"vehicle": "thesis-optimum", "design": design}))
+            .unwrap()
+    }
+
+    /// Every gradient of the programme (objective over three conditions, rattle space, DLC,
+    /// static deflection, road-friendly f and ζ) against central differences in y.
+    #[test]
+    fn gradients_match_central_differences() {
+        let s = scenario(serde_json::json!({
+            "objective": {"weights": {"tractor_bounce_acc": 1, "semitrailer_pitch_acc": 2}},
+            "constraints": {"rms_suspension_deflection_m": 0.003, "dlc": 0.1,
+                            "static_deflection_m": 0.15, "road_friendly": true},
+            "conditions": [{"speed_kmh": 60, "road": "smooth"}, {"speed_kmh": 90, "road": "medium", "weight": 2},
+                           {"speed_kmh": 110, "road": "rough", "weight": 0.5}]
+        }));
+        let problem = DesignProblem::new(&s, s.design.as_ref().unwrap()).unwrap();
+        let y = [0.3, 0.6, 0.45, 0.2, 0.7, 0.55];
+        let at = problem.evaluate(&y, true).unwrap();
+        // Central differences with Richardson extrapolation, (4 D(h/2) − D(h))/3: error O(h⁴).
+        // Each function's error is measured against the largest entry of its gradient (the
+        // small entries carry the differences' rounding, about 1e-10 of the value over h).
+        let h = 2e-3;
+        let n = y.len();
+        let m = at.constraints.len();
+        let mut fd = vec![vec![0.0; n]; m + 1];
+        for j in 0..n {
+            let moved = |d: f64| {
+                let mut z = y;
+                z[j] += d;
+                problem.evaluate(&z, false).unwrap()
+            };
+            let (up, down, up2, down2) = (moved(h), moved(-h), moved(h / 2.0), moved(-h / 2.0));
+            let diff = |a: f64, b: f64, c: f64, d: f64| (4.0 * (c - d) / h - (a - b) / (2.0 * h)) / 3.0;
+            fd[0][j] = diff(up.objective, down.objective, up2.objective, down2.objective);
+            for i in 0..m {
+                fd[i + 1][j] =
+                    diff(up.constraints[i], down.constraints[i], up2.constraints[i], down2.constraints[i]);
+            }
+        }
+        let mut worst: f64 = 0.0;
+        for (i, reference) in fd.iter().enumerate() {
+            let adjoint = if i == 0 { &at.objective_gradient } else { &at.constraint_gradients[i - 1] };
+            let scale = reference.iter().fold(f64::MIN_POSITIVE, |a, b| a.max(b.abs()));
+            for j in 0..n {
+                let err = (adjoint[j] - reference[j]).abs() / scale;
+                assert!(err < 1e-7, "function {i} y{j}: {} vs {}", adjoint[j], reference[j]);
+                worst = worst.max(err);
+            }
+        }
+        eprintln!("largest gradient error {worst:.2e} of the largest entry, {} functions", m + 1);
+    }
+
+    #[test]
+    fn explore_thesis() {
+        let s = scenario(serde_json::json!({
+            "suspensions": "all",
+            "constraints": {"rms_suspension_deflection_m": 0.0022830},
+        }));
+        let t = std::time::Instant::now();
+        let out = optimise(&s).unwrap();
+        eprintln!("{:.3}s {}", t.elapsed().as_secs_f64(), serde_json::to_string_pretty(&out).unwrap());
+    }
+}

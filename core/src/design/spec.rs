@@ -1,0 +1,647 @@
+//! The scenario field `design` (docs/model.md §15): what to optimise, which suspensions are
+//! free, within which bounds, under which limits and over which operating conditions. Parsing
+//! names the JSON path of any bad value with its allowed range; every default is filled in so
+//! that the resolved scenario shows what was run.
+//!
+//! ```json
+//! "design": {
+//!   "objective": "tractor_bounce_acc" | {"rms": "<key>"} | {"weights": {"<key>": 1.0, …}},
+//!   "suspensions": "tandems" | "all" | [1, 4, 5],
+//!   "bounds": {"stiffness_n_per_m": [10000, 510000], "damping_ns_per_m": [9000, 59000]},
+//!   "constraints": {"rms_suspension_deflection_m": 0.012, "dlc": 0.10,
+//!                   "static_deflection_m": 0.15, "road_friendly": true},
+//!   "conditions": [{"speed_kmh": 90, "road": "smooth", "weight": 1.0}, …],
+//!   "pareto": {"constraint": "rms_suspension_deflection_m", "points": 8},
+//!   "starts": 4,
+//!   "optimisation_inputs": {"pade": 4}
+//! }
+//! ```
+
+use serde::ser::SerializeMap;
+use serde::{Serialize, Serializer};
+use serde_json::{Map, Value};
+
+use crate::analysis::scenario::RoadSpec;
+use crate::error::{check_above, check_range, Error, Result};
+use crate::model::inputs::InputModel;
+use crate::model::variables::{variable_index, variable_infos};
+use crate::model::vehicle::Vehicle;
+
+/// Most operating conditions in one problem.
+pub const MAX_CONDITIONS: usize = 16;
+/// Most starts of the local method.
+pub const MAX_STARTS: usize = 32;
+/// Default number of starts.
+pub const DEFAULT_STARTS: usize = 4;
+/// Most points of a Pareto front.
+pub const MAX_PARETO_POINTS: usize = 50;
+/// The input model optimised on when the scenario asks for exact delays.
+pub const DEFAULT_OPTIMISATION_INPUTS: InputModel = InputModel::Pade(4);
+/// The keys of the limits, in the order they are listed.
+pub const LIMIT_KEYS: [&str; 3] = ["rms_suspension_deflection_m", "dlc", "static_deflection_m"];
+
+/// What is minimised, per condition (the conditions' values are then averaged by weight).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ObjectiveSpec {
+    /// The mean square of one response variable (its key).
+    MeanSquare(String),
+    /// The RMS of one response variable.
+    Rms(String),
+    /// Σ w_k E[z_k²] / E_0[z_k²], each mean square over its value for the scenario's vehicle
+    /// (sorted by key, as JSON objects are read).
+    Weights(Vec<(String, f64)>),
+}
+
+impl ObjectiveSpec {
+    /// The default: the four body accelerations, each relative to the scenario's vehicle.
+    pub fn body_accelerations() -> ObjectiveSpec {
+        let mut weights: Vec<(String, f64)> = variable_infos()
+            .into_iter()
+            .take(4)
+            .map(|v| (v.key, 1.0))
+            .collect();
+        weights.sort_by(|a, b| a.0.cmp(&b.0));
+        ObjectiveSpec::Weights(weights)
+    }
+
+    /// A short name: `tractor_bounce_acc`, `rms(tractor_bounce_acc)`, `weighted(…)`.
+    pub fn name(&self) -> String {
+        match self {
+            ObjectiveSpec::MeanSquare(k) => k.clone(),
+            ObjectiveSpec::Rms(k) => format!("rms({k})"),
+            ObjectiveSpec::Weights(w) => {
+                let terms: Vec<String> = w.iter().map(|(k, x)| format!("{x}·{k}")).collect();
+                format!("weighted({})", terms.join(" + "))
+            }
+        }
+    }
+
+    /// The unit of the objective's value.
+    pub fn unit(&self) -> String {
+        let infos = variable_infos();
+        let info = |k: &str| infos.iter().find(|v| v.key == k).expect("validated key");
+        match self {
+            ObjectiveSpec::MeanSquare(k) => info(k).mean_square_unit.into(),
+            ObjectiveSpec::Rms(k) => info(k).unit.into(),
+            ObjectiveSpec::Weights(_) => "1".into(),
+        }
+    }
+}
+
+impl Serialize for ObjectiveSpec {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        match self {
+            ObjectiveSpec::MeanSquare(k) => s.serialize_str(k),
+            ObjectiveSpec::Rms(k) => {
+                let mut m = s.serialize_map(Some(1))?;
+                m.serialize_entry("rms", k)?;
+                m.end()
+            }
+            ObjectiveSpec::Weights(w) => {
+                let weights: Map<String, Value> =
+                    w.iter().map(|(k, x)| (k.clone(), Value::from(*x))).collect();
+                let mut m = s.serialize_map(Some(1))?;
+                m.serialize_entry("weights", &weights)?;
+                m.end()
+            }
+        }
+    }
+}
+
+/// Which suspensions the optimiser may change.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Suspensions {
+    /// One k and one c per load-sharing group (steer; drive tandem; trailer tandem).
+    Tandems,
+    /// Every axle its own k and c.
+    All,
+    /// These axles (1-based), each its own k and c.
+    Axles(Vec<usize>),
+}
+
+impl Serialize for Suspensions {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        match self {
+            Suspensions::Tandems => s.serialize_str("tandems"),
+            Suspensions::All => s.serialize_str("all"),
+            Suspensions::Axles(a) => a.serialize(s),
+        }
+    }
+}
+
+/// Design bounds of every free k and c.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DesignBounds {
+    pub stiffness_n_per_m: [f64; 2],
+    pub damping_ns_per_m: [f64; 2],
+}
+
+/// The limits; `None`: not constrained.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Limits {
+    /// Upper limit of the RMS deflection of every suspension in every condition, m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rms_suspension_deflection_m: Option<f64>,
+    /// Upper limit of every axle's dynamic load coefficient in every condition.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dlc: Option<f64>,
+    /// Upper limit of every static suspension deflection, m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub static_deflection_m: Option<f64>,
+    /// The EU road-friendly check of every axle's quarter vehicle (f ≤ 2 Hz, ζ ≥ 0.20).
+    pub road_friendly: bool,
+}
+
+impl Limits {
+    /// The limit called `key` (one of [`LIMIT_KEYS`]).
+    pub fn get(&self, key: &str) -> Option<f64> {
+        match key {
+            "rms_suspension_deflection_m" => self.rms_suspension_deflection_m,
+            "dlc" => self.dlc,
+            "static_deflection_m" => self.static_deflection_m,
+            _ => None,
+        }
+    }
+
+    /// These limits with `key` set to `value`.
+    pub fn with(mut self, key: &str, value: f64) -> Limits {
+        match key {
+            "rms_suspension_deflection_m" => self.rms_suspension_deflection_m = Some(value),
+            "dlc" => self.dlc = Some(value),
+            "static_deflection_m" => self.static_deflection_m = Some(value),
+            _ => {}
+        }
+        self
+    }
+}
+
+/// One operating condition.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Condition {
+    pub speed_kmh: f64,
+    pub road: RoadSpec,
+    pub weight: f64,
+}
+
+/// A front of the objective against one limit (ε-constraint method).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ParetoSpec {
+    /// One of [`LIMIT_KEYS`], constrained in `constraints`.
+    pub constraint: String,
+    pub points: usize,
+    /// Limits spanned, geometrically spaced; default half to twice the constraint's limit.
+    pub range: [f64; 2],
+}
+
+/// The resolved `design` field.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignSpec {
+    pub objective: ObjectiveSpec,
+    pub suspensions: Suspensions,
+    pub bounds: DesignBounds,
+    pub constraints: Limits,
+    pub conditions: Vec<Condition>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pareto: Option<ParetoSpec>,
+    pub starts: usize,
+    /// The state-space input model optimised on when the scenario's inputs are exact.
+    pub optimisation_inputs: InputModel,
+}
+
+const FIELDS: [&str; 8] = [
+    "objective",
+    "suspensions",
+    "bounds",
+    "constraints",
+    "conditions",
+    "pareto",
+    "starts",
+    "optimisation_inputs",
+];
+
+fn object<'a>(value: &'a Value, field: &str) -> Result<&'a Map<String, Value>> {
+    value
+        .as_object()
+        .ok_or_else(|| Error::invalid(field, "must be a JSON object"))
+}
+
+fn unknown_fields(obj: &Map<String, Value>, field: &str, allowed: &[&str]) -> Result<()> {
+    match obj.keys().find(|k| !allowed.contains(&k.as_str())) {
+        Some(k) => Err(Error::invalid(
+            format!("{field}.{k}"),
+            format!("unknown field; the fields are {}", allowed.join(", ")),
+        )),
+        None => Ok(()),
+    }
+}
+
+fn number(value: &Value, field: &str) -> Result<f64> {
+    value
+        .as_f64()
+        .ok_or_else(|| Error::invalid(field, "must be a number"))
+}
+
+fn known_key(value: &Value, field: &str) -> Result<String> {
+    let key = value
+        .as_str()
+        .ok_or_else(|| Error::invalid(field, "must be a response variable key"))?;
+    if variable_index(key).is_none() {
+        let keys: Vec<String> = variable_infos().into_iter().map(|v| v.key).collect();
+        return Err(Error::invalid(
+            field,
+            format!(
+                "unknown objective \"{key}\"; the response variables are {}",
+                keys.join(", ")
+            ),
+        ));
+    }
+    Ok(key.into())
+}
+
+fn objective(value: &Value) -> Result<ObjectiveSpec> {
+    const FIELD: &str = "design.objective";
+    if let Some(key) = value.as_str() {
+        if key == "driver_a_v" {
+            return Err(Error::invalid(
+                FIELD,
+                "driver_a_v needs the ISO 2631-1 driver-seat model, which this version does not \
+                 have yet; use a response variable key, {\"rms\": key} or {\"weights\": {…}}",
+            ));
+        }
+        return Ok(ObjectiveSpec::MeanSquare(known_key(value, FIELD)?));
+    }
+    let obj = object(value, FIELD)?;
+    if let Some(key) = obj.get("rms") {
+        unknown_fields(obj, FIELD, &["rms"])?;
+        return Ok(ObjectiveSpec::Rms(known_key(key, &format!("{FIELD}.rms"))?));
+    }
+    unknown_fields(obj, FIELD, &["weights"])?;
+    let field = format!("{FIELD}.weights");
+    let weights = obj
+        .get("weights")
+        .ok_or_else(|| Error::invalid(FIELD, "a key, {\"rms\": key} or {\"weights\": {key: w}}"))
+        .and_then(|w| object(w, &field))?;
+    if weights.is_empty() {
+        return Err(Error::invalid(field, "needs at least one variable"));
+    }
+    weights
+        .iter()
+        .map(|(k, w)| {
+            let f = format!("{field}.{k}");
+            known_key(&Value::String(k.clone()), &f)?;
+            let w = number(w, &f)?;
+            check_above(&f, w, 0.0, 1e6, "")?;
+            Ok((k.clone(), w))
+        })
+        .collect::<Result<Vec<_>>>()
+        .map(|mut w| {
+            w.sort_by(|a, b| a.0.cmp(&b.0));
+            ObjectiveSpec::Weights(w)
+        })
+}
+
+fn suspensions(value: &Value, axles: usize) -> Result<Suspensions> {
+    const FIELD: &str = "design.suspensions";
+    match value {
+        Value::String(s) if s == "tandems" => Ok(Suspensions::Tandems),
+        Value::String(s) if s == "all" => Ok(Suspensions::All),
+        Value::Array(list) if !list.is_empty() => {
+            let mut chosen = Vec::new();
+            for (i, v) in list.iter().enumerate() {
+                let f = format!("{FIELD}[{i}]");
+                let n = v
+                    .as_u64()
+                    .filter(|n| (1..=axles as u64).contains(n))
+                    .ok_or_else(|| {
+                        Error::invalid(&f, format!("must be an axle number from 1 to {axles}"))
+                    })? as usize;
+                if chosen.contains(&n) {
+                    return Err(Error::invalid(f, format!("axle {n} is listed twice")));
+                }
+                chosen.push(n);
+            }
+            Ok(Suspensions::Axles(chosen))
+        }
+        _ => Err(Error::invalid(
+            FIELD,
+            format!("must be \"tandems\", \"all\" or a non-empty list of axle numbers 1 to {axles}"),
+        )),
+    }
+}
+
+fn range(value: &Value, field: &str, max: f64, unit: &str) -> Result<[f64; 2]> {
+    let pair = value
+        .as_array()
+        .filter(|a| a.len() == 2)
+        .ok_or_else(|| Error::invalid(field, "must be [min, max]"))?;
+    let lo = number(&pair[0], &format!("{field}[0]"))?;
+    let hi = number(&pair[1], &format!("{field}[1]"))?;
+    check_above(&format!("{field}[0]"), lo, 0.0, max, unit)?;
+    check_above(&format!("{field}[1]"), hi, 0.0, max, unit)?;
+    if lo >= hi {
+        return Err(Error::invalid(
+            field,
+            format!("[{lo}, {hi}] is reversed or empty: min must be below max"),
+        ));
+    }
+    Ok([lo, hi])
+}
+
+fn bounds(value: Option<&Value>, vehicle: &Vehicle) -> Result<DesignBounds> {
+    const FIELD: &str = "design.bounds";
+    let ranges = vehicle.ranges();
+    let mut b = DesignBounds {
+        stiffness_n_per_m: ranges.stiffness_n_per_m,
+        damping_ns_per_m: ranges.damping_ns_per_m,
+    };
+    if let Some(value) = value {
+        let obj = object(value, FIELD)?;
+        unknown_fields(obj, FIELD, &["stiffness_n_per_m", "damping_ns_per_m"])?;
+        if let Some(v) = obj.get("stiffness_n_per_m") {
+            b.stiffness_n_per_m = range(v, &format!("{FIELD}.stiffness_n_per_m"), 1e9, "N/m")?;
+        }
+        if let Some(v) = obj.get("damping_ns_per_m") {
+            b.damping_ns_per_m = range(v, &format!("{FIELD}.damping_ns_per_m"), 1e8, "N·s/m")?;
+        }
+    }
+    for (name, [lo, _]) in [
+        ("stiffness_n_per_m", b.stiffness_n_per_m),
+        ("damping_ns_per_m", b.damping_ns_per_m),
+    ] {
+        if lo <= 0.0 {
+            return Err(Error::invalid(
+                format!("{FIELD}.{name}"),
+                "needs a positive minimum (the optimiser works on logarithms)",
+            ));
+        }
+    }
+    Ok(b)
+}
+
+fn limits(value: Option<&Value>) -> Result<Limits> {
+    const FIELD: &str = "design.constraints";
+    let Some(value) = value else {
+        return Ok(Limits {
+            static_deflection_m: Some(0.15),
+            ..Limits::default()
+        });
+    };
+    let obj = object(value, FIELD)?;
+    let mut allowed = LIMIT_KEYS.to_vec();
+    allowed.push("road_friendly");
+    unknown_fields(obj, FIELD, &allowed)?;
+    let limit = |key: &str, max: f64, unit: &str| -> Result<Option<f64>> {
+        obj.get(key)
+            .filter(|v| !v.is_null())
+            .map(|v| {
+                let f = format!("{FIELD}.{key}");
+                let x = number(v, &f)?;
+                check_above(&f, x, 0.0, max, unit)?;
+                Ok(x)
+            })
+            .transpose()
+    };
+    let road_friendly = match obj.get("road_friendly") {
+        None | Some(Value::Null) => false,
+        Some(Value::Bool(b)) => *b,
+        Some(_) => {
+            return Err(Error::invalid(
+                format!("{FIELD}.road_friendly"),
+                "must be true or false",
+            ))
+        }
+    };
+    Ok(Limits {
+        rms_suspension_deflection_m: limit("rms_suspension_deflection_m", 1.0, "m")?,
+        dlc: limit("dlc", 10.0, "")?,
+        static_deflection_m: limit("static_deflection_m", 2.0, "m")?,
+        road_friendly,
+    })
+}
+
+fn conditions(value: Option<&Value>, speed_kmh: f64, road: &RoadSpec) -> Result<Vec<Condition>> {
+    const FIELD: &str = "design.conditions";
+    let Some(value) = value else {
+        return Ok(vec![Condition {
+            speed_kmh,
+            road: road.clone(),
+            weight: 1.0,
+        }]);
+    };
+    let list = value
+        .as_array()
+        .ok_or_else(|| Error::invalid(FIELD, "must be a list of conditions"))?;
+    if list.is_empty() || list.len() > MAX_CONDITIONS {
+        return Err(Error::invalid(
+            FIELD,
+            format!(
+                "{} conditions: give 1 to {MAX_CONDITIONS} (omit the field for the scenario's own speed and road)",
+                list.len()
+            ),
+        ));
+    }
+    list.iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let f = format!("{FIELD}[{i}]");
+            let obj = object(v, &f)?;
+            unknown_fields(obj, &f, &["speed_kmh", "road", "weight"])?;
+            let speed_kmh = match obj.get("speed_kmh") {
+                Some(v) => number(v, &format!("{f}.speed_kmh"))?,
+                None => speed_kmh,
+            };
+            check_above(
+                &format!("{f}.speed_kmh"),
+                speed_kmh,
+                0.0,
+                crate::analysis::scenario::MAX_SPEED_KMH,
+                "km/h",
+            )?;
+            let road = match obj.get("road") {
+                Some(v) => serde_json::from_value::<RoadSpec>(v.clone())
+                    .map_err(|e| Error::invalid(format!("{f}.road"), e.to_string()))?,
+                None => road.clone(),
+            };
+            road.resolve().map_err(|e| e.within(&f))?;
+            let weight = match obj.get("weight") {
+                Some(v) => number(v, &format!("{f}.weight"))?,
+                None => 1.0,
+            };
+            check_above(&format!("{f}.weight"), weight, 0.0, 1e6, "")?;
+            Ok(Condition {
+                speed_kmh,
+                road,
+                weight,
+            })
+        })
+        .collect()
+}
+
+fn pareto(value: Option<&Value>, limits: &Limits) -> Result<Option<ParetoSpec>> {
+    const FIELD: &str = "design.pareto";
+    let Some(value) = value.filter(|v| !v.is_null()) else {
+        return Ok(None);
+    };
+    let obj = object(value, FIELD)?;
+    unknown_fields(obj, FIELD, &["constraint", "points", "range"])?;
+    let constraint = obj
+        .get("constraint")
+        .and_then(Value::as_str)
+        .filter(|k| LIMIT_KEYS.contains(k))
+        .ok_or_else(|| {
+            Error::invalid(
+                format!("{FIELD}.constraint"),
+                format!("must be one of {}", LIMIT_KEYS.join(", ")),
+            )
+        })?;
+    let limit = limits.get(constraint).ok_or_else(|| {
+        Error::invalid(
+            format!("{FIELD}.constraint"),
+            format!("\"{constraint}\" must also be given in design.constraints"),
+        )
+    })?;
+    let points = match obj.get("points") {
+        Some(v) => {
+            let f = format!("{FIELD}.points");
+            let n = number(v, &f)?;
+            check_range(&f, n, 2.0, MAX_PARETO_POINTS as f64, "")?;
+            if n.fract() != 0.0 {
+                return Err(Error::invalid(f, "must be a whole number"));
+            }
+            n as usize
+        }
+        None => 8,
+    };
+    let range = match obj.get("range") {
+        Some(v) => self::range(v, &format!("{FIELD}.range"), 10.0, "")?,
+        None => [0.5 * limit, 2.0 * limit],
+    };
+    Ok(Some(ParetoSpec {
+        constraint: constraint.into(),
+        points,
+        range,
+    }))
+}
+
+impl DesignSpec {
+    /// Parses the `design` field of a scenario whose vehicle, speed and road are `vehicle`,
+    /// `speed_kmh` and `road` (the defaults of the bounds and conditions).
+    pub fn from_value(
+        value: &Value,
+        vehicle: &Vehicle,
+        speed_kmh: f64,
+        road: &RoadSpec,
+    ) -> Result<DesignSpec> {
+        const FIELD: &str = "design";
+        let obj = object(value, FIELD)?;
+        unknown_fields(obj, FIELD, &FIELDS)?;
+        let constraints = limits(obj.get("constraints"))?;
+        let starts = match obj.get("starts") {
+            Some(v) => {
+                let n = number(v, "design.starts")?;
+                check_range("design.starts", n, 1.0, MAX_STARTS as f64, "")?;
+                if n.fract() != 0.0 {
+                    return Err(Error::invalid("design.starts", "must be a whole number"));
+                }
+                n as usize
+            }
+            None => DEFAULT_STARTS,
+        };
+        let optimisation_inputs = match obj.get("optimisation_inputs") {
+            Some(v) => {
+                let m: InputModel = serde_json::from_value(v.clone())
+                    .map_err(|e| Error::invalid("design.optimisation_inputs", e.to_string()))?;
+                if m == InputModel::Exact {
+                    return Err(Error::invalid(
+                        "design.optimisation_inputs",
+                        "must have a state-space realisation: \"pade1\", {\"pade\": N} or \"uncorrelated\"",
+                    ));
+                }
+                m
+            }
+            None => DEFAULT_OPTIMISATION_INPUTS,
+        };
+        Ok(DesignSpec {
+            objective: match obj.get("objective") {
+                Some(v) => objective(v)?,
+                None => ObjectiveSpec::body_accelerations(),
+            },
+            suspensions: match obj.get("suspensions") {
+                Some(v) => suspensions(v, vehicle.axles.len())?,
+                None => Suspensions::Tandems,
+            },
+            bounds: bounds(obj.get("bounds"), vehicle)?,
+            conditions: conditions(obj.get("conditions"), speed_kmh, road)?,
+            pareto: pareto(obj.get("pareto"), &constraints)?,
+            constraints,
+            starts,
+            optimisation_inputs,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    fn parse(v: Value) -> Result<DesignSpec> {
+        DesignSpec::from_value(
+            &v,
+            &Vehicle::thesis_optimum(),
+            90.0,
+            &RoadSpec::Preset("smooth".into()),
+        )
+    }
+
+    fn err(v: Value) -> String {
+        parse(v).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn defaults_round_trip() {
+        let spec = parse(json!({})).unwrap();
+        assert_eq!(spec.suspensions, Suspensions::Tandems);
+        assert_eq!(spec.bounds.stiffness_n_per_m, [10_000.0, 510_000.0]);
+        assert_eq!(spec.conditions.len(), 1);
+        assert_eq!(spec.constraints.static_deflection_m, Some(0.15));
+        let again = parse(serde_json::to_value(&spec).unwrap()).unwrap();
+        assert_eq!(again, spec);
+        let weighted = json!({"objective": {"weights": {"tractor_bounce_acc": 2.0}},
+            "suspensions": [1, 4], "pareto": {"constraint": "dlc", "points": 3},
+            "constraints": {"dlc": 0.1, "road_friendly": true}});
+        let spec = parse(weighted).unwrap();
+        assert_eq!(parse(serde_json::to_value(&spec).unwrap()).unwrap(), spec);
+        assert_eq!(spec.pareto.unwrap().range, [0.05, 0.2]);
+    }
+
+    #[test]
+    fn bad_input_is_named() {
+        let cases = [
+            (json!({"objective": "comfort"}), "design.objective"),
+            (json!({"objective": {"weights": {"nope": 1}}}), "design.objective.weights.nope"),
+            (json!({"objective": {"weights": {"tractor_bounce_acc": 0}}}), "design.objective.weights.tractor_bounce_acc"),
+            (json!({"objective": {"weights": {"tractor_bounce_acc": -1}}}), "greater than 0"),
+            (json!({"bounds": {"stiffness_n_per_m": [5e5, 1e4]}}), "reversed"),
+            (json!({"bounds": {"damping_ns_per_m": [0, 1e4]}}), "design.bounds.damping_ns_per_m[0]"),
+            (json!({"bounds": {"stiffness_n_per_m": [1e4, 2e9]}}), "design.bounds.stiffness_n_per_m[1]"),
+            (json!({"constraints": {"dlc": -0.1}}), "design.constraints.dlc"),
+            (json!({"constraints": {"rattle": 0.1}}), "design.constraints.rattle"),
+            (json!({"conditions": []}), "design.conditions"),
+            (json!({"conditions": [{"weight": 0}]}), "design.conditions[0].weight"),
+            (json!({"conditions": [{"speed_kmh": 500}]}), "design.conditions[0].speed_kmh"),
+            (json!({"conditions": [{"road": "bumpy"}]}), "design.conditions[0].road"),
+            (json!({"suspensions": [0]}), "design.suspensions[0]"),
+            (json!({"suspensions": [2, 2]}), "listed twice"),
+            (json!({"suspensions": "front"}), "design.suspensions"),
+            (json!({"pareto": {"constraint": "dlc"}}), "design.constraints"),
+            (json!({"starts": 0}), "design.starts"),
+            (json!({"optimisation_inputs": "exact"}), "design.optimisation_inputs"),
+            (json!({"objectiv": "x"}), "design.objectiv"),
+        ];
+        for (value, needle) in cases {
+            let e = err(value.clone());
+            assert!(e.contains(needle), "{value}: {e}");
+        }
+    }
+}
