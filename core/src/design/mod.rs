@@ -414,14 +414,83 @@ mod tests {
         eprintln!("largest gradient error {worst:.2e} of the largest entry, {} functions", m + 1);
     }
 
+    /// One suspension free (the steer axle's k and c), the tractor bounce acceleration as
+    /// objective, a rattle-space limit that only suspension 1 reaches: the optimum lies on that
+    /// constraint and matches a grid search (three nested 41 × 41 log grids, each zoomed on the
+    /// best feasible point of the last) to 0.5 % in objective, k and c.
     #[test]
-    fn explore_thesis() {
+    fn known_answer_matches_a_fine_grid_search() {
         let s = scenario(serde_json::json!({
-            "suspensions": "all",
-            "constraints": {"rms_suspension_deflection_m": 0.0022830},
+            "objective": "tractor_bounce_acc", "suspensions": [1],
+            "constraints": {"rms_suspension_deflection_m": 0.0025}, "starts": 2
         }));
-        let t = std::time::Instant::now();
         let out = optimise(&s).unwrap();
-        eprintln!("{:.3}s {}", t.elapsed().as_secs_f64(), serde_json::to_string_pretty(&out).unwrap());
+        assert!(out.converged && out.feasible);
+        let active: Vec<_> = out.constraints.iter().filter(|c| c.active).collect();
+        assert_eq!(active.len(), 1, "{active:?}");
+        assert_eq!(active[0].suspension, Some(1));
+        assert!(active[0].multiplier > 0.0);
+        let problem = DesignProblem::new(&s, s.design.as_ref().unwrap()).unwrap();
+        let (mut lo, mut hi) = ([0.0, 0.0], [1.0, 1.0]);
+        let mut best = (f64::INFINITY, [0.0, 0.0]);
+        for _ in 0..3 {
+            let n = 41;
+            for i in 0..n {
+                for j in 0..n {
+                    let y = [
+                        lo[0] + (hi[0] - lo[0]) * i as f64 / (n - 1) as f64,
+                        lo[1] + (hi[1] - lo[1]) * j as f64 / (n - 1) as f64,
+                    ];
+                    let p = problem.evaluate(&y, false).unwrap();
+                    if p.violation() <= 0.0 && p.objective < best.0 {
+                        best = (p.objective, y);
+                    }
+                }
+            }
+            let cell = [(hi[0] - lo[0]) / 40.0, (hi[1] - lo[1]) / 40.0];
+            lo = [(best.1[0] - 2.0 * cell[0]).max(0.0), (best.1[1] - 2.0 * cell[1]).max(0.0)];
+            hi = [(best.1[0] + 2.0 * cell[0]).min(1.0), (best.1[1] + 2.0 * cell[1]).min(1.0)];
+        }
+        let grid_objective = best.0 * problem.baseline_objective;
+        let (k, c) = (problem.parameter(0, best.1[0]), problem.parameter(1, best.1[1]));
+        assert!((out.objective.value / grid_objective - 1.0).abs() < 0.005);
+        assert!(out.objective.value <= grid_objective * (1.0 + 1e-9));
+        assert!((out.stiffness_n_per_m[0] / k - 1.0).abs() < 0.005, "{} vs {k}", out.stiffness_n_per_m[0]);
+        assert!((out.damping_ns_per_m[0] / c - 1.0).abs() < 0.005, "{} vs {c}", out.damping_ns_per_m[0]);
+        eprintln!(
+            "optimum {:.6e} at k {:.1} c {:.1}; grid {grid_objective:.6e} at k {k:.1} c {c:.1}",
+            out.objective.value, out.stiffness_n_per_m[0], out.damping_ns_per_m[0]
+        );
+    }
+
+    /// A limit no suspension can meet is reported infeasible with the least-violating point.
+    #[test]
+    fn infeasible_problem_is_reported() {
+        let s = scenario(serde_json::json!({
+            "suspensions": [1], "constraints": {"dlc": 0.001}, "starts": 1
+        }));
+        let out = optimise(&s).unwrap();
+        assert!(!out.feasible);
+        assert!(out.constraints.iter().any(|c| c.slack < 0.0));
+    }
+
+    /// The stepwise run reaches the same optimum as the parallel one.
+    #[test]
+    fn stepwise_run_matches_the_parallel_one() {
+        let s = scenario(serde_json::json!({
+            "suspensions": [1, 4], "constraints": {"rms_suspension_deflection_m": 0.0025},
+            "starts": 2, "pareto": {"constraint": "rms_suspension_deflection_m", "points": 2}
+        }));
+        let parallel = optimise(&s).unwrap();
+        let mut run = DesignRun::new(&s).unwrap();
+        let mut steps = 0;
+        while run.step().unwrap() {
+            steps += 1;
+            assert!(run.progress().runs_done <= 4);
+        }
+        assert_eq!(run.progress().stage, "done");
+        let stepwise = run.outcome().unwrap();
+        assert!(steps > 4);
+        assert_eq!(stepwise, parallel);
     }
 }
