@@ -107,7 +107,9 @@ fn main() {
     // The whole report of the default scenario, in memory (figures, page, results; no I/O).
     let report_s = median_seconds(repeats.min(5), || {
         let analysis = analyze(&scenario).expect("default scenario analyses");
-        std::hint::black_box(truckride_reports::report::build(&analysis, None).expect("report"));
+        std::hint::black_box(
+            truckride_reports::report::build(&analysis, None, None).expect("report"),
+        );
     });
     let h2_lsm2_s = h2(Measurements::Lsm2);
     println!(

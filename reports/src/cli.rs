@@ -8,6 +8,7 @@ use std::time::Instant;
 
 use truckride::analysis::analyze;
 use truckride::analysis::scenario::Scenario;
+use truckride::design::optimise;
 
 use crate::error::ReportError;
 use crate::measured;
@@ -155,10 +156,20 @@ pub fn run(args: impl IntoIterator<Item = String>) -> Result<Outcome, ReportErro
         .map(|p| p.display().to_string())
         .unwrap_or_else(|| "(built-in default)".into());
     let t = Instant::now();
-    let analysis =
-        analyze(&scenario).map_err(|error| ReportError::Scenario { path: shown, error })?;
+    let analysis = analyze(&scenario).map_err(|error| ReportError::Scenario {
+        path: shown.clone(),
+        error,
+    })?;
     let analysis_s = t.elapsed().as_secs_f64();
-    let report = build(&analysis, measured.as_ref())?;
+    let t = Instant::now();
+    let design = scenario
+        .design
+        .as_ref()
+        .map(|_| optimise(&scenario))
+        .transpose()
+        .map_err(|error| ReportError::Scenario { path: shown, error })?;
+    let design_s = t.elapsed().as_secs_f64();
+    let report = build(&analysis, measured.as_ref(), design.as_ref())?;
     let dir = args
         .out
         .clone()
@@ -167,7 +178,10 @@ pub fn run(args: impl IntoIterator<Item = String>) -> Result<Outcome, ReportErro
     write_files(&dir, &report.files)?;
     let write_s = t.elapsed().as_secs_f64();
     let timings = args.time.then(|| {
-        let mut all = vec![("analysis".to_string(), analysis_s)];
+        let mut all = vec![
+            ("analysis".to_string(), analysis_s),
+            ("design".to_string(), design_s),
+        ];
         all.extend(report.timings.iter().cloned());
         all.push(("write".into(), write_s));
         all.push(("total".into(), start.elapsed().as_secs_f64()));

@@ -4,7 +4,7 @@
 //! ```no_run
 //! use truckride::{analyze, Scenario};
 //! let analysis = analyze(&Scenario::default()).unwrap();
-//! let report = truckride_reports::report::build(&analysis, None).unwrap();
+//! let report = truckride_reports::report::build(&analysis, None, None).unwrap();
 //! truckride_reports::output::write_files("out".as_ref(), &report.files).unwrap();
 //! ```
 

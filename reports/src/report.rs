@@ -5,7 +5,8 @@
 use std::time::Instant;
 
 use truckride::analysis::results::Results;
-use truckride::analysis::Analysis;
+use truckride::analysis::{analyze, Analysis};
+use truckride::design::DesignOutcome;
 
 use crate::error::ReportError;
 use crate::figures;
@@ -25,18 +26,42 @@ pub struct Report {
     pub timings: Vec<(String, f64)>,
 }
 
-/// The report of `analysis`, with `measured` overlaid on the CONCAVE figure if given.
-pub fn build(analysis: &Analysis, measured: Option<&MeasuredCurve>) -> Result<Report, ReportError> {
-    let ctx = Context { analysis, measured };
+/// The report of `analysis`, with `measured` overlaid on the CONCAVE figure if given and the
+/// outcome of the scenario's suspension `design` if it has one (with the optimised vehicle
+/// written as a scenario file beside `results.json`).
+pub fn build(
+    analysis: &Analysis,
+    measured: Option<&MeasuredCurve>,
+    design: Option<&DesignOutcome>,
+) -> Result<Report, ReportError> {
+    let optimised_scenario = design.map(|d| d.optimised_scenario(&analysis.scenario));
+    let optimised = optimised_scenario
+        .as_ref()
+        .map(analyze)
+        .transpose()
+        .map_err(ReportError::analysis("optimised vehicle"))?;
+    let ctx = Context {
+        analysis,
+        measured,
+        design,
+        optimised: optimised.as_ref(),
+    };
     let mut timings = Vec::new();
     let mut sections = Vec::new();
     for (name, make) in figures::SECTIONS {
+        if figures::OPTIONAL_SECTIONS.contains(name) && design.is_none() {
+            continue;
+        }
         let t = Instant::now();
         sections.push(make(&ctx)?);
         timings.push((name.to_string(), t.elapsed().as_secs_f64()));
     }
     let t = Instant::now();
-    let results = serde_json::to_string_pretty(&Results::new(analysis))
+    let mut results = Results::new(analysis);
+    if let Some(d) = design {
+        results = results.with_design(d.clone());
+    }
+    let results = serde_json::to_string_pretty(&results)
         .map_err(|e| ReportError::Render(format!("results.json: {e}")))?;
     let scenario_json = serde_json::to_string_pretty(&analysis.scenario)
         .map_err(|e| ReportError::Render(format!("scenario: {e}")))?;
@@ -45,6 +70,14 @@ pub fn build(analysis: &Analysis, measured: Option<&MeasuredCurve>) -> Result<Re
         ("results.json".into(), (results + "\n").into_bytes()),
         ("index.html".into(), html.into_bytes()),
     ];
+    if let Some(s) = &optimised_scenario {
+        let text = serde_json::to_string_pretty(s)
+            .map_err(|e| ReportError::Render(format!("optimised scenario: {e}")))?;
+        files.push((
+            figures::design::OPTIMISED_SCENARIO_FILE.into(),
+            (text + "\n").into_bytes(),
+        ));
+    }
     for s in &sections {
         for f in &s.figures {
             files.push((f.file.clone(), f.svg.clone().into_bytes()));

@@ -3,6 +3,7 @@
 
 use truckride::analysis::sweep::SweepBase;
 use truckride::analysis::Analysis;
+use truckride::design::DesignOutcome;
 
 use crate::html::Table;
 use crate::measured::MeasuredCurve;
@@ -27,6 +28,10 @@ pub struct Context<'a> {
     pub analysis: &'a Analysis,
     /// A measured PSD to overlay on the CONCAVE figure, if the user gave one.
     pub measured: Option<&'a MeasuredCurve>,
+    /// The scenario's suspension design, if it has one.
+    pub design: Option<&'a DesignOutcome>,
+    /// The passive analysis of the optimised scenario, with the design.
+    pub optimised: Option<&'a Analysis>,
 }
 
 impl Context<'_> {

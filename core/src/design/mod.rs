@@ -6,6 +6,7 @@
 //! - [`problem`]: the programme in scaled log variables with exact adjoint gradients.
 //! - [`quarter_vehicle`]: the road-friendly lower mode of an axle and its derivatives.
 //! - [`outcome`]: the `design` section of `results.json`.
+//! - [`map`]: the design limits over a (k, c) sweep, for the report's maps.
 //!
 //! The programme is solved by SQP ([`crate::linalg::sqp`]) from several starts (the scenario's
 //! own suspensions, the centre of the bounds, then Halton points), in parallel natively and
@@ -14,6 +15,7 @@
 //! the front's limit at each value, from the optimum. [`DesignRun`] advances all this one SQP
 //! iteration per call, for a caller that shows progress or may stop (the dashboard).
 
+pub mod map;
 pub mod outcome;
 pub mod problem;
 pub mod quarter_vehicle;
@@ -27,7 +29,9 @@ use crate::linalg::sqp::{Sqp, SqpOptions, SqpStatus};
 use crate::model::inputs::InputModel;
 
 pub use outcome::DesignOutcome;
-use outcome::{suspensions_at, ConstraintResult, ExactCheck, ObjectiveResult, ParetoPoint, StartResult};
+use outcome::{
+    suspensions_at, ConstraintResult, ExactCheck, ObjectiveResult, ParetoPoint, StartResult,
+};
 use problem::DesignProblem;
 pub use spec::DesignSpec;
 
@@ -155,7 +159,8 @@ impl DesignRun {
                     None => self.finished.push(sqp),
                     Some(p) => {
                         let limit = self.pareto_limit(self.pareto_finished.len());
-                        self.pareto_finished.push(self.pareto_point(&p, &sqp, limit));
+                        self.pareto_finished
+                            .push(self.pareto_point(&p, &sqp, limit));
                     }
                 }
             }
@@ -182,7 +187,13 @@ impl DesignRun {
         let problem = &self.problem;
         let options = self.options;
         self.finished = parallel_map(&self.starts, |y0| {
-            let mut sqp = Sqp::start(problem, y0, &vec![0.0; y0.len()], &vec![1.0; y0.len()], options)?;
+            let mut sqp = Sqp::start(
+                problem,
+                y0,
+                &vec![0.0; y0.len()],
+                &vec![1.0; y0.len()],
+                options,
+            )?;
             sqp.run(problem)?;
             Ok(sqp)
         })
@@ -274,7 +285,10 @@ impl DesignRun {
     /// The outcome once [`DesignRun::done`]; an error before.
     pub fn outcome(&self) -> Result<DesignOutcome> {
         if !self.done() {
-            return Err(Error::numerical("design", "the optimisation has not finished"));
+            return Err(Error::numerical(
+                "design",
+                "the optimisation has not finished",
+            ));
         }
         let problem = &self.problem;
         let best = self.best();
@@ -344,7 +358,12 @@ impl DesignRun {
     fn group_values(&self, y: &[f64]) -> (Vec<f64>, Vec<f64>) {
         let p = &self.problem;
         (0..p.groups.len())
-            .map(|g| (p.parameter(2 * g, y[2 * g]), p.parameter(2 * g + 1, y[2 * g + 1])))
+            .map(|g| {
+                (
+                    p.parameter(2 * g, y[2 * g]),
+                    p.parameter(2 * g + 1, y[2 * g + 1]),
+                )
+            })
             .unzip()
     }
 }
@@ -394,24 +413,43 @@ mod tests {
                 problem.evaluate(&z, false).unwrap()
             };
             let (up, down, up2, down2) = (moved(h), moved(-h), moved(h / 2.0), moved(-h / 2.0));
-            let diff = |a: f64, b: f64, c: f64, d: f64| (4.0 * (c - d) / h - (a - b) / (2.0 * h)) / 3.0;
+            let diff =
+                |a: f64, b: f64, c: f64, d: f64| (4.0 * (c - d) / h - (a - b) / (2.0 * h)) / 3.0;
             fd[0][j] = diff(up.objective, down.objective, up2.objective, down2.objective);
             for i in 0..m {
-                fd[i + 1][j] =
-                    diff(up.constraints[i], down.constraints[i], up2.constraints[i], down2.constraints[i]);
+                fd[i + 1][j] = diff(
+                    up.constraints[i],
+                    down.constraints[i],
+                    up2.constraints[i],
+                    down2.constraints[i],
+                );
             }
         }
         let mut worst: f64 = 0.0;
         for (i, reference) in fd.iter().enumerate() {
-            let adjoint = if i == 0 { &at.objective_gradient } else { &at.constraint_gradients[i - 1] };
-            let scale = reference.iter().fold(f64::MIN_POSITIVE, |a, b| a.max(b.abs()));
+            let adjoint = if i == 0 {
+                &at.objective_gradient
+            } else {
+                &at.constraint_gradients[i - 1]
+            };
+            let scale = reference
+                .iter()
+                .fold(f64::MIN_POSITIVE, |a, b| a.max(b.abs()));
             for j in 0..n {
                 let err = (adjoint[j] - reference[j]).abs() / scale;
-                assert!(err < 1e-7, "function {i} y{j}: {} vs {}", adjoint[j], reference[j]);
+                assert!(
+                    err < 1e-7,
+                    "function {i} y{j}: {} vs {}",
+                    adjoint[j],
+                    reference[j]
+                );
                 worst = worst.max(err);
             }
         }
-        eprintln!("largest gradient error {worst:.2e} of the largest entry, {} functions", m + 1);
+        eprintln!(
+            "largest gradient error {worst:.2e} of the largest entry, {} functions",
+            m + 1
+        );
     }
 
     /// One suspension free (the steer axle's k and c), the tractor bounce acceleration as
@@ -448,15 +486,32 @@ mod tests {
                 }
             }
             let cell = [(hi[0] - lo[0]) / 40.0, (hi[1] - lo[1]) / 40.0];
-            lo = [(best.1[0] - 2.0 * cell[0]).max(0.0), (best.1[1] - 2.0 * cell[1]).max(0.0)];
-            hi = [(best.1[0] + 2.0 * cell[0]).min(1.0), (best.1[1] + 2.0 * cell[1]).min(1.0)];
+            lo = [
+                (best.1[0] - 2.0 * cell[0]).max(0.0),
+                (best.1[1] - 2.0 * cell[1]).max(0.0),
+            ];
+            hi = [
+                (best.1[0] + 2.0 * cell[0]).min(1.0),
+                (best.1[1] + 2.0 * cell[1]).min(1.0),
+            ];
         }
         let grid_objective = best.0 * problem.baseline_objective;
-        let (k, c) = (problem.parameter(0, best.1[0]), problem.parameter(1, best.1[1]));
+        let (k, c) = (
+            problem.parameter(0, best.1[0]),
+            problem.parameter(1, best.1[1]),
+        );
         assert!((out.objective.value / grid_objective - 1.0).abs() < 0.005);
         assert!(out.objective.value <= grid_objective * (1.0 + 1e-9));
-        assert!((out.stiffness_n_per_m[0] / k - 1.0).abs() < 0.005, "{} vs {k}", out.stiffness_n_per_m[0]);
-        assert!((out.damping_ns_per_m[0] / c - 1.0).abs() < 0.005, "{} vs {c}", out.damping_ns_per_m[0]);
+        assert!(
+            (out.stiffness_n_per_m[0] / k - 1.0).abs() < 0.005,
+            "{} vs {k}",
+            out.stiffness_n_per_m[0]
+        );
+        assert!(
+            (out.damping_ns_per_m[0] / c - 1.0).abs() < 0.005,
+            "{} vs {c}",
+            out.damping_ns_per_m[0]
+        );
         eprintln!(
             "optimum {:.6e} at k {:.1} c {:.1}; grid {grid_objective:.6e} at k {k:.1} c {c:.1}",
             out.objective.value, out.stiffness_n_per_m[0], out.damping_ns_per_m[0]

@@ -63,7 +63,11 @@ impl ConstraintResult {
             bound: if upper { "upper" } else { "lower" },
             active: c.normalised() >= -ACTIVE_TOLERANCE,
             multiplier,
-            slack: if upper { c.limit - c.value } else { c.value - c.limit },
+            slack: if upper {
+                c.limit - c.value
+            } else {
+                c.value - c.limit
+            },
         }
     }
 
@@ -159,6 +163,20 @@ impl DesignOutcome {
         v
     }
 
+    /// The largest value of the constraints called `name` at the optimum (or, with
+    /// `baseline`, for the scenario's vehicle).
+    pub fn largest(&self, name: &str, baseline: bool) -> Option<f64> {
+        let list = if baseline {
+            &self.baseline_constraints
+        } else {
+            &self.constraints
+        };
+        list.iter()
+            .filter(|c| c.name == name)
+            .map(|c| c.value)
+            .reduce(f64::max)
+    }
+
     /// The scenario with the optimised vehicle and without its `design` field: the file that
     /// re-runs the optimum.
     pub fn optimised_scenario(&self, scenario: &Scenario) -> Scenario {
@@ -174,7 +192,13 @@ impl DesignOutcome {
 pub fn suspensions_at(problem: &DesignProblem, y: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let v = problem.vehicle_at(y);
     (
-        v.axles.iter().map(|a| a.suspension_stiffness_n_per_m).collect(),
-        v.axles.iter().map(|a| a.suspension_damping_ns_per_m).collect(),
+        v.axles
+            .iter()
+            .map(|a| a.suspension_stiffness_n_per_m)
+            .collect(),
+        v.axles
+            .iter()
+            .map(|a| a.suspension_damping_ns_per_m)
+            .collect(),
     )
 }

@@ -218,7 +218,8 @@ impl DesignProblem {
             baseline_objective: 1.0,
             vehicle,
         };
-        problem.baseline_mean_squares = problem.mean_squares_of(&problem.vehicle, problem.inputs)?;
+        problem.baseline_mean_squares =
+            problem.mean_squares_of(&problem.vehicle, problem.inputs)?;
         let normaliser = problem.baseline_mean_squares.clone();
         problem.baseline_objective = problem
             .evaluate_with(&problem.vehicle, &normaliser, &normaliser, None)?
@@ -287,7 +288,10 @@ impl DesignProblem {
     pub fn vehicle_at(&self, y: &[f64]) -> Vehicle {
         let mut v = self.vehicle.clone();
         for (g, axles) in self.groups.iter().enumerate() {
-            let (k, c) = (self.parameter(2 * g, y[2 * g]), self.parameter(2 * g + 1, y[2 * g + 1]));
+            let (k, c) = (
+                self.parameter(2 * g, y[2 * g]),
+                self.parameter(2 * g + 1, y[2 * g + 1]),
+            );
             v.set_suspension(axles, k, c);
         }
         v
@@ -320,7 +324,8 @@ impl DesignProblem {
             .conditions
             .iter()
             .map(|c| {
-                let input = RoadInput::new(self.inputs, c.road, c.speed_m_per_s, &vehicle.geometry_m);
+                let input =
+                    RoadInput::new(self.inputs, c.road, c.speed_m_per_s, &vehicle.geometry_m);
                 state_space(&mech, &input)
             })
             .collect::<Result<Vec<_>>>()?;
@@ -426,11 +431,15 @@ impl DesignProblem {
                         value: rms / per,
                         limit,
                     });
-                    functions.push((vec![(r, 1.0)], 0.5 / (rms.max(f64::MIN_POSITIVE) * per * limit)));
+                    functions.push((
+                        vec![(r, 1.0)],
+                        0.5 / (rms.max(f64::MIN_POSITIVE) * per * limit),
+                    ));
                 }
             }
             if let Some((sensitivities, _)) = gradients {
-                let refs: Vec<&[(usize, f64)]> = functions.iter().map(|(f, _)| f.as_slice()).collect();
+                let refs: Vec<&[(usize, f64)]> =
+                    functions.iter().map(|(f, _)| f.as_slice()).collect();
                 let grads = sensitivities[c].gradients(&refs, &self.derivatives)?;
                 let scaled = grads.iter().zip(&functions).map(|(g, (_, scale))| {
                     g.iter()
@@ -439,7 +448,11 @@ impl DesignProblem {
                         .collect::<Vec<f64>>()
                 });
                 let mut scaled = scaled.collect::<Vec<_>>().into_iter();
-                for (acc, x) in e.objective_gradient.iter_mut().zip(scaled.next().expect("objective")) {
+                for (acc, x) in e
+                    .objective_gradient
+                    .iter_mut()
+                    .zip(scaled.next().expect("objective"))
+                {
                     *acc += x;
                 }
                 e.constraint_gradients.extend(scaled);
@@ -521,7 +534,11 @@ impl Nlp for DesignProblem {
         let scale = 1.0 / self.baseline_objective;
         Ok(NlpPoint {
             objective: e.objective * scale,
-            constraints: e.constraints.iter().map(ConstraintValue::normalised).collect(),
+            constraints: e
+                .constraints
+                .iter()
+                .map(ConstraintValue::normalised)
+                .collect(),
             objective_gradient: e.objective_gradient.iter().map(|g| g * scale).collect(),
             constraint_gradients: e.constraint_gradients,
         })

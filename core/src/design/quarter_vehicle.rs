@@ -135,8 +135,14 @@ mod tests {
                 );
                 let df = (up.frequency_hz - down.frequency_hz) / (2.0 * h);
                 let dz = (up.damping_ratio - down.damping_ratio) / (2.0 * h);
-                assert!((mode.frequency_gradient[j] - df).abs() < 1e-6 * df.abs(), "{k} {c} f{j}");
-                assert!((mode.damping_gradient[j] - dz).abs() < 1e-6 * dz.abs(), "{k} {c} ζ{j}");
+                assert!(
+                    (mode.frequency_gradient[j] - df).abs() < 1e-6 * df.abs(),
+                    "{k} {c} f{j}"
+                );
+                assert!(
+                    (mode.damping_gradient[j] - dz).abs() < 1e-6 * dz.abs(),
+                    "{k} {c} ζ{j}"
+                );
             }
         }
     }

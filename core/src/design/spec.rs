@@ -98,8 +98,10 @@ impl Serialize for ObjectiveSpec {
                 m.end()
             }
             ObjectiveSpec::Weights(w) => {
-                let weights: Map<String, Value> =
-                    w.iter().map(|(k, x)| (k.clone(), Value::from(*x))).collect();
+                let weights: Map<String, Value> = w
+                    .iter()
+                    .map(|(k, x)| (k.clone(), Value::from(*x)))
+                    .collect();
                 let mut m = s.serialize_map(Some(1))?;
                 m.serialize_entry("weights", &weights)?;
                 m.end()
@@ -153,6 +155,15 @@ pub struct Limits {
 }
 
 impl Limits {
+    /// The limits without a `constraints` field: the static deflection of thesis Table 3.2,
+    /// at most 0.15 m.
+    pub fn default_design() -> Limits {
+        Limits {
+            static_deflection_m: Some(0.15),
+            ..Limits::default()
+        }
+    }
+
     /// The limit called `key` (one of [`LIMIT_KEYS`]).
     pub fn get(&self, key: &str) -> Option<f64> {
         match key {
@@ -324,7 +335,9 @@ fn suspensions(value: &Value, axles: usize) -> Result<Suspensions> {
         }
         _ => Err(Error::invalid(
             FIELD,
-            format!("must be \"tandems\", \"all\" or a non-empty list of axle numbers 1 to {axles}"),
+            format!(
+                "must be \"tandems\", \"all\" or a non-empty list of axle numbers 1 to {axles}"
+            ),
         )),
     }
 }
@@ -381,10 +394,7 @@ fn bounds(value: Option<&Value>, vehicle: &Vehicle) -> Result<DesignBounds> {
 fn limits(value: Option<&Value>) -> Result<Limits> {
     const FIELD: &str = "design.constraints";
     let Some(value) = value else {
-        return Ok(Limits {
-            static_deflection_m: Some(0.15),
-            ..Limits::default()
-        });
+        return Ok(Limits::default_design());
     };
     let obj = object(value, FIELD)?;
     let mut allowed = LIMIT_KEYS.to_vec();
@@ -619,24 +629,63 @@ mod tests {
     fn bad_input_is_named() {
         let cases = [
             (json!({"objective": "comfort"}), "design.objective"),
-            (json!({"objective": {"weights": {"nope": 1}}}), "design.objective.weights.nope"),
-            (json!({"objective": {"weights": {"tractor_bounce_acc": 0}}}), "design.objective.weights.tractor_bounce_acc"),
-            (json!({"objective": {"weights": {"tractor_bounce_acc": -1}}}), "greater than 0"),
-            (json!({"bounds": {"stiffness_n_per_m": [5e5, 1e4]}}), "reversed"),
-            (json!({"bounds": {"damping_ns_per_m": [0, 1e4]}}), "design.bounds.damping_ns_per_m[0]"),
-            (json!({"bounds": {"stiffness_n_per_m": [1e4, 2e9]}}), "design.bounds.stiffness_n_per_m[1]"),
-            (json!({"constraints": {"dlc": -0.1}}), "design.constraints.dlc"),
-            (json!({"constraints": {"rattle": 0.1}}), "design.constraints.rattle"),
+            (
+                json!({"objective": {"weights": {"nope": 1}}}),
+                "design.objective.weights.nope",
+            ),
+            (
+                json!({"objective": {"weights": {"tractor_bounce_acc": 0}}}),
+                "design.objective.weights.tractor_bounce_acc",
+            ),
+            (
+                json!({"objective": {"weights": {"tractor_bounce_acc": -1}}}),
+                "greater than 0",
+            ),
+            (
+                json!({"bounds": {"stiffness_n_per_m": [5e5, 1e4]}}),
+                "reversed",
+            ),
+            (
+                json!({"bounds": {"damping_ns_per_m": [0, 1e4]}}),
+                "design.bounds.damping_ns_per_m[0]",
+            ),
+            (
+                json!({"bounds": {"stiffness_n_per_m": [1e4, 2e9]}}),
+                "design.bounds.stiffness_n_per_m[1]",
+            ),
+            (
+                json!({"constraints": {"dlc": -0.1}}),
+                "design.constraints.dlc",
+            ),
+            (
+                json!({"constraints": {"rattle": 0.1}}),
+                "design.constraints.rattle",
+            ),
             (json!({"conditions": []}), "design.conditions"),
-            (json!({"conditions": [{"weight": 0}]}), "design.conditions[0].weight"),
-            (json!({"conditions": [{"speed_kmh": 500}]}), "design.conditions[0].speed_kmh"),
-            (json!({"conditions": [{"road": "bumpy"}]}), "design.conditions[0].road"),
+            (
+                json!({"conditions": [{"weight": 0}]}),
+                "design.conditions[0].weight",
+            ),
+            (
+                json!({"conditions": [{"speed_kmh": 500}]}),
+                "design.conditions[0].speed_kmh",
+            ),
+            (
+                json!({"conditions": [{"road": "bumpy"}]}),
+                "design.conditions[0].road",
+            ),
             (json!({"suspensions": [0]}), "design.suspensions[0]"),
             (json!({"suspensions": [2, 2]}), "listed twice"),
             (json!({"suspensions": "front"}), "design.suspensions"),
-            (json!({"pareto": {"constraint": "dlc"}}), "design.constraints"),
+            (
+                json!({"pareto": {"constraint": "dlc"}}),
+                "design.constraints",
+            ),
             (json!({"starts": 0}), "design.starts"),
-            (json!({"optimisation_inputs": "exact"}), "design.optimisation_inputs"),
+            (
+                json!({"optimisation_inputs": "exact"}),
+                "design.optimisation_inputs",
+            ),
             (json!({"objectiv": "x"}), "design.objectiv"),
         ];
         for (value, needle) in cases {

@@ -28,6 +28,6 @@ pub mod qp;
 pub mod quadrature;
 pub mod riccati;
 pub mod schur;
-pub mod sqp;
 pub mod sensitivity;
+pub mod sqp;
 pub mod system;

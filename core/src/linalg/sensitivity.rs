@@ -287,7 +287,8 @@ mod tests {
         let derivatives = family.derivatives();
         let adjoint = sens.gradient(&FUNCTION, &derivatives).unwrap();
         let x = sens.state_covariance();
-        let w = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(system.noise_intensity.clone()));
+        let w =
+            DMatrix::from_diagonal(&nalgebra::DVector::from_vec(system.noise_intensity.clone()));
         for (d, g) in derivatives.iter().zip(adjoint) {
             let db = d.b.as_ref().unwrap();
             let dc = d.c.as_ref().unwrap();
@@ -301,7 +302,10 @@ mod tests {
                     wr * ((c * &dx).dot(&c) + 2.0 * (dc.row(row) * x).dot(&c))
                 })
                 .sum();
-            assert!((g - forward).abs() < 1e-10 * forward.abs().max(1.0), "{g} vs {forward}");
+            assert!(
+                (g - forward).abs() < 1e-10 * forward.abs().max(1.0),
+                "{g} vs {forward}"
+            );
         }
     }
 

@@ -427,8 +427,7 @@ fn checked(p: NlpPoint, n: usize) -> Result<NlpPoint> {
         && p.objective_gradient.len() == n
         && p.objective_gradient.iter().all(|g| g.is_finite())
         && p.constraint_gradients.len() == p.constraints.len()
-        && p
-            .constraint_gradients
+        && p.constraint_gradients
             .iter()
             .all(|g| g.len() == n && g.iter().all(|v| v.is_finite()));
     if finite {
@@ -492,8 +491,14 @@ mod tests {
                 let (a, b) = (1.5f64.sqrt() * t.cos(), 1.5f64.sqrt() * t.sin());
                 ((1.0 - a).powi(2) + 100.0 * (b - a * a).powi(2), a, b)
             })
-            .fold((f64::INFINITY, 0.0, 0.0), |p, q| if q.0 < p.0 { q } else { p });
-        assert!((y[0] - best.1).abs() < 1e-4 && (y[1] - best.2).abs() < 1e-4, "{y:?} vs {best:?}");
+            .fold(
+                (f64::INFINITY, 0.0, 0.0),
+                |p, q| if q.0 < p.0 { q } else { p },
+            );
+        assert!(
+            (y[0] - best.1).abs() < 1e-4 && (y[1] - best.2).abs() < 1e-4,
+            "{y:?} vs {best:?}"
+        );
         assert!(sqp.feasible());
         assert!(sqp.multipliers()[0] > 0.0);
         assert!(sqp.iterations() < 60, "{}", sqp.iterations());
@@ -521,8 +526,14 @@ mod tests {
 
     #[test]
     fn infeasible_problem_ends_least_violating() {
-        let mut sqp =
-            Sqp::start(&Contradiction, &[0.0], &[-5.0], &[5.0], SqpOptions::default()).unwrap();
+        let mut sqp = Sqp::start(
+            &Contradiction,
+            &[0.0],
+            &[-5.0],
+            &[5.0],
+            SqpOptions::default(),
+        )
+        .unwrap();
         assert_eq!(sqp.run(&Contradiction).unwrap(), SqpStatus::Converged);
         assert!(!sqp.feasible());
         assert!((sqp.y()[0] - 1.0).abs() < 1e-6, "{}", sqp.y()[0]);

@@ -163,7 +163,10 @@ mod tests {
                 let moved = state_space(&Mechanics::new(&v), &input).unwrap();
                 let da = (&moved.a - &base.a) / h;
                 let dc = (&moved.c - &base.c) / h;
-                assert!((&da - &d.a).norm() <= 1e-9 * d.a.norm(), "axle {i} {which} A");
+                assert!(
+                    (&da - &d.a).norm() <= 1e-9 * d.a.norm(),
+                    "axle {i} {which} A"
+                );
                 let c = d.c.as_ref().unwrap();
                 assert!((&dc - c).norm() <= 1e-9 * c.norm(), "axle {i} {which} C");
                 assert_eq!(moved.b, base.b);

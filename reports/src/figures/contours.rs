@@ -2,11 +2,14 @@
 //! ranges (thesis Fig. 3.3–3.7 and Table 3.2): all five suspensions set to one stiffness k and
 //! one damping c, the mean square E\[z²\] of every variable at each grid point by Lyapunov
 //! covariance (docs/model.md §5; the closed-form delayed covariance of docs/model.md §14 for
-//! exact delays), on a log colour scale, with the scenario's suspensions and the grid minimum
-//! marked.
+//! exact delays), on a log colour scale, with the scenario's suspensions and the constrained grid
+//! minimum marked and the points outside the design limits shaded (the scenario's design limits,
+//! or the static deflection of thesis Table 3.2 without a design; docs/model.md §15).
 
 use plotters::prelude::*;
 use truckride::analysis::sweep::{sweep_suspensions, SuspensionGrid};
+use truckride::design::map::{constrained_map, ConstrainedMap};
+use truckride::design::spec::Limits;
 use truckride::linalg::grids::linspace;
 use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
 use truckride::model::vehicle::AXLES;
@@ -85,6 +88,7 @@ fn colorbar(area: &Area, lo: f64, hi: f64, levels: &[f64], unit: &str) -> Result
 fn contour_figure(
     ctx: &Context,
     grid: &SuspensionGrid,
+    map: &ConstrainedMap,
     v: usize,
     info: &VariableInfo,
 ) -> Result<Figure, ReportError> {
@@ -108,25 +112,26 @@ fn contour_figure(
     let level_logs: Vec<f64> = (1..=LEVELS)
         .map(|i| llo + (lhi - llo) * i as f64 / (LEVELS + 1) as f64)
         .collect();
-    let minimum = &grid.minima[v];
-    let at_minimum = (
-        minimum.stiffness_n_per_m / 1e3,
-        minimum.damping_ns_per_m / 1e3,
-    );
+    let at_minimum = map.minima[v]
+        .as_ref()
+        .map(|m| (m.stiffness_n_per_m / 1e3, m.damping_ns_per_m / 1e3));
     let scenario_points = suspension_points(ctx);
     let title = format!("Mean square of the {} over k and c", info.name);
     let caption = format!(
         "E[z²] of the {} with all five suspensions set to the stiffness and damping of each \
          point, on a log colour scale with {LEVELS} contour lines evenly spaced in log between \
-         the grid's extremes ({} to {} {}). The red cross is the grid minimum ({} kN/m, {} kN·s/m); \
-         white dots are the scenario's own suspensions (axle numbers). Read the direction in \
-         which the variable improves and how flat the map is near its minimum.",
+         the grid's extremes ({} to {} {}). Grey hatching covers the points outside the design \
+         limits; the red cross is the smallest value within them ({}); white dots are the \
+         scenario's own suspensions (axle numbers). Read the direction in which the variable \
+         improves, where the limits stop it, and how flat the map is there.",
         info.name,
         sci(lo, 3),
         sci(hi, 3),
         info.mean_square_unit,
-        fixed(at_minimum.0, 0),
-        fixed(at_minimum.1, 1),
+        at_minimum.map_or_else(
+            || "no point of the grid is within the limits".to_string(),
+            |(k, c)| format!("{} kN/m, {} kN·s/m", fixed(k, 0), fixed(c, 1))
+        ),
     );
     plot::render(
         &format!("fig5-{}.svg", info.key),
@@ -135,9 +140,9 @@ fn contour_figure(
         (680, 540),
         |root| {
             let (upper, lower) = root.split_vertically(440);
-            let (map, bar) = upper.split_horizontally(560);
+            let (map_area, bar) = upper.split_horizontally(560);
             let mut chart = plot::panel(
-                &map,
+                &map_area,
                 &PanelSpec {
                     title: &format!("{} ({})", info.name, info.mean_square_unit),
                     x: Axis::linear(k[0], k[k.len() - 1]),
@@ -165,6 +170,28 @@ fn contour_figure(
                         .map(|[a, b]| PathElement::new(vec![a, b], line)),
                 )?;
             }
+            let grey = RGBColor(90, 90, 90).mix(0.55).filled();
+            let half = |a: &[f64], i: usize| {
+                (
+                    if i == 0 {
+                        a[0]
+                    } else {
+                        0.5 * (a[i - 1] + a[i])
+                    },
+                    if i + 1 == a.len() {
+                        a[i]
+                    } else {
+                        0.5 * (a[i] + a[i + 1])
+                    },
+                )
+            };
+            let outside = (0..k.len())
+                .flat_map(|i| (0..c.len()).map(move |j| (i, j)))
+                .filter(|&(i, j)| !map.feasible[i][j]);
+            chart.draw_series(outside.map(|(i, j)| {
+                let ((k0, k1), (c0, c1)) = (half(&k, i), half(&c, j));
+                Rectangle::new([(k0, c0), (k1, c1)], grey)
+            }))?;
             let dots: Vec<(f64, f64)> = scenario_points.iter().map(|(p, _)| *p).collect();
             plot::markers(&mut chart, &dots, WHITE.filled(), 5, None)?;
             plot::markers(&mut chart, &dots, BLACK.stroke_width(1), 5, None)?;
@@ -185,11 +212,11 @@ fn contour_figure(
                 )?;
             }
             let red = RGBColor(230, 30, 30);
-            chart.draw_series(std::iter::once(Cross::new(
-                at_minimum,
-                7,
-                red.stroke_width(3),
-            )))?;
+            chart.draw_series(
+                at_minimum
+                    .into_iter()
+                    .map(|p| Cross::new(p, 7, red.stroke_width(3))),
+            )?;
             plot::key_box(
                 &lower.margin(0, 0, 60, 0),
                 &[
@@ -197,7 +224,10 @@ fn contour_figure(
                         Key::OpenDot(5),
                         "scenario suspensions (axle numbers)".into(),
                     ),
-                    (Key::Cross(red.stroke_width(3)), "grid minimum".into()),
+                    (
+                        Key::Cross(red.stroke_width(3)),
+                        "smallest value within the limits (grey: outside)".into(),
+                    ),
                 ],
                 2,
             )?;
@@ -217,9 +247,16 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let c = linspace(ranges.damping_ns_per_m[0], ranges.damping_ns_per_m[1], n);
     let grid = sweep_suspensions(&ctx.sweep_base(), &[0, 1, 2, 3, 4], &k, &c)
         .map_err(ReportError::analysis("suspension grid"))?;
+    let scenario = &ctx.analysis.scenario;
+    let limits = scenario
+        .design
+        .as_ref()
+        .map_or_else(Limits::default_design, |d| d.constraints);
+    let map = constrained_map(&grid, vehicle, scenario.gravity_m_per_s2, &limits)
+        .map_err(ReportError::analysis("design limits on the grid"))?;
     let infos = variable_infos();
     let figures = (0..PERFORMANCE_COUNT)
-        .map(|v| contour_figure(ctx, &grid, v, &infos[v]))
+        .map(|v| contour_figure(ctx, &grid, &map, v, &infos[v]))
         .collect::<Result<Vec<_>, _>>()?;
     let mut table = Table::new(
         format!(
@@ -233,6 +270,9 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             "k at minimum (kN/m)",
             "c at minimum (kN·s/m)",
             "scenario / minimum",
+            "minimum within the limits",
+            "k there (kN/m)",
+            "c there (kN·s/m)",
         ],
     );
     for (v, info) in infos.iter().enumerate().take(PERFORMANCE_COUNT) {
@@ -247,10 +287,17 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             fixed(m.damping_ns_per_m / 1e3, 2),
             fixed(own / m.mean_square, 3),
         ]);
+        let within = map.minima[v].as_ref();
+        let row = table.rows.last_mut().expect("a row");
+        row.push(within.map_or_else(|| "none".into(), |w| sci(w.mean_square, 4)));
+        row.push(within.map_or_else(String::new, |w| fixed(w.stiffness_n_per_m / 1e3, 1)));
+        row.push(within.map_or_else(String::new, |w| fixed(w.damping_ns_per_m / 1e3, 2)));
     }
     table.note = "A minimum on the edge of the grid means the variable keeps improving beyond the \
                   design range in that direction; the variables disagree on where the best \
-                  suspension lies, which is the compromise of thesis Table 3.2."
+                  suspension lies, which is the compromise of thesis Table 3.2. The last columns \
+                  keep to the design limits (the scenario's, or a static deflection of at most \
+                  0.15 m)."
         .into();
     Ok(Section {
         id: "contours".into(),

@@ -3,6 +3,7 @@
 pub mod active;
 pub mod concave;
 pub mod contours;
+pub mod design;
 pub mod modes;
 pub mod pade;
 pub mod responses;
@@ -30,7 +31,11 @@ pub const SECTIONS: &[(&str, SectionFn)] = &[
     ("concave", concave::section),
     ("active", active::section),
     ("statics", statics::section),
+    ("design", design::section),
 ];
+
+/// Sections shown only when the scenario asks for them.
+pub const OPTIONAL_SECTIONS: [&str; 1] = ["design"];
 
 /// A panel titled by variable `info` with a log frequency axis over `freqs` and a log PSD axis
 /// covering `curves` (down six decades from their maximum).
