@@ -1,8 +1,14 @@
 //! Standard workloads of the benchmark definitions (`analyze`, `sweep41`, `exact_ms`,
-//! `exact_sweep41`, `h2_full`, `h2_lsm2`) and the report's build time (`report`): prints one
+//! `exact_sweep41`, `h2_full`, `h2_lsm2`, `design_tandems`) and the report's build time (`report`): prints one
 //! JSON object of median seconds. `exact_ms` is the closed-form delayed covariance (the
 //! library's default for exact delays); `exact_ms_quadrature` the same mean squares by adaptive
 //! quadrature of the PSD (the cross-check method), timed in the same run for the ratio.
+//!
+//! `design_tandems`: the tandem-tied design (6 parameters) of the thesis vehicle over three
+//! conditions (60 km/h smooth, 90 km/h medium, 110 km/h smooth) with every constraint (rattle
+//! space, DLC, static deflection, road-friendly check), four starts. Its objective is the
+//! normalised sum of the body-acceleration mean squares until the driver's ISO 2631-1 a_v is
+//! available as an objective.
 //!
 //! `cargo run --release --bin bench [-- --repeats N]`
 
@@ -15,6 +21,7 @@ use truckride::analysis::{
 };
 use truckride::control::h2::{design_h2, H2Spec, Measurements};
 use truckride::control::weights::{preset_mu, ControlWeights};
+use truckride::design::optimise;
 use truckride::linalg::grids::linspace;
 use truckride::linalg::quadrature::integrate_psd;
 use truckride::model::frequency::FrequencyModel;
@@ -112,6 +119,20 @@ fn main() {
         );
     });
     let h2_lsm2_s = h2(Measurements::Lsm2);
+    let design = Scenario::from_value(&serde_json::json!({
+        "vehicle": "thesis-optimum",
+        "design": {
+            "suspensions": "tandems",
+            "conditions": [{"speed_kmh": 60, "road": "smooth"}, {"speed_kmh": 90, "road": "medium"},
+                           {"speed_kmh": 110, "road": "smooth"}],
+            "constraints": {"rms_suspension_deflection_m": 0.004, "dlc": 0.15,
+                            "static_deflection_m": 0.15, "road_friendly": true}
+        }
+    }))
+    .expect("the design workload parses");
+    let design_s = median_seconds(repeats.min(5), || {
+        std::hint::black_box(optimise(&design).expect("design"));
+    });
     println!(
         "{}",
         serde_json::json!({
@@ -120,6 +141,7 @@ fn main() {
             "h2_full": h2_full_s,
             "h2_lsm2": h2_lsm2_s,
             "report": report_s,
+            "design_tandems": design_s,
             "exact_ms": exact_s,
             "exact_ms_quadrature": exact_quadrature_s,
             "exact_ms_quadrature_psd_evaluations": evaluations,

@@ -10,17 +10,20 @@
 //! - [`RideView`]: a simulated ride over a sampled road.
 //! - [`scenario_problems`]: which of several scenarios core refuses, and why (the page asks it
 //!   which controls combine instead of knowing the rules).
+//! - [`DesignJob`]: the suspension design optimisation, a few SQP iterations per call.
 
 mod analysis_view;
 mod catalog;
 mod contour;
 mod csv;
+mod design;
 mod pade;
 mod ride;
 
 pub use analysis_view::AnalysisView;
 pub use catalog::catalog;
 pub use contour::ContourJob;
+pub use design::DesignJob;
 pub use pade::PadeComparison;
 pub use ride::RideView;
 

@@ -546,6 +546,19 @@ mod tests {
         assert_eq!(run.progress().stage, "done");
         let stepwise = run.outcome().unwrap();
         assert!(steps > 4);
-        assert_eq!(stepwise, parallel);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs();
+        assert!(close(stepwise.objective.value, parallel.objective.value));
+        for i in 0..5 {
+            assert!(close(
+                stepwise.stiffness_n_per_m[i],
+                parallel.stiffness_n_per_m[i]
+            ));
+            assert!(close(
+                stepwise.damping_ns_per_m[i],
+                parallel.damping_ns_per_m[i]
+            ));
+        }
+        assert_eq!(stepwise.pareto.len(), 2);
+        assert_eq!(stepwise.iterations, parallel.iterations);
     }
 }

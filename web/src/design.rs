@@ -1,0 +1,170 @@
+//! The suspension design optimisation computed in steps: each call of [`DesignJob::step`]
+//! advances core's `truckride::design::DesignRun` by a few SQP iterations and returns the
+//! progress, so the page stays responsive, shows progress and can stop the run at any step.
+
+use truckride::analysis::scenario::Scenario;
+use truckride::design::{DesignOutcome, DesignRun};
+use wasm_bindgen::prelude::*;
+
+use crate::{js_error, parse_scenario, scenario_json};
+
+/// A design run of one scenario (with a `design` field).
+#[wasm_bindgen]
+pub struct DesignJob {
+    scenario: Scenario,
+    run: DesignRun,
+    outcome: Option<DesignOutcome>,
+    cancelled: bool,
+}
+
+impl DesignJob {
+    /// The job of `scenario`; an error naming the field if it has no valid `design`.
+    pub fn create(scenario: &Scenario) -> truckride::Result<DesignJob> {
+        Ok(DesignJob {
+            scenario: scenario.clone(),
+            run: DesignRun::new(scenario)?,
+            outcome: None,
+            cancelled: false,
+        })
+    }
+
+    /// Up to `iterations` SQP iterations (at least one); `Ok(true)` while work remains.
+    pub fn advance(&mut self, iterations: usize) -> truckride::Result<bool> {
+        if self.cancelled || self.outcome.is_some() {
+            return Ok(false);
+        }
+        for _ in 0..iterations.max(1) {
+            if !self.run.step()? {
+                self.outcome = Some(self.run.outcome()?);
+                return Ok(false);
+            }
+        }
+        Ok(true)
+    }
+
+    /// The progress as JSON: `stage` (`starts`, `pareto`, `done` or `cancelled`), `runs_done`,
+    /// `runs_total`, `iteration`, `best_objective` (null before a feasible point).
+    pub fn progress_json(&self) -> String {
+        let mut p = serde_json::to_value(self.run.progress()).expect("progress serializes");
+        if self.cancelled {
+            p["stage"] = "cancelled".into();
+        }
+        p.to_string()
+    }
+}
+
+#[wasm_bindgen]
+impl DesignJob {
+    /// See [`DesignJob::create`]; throws an `Error` naming the field of a bad scenario.
+    #[wasm_bindgen(constructor)]
+    pub fn new(scenario_json: &str) -> Result<DesignJob, JsError> {
+        let scenario = parse_scenario(scenario_json).map_err(js_error)?;
+        DesignJob::create(&scenario).map_err(js_error)
+    }
+
+    /// Runs up to `iterations` SQP iterations and returns the progress JSON
+    /// ([`DesignJob::progress_json`]); a few iterations take milliseconds.
+    pub fn step(&mut self, iterations: u32) -> Result<String, JsError> {
+        self.advance(iterations as usize).map_err(js_error)?;
+        Ok(self.progress_json())
+    }
+
+    /// The progress JSON without computing.
+    pub fn progress(&self) -> String {
+        self.progress_json()
+    }
+
+    /// Whether the run has finished (its result is available).
+    pub fn done(&self) -> bool {
+        self.outcome.is_some()
+    }
+
+    /// Stops the run: further steps do nothing and no result will come.
+    pub fn cancel(&mut self) {
+        self.cancelled = true;
+    }
+
+    /// The `design` section of `results.json` once done; `null` before.
+    pub fn result(&self) -> String {
+        self.outcome.as_ref().map_or_else(
+            || "null".into(),
+            |o| serde_json::to_string(o).expect("an outcome serializes"),
+        )
+    }
+
+    /// The scenario with the optimised vehicle and without `design`, once done (to apply to
+    /// the sliders); `null` before.
+    pub fn optimised_scenario(&self) -> String {
+        self.outcome.as_ref().map_or_else(
+            || "null".into(),
+            |o| scenario_json(&o.optimised_scenario(&self.scenario)),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scenario() -> Scenario {
+        Scenario::from_value(&serde_json::json!({
+            "vehicle": "thesis-optimum",
+            "design": {"suspensions": [1], "objective": "tractor_bounce_acc",
+                       "constraints": {"rms_suspension_deflection_m": 0.0025}, "starts": 2}
+        }))
+        .unwrap()
+    }
+
+    #[test]
+    fn steps_reach_the_core_optimum() {
+        let s = scenario();
+        let mut job = DesignJob::create(&s).unwrap();
+        assert_eq!(job.result(), "null");
+        let mut calls = 0;
+        while job.advance(3).unwrap() {
+            calls += 1;
+            let p: serde_json::Value = serde_json::from_str(&job.progress_json()).unwrap();
+            assert_eq!(p["runs_total"], 2);
+        }
+        assert!(calls > 1 && job.done());
+        let got: serde_json::Value = serde_json::from_str(&job.result()).unwrap();
+        let want = serde_json::to_value(truckride::design::optimise(&s).unwrap()).unwrap();
+        let close = |a: &serde_json::Value, b: &serde_json::Value| {
+            let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+            (a - b).abs() <= 1e-9 * b.abs()
+        };
+        assert!(close(
+            &got["objective"]["value"],
+            &want["objective"]["value"]
+        ));
+        for i in 0..5 {
+            assert!(close(
+                &got["stiffness_n_per_m"][i],
+                &want["stiffness_n_per_m"][i]
+            ));
+            assert!(close(
+                &got["damping_ns_per_m"][i],
+                &want["damping_ns_per_m"][i]
+            ));
+        }
+        assert_eq!(got["constraints"].as_array().unwrap().len(), 5);
+        let applied = Scenario::from_json(&job.optimised_scenario()).unwrap();
+        assert!(applied.design.is_none());
+        assert_eq!(
+            applied.vehicle.axles[0].suspension_stiffness_n_per_m,
+            want["stiffness_n_per_m"][0].as_f64().unwrap()
+        );
+    }
+
+    #[test]
+    fn cancel_stops_and_bad_scenarios_are_errors() {
+        let mut job = DesignJob::create(&scenario()).unwrap();
+        job.advance(1).unwrap();
+        job.cancel();
+        assert!(!job.advance(100).unwrap());
+        assert!(!job.done());
+        assert!(job.progress_json().contains("cancelled"));
+        let e = DesignJob::create(&Scenario::default()).err().unwrap();
+        assert!(e.to_string().contains("design"), "{e}");
+    }
+}
