@@ -529,6 +529,29 @@ mod tests {
         assert!(out.constraints.iter().any(|c| c.slack < 0.0));
     }
 
+    /// Exact delays: the problem is solved on the Padé model asked for, and the optimum and the
+    /// scenario's vehicle are evaluated again with exact delays (the integral of the exact PSD),
+    /// which gives other values than the Padé model.
+    #[test]
+    fn exact_delays_are_evaluated_after_a_pade_optimisation() {
+        let s = Scenario::from_value(&serde_json::json!({
+            "vehicle": "thesis-optimum", "inputs": "exact",
+            "design": {"objective": "semitrailer_bounce_acc", "suspensions": [4],
+                       "constraints": {"rms_suspension_deflection_m": 0.003},
+                       "starts": 1, "optimisation_inputs": {"pade": 2}}
+        }))
+        .unwrap();
+        let out = optimise(&s).unwrap();
+        assert_eq!(out.inputs, InputModel::Pade(2));
+        let exact = out.exact_delays.as_ref().unwrap();
+        let mut v = s.clone();
+        v.vehicle = out.optimised_vehicle(&s.vehicle);
+        let direct = crate::analysis::analyze(&v).unwrap().mean_squares[2];
+        assert!((exact.objective / direct - 1.0).abs() < 1e-9, "{} vs {direct}", exact.objective);
+        assert!((exact.objective / out.objective.value - 1.0).abs() > 1e-3);
+        assert_eq!(exact.constraints.len(), out.constraints.len());
+    }
+
     /// The stepwise run reaches the same optimum as the parallel one.
     #[test]
     fn stepwise_run_matches_the_parallel_one() {
