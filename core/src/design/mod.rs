@@ -547,7 +547,11 @@ mod tests {
         let mut v = s.clone();
         v.vehicle = out.optimised_vehicle(&s.vehicle);
         let direct = crate::analysis::analyze(&v).unwrap().mean_squares[2];
-        assert!((exact.objective / direct - 1.0).abs() < 1e-9, "{} vs {direct}", exact.objective);
+        assert!(
+            (exact.objective / direct - 1.0).abs() < 1e-9,
+            "{} vs {direct}",
+            exact.objective
+        );
         assert!((exact.objective / out.objective.value - 1.0).abs() > 1e-3);
         assert_eq!(exact.constraints.len(), out.constraints.len());
     }

@@ -242,7 +242,7 @@ impl DesignProblem {
 
     /// ln p_min and ln p_max of variable j.
     fn log_bounds(&self, j: usize) -> [f64; 2] {
-        if j % 2 == 0 {
+        if j.is_multiple_of(2) {
             self.log_stiffness
         } else {
             self.log_damping
@@ -271,7 +271,7 @@ impl DesignProblem {
                     .iter()
                     .map(|&i| {
                         let a = &self.vehicle.axles[i];
-                        if j % 2 == 0 {
+                        if j.is_multiple_of(2) {
                             a.suspension_stiffness_n_per_m.ln()
                         } else {
                             a.suspension_damping_ns_per_m.ln()
@@ -376,7 +376,7 @@ impl DesignProblem {
                     .map(|j| {
                         let g = &self.groups[j / 2];
                         let a = &vehicle.axles[g[0]];
-                        let p = if j % 2 == 0 {
+                        let p = if j.is_multiple_of(2) {
                             a.suspension_stiffness_n_per_m
                         } else {
                             a.suspension_damping_ns_per_m

@@ -55,9 +55,8 @@ pub fn solve_qp(
         return Err(Error::numerical(METHOD, "inconsistent dimensions"));
     }
     let finite = |s: &[f64]| s.iter().all(|v| v.is_finite());
-    if !(finite(g.as_slice()) && finite(a.as_slice()) && finite(normals.as_slice()))
-        || !finite(b.as_slice())
-    {
+    let data = [g.as_slice(), a.as_slice(), normals.as_slice(), b.as_slice()];
+    if !data.iter().all(|d| finite(d)) {
         return Err(Error::numerical(METHOD, "non-finite data"));
     }
     let chol = g

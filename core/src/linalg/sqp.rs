@@ -120,7 +120,10 @@ impl Sqp {
         options: SqpOptions,
     ) -> Result<Sqp> {
         let n = y0.len();
-        if lower.len() != n || upper.len() != n || (0..n).any(|j| !(lower[j] <= upper[j])) {
+        if lower.len() != n
+            || upper.len() != n
+            || (0..n).any(|j| lower[j].is_nan() || upper[j].is_nan() || lower[j] > upper[j])
+        {
             return Err(Error::numerical("SQP", "inconsistent bounds"));
         }
         let y: Vec<f64> = (0..n).map(|j| y0[j].clamp(lower[j], upper[j])).collect();
@@ -210,7 +213,7 @@ impl Sqp {
             })
             .sum();
         let mut slope = grad.dot(&step.d) + self.penalty * linearised;
-        if !(slope < 0.0) {
+        if slope.is_nan() || slope >= 0.0 {
             slope = -step.d.dot(&(&self.hessian * &step.d));
         }
         let Some((y_new, alpha)) = self.line_search(problem, &step, merit, slope)? else {
