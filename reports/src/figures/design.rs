@@ -65,7 +65,10 @@ fn pareto_figure(d: &DesignOutcome, key: &str) -> Result<Figure, ReportError> {
                     title: "objective against the limit",
                     x: Axis::linear_covering(xs, false),
                     y: Axis::linear_covering(ys, false),
-                    x_label: &format!("limit of {key} (limit unit)"),
+                    x_label: &format!(
+                        "limit of {key} ({})",
+                        if key.ends_with("_m") { "m" } else { "–" }
+                    ),
                     y_label: &format!("objective ({})", d.objective.unit),
                 },
             )?;
