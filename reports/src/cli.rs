@@ -180,7 +180,7 @@ pub fn run(args: impl IntoIterator<Item = String>) -> Result<Outcome, ReportErro
     let timings = args.time.then(|| {
         let mut all = vec![
             ("analysis".to_string(), analysis_s),
-            ("design".to_string(), design_s),
+            ("optimisation".to_string(), design_s),
         ];
         all.extend(report.timings.iter().cloned());
         all.push(("write".into(), write_s));
