@@ -25,11 +25,8 @@ use truckride::design::optimise;
 use truckride::linalg::grids::linspace;
 use truckride::linalg::quadrature::integrate_psd;
 use truckride::model::frequency::FrequencyModel;
-use truckride::model::inputs::{InputModel, RoadInput};
-use truckride::model::mechanics::Mechanics;
-use truckride::model::road::Road;
+use truckride::model::inputs::InputModel;
 use truckride::model::state_space::state_space;
-use truckride::model::vehicle::Vehicle;
 
 /// Median wall time in seconds of `repeats` runs of `work` after one warm-up.
 fn median_seconds(repeats: usize, mut work: impl FnMut()) -> f64 {
@@ -58,26 +55,22 @@ fn main() {
     let analyze_s = median_seconds(repeats, || {
         std::hint::black_box(analyze(&scenario).expect("default scenario analyses"));
     });
-    let base = SweepBase {
-        vehicle: Vehicle::thesis_optimum(),
-        road: Road::preset("smooth").expect("preset"),
-        speed_m_per_s: 25.0,
-        inputs: InputModel::Pade(1),
-    };
+    // The default scenario: thesis optimum, smooth road, 90 km/h, Padé-1.
+    let base = SweepBase::from_scenario(&scenario).expect("the default scenario resolves");
     let k = linspace(10e3, 510e3, 41);
     let c = linspace(9e3, 59e3, 41);
     let sweep_s = median_seconds(repeats.min(5), || {
         std::hint::black_box(sweep_suspensions(&base, &[0, 1, 2, 3, 4], &k, &c).expect("sweep"));
     });
-    let vehicle = Vehicle::thesis_optimum();
-    let mech = Mechanics::new(&vehicle);
-    let exact = RoadInput::new(InputModel::Exact, base.road, 25.0, &vehicle.geometry_m);
+    let analysis = analyze(&scenario).expect("default scenario analyses");
+    let mech = &analysis.mechanics;
+    let exact = analysis.road_input(InputModel::Exact, base.road);
     let exact_s = median_seconds(repeats, || {
-        std::hint::black_box(mean_squares(&mech, &exact).expect("exact mean squares"));
+        std::hint::black_box(mean_squares(mech, &exact).expect("exact mean squares"));
     });
     let exact_quadrature_s = median_seconds(repeats, || {
         std::hint::black_box(
-            mean_squares_by(&mech, &exact, MeanSquareMethod::Quadrature)
+            mean_squares_by(mech, &exact, MeanSquareMethod::Quadrature)
                 .expect("exact mean squares by quadrature"),
         );
     });
@@ -90,12 +83,12 @@ fn main() {
             sweep_suspensions(&exact_base, &[0, 1, 2, 3, 4], &k, &c).expect("exact sweep"),
         );
     });
-    let evaluations = integrate_psd(&FrequencyModel::new(&mech, &exact), EXACT_REL_TOL)
+    let evaluations = integrate_psd(&FrequencyModel::new(mech, &exact), EXACT_REL_TOL)
         .expect("exact mean squares")
         .evaluations;
     // The model is built once outside the timing, as the peer does.
-    let pade1 = RoadInput::new(InputModel::Pade(1), base.road, 25.0, &vehicle.geometry_m);
-    let ss = state_space(&mech, &pade1).expect("state space");
+    let pade1 = analysis.road_input(InputModel::Pade(1), base.road);
+    let ss = state_space(mech, &pade1).expect("state space");
     let weights = ControlWeights {
         mu: preset_mu("table-4.1", "weights").expect("preset"),
         rho: [1e-8; 5],

@@ -1,7 +1,6 @@
 //! What every part of the report hands to the page: a numbered section with an introduction,
 //! its figures (each with a caption) and its tables, and the shared inputs the sections read.
 
-use truckride::analysis::sweep::SweepBase;
 use truckride::analysis::Analysis;
 use truckride::design::DesignOutcome;
 
@@ -35,16 +34,6 @@ pub struct Context<'a> {
 }
 
 impl Context<'_> {
-    /// The scenario's vehicle, road, speed and input model, as the base of sweeps.
-    pub fn sweep_base(&self) -> SweepBase {
-        SweepBase {
-            vehicle: self.analysis.scenario.vehicle.clone(),
-            road: self.analysis.input.road,
-            speed_m_per_s: self.analysis.input.speed_m_per_s,
-            inputs: self.analysis.scenario.inputs,
-        }
-    }
-
     /// Speed of the scenario, km/h.
     pub fn speed_kmh(&self) -> f64 {
         self.analysis.scenario.speed_kmh

@@ -3,8 +3,8 @@
 //! progress and stay responsive between calls.
 
 use truckride::analysis::scenario::Scenario;
+use truckride::analysis::studies::suspension_map::{explorable_ranges, SuspensionMapSpec};
 use truckride::analysis::sweep::{grid_minima, sweep_suspensions, SweepBase};
-use truckride::linalg::grids::linspace;
 use truckride::model::variables::VARIABLE_COUNT;
 use wasm_bindgen::prelude::*;
 
@@ -23,45 +23,16 @@ pub struct ContourJob {
 }
 
 impl ContourJob {
-    /// A job over `nk` × `nc` evenly spaced points of [k_min, k_max] × [c_min, c_max] for the
-    /// 0-based suspensions `axles` of the scenario's vehicle.
-    #[allow(clippy::too_many_arguments)]
-    pub fn create(
-        scenario: &Scenario,
-        axles: &[usize],
-        k_range: [f64; 2],
-        nk: usize,
-        c_range: [f64; 2],
-        nc: usize,
-    ) -> truckride::Result<ContourJob> {
-        for (field, [lo, hi], n) in [("stiffness", k_range, nk), ("damping", c_range, nc)] {
-            if !(lo.is_finite() && hi.is_finite() && 0.0 < lo && lo < hi) {
-                return Err(truckride::Error::invalid(
-                    format!("contour.{field}"),
-                    format!("[{lo}, {hi}] must be finite with 0 < min < max"),
-                ));
-            }
-            if !(2..=201).contains(&n) {
-                return Err(truckride::Error::invalid(
-                    format!("contour.{field}_points"),
-                    format!("{n} is outside the allowed range 2 to 201"),
-                ));
-            }
-        }
-        let base = SweepBase {
-            vehicle: scenario.vehicle.clone(),
-            road: scenario.road.resolve()?,
-            speed_m_per_s: scenario.speed_m_per_s(),
-            inputs: scenario.inputs,
-        };
-        // An empty or out-of-range axle list is reported by the sweep itself, here at once.
-        sweep_suspensions(&base, axles, &[], &[])?;
+    /// A job over the grid of `spec` for the scenario's vehicle, road, speed and input model.
+    pub fn create(scenario: &Scenario, spec: &SuspensionMapSpec) -> truckride::Result<ContourJob> {
+        spec.validate("contour")?;
+        let nc = spec.damping_points;
         Ok(ContourJob {
-            base,
-            axles: axles.to_vec(),
-            stiffness_n_per_m: linspace(k_range[0], k_range[1], nk),
-            damping_ns_per_m: linspace(c_range[0], c_range[1], nc),
-            mean_squares: vec![vec![Vec::with_capacity(nc); nk]; VARIABLE_COUNT],
+            base: SweepBase::from_scenario(scenario)?,
+            axles: spec.axles.clone(),
+            stiffness_n_per_m: spec.stiffness_grid_n_per_m(),
+            damping_ns_per_m: spec.damping_grid_ns_per_m(),
+            mean_squares: vec![vec![Vec::with_capacity(nc); spec.stiffness_points]; VARIABLE_COUNT],
             columns_done: 0,
         })
     }
@@ -83,7 +54,8 @@ impl ContourJob {
 
 #[wasm_bindgen]
 impl ContourJob {
-    /// See [`ContourJob::create`]; `axles` are 0-based suspension indices.
+    /// A job over `nk` × `nc` evenly spaced points of [k_min, k_max] (N/m) × [c_min, c_max]
+    /// (N·s/m) for the 0-based suspensions `axles` (see [`ContourJob::create`]).
     #[wasm_bindgen(constructor)]
     #[allow(clippy::too_many_arguments)]
     pub fn new(
@@ -97,9 +69,14 @@ impl ContourJob {
         nc: usize,
     ) -> Result<ContourJob, JsError> {
         let scenario = parse_scenario(scenario_json).map_err(js_error)?;
-        let axles: Vec<usize> = axles.into_iter().map(|a| a as usize).collect();
-        ContourJob::create(&scenario, &axles, [k_min, k_max], nk, [c_min, c_max], nc)
-            .map_err(js_error)
+        let spec = SuspensionMapSpec {
+            axles: axles.into_iter().map(|a| a as usize).collect(),
+            stiffness_n_per_m: [k_min, k_max],
+            stiffness_points: nk,
+            damping_ns_per_m: [c_min, c_max],
+            damping_points: nc,
+        };
+        ContourJob::create(&scenario, &spec).map_err(js_error)
     }
 
     /// Computes the next damping column; returns true while columns remain.
@@ -150,16 +127,44 @@ impl ContourJob {
     }
 }
 
+/// The ranges of the suspension sliders and of the (k, c) map for the vehicle of
+/// `scenario_json`, as JSON `{"stiffness_n_per_m": [min, max], "damping_ns_per_m": [min, max]}`
+/// (N/m, N·s/m): its design ranges widened to hold its own suspensions, rounded to the slider
+/// steps of 1000 N/m and 100 N·s/m.
+#[wasm_bindgen]
+pub fn suspension_ranges(scenario_json: &str) -> Result<String, JsError> {
+    let scenario = parse_scenario(scenario_json).map_err(js_error)?;
+    Ok(serde_json::to_string(&explorable_ranges(&scenario.vehicle)).expect("ranges serialize"))
+}
+
+/// The (k, c) map the report draws for `scenario_json`, as JSON: `axles` (0-based),
+/// `stiffness_n_per_m` and `damping_ns_per_m` ([min, max]) and the points per axis.
+#[wasm_bindgen]
+pub fn default_contour_map(scenario_json: &str) -> Result<String, JsError> {
+    let s = parse_scenario(scenario_json).map_err(js_error)?;
+    let spec = SuspensionMapSpec::design_ranges(&s.vehicle);
+    Ok(serde_json::to_string(&spec).expect("a map spec serializes"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use truckride::analysis::analyze;
 
+    fn spec(axles: &[usize], k: [f64; 2]) -> SuspensionMapSpec {
+        SuspensionMapSpec {
+            axles: axles.to_vec(),
+            stiffness_n_per_m: k,
+            stiffness_points: 3,
+            damping_ns_per_m: [1e4, 3e4],
+            damping_points: 2,
+        }
+    }
+
     #[test]
     fn columns_match_single_analyses() {
         let scenario = Scenario::default();
-        let mut job =
-            ContourJob::create(&scenario, &[0, 1, 2, 3, 4], [1e5, 3e5], 3, [1e4, 3e4], 2).unwrap();
+        let mut job = ContourJob::create(&scenario, &spec(&[0, 1, 2, 3, 4], [1e5, 3e5])).unwrap();
         assert_eq!(job.values(0), Vec::<f64>::new());
         assert!(job.compute_column().unwrap());
         assert!(!job.compute_column().unwrap());
@@ -179,11 +184,18 @@ mod tests {
     #[test]
     fn bad_grids_are_errors() {
         let s = Scenario::default();
-        assert!(ContourJob::create(&s, &[], [1e5, 3e5], 3, [1e4, 3e4], 2).is_err());
-        assert!(ContourJob::create(&s, &[5], [1e5, 3e5], 3, [1e4, 3e4], 2).is_err());
-        let e = ContourJob::create(&s, &[0], [3e5, 1e5], 3, [1e4, 3e4], 2)
+        assert!(ContourJob::create(&s, &spec(&[], [1e5, 3e5])).is_err());
+        let e = ContourJob::create(&s, &spec(&[5], [1e5, 3e5]))
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains("contour.axles"), "{e}");
+        let e = ContourJob::create(&s, &spec(&[0], [3e5, 1e5]))
             .err()
             .unwrap();
         assert!(e.to_string().contains("contour.stiffness"), "{e}");
+        let r: serde_json::Value =
+            serde_json::from_str(&suspension_ranges(r#"{"vehicle": "thesis-optimum"}"#).unwrap())
+                .unwrap();
+        assert_eq!(r["damping_ns_per_m"][1], 59_000.0);
     }
 }

@@ -5,7 +5,8 @@
 //! - [`catalog`]: presets, roads, variables and input models for the page's controls.
 //! - [`normalize_scenario`]: scenario validation exactly as the `report` binary does it.
 //! - [`AnalysisView`]: one passive analysis (tables, PSDs, exports).
-//! - [`ContourJob`]: a (k, c) grid of mean squares computed one damping column per call.
+//! - [`ContourJob`]: a (k, c) grid of mean squares computed one damping column per call;
+//!   [`suspension_ranges`] and [`default_contour_map`]: the ranges of the sliders and of the map.
 //! - [`PadeComparison`]: Padé-N and uncorrelated inputs against exact delays, in steps.
 //! - [`RideView`]: a simulated ride over a sampled road.
 //! - [`scenario_problems`]: which of several scenarios core refuses, and why (the page asks it
@@ -22,7 +23,7 @@ mod ride;
 
 pub use analysis_view::AnalysisView;
 pub use catalog::catalog;
-pub use contour::ContourJob;
+pub use contour::{default_contour_map, suspension_ranges, ContourJob};
 pub use design::DesignJob;
 pub use pade::PadeComparison;
 pub use ride::RideView;

@@ -1,16 +1,25 @@
 //! Padé-1 against exact delays, computed in steps so that a worker can report progress and be
 //! stopped between them: core's Padé error table (exact-delay mean squares, then one row per
-//! input model of `pade_table_models`) and the PSDs of both input models for the passive vehicle.
+//! input model of `pade_table_models`), then core's PSDs of Padé-1, exact and uncorrelated
+//! inputs for the passive vehicle and the curves of the error figure.
 
+use truckride::analysis::analyze;
 use truckride::analysis::scenario::Scenario;
+use truckride::analysis::studies::inputs::{error_curves, input_model_psds, COMPARED_MODELS};
 use truckride::analysis::sweep::{
     mean_squares_with, pade_error_row, pade_table_models, PadeErrorTable, SweepBase,
 };
-use truckride::analysis::{analyze, Analysis};
 use truckride::model::inputs::InputModel;
 use wasm_bindgen::prelude::*;
 
 use crate::{js_error, parse_scenario};
+
+/// The PSDs of the compared input models on their frequency grid.
+struct Psds {
+    frequency_hz: Vec<f64>,
+    /// `psd[model of COMPARED_MODELS][variable][point]`.
+    psd: Vec<Vec<Vec<f64>>>,
+}
 
 /// The comparison of input models for one vehicle, road and speed, filled step by step.
 #[wasm_bindgen]
@@ -19,25 +28,20 @@ pub struct PadeComparison {
     base: SweepBase,
     models: Vec<InputModel>,
     table: PadeErrorTable,
-    psd: Option<(Analysis, Analysis)>,
+    psd: Option<Psds>,
 }
 
 impl PadeComparison {
     /// The comparison for the passive vehicle of `scenario` (its own input model and control are
     /// ignored: exact delays have no state-space form to control); nothing is computed yet.
     pub fn create(scenario: &Scenario) -> truckride::Result<PadeComparison> {
-        let base = SweepBase {
-            vehicle: scenario.vehicle.clone(),
-            road: scenario.road.resolve()?,
-            speed_m_per_s: scenario.speed_m_per_s(),
-            inputs: scenario.inputs,
-        };
         Ok(PadeComparison {
             scenario: Scenario {
+                inputs: InputModel::Pade(1),
                 control: None,
                 ..scenario.clone()
             },
-            base,
+            base: SweepBase::from_scenario(scenario)?,
             models: pade_table_models(),
             table: PadeErrorTable {
                 exact: Vec::new(),
@@ -47,7 +51,7 @@ impl PadeComparison {
         })
     }
 
-    /// Computes the next part: the exact-delay mean squares, a table row, or the two PSDs last.
+    /// Computes the next part: the exact-delay mean squares, a table row, or the PSDs last.
     /// `Ok(true)` while parts remain.
     pub fn compute_step(&mut self) -> truckride::Result<bool> {
         if self.table.exact.is_empty() {
@@ -56,15 +60,22 @@ impl PadeComparison {
             let row = pade_error_row(&self.base, model, &self.table.exact)?;
             self.table.rows.push(row);
         } else if self.psd.is_none() {
-            let with = |inputs| {
-                analyze(&Scenario {
-                    inputs,
-                    ..self.scenario.clone()
-                })
-            };
-            self.psd = Some((with(InputModel::Pade(1))?, with(InputModel::Exact)?));
+            let passive = analyze(&self.scenario)?;
+            self.psd = Some(Psds {
+                psd: input_model_psds(&passive)?,
+                frequency_hz: passive.frequency_hz,
+            });
         }
         Ok(self.steps_done() < self.total_steps())
+    }
+
+    fn psd_of(&self, model: InputModel, index: usize) -> Vec<f64> {
+        let m = COMPARED_MODELS.iter().position(|&c| c == model);
+        self.psd
+            .as_ref()
+            .zip(m)
+            .and_then(|(p, m)| p.psd[m].get(index).cloned())
+            .unwrap_or_default()
     }
 }
 
@@ -100,28 +111,36 @@ impl PadeComparison {
         serde_json::to_string(&self.table).expect("the table serializes")
     }
 
-    /// The frequency grid of both PSDs, Hz (empty until computed).
+    /// The curves of the report's error figure for the rows computed so far, as JSON: `orders`
+    /// (1 … 10) and `error_curves`, each with `label` and `error_percent`
+    /// (100 |Padé-N − exact| / exact, one per order).
+    pub fn error_curves(&self) -> String {
+        let (orders, curves) = error_curves(&self.table);
+        serde_json::json!({ "orders": orders, "error_curves": curves }).to_string()
+    }
+
+    /// The frequency grid of the PSDs, Hz (empty until computed).
     pub fn frequency_hz(&self) -> Vec<f64> {
         self.psd
             .as_ref()
-            .map(|(_, exact)| exact.frequency_hz.clone())
+            .map(|p| p.frequency_hz.clone())
             .unwrap_or_default()
     }
 
     /// PSD per Hz of variable `index` with Padé-1 delays; empty for an index out of range.
     pub fn psd_pade1(&self, index: usize) -> Vec<f64> {
-        self.psd
-            .as_ref()
-            .and_then(|(p, _)| p.psd.get(index).cloned())
-            .unwrap_or_default()
+        self.psd_of(InputModel::Pade(1), index)
     }
 
     /// PSD per Hz of variable `index` with exact delays; empty for an index out of range.
     pub fn psd_exact(&self, index: usize) -> Vec<f64> {
-        self.psd
-            .as_ref()
-            .and_then(|(_, e)| e.psd.get(index).cloned())
-            .unwrap_or_default()
+        self.psd_of(InputModel::Exact, index)
+    }
+
+    /// PSD per Hz of variable `index` with uncorrelated wheel inputs; empty for an index out of
+    /// range.
+    pub fn psd_uncorrelated(&self, index: usize) -> Vec<f64> {
+        self.psd_of(InputModel::Uncorrelated, index)
     }
 }
 
@@ -142,7 +161,14 @@ mod tests {
         let table: serde_json::Value = serde_json::from_str(&c.table()).unwrap();
         assert_eq!(table["rows"][0]["inputs"], "pade1");
         assert_eq!(table["rows"].as_array().unwrap().len(), 11);
-        let (pade1, exact) = c.psd.as_ref().unwrap();
+        let with = |inputs| {
+            analyze(&Scenario {
+                inputs,
+                ..Scenario::default()
+            })
+            .unwrap()
+        };
+        let (pade1, exact) = (with(InputModel::Pade(1)), with(InputModel::Exact));
         // The Padé-1 row is the thesis' model, whose mean squares the Padé-1 analysis gives.
         for v in 0..14 {
             let row = table["rows"][0]["mean_squares"][v].as_f64().unwrap();
@@ -150,6 +176,12 @@ mod tests {
             let e = table["exact"][v].as_f64().unwrap();
             assert!((e / exact.mean_squares[v] - 1.0).abs() < 1e-12);
         }
-        assert_eq!(c.psd_exact(0).len(), c.frequency_hz().len());
+        assert_eq!(c.psd_exact(0), exact.psd[0]);
+        assert_eq!(c.psd_pade1(3), pade1.psd[3]);
+        assert_eq!(c.psd_uncorrelated(0).len(), c.frequency_hz().len());
+        assert!(c.psd_exact(24).is_empty());
+        let curves: serde_json::Value = serde_json::from_str(&c.error_curves()).unwrap();
+        assert_eq!(curves["error_curves"].as_array().unwrap().len(), 6);
+        assert_eq!(curves["orders"].as_array().unwrap().len(), 10);
     }
 }

@@ -3,13 +3,15 @@
 //! cross-check), static deflections and dynamic load coefficients.
 
 use crate::analysis::scenario::Scenario;
+use crate::analysis::sweep::SweepBase;
 use crate::control::{evaluate_control, ControlOutcome};
 use crate::error::{Error, Result};
 use crate::linalg::quadrature::integrate_psd;
-use crate::model::frequency::{psd_peaks_hz, FrequencyModel};
+use crate::model::frequency::{psd_peaks, FrequencyModel};
 use crate::model::inputs::{InputModel, RoadInput};
 use crate::model::mechanics::Mechanics;
 use crate::model::modes::{modes, Mode};
+use crate::model::road::Road;
 use crate::model::state_space::{delayed_wheel_inputs, mechanical_block, state_space};
 use crate::model::statics::{static_state, StaticState};
 use crate::model::variables::{variable_index, PERFORMANCE_COUNT};
@@ -41,7 +43,10 @@ pub struct Analysis {
     pub frequency_hz: Vec<f64>,
     /// PSD per Hz of every variable on `frequency_hz`: `psd[variable][point]`.
     pub psd: Vec<Vec<f64>>,
+    /// Peak frequencies (Hz) of each variable's PSD.
     pub psd_peaks_hz: Vec<Vec<f64>>,
+    /// PSD at each of those peaks, in the variable's PSD unit.
+    pub psd_peak_heights: Vec<Vec<f64>>,
     /// E\[z²\] of every variable.
     pub mean_squares: Vec<f64>,
     pub mean_square_method: MeanSquareMethod,
@@ -108,6 +113,11 @@ pub fn mean_squares_by(
     Ok((cov.mean_squares, method, cov.relative_residual))
 }
 
+/// √E\[z²\] of every mean square: RMS values in the unit of each variable.
+pub fn root_mean_squares(mean_squares: &[f64]) -> Vec<f64> {
+    mean_squares.iter().map(|m| m.sqrt()).collect()
+}
+
 /// RMS dynamic tire force / static tire load per axle, from the mean squares of all variables.
 pub fn dynamic_load_coefficients(mean_squares: &[f64], statics: &StaticState) -> [f64; AXLES] {
     let first = variable_index("tire_1_force").expect("tire force variables exist");
@@ -119,26 +129,22 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
     scenario.validate()?;
     let vehicle = &scenario.vehicle;
     let mechanics = Mechanics::new(vehicle);
-    let input = RoadInput::new(
-        scenario.inputs,
-        scenario.road.resolve()?,
-        scenario.speed_m_per_s(),
-        &vehicle.geometry_m,
-    );
+    let input = road_input(scenario, scenario.inputs, scenario.road.resolve()?);
     // Modes come from the mechanical block, which does not depend on the road model.
-    let mech_input = RoadInput::new(
-        InputModel::Pade(1),
-        input.road,
-        input.speed_m_per_s,
-        &vehicle.geometry_m,
-    );
+    let mech_input = road_input(scenario, InputModel::Pade(1), input.road);
     let modes = modes(
         &mechanics,
         &mechanical_block(&state_space(&mechanics, &mech_input)?),
     )?;
     let frequency_hz = scenario.frequency.frequencies_hz();
     let psd = FrequencyModel::new(&mechanics, &input).psd(&frequency_hz)?;
-    let psd_peaks_hz = psd.iter().map(|s| psd_peaks_hz(&frequency_hz, s)).collect();
+    let (psd_peaks_hz, psd_peak_heights) = psd
+        .iter()
+        .map(|s| {
+            let p = psd_peaks(&frequency_hz, s);
+            (p.frequency_hz, p.height)
+        })
+        .unzip();
     let (mean_squares, mean_square_method, mean_square_accuracy) =
         mean_squares(&mechanics, &input)?;
     let statics = static_state(vehicle, scenario.gravity_m_per_s2)?;
@@ -160,6 +166,7 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
         frequency_hz,
         psd,
         psd_peaks_hz,
+        psd_peak_heights,
         mean_squares,
         mean_square_method,
         mean_square_accuracy,
@@ -169,9 +176,59 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
     })
 }
 
+/// The road input of `scenario`'s vehicle at its speed, with input model `model` on `road`.
+fn road_input(scenario: &Scenario, model: InputModel, road: Road) -> RoadInput {
+    RoadInput::new(
+        model,
+        road,
+        scenario.speed_m_per_s(),
+        &scenario.vehicle.geometry_m,
+    )
+}
+
 impl Analysis {
     /// The 14 performance mean squares (thesis Table 3.4 order).
     pub fn performance_mean_squares(&self) -> &[f64] {
         &self.mean_squares[..PERFORMANCE_COUNT]
+    }
+
+    /// √E\[z²\] of every variable of the passive vehicle, in the variable's unit.
+    pub fn rms(&self) -> Vec<f64> {
+        root_mean_squares(&self.mean_squares)
+    }
+
+    /// Natural frequencies f_n (Hz) of the oscillatory (underdamped) modes, ascending.
+    pub fn natural_frequencies_hz(&self) -> Vec<f64> {
+        self.modes
+            .iter()
+            .filter(|m| !m.overdamped)
+            .map(|m| m.natural_frequency_hz)
+            .collect()
+    }
+
+    /// The scenario's vehicle, road, speed and input model as the base of parameter sweeps.
+    pub fn sweep_base(&self) -> SweepBase {
+        SweepBase::on_road(&self.scenario, self.input.road)
+    }
+
+    /// The road input of the same vehicle at the same speed under input model `model` on `road`.
+    pub fn road_input(&self, model: InputModel, road: Road) -> RoadInput {
+        road_input(&self.scenario, model, road)
+    }
+
+    /// PSDs per Hz of every variable of the same passive vehicle at the same speed under input
+    /// model `model` on `road`, on `frequency_hz`: `psd[variable][point]`.
+    pub fn psd_under_on(
+        &self,
+        model: InputModel,
+        road: Road,
+        frequency_hz: &[f64],
+    ) -> Result<Vec<Vec<f64>>> {
+        FrequencyModel::new(&self.mechanics, &self.road_input(model, road)).psd(frequency_hz)
+    }
+
+    /// [`Analysis::psd_under_on`] on the scenario's frequency grid.
+    pub fn psd_under(&self, model: InputModel, road: Road) -> Result<Vec<Vec<f64>>> {
+        self.psd_under_on(model, road, &self.frequency_hz)
     }
 }

@@ -24,6 +24,8 @@ pub struct VariableResult {
     /// PSD per Hz on `frequency_hz`.
     pub psd: Vec<f64>,
     pub psd_peaks_hz: Vec<f64>,
+    /// PSD at each peak, in `psd_unit`.
+    pub psd_peak_heights: Vec<f64>,
 }
 
 /// The whole `results.json`.
@@ -52,12 +54,18 @@ pub struct Results {
 impl Results {
     /// The document for `analysis`.
     pub fn new(analysis: &Analysis) -> Self {
-        let (mean_squares, psd, psd_peaks_hz) = match &analysis.control {
-            Some(c) => (&c.mean_squares, &c.psd, &c.psd_peaks_hz),
+        let (mean_squares, psd, psd_peaks_hz, psd_peak_heights) = match &analysis.control {
+            Some(c) => (
+                &c.mean_squares,
+                &c.psd,
+                &c.psd_peaks_hz,
+                &c.psd_peak_heights,
+            ),
             None => (
                 &analysis.mean_squares,
                 &analysis.psd,
                 &analysis.psd_peaks_hz,
+                &analysis.psd_peak_heights,
             ),
         };
         let variables = variable_infos()
@@ -73,6 +81,7 @@ impl Results {
                 rms: mean_squares[i].sqrt(),
                 psd: psd[i].clone(),
                 psd_peaks_hz: psd_peaks_hz[i].clone(),
+                psd_peak_heights: psd_peak_heights[i].clone(),
             })
             .collect();
         Results {

@@ -4,13 +4,14 @@
 
 use serde::Serialize;
 
-use crate::analysis::{dynamic_load_coefficients, mean_squares};
+use crate::analysis::scenario::Scenario;
+use crate::analysis::{dynamic_load_coefficients, mean_squares, root_mean_squares};
 use crate::error::{Error, Result};
 use crate::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
 use crate::model::mechanics::Mechanics;
 use crate::model::road::Road;
 use crate::model::statics::static_state;
-use crate::model::variables::{variable_infos, VARIABLE_COUNT};
+use crate::model::variables::{variable_index, variable_infos, VARIABLE_COUNT};
 use crate::model::vehicle::{Vehicle, AXLES};
 
 /// Where a variable's mean square is smallest on a grid.
@@ -45,6 +46,21 @@ pub struct SweepBase {
 }
 
 impl SweepBase {
+    /// The vehicle, road, speed and input model of `scenario` (its road resolved here).
+    pub fn from_scenario(scenario: &Scenario) -> Result<SweepBase> {
+        Ok(SweepBase::on_road(scenario, scenario.road.resolve()?))
+    }
+
+    /// The vehicle, speed and input model of `scenario` on the already resolved `road`.
+    pub(crate) fn on_road(scenario: &Scenario, road: Road) -> SweepBase {
+        SweepBase {
+            vehicle: scenario.vehicle.clone(),
+            road,
+            speed_m_per_s: scenario.speed_m_per_s(),
+            inputs: scenario.inputs,
+        }
+    }
+
     /// Mean squares of all variables of `vehicle` (a variant of the base vehicle).
     pub fn mean_squares_of(&self, vehicle: &Vehicle) -> Result<Vec<f64>> {
         let input = RoadInput::new(
@@ -64,10 +80,11 @@ impl SweepBase {
     }
 }
 
-fn check_axles(axles: &[usize]) -> Result<()> {
+/// Checks that `axles` names one or more suspensions, 0-based; `field` names them in the error.
+pub(crate) fn check_axles(field: &str, axles: &[usize]) -> Result<()> {
     if axles.is_empty() || axles.iter().any(|&i| i >= AXLES) {
         return Err(Error::invalid(
-            "axles",
+            field,
             format!(
                 "choose one or more suspensions among 0 to {} (0-based)",
                 AXLES - 1
@@ -84,7 +101,7 @@ pub fn sweep_suspensions(
     stiffness_n_per_m: &[f64],
     damping_ns_per_m: &[f64],
 ) -> Result<SuspensionGrid> {
-    check_axles(axles)?;
+    check_axles("axles", axles)?;
     let mut ms =
         vec![vec![vec![0.0; damping_ns_per_m.len()]; stiffness_n_per_m.len()]; VARIABLE_COUNT];
     for (ik, &k) in stiffness_n_per_m.iter().enumerate() {
@@ -129,12 +146,19 @@ pub fn grid_minima(ms: &[Vec<Vec<f64>>], k: &[f64], c: &[f64]) -> Vec<GridMinimu
         .collect()
 }
 
-/// Mean squares and dynamic load coefficients over speed.
+/// The speeds of the standard speed sweep, km/h: 10 to 120 in steps of 5.
+pub fn standard_speeds_kmh() -> Vec<f64> {
+    (2..=24).map(|i| 5.0 * i as f64).collect()
+}
+
+/// Mean squares, RMS values and dynamic load coefficients over speed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SpeedSweep {
     pub speed_kmh: Vec<f64>,
-    /// `mean_squares[variable][speed index]`.
+    /// `mean_squares[variable][speed index]`, in the variable's mean-square unit.
     pub mean_squares: Vec<Vec<f64>>,
+    /// `rms[variable][speed index]` = √E\[z²\], in the variable's unit.
+    pub rms: Vec<Vec<f64>>,
     /// `dynamic_load_coefficient[axle][speed index]`.
     pub dynamic_load_coefficient: Vec<Vec<f64>>,
 }
@@ -172,9 +196,39 @@ pub fn sweep_speed(
     }
     Ok(SpeedSweep {
         speed_kmh: speeds_kmh.to_vec(),
+        rms: ms.iter().map(|m| root_mean_squares(m)).collect(),
         mean_squares: ms,
         dynamic_load_coefficient: dlc,
     })
+}
+
+/// The suspension with the largest RMS deflection (rattle space) at one point of a sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WorstRattleSpace {
+    /// 0-based suspension index.
+    pub suspension: usize,
+    /// Its RMS deflection, m.
+    pub rms_m: f64,
+}
+
+impl SpeedSweep {
+    /// The largest RMS suspension deflection at speed index `point` (the first suspension on
+    /// ties).
+    pub fn worst_rattle_space(&self, point: usize) -> WorstRattleSpace {
+        let first = variable_index("suspension_1_deflection").expect("deflection variables exist");
+        (0..AXLES)
+            .map(|i| WorstRattleSpace {
+                suspension: i,
+                rms_m: self.rms[first + i][point],
+            })
+            .fold(
+                WorstRattleSpace {
+                    suspension: 0,
+                    rms_m: 0.0,
+                },
+                |worst, w| if w.rms_m > worst.rms_m { w } else { worst },
+            )
+    }
 }
 
 /// Mean squares of every variable on each road: `result[road index][variable]`.

@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::linalg::system::LinearSystem;
-use crate::model::frequency::psd_peaks_hz;
+use crate::model::frequency::psd_peaks;
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
@@ -43,6 +43,8 @@ pub struct ControlOutcome {
     pub improvement_percent: [f64; PERFORMANCE_COUNT],
     /// E\[u_j²\], N².
     pub actuator_mean_square_force_n2: [f64; AXLES],
+    /// √E\[u_j²\], the RMS actuator forces, N.
+    pub actuator_rms_force_n: [f64; AXLES],
     /// ρ_j E\[u_j²\].
     pub actuator_variants: [f64; AXLES],
     /// K (5 × states): u = −K x (LQG) or u = −K x̂ (H2).
@@ -68,6 +70,9 @@ pub struct ControlOutcome {
     pub psd: Vec<Vec<f64>>,
     #[serde(skip)]
     pub psd_peaks_hz: Vec<Vec<f64>>,
+    /// Closed-loop PSD at each of those peaks, in the variable's PSD unit.
+    #[serde(skip)]
+    pub psd_peak_heights: Vec<Vec<f64>>,
 }
 
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
@@ -141,7 +146,13 @@ pub fn evaluate_control(
     };
     let d = design(ss, spec.kind, &weights)?;
     let psd = d.closed_loop.psd(frequency_hz)?;
-    let psd_peaks_hz = psd.iter().map(|s| psd_peaks_hz(frequency_hz, s)).collect();
+    let (psd_peaks_hz, psd_peak_heights) = psd
+        .iter()
+        .map(|s| {
+            let p = psd_peaks(frequency_hz, s);
+            (p.frequency_hz, p.height)
+        })
+        .unzip();
     let (measurements, sensor_noise) = match spec.kind {
         ControlKind::Lqg => (None, None),
         ControlKind::H2 {
@@ -160,6 +171,7 @@ pub fn evaluate_control(
         passive_mean_square: std::array::from_fn(|i| passive[i]),
         improvement_percent: improvement_percent(&p.mean_squares, passive),
         actuator_mean_square_force_n2: p.actuator_mean_squares,
+        actuator_rms_force_n: p.actuator_mean_squares.map(f64::sqrt),
         actuator_variants: p.actuator_variants,
         gain: rows(&d.gain),
         filter_gain: d.filter_gain.as_ref().map(rows),
@@ -171,5 +183,6 @@ pub fn evaluate_control(
         mean_squares: p.mean_squares.clone(),
         psd,
         psd_peaks_hz,
+        psd_peak_heights,
     })
 }

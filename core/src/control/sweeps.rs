@@ -25,8 +25,10 @@ pub struct SweepCurve {
     pub measurements: Option<Measurements>,
     /// `improvement_percent[point][variable]`.
     pub improvement_percent: Vec<[f64; PERFORMANCE_COUNT]>,
-    /// `actuator_mean_square_force_n2[point][actuator]`.
+    /// `actuator_mean_square_force_n2[point][actuator]`, N².
     pub actuator_mean_square_force_n2: Vec<[f64; AXLES]>,
+    /// `actuator_rms_force_n[point][actuator]` = √E\[u²\], N.
+    pub actuator_rms_force_n: Vec<[f64; AXLES]>,
 }
 
 /// A sweep of one parameter.
@@ -52,7 +54,16 @@ impl SweepCurve {
             measurements,
             improvement_percent: Vec::new(),
             actuator_mean_square_force_n2: Vec::new(),
+            actuator_rms_force_n: Vec::new(),
         }
+    }
+
+    /// The largest RMS actuator force at each point, N.
+    pub fn largest_actuator_rms_force_n(&self) -> Vec<f64> {
+        self.actuator_rms_force_n
+            .iter()
+            .map(|f| f.iter().copied().fold(0.0, f64::max))
+            .collect()
     }
 
     fn push(&mut self, p: &Performance, passive: &[f64]) {
@@ -60,6 +71,8 @@ impl SweepCurve {
             .push(improvement_percent(&p.mean_squares, passive));
         self.actuator_mean_square_force_n2
             .push(p.actuator_mean_squares);
+        self.actuator_rms_force_n
+            .push(p.actuator_mean_squares.map(f64::sqrt));
     }
 }
 

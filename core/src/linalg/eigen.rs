@@ -92,6 +92,13 @@ pub fn damp(l: Complex64) -> Damping {
     }
 }
 
+/// The unit eigenvalue of damping ratio ζ in the upper half-plane, −ζ + j√(1 − ζ²) as
+/// [re, im] (ζ clamped to [0, 1]): the direction of the line of constant ζ in a pole map.
+pub fn constant_damping_direction(damping_ratio: f64) -> [f64; 2] {
+    let z = damping_ratio.clamp(0.0, 1.0);
+    [-z, (1.0 - z * z).sqrt()]
+}
+
 /// True if `l` counts as real.
 pub fn is_real(l: Complex64) -> bool {
     l.im.abs() <= REAL_TOLERANCE * l.norm()
@@ -127,6 +134,12 @@ mod tests {
         assert!(!d.overdamped);
         let r = damp(Complex64::new(-100.0, 1e-9));
         assert!(r.overdamped && r.damping_ratio == 1.0);
+        // A pole on the line of constant ζ has that damping ratio.
+        let [re, im] = constant_damping_direction(0.4);
+        let on_line = damp(Complex64::new(7.0 * re, 7.0 * im));
+        assert!((on_line.damping_ratio - 0.4).abs() < 1e-15);
+        assert!((on_line.natural_frequency_hz - 7.0 / std::f64::consts::TAU).abs() < 1e-14);
+        assert_eq!(constant_damping_direction(2.0), [-1.0, 0.0]);
     }
 
     #[test]

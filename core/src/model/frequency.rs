@@ -473,16 +473,27 @@ impl FrequencyModel {
     }
 }
 
+/// The peaks of a sampled PSD, in ascending frequency.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct PsdPeaks {
+    /// Peak frequencies, Hz.
+    pub frequency_hz: Vec<f64>,
+    /// PSD at each peak, in the PSD's unit.
+    pub height: Vec<f64>,
+}
+
 /// Peaks of a sampled PSD: local maxima at least 1 % of the largest value and standing at
 /// least 25 % above the deeper side's valley toward any higher point (their prominence), with
-/// the frequency refined by a parabola through the three samples in log–log coordinates.
-pub fn psd_peaks_hz(frequencies_hz: &[f64], psd: &[f64]) -> Vec<f64> {
+/// frequency and height refined by the vertex of the parabola through the three samples in
+/// log–log coordinates, ln S = a x² + b x + c with x = ln f (the sample itself where that
+/// parabola has no maximum).
+pub fn psd_peaks(frequencies_hz: &[f64], psd: &[f64]) -> PsdPeaks {
     let n = psd.len().min(frequencies_hz.len());
     let global = psd.iter().take(n).cloned().fold(0.0f64, f64::max);
+    let mut peaks = PsdPeaks::default();
     if n < 3 || global <= 0.0 {
-        return Vec::new();
+        return peaks;
     }
-    let mut peaks = Vec::new();
     for i in 1..n - 1 {
         let p = psd[i];
         if !(p > psd[i - 1] && p >= psd[i + 1] && p >= 0.01 * global) {
@@ -512,12 +523,20 @@ pub fn psd_peaks_hz(frequencies_hz: &[f64], psd: &[f64]) -> Vec<f64> {
         let denom = (x0 - x1) * (x0 - x2) * (x1 - x2);
         let a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / denom;
         let b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / denom;
-        let refined = if a < 0.0 && a.is_finite() && b.is_finite() {
-            (-b / (2.0 * a)).clamp(x0, x2).exp()
+        let (f, height) = if a < 0.0 && a.is_finite() && b.is_finite() {
+            let x = (-b / (2.0 * a)).clamp(x0, x2);
+            let c = y1 - a * x1 * x1 - b * x1;
+            (x.exp(), (a * x * x + b * x + c).exp())
         } else {
-            frequencies_hz[i]
+            (frequencies_hz[i], p)
         };
-        peaks.push(refined);
+        peaks.frequency_hz.push(f);
+        peaks.height.push(height);
     }
     peaks
+}
+
+/// The frequencies of [`psd_peaks`], Hz.
+pub fn psd_peaks_hz(frequencies_hz: &[f64], psd: &[f64]) -> Vec<f64> {
+    psd_peaks(frequencies_hz, psd).frequency_hz
 }

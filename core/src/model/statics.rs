@@ -17,6 +17,10 @@ use crate::model::vehicle::{Vehicle, AXLES};
 /// design optimiser ties the suspensions of a group together (`"suspensions": "tandems"`).
 pub const LOAD_SHARING_GROUPS: [&[usize]; 3] = [&[0], &[1, 2], &[3, 4]];
 
+/// The static-deflection window of thesis Table 3.2, m: below it a suspension is too stiff for
+/// a good ride, above it too soft to carry the load within the available travel.
+pub const STATIC_DEFLECTION_WINDOW_M: [f64; 2] = [0.05, 0.15];
+
 /// Static loads and deflections.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StaticState {
@@ -28,6 +32,16 @@ pub struct StaticState {
     pub fifth_wheel_load_n: f64,
     /// Static deflection of each suspension, m.
     pub suspension_deflection_m: [f64; AXLES],
+}
+
+impl StaticState {
+    /// The stiffness range (N/m) that puts suspension `i`'s static deflection inside
+    /// [`STATIC_DEFLECTION_WINDOW_M`]: [load / 0.15 m, load / 0.05 m].
+    pub fn stiffness_for_window_n_per_m(&self, i: usize) -> [f64; 2] {
+        let [lo, hi] = STATIC_DEFLECTION_WINDOW_M;
+        let load = self.suspension_load_n[i];
+        [load / hi, load / lo]
+    }
 }
 
 /// Static state of `v` under gravity `g` (m/s²); an error if a suspension has no stiffness.
@@ -80,6 +94,9 @@ mod tests {
         for (got, want) in s.suspension_deflection_m.iter().zip(expected) {
             assert!((got / want - 1.0).abs() < 1e-3, "{got} vs {want}");
         }
+        let [k_lo, k_hi] = s.stiffness_for_window_n_per_m(0);
+        assert!((s.suspension_load_n[0] / k_lo - 0.15).abs() < 1e-15);
+        assert!((s.suspension_load_n[0] / k_hi - 0.05).abs() < 1e-15);
         let g981 = static_state(&Vehicle::thesis_optimum(), 9.81).unwrap();
         assert!(
             (g981.suspension_deflection_m[0] / s.suspension_deflection_m[0] - 0.981).abs() < 1e-12

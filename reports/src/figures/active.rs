@@ -6,18 +6,12 @@
 //! noise V and actuator weight ρ.
 
 use plotters::prelude::*;
-use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
-use truckride::control::sweeps::{rho_sweep, sensor_noise_sweep, ControlSweep};
-use truckride::control::weights::WEIGHT_PRESETS;
-use truckride::control::{
-    evaluate_control, ControlKind, ControlOutcome, ControlSpec, Measurements, TuneSpec,
-    WeightSource,
+use truckride::analysis::studies::active::{
+    active_study, controller_label, Controller, COMPARED_CONTROLLERS,
 };
-use truckride::linalg::grids::logspace;
-
-use truckride::model::frequency::FrequencyModel;
-use truckride::model::inputs::{InputModel, RoadInput};
-use truckride::model::state_space::state_space;
+use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
+use truckride::control::sweeps::ControlSweep;
+use truckride::control::ControlOutcome;
 use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
 use truckride::model::vehicle::AXLES;
 
@@ -28,55 +22,9 @@ use crate::html::Table;
 use crate::plot::{self, Axis, Figure, Key, PanelSpec};
 use crate::section::{Context, Section};
 
-/// Points of the closed-loop PSD grid (log-spaced over the scenario's frequency range).
-const PSD_POINTS: usize = 600;
-/// Sensor-noise intensities of the sweep: 1e-10 to 1e2 (the thesis' range), one per decade.
-const NOISE_RANGE: (f64, f64, usize) = (1e-10, 1e2, 13);
-/// Actuator weights ρ of the sweep: 1e-12 to 1e0, one per decade.
-const RHO_SWEEP: (f64, f64, usize) = (1e-12, 1.0, 13);
 /// The variables shown in the PSD overlay and the sweeps.
 const PSD_VARIABLES: [usize; 6] = [0, 1, 2, 3, 4, 9];
 const SWEEP_VARIABLES: [usize; 4] = [0, 2, 4, 9];
-
-/// A designed controller with its label.
-struct Controller {
-    label: String,
-    outcome: ControlOutcome,
-}
-
-fn spec(kind: ControlKind, weights: WeightSource, tune: Option<TuneSpec>) -> ControlSpec {
-    ControlSpec {
-        kind,
-        weights,
-        rho: [DEFAULT_RHO; AXLES],
-        tune,
-    }
-}
-
-fn h2(measurements: Measurements) -> ControlKind {
-    ControlKind::H2 {
-        measurements,
-        sensor_noise: DEFAULT_SENSOR_NOISE,
-    }
-}
-
-/// The state space the controllers are designed on: the scenario's, with Padé-1 delays in place
-/// of exact ones (control needs a finite realization).
-fn control_inputs(ctx: &Context) -> InputModel {
-    match ctx.analysis.scenario.inputs {
-        InputModel::Exact => InputModel::Pade(1),
-        other => other,
-    }
-}
-
-fn sweep_label(m: Option<Measurements>) -> String {
-    match m {
-        None => "full-state LQG".into(),
-        Some(Measurements::Full) => "H2, full measurements".into(),
-        Some(Measurements::Lsm1) => "H2, LSM1".into(),
-        Some(Measurements::Lsm2) => "H2, LSM2".into(),
-    }
-}
 
 fn psd_overlay(
     ctx: &Context,
@@ -147,9 +95,9 @@ fn force_figure(shown: &[&Controller]) -> Result<Figure, ReportError> {
         .iter()
         .map(|c| {
             c.outcome
-                .actuator_mean_square_force_n2
+                .actuator_rms_force_n
                 .iter()
-                .map(|m| m.sqrt() / 1e3)
+                .map(|f| f / 1e3)
                 .collect()
         })
         .collect();
@@ -208,7 +156,7 @@ fn sweep_figure(
         .map(|(i, c)| {
             (
                 Key::Line(plot::color(i).stroke_width(2)),
-                sweep_label(c.measurements),
+                controller_label(c.measurements),
             )
         })
         .collect();
@@ -253,9 +201,9 @@ fn sweep_figure(
                 .curves
                 .iter()
                 .map(|c| {
-                    c.actuator_mean_square_force_n2
+                    c.largest_actuator_rms_force_n()
                         .iter()
-                        .map(|f| f.iter().map(|m| m.sqrt()).fold(0.0, f64::max) / 1e3)
+                        .map(|f| f / 1e3)
                         .collect()
                 })
                 .collect();
@@ -314,10 +262,7 @@ fn improvement_table(
     }
     for j in 0..AXLES {
         let mut row = vec![format!("RMS actuator force {} (N)", j + 1), String::new()];
-        row.extend(
-            all.iter()
-                .map(|o| fixed(o.actuator_mean_square_force_n2[j].sqrt(), 0)),
-        );
+        row.extend(all.iter().map(|o| fixed(o.actuator_rms_force_n[j], 0)));
         t.row(row);
     }
     t
@@ -344,78 +289,14 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
 
 fn designs(ctx: &Context) -> Result<Section, ReportError> {
     let a = ctx.analysis;
-    let fail = ReportError::analysis;
-    let inputs = control_inputs(ctx);
-    let input = RoadInput::new(
-        inputs,
-        a.input.road,
-        a.input.speed_m_per_s,
-        &a.scenario.vehicle.geometry_m,
-    );
-    let ss = state_space(&a.mechanics, &input).map_err(fail("active suspension"))?;
-    let passive = ss
-        .covariance()
-        .map_err(fail("active suspension"))?
-        .mean_squares;
-    let span = plot::frequency_axis(&a.frequency_hz);
-    let freqs = logspace(span.lo(), span.hi(), PSD_POINTS);
-    let passive_psd = FrequencyModel::new(&a.mechanics, &input)
-        .psd(&freqs)
-        .map_err(fail("active suspension"))?;
-    let design = |label: &str, s: ControlSpec| -> Result<Controller, ReportError> {
-        Ok(Controller {
-            label: label.to_string(),
-            outcome: evaluate_control(&s, &ss, &passive, &freqs)
-                .map_err(fail(&format!("active suspension: {label}")))?,
-        })
-    };
-    let lqg = design(
-        "LQG, Table 4.1 tuned",
-        spec(
-            ControlKind::Lqg,
-            WeightSource::Preset("table-4.1".into()),
-            Some(TuneSpec::default()),
-        ),
-    )?;
-    let tuned = lqg.outcome.weights;
-    let mut controllers = vec![lqg];
-    for set in [Measurements::Lsm1, Measurements::Lsm2] {
-        controllers.push(design(
-            &sweep_label(Some(set)),
-            spec(h2(set), WeightSource::Values(tuned), None),
-        )?);
-    }
-    controllers.push(design(
-        "LQG, Table 4.1",
-        spec(
-            ControlKind::Lqg,
-            WeightSource::Preset("table-4.1".into()),
-            None,
-        ),
-    )?);
-    for preset in WEIGHT_PRESETS.iter().filter(|p| p.starts_with("AS")) {
-        controllers.push(design(
-            &format!("LQG, {preset}"),
-            spec(
-                ControlKind::Lqg,
-                WeightSource::Preset(preset.to_string()),
-                None,
-            ),
-        )?);
-    }
-    let shown: Vec<&Controller> = controllers.iter().take(3).collect();
+    let study = active_study(a).map_err(ReportError::analysis("active suspension"))?;
+    let controllers = &study.controllers;
+    let tuned = study.tuned_weights;
+    let shown: Vec<&Controller> = controllers.iter().take(COMPARED_CONTROLLERS).collect();
     let mut figures = vec![
-        psd_overlay(ctx, &freqs, &passive_psd, &shown)?,
+        psd_overlay(ctx, &study.frequency_hz, &study.passive_psd, &shown)?,
         force_figure(&shown)?,
     ];
-    let sets = [Measurements::Full, Measurements::Lsm1, Measurements::Lsm2];
-    let weights = truckride::control::ControlWeights {
-        mu: tuned,
-        rho: [DEFAULT_RHO; AXLES],
-    };
-    let noises = logspace(NOISE_RANGE.0, NOISE_RANGE.1, NOISE_RANGE.2);
-    let noise =
-        sensor_noise_sweep(&ss, &weights, &noises, &sets).map_err(fail("sensor-noise sweep"))?;
     figures.push(sweep_figure(
         "fig8c-active-noise-sweep.svg",
         "Active suspension over sensor noise V (thesis Fig. 5.1–5.12)",
@@ -428,11 +309,8 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
              the passive one (0 %). The set whose curve falls first needs the best sensors."
         ),
         "sensor noise intensity V",
-        &noise,
+        &study.noise_sweep,
     )?);
-    let rhos = logspace(RHO_SWEEP.0, RHO_SWEEP.1, RHO_SWEEP.2);
-    let rho = rho_sweep(&ss, &tuned, &rhos, DEFAULT_SENSOR_NOISE, &sets)
-        .map_err(fail("actuator-weight sweep"))?;
     figures.push(sweep_figure(
         "fig8d-active-rho-sweep.svg",
         "Active suspension over the actuator weight ρ (thesis Fig. 4.10–4.13)",
@@ -445,11 +323,11 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
              least force."
         ),
         "actuator weight ρ",
-        &rho,
+        &study.rho_sweep,
     )?);
     let mut tables = vec![improvement_table(
-        &controllers,
-        &passive,
+        controllers,
+        &study.passive_mean_squares,
         a.control.as_ref(),
     )];
     let tuning_note = match &controllers[0].outcome.tuning {
@@ -470,13 +348,7 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         "Weights μ: Table 4.1 and after the iterative procedure",
         &["variable", "Table 4.1", "tuned"],
     );
-    let start = controllers[0]
-        .outcome
-        .tuning
-        .as_ref()
-        .and_then(|t| t.steps.first())
-        .map(|s| s.weights)
-        .unwrap_or(tuned);
+    let start = study.start_weights;
     for (v, info) in variable_infos().iter().enumerate().take(PERFORMANCE_COUNT) {
         weights_table.row(vec![info.name.clone(), sci(start[v], 4), sci(tuned[v], 4)]);
     }
@@ -489,7 +361,7 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
              §10) or by H2 control with a Kalman filter on limited measurements (§11), designed \
              for the scenario's vehicle, road and speed with {} inputs. Improvements are of the \
              mean squares against the passive vehicle on the same road.",
-            inputs.label()
+            study.inputs.label()
         ),
         figures,
         tables,

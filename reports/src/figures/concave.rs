@@ -4,12 +4,11 @@
 //! model's peaks drawn on them; optionally a user's measured PSD curve overlaid.
 
 use plotters::prelude::*;
-use truckride::analysis::scenario::{RoadSpec, Scenario};
-use truckride::analysis::{analyze, Analysis};
-use truckride::model::concave::{MeasuredResponse, VALIDATION_ROAD, VALIDATION_SPEED_KMH};
-use truckride::model::frequency::{psd_peaks_hz, FrequencyGrid};
-use truckride::model::variables::{variable_index, variable_infos};
-use truckride::model::vehicle::Vehicle;
+use truckride::analysis::studies::concave::{
+    concave_validation, MeasuredMark, AXLE_BAND_HZ, BODY_BAND_HZ,
+};
+use truckride::model::frequency::psd_peaks_hz;
+use truckride::model::variables::variable_infos;
 
 use crate::error::ReportError;
 use crate::figures::psd_panel;
@@ -19,99 +18,18 @@ use crate::measured::MeasuredCurve;
 use crate::plot::{self, LegendAt};
 use crate::section::{Context, Section};
 
-/// Frequency (Hz) of the highest of `peaks` of `psd` (sampled on `freqs`) within `band`.
-pub fn strongest_peak(freqs: &[f64], psd: &[f64], peaks: &[f64], band: (f64, f64)) -> Option<f64> {
-    let value_at = |f: f64| {
-        let i = freqs.partition_point(|&x| x < f).min(freqs.len() - 1);
-        psd[i]
-    };
-    peaks
-        .iter()
-        .copied()
-        .filter(|&f| f >= band.0 && f <= band.1)
-        .max_by(|&a, &b| value_at(a).total_cmp(&value_at(b)))
-}
-
-/// The oscillatory mode in which coordinate `j` has the largest share: (f_n, label).
-fn mode_of(a: &Analysis, j: usize) -> Option<(f64, String)> {
-    a.modes
-        .iter()
-        .filter(|m| !m.overdamped)
-        .max_by(|x, y| x.participation[j].total_cmp(&y.participation[j]))
-        .map(|m| (m.natural_frequency_hz, m.label.clone()))
-}
-
-/// One panel: variable, the band of its resonance peak search, the measured and thesis marks.
-struct Panel {
-    key: &'static str,
-    coordinate: usize,
-    band: (f64, f64),
-    measured_hz: Vec<f64>,
-    measured_band: Option<[f64; 2]>,
-    thesis_hz: f64,
-    what: &'static str,
-}
-
-fn panels(m: &MeasuredResponse) -> Vec<Panel> {
-    vec![
-        Panel {
-            key: "tractor_bounce_acc",
-            coordinate: 0,
-            band: (0.5, 5.0),
-            measured_hz: vec![m.tractor_cab_floor_bounce_hz],
-            measured_band: None,
-            thesis_hz: m.thesis_model_tractor_bounce_hz,
-            what: "tractor bounce resonance",
-        },
-        Panel {
-            key: "tractor_pitch_acc",
-            coordinate: 1,
-            band: (0.5, 5.0),
-            measured_hz: vec![m.tractor_cab_floor_pitch_hz],
-            measured_band: None,
-            thesis_hz: m.thesis_model_tractor_pitch_hz,
-            what: "tractor pitch resonance",
-        },
-        Panel {
-            key: "axle_1_acc",
-            coordinate: 4,
-            band: (5.0, 30.0),
-            measured_hz: Vec::new(),
-            measured_band: Some(m.front_axle_resonance_band_hz),
-            thesis_hz: m.thesis_model_front_axle_hz,
-            what: "front axle resonance",
-        },
-    ]
-}
-
-/// The CONCAVE scenario: the test vehicle, medium-rough road, 90 km/h, the report scenario's
-/// input model and gravity, 0.1–30 Hz, passive.
-fn validation_scenario(ctx: &Context) -> Scenario {
-    Scenario {
-        vehicle: Vehicle::concave(),
-        speed_kmh: VALIDATION_SPEED_KMH,
-        road: RoadSpec::Preset(VALIDATION_ROAD.into()),
-        inputs: ctx.analysis.scenario.inputs,
-        frequency: FrequencyGrid::default(),
-        gravity_m_per_s2: ctx.analysis.scenario.gravity_m_per_s2,
-        control: None,
-        design: None,
-    }
-}
-
 /// Section 7.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
-    let scenario = validation_scenario(ctx);
-    let marks = scenario
-        .vehicle
-        .measured
-        .clone()
-        .ok_or_else(|| ReportError::Render("the CONCAVE preset has no measured data".into()))?;
-    let a = analyze(&scenario).map_err(ReportError::analysis("CONCAVE validation"))?;
+    let validation = concave_validation(
+        ctx.analysis.scenario.inputs,
+        ctx.analysis.scenario.gravity_m_per_s2,
+    )
+    .map_err(ReportError::analysis("CONCAVE validation"))?;
+    let a = &validation.analysis;
+    let marks = &validation.measured;
     let infos = variable_infos();
-    let panels = panels(&marks);
-    let index = |key: &str| variable_index(key).expect("validation variables exist");
-    let mut vars: Vec<usize> = panels.iter().map(|p| index(p.key)).collect();
+    let panels = &validation.resonances;
+    let mut vars: Vec<usize> = panels.iter().map(|p| p.variable).collect();
     let user: Option<&MeasuredCurve> = ctx.measured;
     if let Some(u) = user {
         if !vars.contains(&u.variable) {
@@ -137,7 +55,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
          bending and axles, which a rigid-body model cannot show); purple: the thesis model's \
          peaks. The measurements were taken on the cab floor, the model's accelerations are at \
          the tractor's centre of gravity, so read the frequencies, not the levels.{user_note}",
-        scenario.inputs.label(),
+        a.scenario.inputs.label(),
         marks.tractor_cab_floor_bounce_hz,
         marks.tractor_cab_floor_pitch_hz,
         marks.front_axle_resonance_band_hz[0],
@@ -160,16 +78,16 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
                     std::iter::once(a.psd[v].as_slice()).chain(own.map(|u| u.psd.as_slice())),
                 )?;
                 if let Some(p) = panels.iter().find(|p| p.key == info.key) {
-                    if let Some([lo, hi]) = p.measured_band {
-                        plot::vband(&mut chart, lo, hi, red, "measured resonance band")?;
-                    }
-                    if !p.measured_hz.is_empty() {
-                        plot::vlines(
+                    match p.measured {
+                        MeasuredMark::Band([lo, hi]) => {
+                            plot::vband(&mut chart, lo, hi, red, "measured resonance band")?
+                        }
+                        MeasuredMark::Frequency(f) => plot::vlines(
                             &mut chart,
-                            &p.measured_hz,
+                            &[f],
                             red.stroke_width(2),
                             Some("measured resonance"),
-                        )?;
+                        )?,
                     }
                     if p.coordinate < 2 {
                         plot::vlines(
@@ -181,7 +99,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
                     }
                     plot::vlines(
                         &mut chart,
-                        &[p.thesis_hz],
+                        &[p.thesis_model_hz],
                         purple.stroke_width(2),
                         Some("thesis model peak"),
                     )?;
@@ -215,22 +133,24 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             "this model: natural frequency (mode)",
         ],
     );
-    for p in &panels {
-        let v = index(p.key);
-        let measured = match p.measured_band {
-            Some([lo, hi]) => format!("{}–{}", fixed(lo, 1), fixed(hi, 1)),
-            None => hz_list(&p.measured_hz),
+    for p in panels {
+        let measured = match p.measured {
+            MeasuredMark::Band([lo, hi]) => format!("{}–{}", fixed(lo, 1), fixed(hi, 1)),
+            MeasuredMark::Frequency(f) => hz_list(&[f]),
         };
-        let peak = strongest_peak(freqs, &a.psd[v], &a.psd_peaks_hz[v], p.band)
+        let peak = p
+            .model_peak_hz
             .map(|f| fixed(f, 2))
             .unwrap_or_else(|| "no peak".into());
-        let mode = mode_of(&a, p.coordinate)
-            .map(|(f, label)| format!("{} ({label})", fixed(f, 2)))
+        let mode = p
+            .model_mode
+            .as_ref()
+            .map(|m| format!("{} ({})", fixed(m.natural_frequency_hz, 2), m.label))
             .unwrap_or_else(|| "—".into());
         table.row(vec![
             p.what.into(),
             measured,
-            fixed(p.thesis_hz, 1),
+            fixed(p.thesis_model_hz, 1),
             peak,
             mode,
         ]);
@@ -239,7 +159,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         "PSD peak: the highest peak of the model's PSD between {} and {} Hz (body) or {} and {} Hz \
          (axle). Natural frequency: the oscillatory mode in which that coordinate has the largest \
          kinetic-energy share.",
-        panels[0].band.0, panels[0].band.1, panels[2].band.0, panels[2].band.1
+        BODY_BAND_HZ[0], BODY_BAND_HZ[1], AXLE_BAND_HZ[0], AXLE_BAND_HZ[1]
     );
     let mut tables = vec![table];
     if let Some(u) = user {

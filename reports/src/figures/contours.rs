@@ -7,12 +7,13 @@
 //! or the static deflection of thesis Table 3.2 without a design; docs/model.md §15).
 
 use plotters::prelude::*;
-use truckride::analysis::sweep::{sweep_suspensions, SuspensionGrid};
+use truckride::analysis::studies::suspension_map::{
+    suspension_points, LogContours, SuspensionMapSpec, CONTOUR_LEVELS,
+};
+use truckride::analysis::sweep::SuspensionGrid;
 use truckride::design::map::{constrained_map, ConstrainedMap};
 use truckride::design::spec::Limits;
-use truckride::linalg::grids::linspace;
 use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
-use truckride::model::vehicle::AXLES;
 
 use crate::error::ReportError;
 use crate::format::{fixed, sci};
@@ -21,31 +22,17 @@ use crate::isolines::isoline;
 use crate::plot::{self, Area, Axis, Figure, Key, PanelSpec, FONT};
 use crate::section::{Context, Section};
 
-/// Grid points per axis: 41 (1681 covariance solutions, closed-form ones for exact delays).
-const GRID_POINTS: usize = 41;
-
-/// Number of contour levels drawn between the grid's smallest and largest value.
-const LEVELS: usize = 8;
-
-/// Groups of axles (1-based labels) sharing the same (k, c), with that point in kN/m, kN·s/m.
-fn suspension_points(ctx: &Context) -> Vec<((f64, f64), String)> {
-    let axles = &ctx.analysis.scenario.vehicle.axles;
-    let mut groups: Vec<((f64, f64), Vec<usize>)> = Vec::new();
-    for (i, a) in axles.iter().enumerate().take(AXLES) {
-        let p = (
-            a.suspension_stiffness_n_per_m / 1e3,
-            a.suspension_damping_ns_per_m / 1e3,
-        );
-        match groups.iter_mut().find(|(q, _)| *q == p) {
-            Some((_, members)) => members.push(i + 1),
-            None => groups.push((p, vec![i + 1])),
-        }
-    }
-    groups
+/// The vehicle's suspensions as points of the map, in kN/m and kN·s/m, labelled with their
+/// axle numbers (`1,2,3`).
+fn suspension_marks(ctx: &Context) -> Vec<((f64, f64), String)> {
+    suspension_points(&ctx.analysis.scenario.vehicle)
         .into_iter()
-        .map(|(p, m)| {
-            let names: Vec<String> = m.iter().map(|i| i.to_string()).collect();
-            (p, names.join(","))
+        .map(|p| {
+            let names: Vec<String> = p.axles.iter().map(|i| i.to_string()).collect();
+            (
+                (p.stiffness_n_per_m / 1e3, p.damping_ns_per_m / 1e3),
+                names.join(","),
+            )
         })
         .collect()
 }
@@ -94,32 +81,19 @@ fn contour_figure(
 ) -> Result<Figure, ReportError> {
     let k: Vec<f64> = grid.stiffness_n_per_m.iter().map(|x| x / 1e3).collect();
     let c: Vec<f64> = grid.damping_ns_per_m.iter().map(|x| x / 1e3).collect();
-    let ms = &grid.mean_squares[v];
-    let log_ms: Vec<Vec<f64>> = ms
-        .iter()
-        .map(|row| {
-            row.iter()
-                .map(|x| x.max(f64::MIN_POSITIVE).log10())
-                .collect()
-        })
-        .collect();
-    let (lo, hi) = ms
-        .iter()
-        .flatten()
-        .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
-    let hi = if hi > lo { hi } else { lo * 1.01 };
-    let (llo, lhi) = (lo.log10(), hi.log10());
-    let level_logs: Vec<f64> = (1..=LEVELS)
-        .map(|i| llo + (lhi - llo) * i as f64 / (LEVELS + 1) as f64)
-        .collect();
+    let contours = LogContours::new(&grid.mean_squares[v], CONTOUR_LEVELS);
+    let (lo, hi) = (contours.lo, contours.hi);
+    let (llo, lhi) = (contours.log10_lo, contours.log10_hi);
+    let log_ms = &contours.log10_values;
+    let level_logs = &contours.log10_levels;
     let at_minimum = map.minima[v]
         .as_ref()
         .map(|m| (m.stiffness_n_per_m / 1e3, m.damping_ns_per_m / 1e3));
-    let scenario_points = suspension_points(ctx);
+    let scenario_points = suspension_marks(ctx);
     let title = format!("Mean square of the {} over k and c", info.name);
     let caption = format!(
         "E[z²] of the {} with all five suspensions set to the stiffness and damping of each \
-         point, on a log colour scale with {LEVELS} contour lines evenly spaced in log between \
+         point, on a log colour scale with {CONTOUR_LEVELS} contour lines evenly spaced in log between \
          the grid's extremes ({} to {} {}). Grey hatching covers the points outside the design \
          limits; the red cross is the smallest value within them ({}); white dots are the \
          scenario's own suspensions (axle numbers). Read the direction in which the variable \
@@ -163,9 +137,9 @@ fn contour_figure(
                 )
             }))?;
             let line = WHITE.mix(0.75).stroke_width(1);
-            for &level in &level_logs {
+            for &level in level_logs {
                 chart.draw_series(
-                    isoline(&k, &c, &log_ms, level)
+                    isoline(&k, &c, log_ms, level)
                         .into_iter()
                         .map(|[a, b]| PathElement::new(vec![a, b], line)),
                 )?;
@@ -231,8 +205,7 @@ fn contour_figure(
                 ],
                 2,
             )?;
-            let levels: Vec<f64> = level_logs.iter().map(|l| 10f64.powf(*l)).collect();
-            colorbar(&bar, lo, hi, &levels, info.mean_square_unit)
+            colorbar(&bar, lo, hi, &contours.levels, info.mean_square_unit)
         },
     )
 }
@@ -240,13 +213,14 @@ fn contour_figure(
 /// Section 5.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let vehicle = &ctx.analysis.scenario.vehicle;
-    let ranges = vehicle.ranges();
     let inputs = ctx.analysis.scenario.inputs;
-    let n = GRID_POINTS;
-    let k = linspace(ranges.stiffness_n_per_m[0], ranges.stiffness_n_per_m[1], n);
-    let c = linspace(ranges.damping_ns_per_m[0], ranges.damping_ns_per_m[1], n);
-    let grid = sweep_suspensions(&ctx.sweep_base(), &[0, 1, 2, 3, 4], &k, &c)
+    let spec = SuspensionMapSpec::design_ranges(vehicle);
+    let grid = spec
+        .sweep(&ctx.analysis.sweep_base())
         .map_err(ReportError::analysis("suspension grid"))?;
+    let n = spec.stiffness_points;
+    let [k_lo, k_hi] = spec.stiffness_n_per_m;
+    let [c_lo, c_hi] = spec.damping_ns_per_m;
     let scenario = &ctx.analysis.scenario;
     let limits = scenario
         .design
@@ -306,10 +280,10 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             "Stiffness from {} to {} kN/m and damping from {} to {} kN·s/m (the design ranges), \
              {n} × {n} points, all five suspensions set together, on the scenario's road at its \
              speed with {} inputs.",
-            fixed(ranges.stiffness_n_per_m[0] / 1e3, 0),
-            fixed(ranges.stiffness_n_per_m[1] / 1e3, 0),
-            fixed(ranges.damping_ns_per_m[0] / 1e3, 0),
-            fixed(ranges.damping_ns_per_m[1] / 1e3, 0),
+            fixed(k_lo / 1e3, 0),
+            fixed(k_hi / 1e3, 0),
+            fixed(c_lo / 1e3, 0),
+            fixed(c_hi / 1e3, 0),
             inputs.label()
         ),
         figures,

@@ -3,6 +3,7 @@
 //! natural frequency and damping ratio.
 
 use plotters::prelude::*;
+use truckride::linalg::eigen::constant_damping_direction;
 use truckride::model::mechanics::COORDINATE_NAMES;
 
 use crate::error::ReportError;
@@ -54,7 +55,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             let grey = RGBColor(170, 170, 170).stroke_width(1);
             for (i, z) in rings.iter().enumerate() {
                 // The ray λ = r (−ζ + j√(1−ζ²)), r ≥ 0, up to the frame.
-                let (dx, dy) = (-z, (1.0 - z * z).sqrt());
+                let [dx, dy] = constant_damping_direction(*z);
                 let r = (x_lo / dx).min(y_hi / dy);
                 let label = (i == 0).then_some("constant ζ = 0.2, 0.4, 0.6, 0.8");
                 plot::line(&mut chart, &[(0.0, 0.0), (r * dx, r * dy)], grey, label)?;

@@ -3,30 +3,16 @@
 //! (ms_N − ms_exact)/ms_exact, for N = 1..10, and the table of those errors.
 
 use plotters::prelude::*;
-use truckride::analysis::sweep::pade_error_table;
-use truckride::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
+use truckride::analysis::studies::inputs::compare_input_models;
+use truckride::model::inputs::MAX_PADE_ORDER;
 use truckride::model::variables::variable_infos;
 
 use crate::error::ReportError;
-use crate::figures::responses::{natural_frequencies, psd_figure};
+use crate::figures::responses::psd_figure;
 use crate::format::{sci, signed_percent};
 use crate::html::Table;
 use crate::plot::{self, Axis, Key, PanelSpec};
 use crate::section::{Context, Section};
-
-/// PSDs of every variable of the scenario under input model `model`.
-fn psd_with(ctx: &Context, model: InputModel) -> Result<Vec<Vec<f64>>, ReportError> {
-    let a = ctx.analysis;
-    let input = RoadInput::new(
-        model,
-        a.input.road,
-        a.input.speed_m_per_s,
-        &a.scenario.vehicle.geometry_m,
-    );
-    truckride::model::frequency::FrequencyModel::new(&a.mechanics, &input)
-        .psd(&a.frequency_hz)
-        .map_err(ReportError::analysis("Padé comparison"))
-}
 
 /// Section 3.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
@@ -34,17 +20,13 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let infos = variable_infos();
     let kmh = ctx.speed_kmh();
     let road = a.scenario.road.label();
-    let models = [
-        InputModel::Pade(1),
-        InputModel::Exact,
-        InputModel::Uncorrelated,
-    ];
-    let psds = models
+    let comparison = compare_input_models(a).map_err(ReportError::analysis("Padé comparison"))?;
+    let curves: Vec<(String, &Vec<Vec<f64>>)> = comparison
+        .models
         .iter()
-        .map(|m| psd_with(ctx, *m))
-        .collect::<Result<Vec<_>, _>>()?;
-    let curves: Vec<(String, &Vec<Vec<f64>>)> =
-        models.iter().map(|m| m.label()).zip(&psds).collect();
+        .cloned()
+        .zip(&comparison.psd)
+        .collect();
     let overlay = psd_figure(
         "fig3a-pade-psd.svg",
         &format!(
@@ -62,38 +44,11 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         &infos,
         &[0, 1, 2, 3],
         &curves,
-        &natural_frequencies(ctx),
+        &a.natural_frequencies_hz(),
     )?;
-    let table = pade_error_table(&ctx.sweep_base()).map_err(ReportError::analysis("Padé table"))?;
-    let pade_rows = &table.rows[..MAX_PADE_ORDER];
-    let orders: Vec<f64> = (1..=MAX_PADE_ORDER).map(|n| n as f64).collect();
-    let worst = |range: std::ops::Range<usize>| -> Vec<f64> {
-        pade_rows
-            .iter()
-            .map(|r| {
-                r.relative_error[range.clone()]
-                    .iter()
-                    .fold(0.0f64, |m, e| m.max(e.abs()))
-            })
-            .collect()
-    };
-    let mut lines: Vec<(String, Vec<f64>)> = (0..4)
-        .map(|v| {
-            (
-                infos[v].name.clone(),
-                pade_rows
-                    .iter()
-                    .map(|r| r.relative_error[v].abs())
-                    .collect(),
-            )
-        })
-        .collect();
-    lines.push(("largest, suspension deflections".into(), worst(4..9)));
-    lines.push(("largest, tire deflections".into(), worst(9..14)));
-    let percent: Vec<(String, Vec<f64>)> = lines
-        .into_iter()
-        .map(|(l, e)| (l, e.into_iter().map(|x| 100.0 * x).collect()))
-        .collect();
+    let table = &comparison.table;
+    let orders = &comparison.orders;
+    let curves = &comparison.error_curves;
     let error_figure = plot::render(
         "fig3b-pade-error.svg",
         &format!("Error of Padé-N mean squares against exact delays, {road} road, {kmh} km/h"),
@@ -106,7 +61,10 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         (1000, 520),
         |root| {
             let (root, side) = root.split_horizontally(700);
-            let y = Axis::log_covering(percent.iter().flat_map(|(_, e)| e.iter().copied()), 8.0);
+            let y = Axis::log_covering(
+                curves.iter().flat_map(|c| c.error_percent.iter().copied()),
+                8.0,
+            );
             let mut chart = plot::panel(
                 &root,
                 &PanelSpec {
@@ -117,16 +75,16 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
                     y_label: "|error| (%)",
                 },
             )?;
-            for (i, (_, e)) in percent.iter().enumerate() {
+            for (i, c) in curves.iter().enumerate() {
                 let style = plot::color(i).stroke_width(2);
-                let points = plot::xy(&orders, e);
+                let points = plot::xy(orders, &c.error_percent);
                 plot::line(&mut chart, &points, style, None)?;
                 plot::markers(&mut chart, &points, plot::color(i).filled(), 3, None)?;
             }
-            let keys: Vec<(Key, String)> = percent
+            let keys: Vec<(Key, String)> = curves
                 .iter()
                 .enumerate()
-                .map(|(i, (label, _))| (Key::Line(plot::color(i).stroke_width(2)), label.clone()))
+                .map(|(i, c)| (Key::Line(plot::color(i).stroke_width(2)), c.label.clone()))
                 .collect();
             plot::key_box(&side.margin(50, 0, 0, 0), &keys, 1)
         },

@@ -3,43 +3,15 @@
 //! and the table of mean squares and RMS values of every variable.
 
 use plotters::prelude::*;
-use truckride::analysis::sweep::sweep_roads;
-use truckride::model::frequency::FrequencyModel;
-use truckride::model::inputs::RoadInput;
-use truckride::model::road::{Road, ROAD_PRESETS};
+use truckride::analysis::studies::responses::responses_on_roads;
 use truckride::model::variables::{variable_infos, VariableInfo};
 
 use crate::error::ReportError;
 use crate::figures::psd_panel;
-use crate::figures::roads::roads_to_show;
 use crate::format::{hz_list, sci};
 use crate::html::Table;
 use crate::plot::{self, Figure, Key};
 use crate::section::{Context, Section};
-
-/// Natural frequencies (Hz) of the oscillatory modes.
-pub fn natural_frequencies(ctx: &Context) -> Vec<f64> {
-    ctx.analysis
-        .modes
-        .iter()
-        .filter(|m| !m.overdamped)
-        .map(|m| m.natural_frequency_hz)
-        .collect()
-}
-
-/// PSDs of every variable of the scenario's vehicle on `road` at the scenario's speed and inputs.
-pub fn psd_on(ctx: &Context, road: Road) -> Result<Vec<Vec<f64>>, ReportError> {
-    let a = ctx.analysis;
-    let input = RoadInput::new(
-        a.scenario.inputs,
-        road,
-        a.input.speed_m_per_s,
-        &a.scenario.vehicle.geometry_m,
-    );
-    FrequencyModel::new(&a.mechanics, &input)
-        .psd(&a.frequency_hz)
-        .map_err(ReportError::analysis("road PSDs"))
-}
 
 /// One panel per variable in `vars`: the PSD under each labelled curve set, natural frequencies
 /// dashed, and one key strip for all panels.
@@ -98,17 +70,14 @@ pub fn psd_figure(
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let a = ctx.analysis;
     let infos = variable_infos();
-    let roads = roads_to_show(ctx);
-    let psds = roads
+    let responses = responses_on_roads(a).map_err(ReportError::analysis("road PSDs"))?;
+    let curves: Vec<(String, &Vec<Vec<f64>>)> = responses
+        .roads
         .iter()
-        .map(|(_, road)| psd_on(ctx, *road))
-        .collect::<Result<Vec<_>, _>>()?;
-    let curves: Vec<(String, &Vec<Vec<f64>>)> = roads
-        .iter()
-        .map(|(label, _)| label.clone())
-        .zip(&psds)
+        .map(|case| case.label.clone())
+        .zip(&responses.psd)
         .collect();
-    let marks = natural_frequencies(ctx);
+    let marks = a.natural_frequencies_hz();
     let kmh = ctx.speed_kmh();
     let inputs = a.scenario.inputs.label();
     let groups: [(&str, &str, Vec<usize>, &str); 3] = [
@@ -158,18 +127,17 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             &marks,
         )?);
     }
-    let presets: Vec<Road> = ROAD_PRESETS.iter().map(|(_, _, r)| *r).collect();
-    let on_roads =
-        sweep_roads(&ctx.sweep_base(), &presets).map_err(ReportError::analysis("road sweep"))?;
+    let rms = a.rms();
     let mut header = vec![
         "variable".to_string(),
         "unit".into(),
         "RMS (scenario)".into(),
     ];
     header.extend(
-        ROAD_PRESETS
+        responses
+            .presets
             .iter()
-            .map(|(key, _, _)| format!("mean square, {key}")),
+            .map(|key| format!("mean square, {key}")),
     );
     header.push("mean-square unit".into());
     header.push("PSD peaks (Hz, scenario)".into());
@@ -182,12 +150,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         &header_refs,
     );
     for (i, info) in infos.iter().enumerate() {
-        let mut row = vec![
-            info.name.clone(),
-            info.unit.to_string(),
-            sci(a.mean_squares[i].sqrt(), 4),
-        ];
-        row.extend(on_roads.iter().map(|ms| sci(ms[i], 4)));
+        let mut row = vec![info.name.clone(), info.unit.to_string(), sci(rms[i], 4)];
+        row.extend(responses.preset_mean_squares.iter().map(|ms| sci(ms[i], 4)));
         row.push(info.mean_square_unit.to_string());
         row.push(hz_list(&a.psd_peaks_hz[i]));
         table.row(row);

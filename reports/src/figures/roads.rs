@@ -3,9 +3,7 @@
 //! Φ(ω) = (2αvσ²/π)/(α²v² + ω²), and in wavenumber, Φ(Ω) = (2ασ²/π)/(α² + Ω²).
 
 use plotters::prelude::*;
-use truckride::analysis::scenario::RoadSpec;
-use truckride::linalg::grids::logspace;
-use truckride::model::road::{Road, ROAD_PRESETS};
+use truckride::analysis::studies::roads::{road_spectra, WAVENUMBER_RANGE_RAD_PER_M};
 
 use crate::error::ReportError;
 use crate::format::{fixed, sci};
@@ -13,38 +11,23 @@ use crate::html::Table;
 use crate::plot::{self, Axis, LegendAt, PanelSpec};
 use crate::section::{Context, Section};
 
-/// The preset roads (by key) plus the scenario's own road if it is not a preset: (label, road).
-pub fn roads_to_show(ctx: &Context) -> Vec<(String, Road)> {
-    let mut roads: Vec<(String, Road)> = ROAD_PRESETS
-        .iter()
-        .map(|(key, _, road)| (key.to_string(), *road))
-        .collect();
-    if let RoadSpec::Custom(road) = ctx.analysis.scenario.road {
-        roads.push(("scenario road".into(), road));
-    }
-    roads
-}
-
 /// Section 1.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
-    let v = ctx.analysis.input.speed_m_per_s;
     let kmh = ctx.speed_kmh();
-    let roads = roads_to_show(ctx);
-    let span = plot::frequency_axis(&ctx.analysis.frequency_hz);
-    let (f_lo, f_hi) = (span.lo(), span.hi());
-    let freqs = logspace(f_lo, f_hi, 400);
-    let wavenumbers = logspace(0.01, 10.0, 400);
-    let temporal: Vec<Vec<(f64, f64)>> = roads
+    let spectra = road_spectra(ctx.analysis);
+    let temporal: Vec<Vec<(f64, f64)>> = spectra
+        .roads
         .iter()
-        .map(|(_, r)| freqs.iter().map(|&f| (f, r.psd_per_hz(v, f))).collect())
+        .map(|r| plot::xy(&spectra.frequency_hz, &r.temporal_psd_m2_per_hz))
         .collect();
-    let spatial: Vec<Vec<(f64, f64)>> = roads
+    let spatial: Vec<Vec<(f64, f64)>> = spectra
+        .roads
         .iter()
-        .map(|(_, r)| {
-            wavenumbers
-                .iter()
-                .map(|&w| (w, r.spatial_psd_per_rad_per_m(w)))
-                .collect()
+        .map(|r| {
+            plot::xy(
+                &spectra.wavenumber_rad_per_m,
+                &r.spatial_psd_m2_per_rad_per_m,
+            )
         })
         .collect();
     let title = format!("Road elevation PSDs (thesis Fig. 2.2–2.3), {kmh} km/h");
@@ -58,14 +41,14 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let panels = [
         PanelSpec {
             title: &temporal_title,
-            x: Axis::log(f_lo, f_hi),
+            x: plot::frequency_axis(&ctx.analysis.frequency_hz),
             y: Axis::log_covering(temporal.iter().flatten().map(|p| p.1), 8.0),
             x_label: "frequency f (Hz)",
             y_label: "elevation PSD (m²/Hz)",
         },
         PanelSpec {
             title: "Spatial PSD",
-            x: Axis::log(0.01, 10.0),
+            x: Axis::log(WAVENUMBER_RANGE_RAD_PER_M[0], WAVENUMBER_RANGE_RAD_PER_M[1]),
             y: Axis::log_covering(spatial.iter().flatten().map(|p| p.1), 8.0),
             x_label: "wavenumber Ω (rad/m)",
             y_label: "elevation PSD (m²/(rad/m))",
@@ -75,12 +58,12 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         let areas = plot::grid(root, 2, 2);
         for ((area, spec), data) in areas.iter().zip(&panels).zip([&temporal, &spatial]) {
             let mut chart = plot::panel(area, spec)?;
-            for (i, ((label, _), series)) in roads.iter().zip(data).enumerate() {
+            for (i, (road, series)) in spectra.roads.iter().zip(data).enumerate() {
                 plot::line(
                     &mut chart,
                     series,
                     plot::color(i).stroke_width(2),
-                    Some(label),
+                    Some(&road.case.label),
                 )?;
             }
             plot::legend(&mut chart, LegendAt::LowerLeft)?;
@@ -97,18 +80,18 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             "corner frequency αv/2π (Hz)",
         ],
     );
-    for (label, r) in &roads {
-        let described = ROAD_PRESETS
-            .iter()
-            .find(|(key, _, _)| key == label)
-            .map(|(key, description, _)| format!("{key} ({description})"))
-            .unwrap_or_else(|| label.clone());
+    for r in &spectra.roads {
+        let case = &r.case;
+        let described = match case.description {
+            Some(description) => format!("{} ({description})", case.label),
+            None => case.label.clone(),
+        };
         table.row(vec![
             described,
-            fixed(r.alpha_per_m, 2),
-            sci(r.sigma_m, 3),
-            sci(r.noise_intensity(v), 3),
-            fixed(r.pole_rad_per_s(v) / std::f64::consts::TAU, 3),
+            fixed(case.road.alpha_per_m, 2),
+            sci(case.road.sigma_m, 3),
+            sci(r.noise_intensity_m2_per_s, 3),
+            fixed(r.corner_frequency_hz, 3),
         ]);
     }
     Ok(Section {

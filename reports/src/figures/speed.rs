@@ -3,19 +3,43 @@
 //! DLC_i = RMS(kt_i e_i) / static tire load_i.
 
 use plotters::prelude::*;
-use truckride::analysis::sweep::{sweep_speed, SpeedSweep};
+use truckride::analysis::sweep::{standard_speeds_kmh, sweep_speed, SpeedSweep};
 use truckride::model::variables::variable_infos;
 use truckride::model::vehicle::AXLES;
 
 use crate::error::ReportError;
 use crate::format::fixed;
 use crate::html::Table;
-use crate::plot::{self, Axis, LegendAt, PanelSpec};
+use crate::plot::{self, Area, Axis, Chart, LegendAt, PanelSpec};
 use crate::section::{Context, Section};
 
-/// The speeds of the sweep, km/h: 10 to 120 in steps of 5.
-pub fn speeds_kmh() -> Vec<f64> {
-    (2..=24).map(|i| 5.0 * i as f64).collect()
+/// A panel over the sweep's speeds (from 0 km/h) with the scenario's `speed` marked.
+fn speed_panel<'a, 'b>(
+    area: &'a Area<'b>,
+    sweep: &SpeedSweep,
+    speed: f64,
+    title: &str,
+    y_label: &str,
+    y: Axis,
+) -> Result<Chart<'a, 'b>, ReportError> {
+    let top = sweep.speed_kmh.last().copied().unwrap_or(speed);
+    let mut chart = plot::panel(
+        area,
+        &PanelSpec {
+            title,
+            x: Axis::linear(0.0, top),
+            y,
+            x_label: "speed (km/h)",
+            y_label,
+        },
+    )?;
+    plot::vlines(
+        &mut chart,
+        &[speed],
+        RGBColor(120, 120, 120).stroke_width(1),
+        Some("scenario speed"),
+    )?;
+    Ok(chart)
 }
 
 fn mean_square_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure, ReportError> {
@@ -47,21 +71,13 @@ fn mean_square_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure,
                         .flat_map(|&v| sweep.mean_squares[v].iter().copied()),
                     6.0,
                 );
-                let mut chart = plot::panel(
+                let mut chart = speed_panel(
                     area,
-                    &PanelSpec {
-                        title: what,
-                        x: Axis::linear(0.0, 120.0),
-                        y,
-                        x_label: "speed (km/h)",
-                        y_label: &format!("mean square ({unit})"),
-                    },
-                )?;
-                plot::vlines(
-                    &mut chart,
-                    &[speed],
-                    RGBColor(120, 120, 120).stroke_width(1),
-                    Some("scenario speed"),
+                    sweep,
+                    speed,
+                    what,
+                    &format!("mean square ({unit})"),
+                    y,
                 )?;
                 for (i, &v) in vars.iter().enumerate() {
                     plot::line(
@@ -97,21 +113,13 @@ fn dlc_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure, ReportE
                 sweep.dynamic_load_coefficient.iter().flatten().copied(),
                 true,
             );
-            let mut chart = plot::panel(
+            let mut chart = speed_panel(
                 root,
-                &PanelSpec {
-                    title: "dynamic load coefficient per axle",
-                    x: Axis::linear(0.0, 120.0),
-                    y,
-                    x_label: "speed (km/h)",
-                    y_label: "dynamic load coefficient (–)",
-                },
-            )?;
-            plot::vlines(
-                &mut chart,
-                &[speed],
-                RGBColor(120, 120, 120).stroke_width(1),
-                Some("scenario speed"),
+                sweep,
+                speed,
+                "dynamic load coefficient per axle",
+                "dynamic load coefficient (–)",
+                y,
             )?;
             for axle in 0..AXLES {
                 plot::line(
@@ -130,8 +138,8 @@ fn dlc_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure, ReportE
 /// Section 6.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let sweep = sweep_speed(
-        &ctx.sweep_base(),
-        &speeds_kmh(),
+        &ctx.analysis.sweep_base(),
+        &standard_speeds_kmh(),
         ctx.analysis.scenario.gravity_m_per_s2,
     )
     .map_err(ReportError::analysis("speed sweep"))?;
@@ -151,14 +159,15 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         if (kmh.round() as i64) % 10 != 0 {
             continue;
         }
-        let (worst_axle, worst) = (4..9)
-            .map(|v| sweep.mean_squares[v][n].sqrt())
-            .enumerate()
-            .fold((0, 0.0), |b, (i, x)| if x > b.1 { (i, x) } else { b });
+        let worst = sweep.worst_rattle_space(n);
         let mut row = vec![
             fixed(*kmh, 0),
-            fixed(sweep.mean_squares[0][n].sqrt(), 3),
-            format!("{} (suspension {})", fixed(1e3 * worst, 2), worst_axle + 1),
+            fixed(sweep.rms[0][n], 3),
+            format!(
+                "{} (suspension {})",
+                fixed(1e3 * worst.rms_m, 2),
+                worst.suspension + 1
+            ),
         ];
         row.extend((0..AXLES).map(|a| fixed(sweep.dynamic_load_coefficient[a][n], 3)));
         table.row(row);

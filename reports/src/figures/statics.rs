@@ -3,6 +3,7 @@
 //! Table 3.2, and the check of every suspension against the design ranges.
 
 use plotters::prelude::*;
+use truckride::model::statics::STATIC_DEFLECTION_WINDOW_M;
 use truckride::model::vehicle::AXLES;
 
 use crate::error::ReportError;
@@ -10,9 +11,6 @@ use crate::format::fixed;
 use crate::html::Table;
 use crate::plot::{self, Axis, Key, PanelSpec};
 use crate::section::{Context, Section};
-
-/// The static-deflection window of thesis Table 3.2, m.
-pub const STATIC_DEFLECTION_WINDOW_M: [f64; 2] = [0.05, 0.15];
 
 /// `yes`, or why not: `no (below 0.05)` / `no (above 0.15)`.
 fn within(value: f64, [lo, hi]: [f64; 2], digits: usize) -> String {
@@ -111,6 +109,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         let k = axle.suspension_stiffness_n_per_m / 1e3;
         let c = axle.suspension_damping_ns_per_m / 1e3;
         let d = s.suspension_deflection_m[i];
+        let k_window = s.stiffness_for_window_n_per_m(i);
         table.row(vec![
             format!("{}", i + 1),
             fixed(load, 0),
@@ -120,8 +119,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             within(d, STATIC_DEFLECTION_WINDOW_M, 2),
             format!(
                 "{} to {}",
-                fixed(load / w_hi / 1e3, 0),
-                fixed(load / w_lo / 1e3, 0)
+                fixed(k_window[0] / 1e3, 0),
+                fixed(k_window[1] / 1e3, 0)
             ),
             within(k, k_range, 0),
             fixed(c, 2),

@@ -1,0 +1,195 @@
+//! The CONCAVE validation (docs/model.md §9, thesis §3.6): the test vehicle on the medium-rough
+//! road at 90 km/h, and for each measured resonance the model's strongest PSD peak in the
+//! resonance's band and the body or axle mode it refers to.
+//!
+//! The mode of a resonance is the oscillatory mode in which the resonance's coordinate has the
+//! largest kinetic-energy share.
+
+use crate::analysis::scenario::{RoadSpec, Scenario};
+use crate::analysis::{analyze, Analysis};
+use crate::error::{Error, Result};
+use crate::model::concave::{MeasuredResponse, VALIDATION_ROAD, VALIDATION_SPEED_KMH};
+use crate::model::frequency::FrequencyGrid;
+use crate::model::inputs::InputModel;
+use crate::model::modes::Mode;
+use crate::model::variables::variable_index;
+use crate::model::vehicle::Vehicle;
+
+/// The mode a resonance refers to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeMatch {
+    /// f_n, Hz.
+    pub natural_frequency_hz: f64,
+    pub label: String,
+    /// The coordinate's kinetic-energy share in the mode (0 to 1).
+    pub share: f64,
+}
+
+/// What the road test gave for a resonance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MeasuredMark {
+    /// One resonance frequency, Hz.
+    Frequency(f64),
+    /// A `[low, high]` resonance band, Hz.
+    Band([f64; 2]),
+}
+
+/// One measured resonance against the model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResonanceComparison {
+    /// e.g. `tractor pitch resonance`.
+    pub what: &'static str,
+    /// Key of the response variable whose PSD shows it, e.g. `tractor_pitch_acc`.
+    pub key: &'static str,
+    /// Index of that variable.
+    pub variable: usize,
+    /// Index of the generalised coordinate (docs/model.md §1.1) that resonates.
+    pub coordinate: usize,
+    /// `[low, high]` band of the peak and mode search, Hz.
+    pub band_hz: [f64; 2],
+    /// The road test's resonance.
+    pub measured: MeasuredMark,
+    /// The thesis model's peak, Hz.
+    pub thesis_model_hz: f64,
+    /// The highest peak of this model's PSD within the band, Hz.
+    pub model_peak_hz: Option<f64>,
+    /// The mode of the resonance (see the module documentation).
+    pub model_mode: Option<ModeMatch>,
+}
+
+/// Band of the body resonances (tractor bounce and pitch), Hz.
+pub const BODY_BAND_HZ: [f64; 2] = [0.5, 5.0];
+/// Band of the axle resonances, Hz.
+pub const AXLE_BAND_HZ: [f64; 2] = [5.0, 30.0];
+
+/// The compared resonances: what, variable key, coordinate index, search band.
+const RESONANCES: [(&str, &str, usize, [f64; 2]); 3] = [
+    (
+        "tractor bounce resonance",
+        "tractor_bounce_acc",
+        0,
+        BODY_BAND_HZ,
+    ),
+    (
+        "tractor pitch resonance",
+        "tractor_pitch_acc",
+        1,
+        BODY_BAND_HZ,
+    ),
+    ("front axle resonance", "axle_1_acc", 4, AXLE_BAND_HZ),
+];
+
+/// The validation run and its comparisons.
+#[derive(Debug, Clone)]
+pub struct ConcaveValidation {
+    /// The passive analysis of [`validation_scenario`].
+    pub analysis: Analysis,
+    /// What the road test measured and the thesis model gave.
+    pub measured: MeasuredResponse,
+    /// Tractor bounce, tractor pitch, front axle.
+    pub resonances: Vec<ResonanceComparison>,
+}
+
+/// The CONCAVE scenario: the test vehicle, medium-rough road, 90 km/h, input model `inputs`
+/// and gravity `gravity_m_per_s2`, 0.1–30 Hz, passive.
+pub fn validation_scenario(inputs: InputModel, gravity_m_per_s2: f64) -> Scenario {
+    Scenario {
+        vehicle: Vehicle::concave(),
+        speed_kmh: VALIDATION_SPEED_KMH,
+        road: RoadSpec::Preset(VALIDATION_ROAD.into()),
+        inputs,
+        frequency: FrequencyGrid::default(),
+        gravity_m_per_s2,
+        control: None,
+        design: None,
+    }
+}
+
+/// Frequency (Hz) of the highest of `peaks` of `psd` (sampled on `freqs`) within `band`, the
+/// height taken at the first sample at or above each peak.
+pub fn strongest_peak(
+    freqs: &[f64],
+    psd: &[f64],
+    peaks: &[f64],
+    [lo, hi]: [f64; 2],
+) -> Option<f64> {
+    let value_at = |f: f64| {
+        let i = freqs.partition_point(|&x| x < f).min(freqs.len() - 1);
+        psd[i]
+    };
+    peaks
+        .iter()
+        .copied()
+        .filter(|&f| f >= lo && f <= hi)
+        .max_by(|&a, &b| value_at(a).total_cmp(&value_at(b)))
+}
+
+/// The oscillatory mode within `band` in which coordinate `j` has the largest share.
+pub fn mode_in_band(modes: &[Mode], j: usize, [lo, hi]: [f64; 2]) -> Option<ModeMatch> {
+    modes
+        .iter()
+        .filter(|m| !m.overdamped && m.natural_frequency_hz >= lo && m.natural_frequency_hz <= hi)
+        .max_by(|x, y| x.participation[j].total_cmp(&y.participation[j]))
+        .map(|m| ModeMatch {
+            natural_frequency_hz: m.natural_frequency_hz,
+            label: m.label.clone(),
+            share: m.participation[j],
+        })
+}
+
+/// Runs the validation with the report scenario's `inputs` and gravity.
+pub fn concave_validation(inputs: InputModel, gravity_m_per_s2: f64) -> Result<ConcaveValidation> {
+    let scenario = validation_scenario(inputs, gravity_m_per_s2);
+    let measured = scenario.vehicle.measured.clone().ok_or_else(|| {
+        Error::invalid(
+            "vehicle.measured",
+            "the CONCAVE preset has no measured data",
+        )
+    })?;
+    let analysis = analyze(&scenario)?;
+    let m = &measured;
+    let marks = [
+        (
+            MeasuredMark::Frequency(m.tractor_cab_floor_bounce_hz),
+            m.thesis_model_tractor_bounce_hz,
+        ),
+        (
+            MeasuredMark::Frequency(m.tractor_cab_floor_pitch_hz),
+            m.thesis_model_tractor_pitch_hz,
+        ),
+        (
+            MeasuredMark::Band(m.front_axle_resonance_band_hz),
+            m.thesis_model_front_axle_hz,
+        ),
+    ];
+    let resonances = RESONANCES
+        .into_iter()
+        .zip(marks)
+        .map(
+            |((what, key, coordinate, band_hz), (measured, thesis_model_hz))| {
+                let variable = variable_index(key).expect("validation variables exist");
+                ResonanceComparison {
+                    what,
+                    key,
+                    variable,
+                    coordinate,
+                    band_hz,
+                    measured,
+                    thesis_model_hz,
+                    model_peak_hz: strongest_peak(
+                        &analysis.frequency_hz,
+                        &analysis.psd[variable],
+                        &analysis.psd_peaks_hz[variable],
+                        band_hz,
+                    ),
+                    model_mode: mode_in_band(&analysis.modes, coordinate, [0.0, f64::INFINITY]),
+                }
+            },
+        )
+        .collect();
+    Ok(ConcaveValidation {
+        analysis,
+        measured,
+        resonances,
+    })
+}
