@@ -2,72 +2,14 @@
 //! first, then every section with its figures (as `<img>` of the SVG files beside the page) and
 //! tables. Self-contained: inline style, no scripts, no external resources.
 
-use truckride::analysis::{dynamic_load_coefficients, Analysis, MeanSquareMethod};
+use truckride::analysis::summary::RideSummary;
+use truckride::analysis::{Analysis, MeanSquareMethod};
 use truckride::model::frequency::Spacing;
-use truckride::model::variables::{variable_index, variable_infos};
-use truckride::model::vehicle::AXLES;
+use truckride::model::variables::variable_infos;
 
 use crate::format::{fixed, sci};
 use crate::html::{escape, Table};
 use crate::section::Section;
-
-/// The headline numbers of an analysis.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Summary {
-    /// RMS tractor (cab) bounce acceleration, m/s².
-    pub rms_cab_acceleration: f64,
-    /// The suspension (0-based) with the largest RMS deflection, and that RMS in m.
-    pub worst_rattle_space: (usize, f64),
-    /// The axle (0-based) with the largest dynamic load coefficient, and that coefficient.
-    pub worst_dynamic_load: (usize, f64),
-}
-
-/// Index and value of the largest element.
-fn largest(values: impl IntoIterator<Item = f64>) -> (usize, f64) {
-    values
-        .into_iter()
-        .enumerate()
-        .fold((0, f64::NEG_INFINITY), |best, (i, v)| {
-            if v > best.1 {
-                (i, v)
-            } else {
-                best
-            }
-        })
-}
-
-impl Summary {
-    /// The summary of the mean squares of all variables and the dynamic load coefficients.
-    pub fn of(mean_squares: &[f64], dynamic_load_coefficient: [f64; AXLES]) -> Summary {
-        let rms = |key: &str| {
-            variable_index(key)
-                .map(|i| mean_squares[i].sqrt())
-                .unwrap_or(f64::NAN)
-        };
-        Summary {
-            rms_cab_acceleration: rms("tractor_bounce_acc"),
-            worst_rattle_space: largest(
-                (1..=AXLES).map(|i| rms(&format!("suspension_{i}_deflection"))),
-            ),
-            worst_dynamic_load: largest(dynamic_load_coefficient),
-        }
-    }
-
-    /// The summary of the passive vehicle of `a`.
-    pub fn passive(a: &Analysis) -> Summary {
-        Summary::of(&a.mean_squares, a.dynamic_load_coefficient)
-    }
-
-    /// The summary of the scenario's active suspension, if it has one.
-    pub fn active(a: &Analysis) -> Option<Summary> {
-        a.control.as_ref().map(|c| {
-            Summary::of(
-                &c.mean_squares,
-                dynamic_load_coefficients(&c.mean_squares, &a.statics),
-            )
-        })
-    }
-}
 
 const STYLE: &str = "
 body { font-family: sans-serif; color: #222; max-width: 1180px; margin: 0 auto; padding: 0 16px 40px; line-height: 1.45; }
@@ -214,27 +156,28 @@ fn scenario_tables(a: &Analysis) -> Vec<Table> {
 }
 
 fn summary_html(a: &Analysis) -> String {
-    let s = Summary::passive(a);
-    let active = Summary::active(a);
-    let with_control = |f: &dyn Fn(&Summary) -> String| match (&active, &a.scenario.control) {
+    let s = a.passive_summary();
+    let active = a.active_summary();
+    let with_control = |f: &dyn Fn(&RideSummary) -> String| match (&active, &a.scenario.control) {
         (Some(x), Some(c)) => format!("; with the scenario's {} control: {}", c.kind_key(), f(x)),
         _ => String::new(),
     };
     let infos = variable_infos();
     let cab = &infos[0];
-    let cab_rms = |x: &Summary| format!("{} {}", fixed(x.rms_cab_acceleration, 3), cab.unit);
-    let rattle = |x: &Summary| {
+    let cab_rms =
+        |x: &RideSummary| format!("{} {}", fixed(x.rms_cab_acceleration_m_per_s2, 3), cab.unit);
+    let rattle = |x: &RideSummary| {
         format!(
             "{} mm (suspension {})",
-            fixed(1e3 * x.worst_rattle_space.1, 2),
-            x.worst_rattle_space.0 + 1
+            fixed(1e3 * x.worst_rattle_space.rms_m, 2),
+            x.worst_rattle_space.suspension + 1
         )
     };
-    let dlc = |x: &Summary| {
+    let dlc = |x: &RideSummary| {
         format!(
             "{} (axle {})",
-            fixed(x.worst_dynamic_load.1, 3),
-            x.worst_dynamic_load.0 + 1
+            fixed(x.worst_dynamic_load.coefficient, 3),
+            x.worst_dynamic_load.axle + 1
         )
     };
     let mut h = String::from("<div class=\"cards\">\n");
@@ -243,34 +186,30 @@ fn summary_html(a: &Analysis) -> String {
         &cab_rms(&s),
         &format!(
             "mean square {} {}{}",
-            sci(s.rms_cab_acceleration.powi(2), 4),
+            sci(s.cab_acceleration_mean_square, 4),
             cab.mean_square_unit,
             with_control(&cab_rms)
         ),
     );
     h += &card(
         "worst rattle space (RMS suspension deflection), passive",
-        &format!("{} mm", fixed(1e3 * s.worst_rattle_space.1, 2)),
+        &format!("{} mm", fixed(1e3 * s.worst_rattle_space.rms_m, 2)),
         &format!(
             "suspension {}{}",
-            s.worst_rattle_space.0 + 1,
+            s.worst_rattle_space.suspension + 1,
             with_control(&rattle)
         ),
     );
     h += &card(
         "worst dynamic load coefficient, passive",
-        &fixed(s.worst_dynamic_load.1, 3),
+        &fixed(s.worst_dynamic_load.coefficient, 3),
         &format!(
             "axle {} (RMS dynamic tire force / static load){}",
-            s.worst_dynamic_load.0 + 1,
+            s.worst_dynamic_load.axle + 1,
             with_control(&dlc)
         ),
     );
-    let body_modes: Vec<_> = a
-        .modes
-        .iter()
-        .filter(|m| !m.overdamped && m.natural_frequency_hz < 5.0)
-        .collect();
+    let body_modes = a.body_modes();
     h += &card(
         "sprung-body modes",
         &format!(
@@ -386,14 +325,4 @@ pub fn page(a: &Analysis, sections: &[Section], scenario_json: &str) -> String {
     }
     h += "</body>\n</html>\n";
     h
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn largest_picks_the_first_maximum() {
-        assert_eq!(largest([1.0, 3.0, 3.0, 2.0]), (1, 3.0));
-    }
 }

@@ -5,6 +5,7 @@
 use serde::Serialize;
 use truckride::analysis::results::Results;
 use truckride::analysis::scenario::Scenario;
+use truckride::analysis::summary::RideSummary;
 use truckride::analysis::{analyze, MeanSquareMethod};
 use truckride::control::ControlOutcome;
 use truckride::model::modes::Mode;
@@ -21,6 +22,7 @@ struct VariableSummary<'a> {
     mean_square: f64,
     rms: f64,
     psd_peaks_hz: &'a [f64],
+    psd_peak_heights: &'a [f64],
 }
 
 /// Everything of `results.json` except the scenario, the frequency grid and the PSD arrays.
@@ -33,6 +35,9 @@ struct Summary<'a> {
     static_deflection_m: [f64; AXLES],
     static_tire_load_n: [f64; AXLES],
     dynamic_load_coefficient: [f64; AXLES],
+    /// RMS cab acceleration, worst rattle space and worst dynamic load coefficient of the
+    /// numbers shown (the closed loop's with a control).
+    ride_summary: RideSummary,
     control: Option<&'a ControlOutcome>,
 }
 
@@ -66,11 +71,19 @@ impl AnalysisView {
                     mean_square: v.mean_square,
                     rms: v.rms,
                     psd_peaks_hz: &v.psd_peaks_hz,
+                    psd_peak_heights: &v.psd_peak_heights,
                 })
                 .collect(),
             static_deflection_m: r.static_deflection_m,
             static_tire_load_n: r.static_tire_load_n,
             dynamic_load_coefficient: r.dynamic_load_coefficient,
+            ride_summary: RideSummary::of(
+                &r.variables
+                    .iter()
+                    .map(|v| v.mean_square)
+                    .collect::<Vec<_>>(),
+                &r.dynamic_load_coefficient,
+            ),
             control: r.control.as_ref(),
         };
         serde_json::to_string(&summary).expect("the summary serializes")
@@ -88,7 +101,9 @@ impl AnalysisView {
 
     /// Modes, mean squares, RMS, PSD peaks, statics, dynamic load coefficients and the control
     /// section as JSON: the fields of `results.json` without `scenario`, `frequency_hz` and the
-    /// PSD arrays.
+    /// PSD arrays, plus `ride_summary` (`cab_acceleration_mean_square`,
+    /// `rms_cab_acceleration_m_per_s2`, `worst_rattle_space` {`suspension`, `rms_m`},
+    /// `worst_dynamic_load` {`axle`, `coefficient`}).
     pub fn summary(&self) -> String {
         self.summary_json()
     }
@@ -159,6 +174,10 @@ mod tests {
             );
         }
         assert_eq!(summary["modes"], results["modes"]);
+        assert_eq!(
+            summary["ride_summary"]["rms_cab_acceleration_m_per_s2"],
+            results["variables"][0]["rms"]
+        );
         // Thesis Table 3.4: tractor bounce acceleration 1.976e-1 (m/s²)².
         let ms = summary["variables"][0]["mean_square"].as_f64().unwrap();
         assert!((ms / 1.976e-1 - 1.0).abs() < 1e-3);

@@ -5,6 +5,7 @@ pub mod passive;
 pub mod results;
 pub mod scenario;
 pub mod studies;
+pub mod summary;
 pub mod sweep;
 
 pub use passive::{

@@ -5,6 +5,7 @@
 use serde::Serialize;
 
 use crate::analysis::scenario::Scenario;
+use crate::analysis::summary::{worst_rattle_space, WorstRattleSpace};
 use crate::analysis::{dynamic_load_coefficients, mean_squares, root_mean_squares};
 use crate::error::{Error, Result};
 use crate::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
@@ -202,32 +203,11 @@ pub fn sweep_speed(
     })
 }
 
-/// The suspension with the largest RMS deflection (rattle space) at one point of a sweep.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct WorstRattleSpace {
-    /// 0-based suspension index.
-    pub suspension: usize,
-    /// Its RMS deflection, m.
-    pub rms_m: f64,
-}
-
 impl SpeedSweep {
-    /// The largest RMS suspension deflection at speed index `point` (the first suspension on
-    /// ties).
+    /// The largest RMS suspension deflection at speed index `point`.
     pub fn worst_rattle_space(&self, point: usize) -> WorstRattleSpace {
         let first = variable_index("suspension_1_deflection").expect("deflection variables exist");
-        (0..AXLES)
-            .map(|i| WorstRattleSpace {
-                suspension: i,
-                rms_m: self.rms[first + i][point],
-            })
-            .fold(
-                WorstRattleSpace {
-                    suspension: 0,
-                    rms_m: 0.0,
-                },
-                |worst, w| if w.rms_m > worst.rms_m { w } else { worst },
-            )
+        worst_rattle_space((0..AXLES).map(|i| self.rms[first + i][point]))
     }
 }
 
