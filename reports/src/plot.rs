@@ -1,6 +1,7 @@
-//! Drawing helpers over plotters' SVG backend: axes with chosen ticks (decades on log axes and
-//! 1-2-5 steps on linear ones), panels with a title, unit labels and a legend, series that stay
-//! inside their axes, a colour map, and the finished SVG document with its `<title>`.
+//! Drawing helpers over plotters' SVG backend: axes with the shared ticks of
+//! [`truckride_chart::ticks`] (decades on log axes and 1-2-5 steps on linear ones), panels with a
+//! title, unit labels and a legend, series that stay inside their axes, the shared palette and
+//! colour map of [`truckride_chart::palette`], and the finished SVG document with its `<title>`.
 //!
 //! Text is written as SVG `<text>` in the generic `sans-serif` family, so nothing depends on
 //! the fonts installed on the machine that renders the report.
@@ -12,6 +13,9 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
+use truckride_chart::palette::{self, Rgb};
+use truckride_chart::ticks::{self, tick_label};
+
 use crate::error::ReportError;
 
 /// The drawing area of a figure or of one of its panels.
@@ -22,210 +26,52 @@ pub type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<Axis, Axis
 /// Font family of every text.
 pub const FONT: &str = "sans-serif";
 
-/// Qualitative palette (colour-blind-safe order of the Tableau 10 colours).
-pub const PALETTE: [RGBColor; 8] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
-];
+/// A palette colour as plotters' colour.
+pub fn rgb([r, g, b]: Rgb) -> RGBColor {
+    RGBColor(r, g, b)
+}
 
-/// The colour of series `i`.
+/// The colour of series `i` (the shared palette of [`truckride_chart::palette`]).
 pub fn color(i: usize) -> RGBColor {
-    PALETTE[i % PALETTE.len()]
+    rgb(palette::series_color(i))
 }
 
-/// A plotting axis: linear or logarithmic over `[lo, hi]`, with its major and minor ticks.
+/// The dash (on, off) of vertical marks and dashed keys, pixels.
+const DASH: (u32, u32) = (palette::MARK_DASH[0], palette::MARK_DASH[1]);
+
+/// A plotting axis: the shared [`ticks::Axis`] (range and ticks) as plotters' coordinate.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Axis {
-    lo: f64,
-    hi: f64,
-    log: bool,
-    major: Vec<f64>,
-    minor: Vec<f64>,
-}
-
-/// `m · 10^e` as the f64 nearest to that decimal, so that it prints without rounding noise.
-fn decimal(m: i64, e: i32) -> f64 {
-    format!("{m}e{e}").parse().unwrap_or(0.0)
-}
+pub struct Axis(ticks::Axis);
 
 impl Axis {
-    /// A linear axis over `[lo, hi]` with about six 1-2-5 ticks.
+    /// See [`ticks::Axis::linear`].
     pub fn linear(lo: f64, hi: f64) -> Axis {
-        let (lo, hi) = if hi > lo {
-            (lo, hi)
-        } else {
-            (lo - 1.0, lo + 1.0)
-        };
-        let raw = (hi - lo) / 6.0;
-        let e = raw.log10().floor() as i32;
-        let scale = 10f64.powi(e);
-        let m = [1, 2, 5, 10]
-            .into_iter()
-            .find(|&m| m as f64 * scale >= raw)
-            .unwrap_or(10);
-        let step = m as f64 * scale;
-        let first = (lo / step - 1e-9).ceil() as i64;
-        let last = (hi / step + 1e-9).floor() as i64;
-        let major = (first..=last).map(|i| decimal(i * m, e)).collect();
-        Axis {
-            lo,
-            hi,
-            log: false,
-            major,
-            minor: Vec::new(),
-        }
+        Axis(ticks::Axis::linear(lo, hi))
     }
 
-    /// A linear axis covering `values` (and zero if `with_zero`), widened to whole ticks.
+    /// See [`ticks::Axis::linear_covering`].
     pub fn linear_covering(values: impl IntoIterator<Item = f64>, with_zero: bool) -> Axis {
-        let (mut lo, mut hi) = finite_bounds(values).unwrap_or((0.0, 1.0));
-        if with_zero {
-            lo = lo.min(0.0);
-            hi = hi.max(0.0);
-        }
-        let probe = Axis::linear(lo, hi);
-        let step = match probe.major.as_slice() {
-            [a, b, ..] => b - a,
-            _ => (hi - lo).abs().max(1.0),
-        };
-        let lo2 = (lo / step + 1e-9).floor() * step;
-        let hi2 = (hi / step - 1e-9).ceil() * step;
-        Axis::linear(lo2, hi2)
+        Axis(ticks::Axis::linear_covering(values, with_zero))
     }
 
-    /// A logarithmic axis over `[lo, hi]` (both positive): ticks at decades, with 2 and 5 in
-    /// between when the range spans at most two decades, and at every digit within one decade.
+    /// See [`ticks::Axis::log`].
     pub fn log(lo: f64, hi: f64) -> Axis {
-        let lo = if lo > 0.0 && lo.is_finite() {
-            lo
-        } else {
-            1e-12
-        };
-        let hi = if hi > lo && hi.is_finite() {
-            hi
-        } else {
-            lo * 10.0
-        };
-        let first = lo.log10().floor() as i32 - 1;
-        let last = hi.log10().ceil() as i32 + 1;
-        let decades = hi.log10() - lo.log10();
-        let stride = if decades > 8.0 { 2 } else { 1 };
-        let mantissas: &[i64] = if decades <= 1.0 {
-            &[1, 2, 3, 4, 5, 6, 7, 8, 9]
-        } else if decades <= 2.0 {
-            &[1, 2, 5]
-        } else {
-            &[1]
-        };
-        let inside = |v: &f64| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9);
-        let mut major = Vec::new();
-        let mut minor = Vec::new();
-        for e in first..=last {
-            for m in 1..10 {
-                let v = decimal(m, e);
-                if !inside(&v) {
-                    continue;
-                }
-                if mantissas.contains(&m) && (m != 1 || e.rem_euclid(stride) == 0) {
-                    major.push(v);
-                } else if decades <= 8.0 {
-                    minor.push(v);
-                }
-            }
-        }
-        if major.len() < 2 {
-            // A narrow range: every 1..9 mantissa is a labelled tick, and the ends if need be.
-            major.append(&mut minor);
-            major.sort_by(f64::total_cmp);
-            if major.len() < 2 {
-                major.push(lo);
-                major.push(hi);
-                major.sort_by(f64::total_cmp);
-            }
-        }
-        Axis {
-            lo,
-            hi,
-            log: true,
-            major,
-            minor,
-        }
+        Axis(ticks::Axis::log(lo, hi))
     }
 
-    /// A logarithmic axis covering the positive `values`, from the decade below the smallest to
-    /// the decade above the largest, but spanning at most `max_decades`.
+    /// See [`ticks::Axis::log_covering`].
     pub fn log_covering(values: impl IntoIterator<Item = f64>, max_decades: f64) -> Axis {
-        let positive = values.into_iter().filter(|v| *v > 0.0);
-        let (lo, hi) = finite_bounds(positive).unwrap_or((1e-3, 1.0));
-        let hi = 10f64.powf(hi.log10().ceil());
-        let lo = 10f64
-            .powf(lo.log10().floor())
-            .max(hi / 10f64.powf(max_decades.ceil()));
-        Axis::log(lo, if hi > lo { hi } else { lo * 10.0 })
+        Axis(ticks::Axis::log_covering(values, max_decades))
     }
 
     /// The lower end.
     pub fn lo(&self) -> f64 {
-        self.lo
+        self.0.lo()
     }
 
     /// The upper end.
     pub fn hi(&self) -> f64 {
-        self.hi
-    }
-
-    /// Whether `v` lies on the axis.
-    pub fn contains(&self, v: f64) -> bool {
-        v.is_finite() && v >= self.lo && v <= self.hi
-    }
-
-    /// `v` moved onto the axis (non-finite values go to the lower end).
-    pub fn clamp(&self, v: f64) -> f64 {
-        if v.is_finite() {
-            v.clamp(self.lo, self.hi)
-        } else {
-            self.lo
-        }
-    }
-
-    /// Position of `v` along the axis, 0 at `lo` and 1 at `hi` (linear or in log).
-    pub fn fraction(&self, v: f64) -> f64 {
-        let v = self.clamp(v);
-        if self.log {
-            (v.ln() - self.lo.ln()) / (self.hi.ln() - self.lo.ln())
-        } else {
-            (v - self.lo) / (self.hi - self.lo)
-        }
-    }
-}
-
-fn finite_bounds(values: impl IntoIterator<Item = f64>) -> Option<(f64, f64)> {
-    values
-        .into_iter()
-        .filter(|v| v.is_finite())
-        .fold(None, |acc, v| match acc {
-            None => Some((v, v)),
-            Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
-        })
-}
-
-/// A tick label with at most three significant digits: plain decimals from 0.001 to 99 999,
-/// else `2e-6` style.
-pub fn tick_label(v: f64) -> String {
-    let v: f64 = format!("{v:.2e}").parse().unwrap_or(v);
-    let a = v.abs();
-    if a == 0.0 {
-        "0".into()
-    } else if (1e-3..1e5).contains(&a) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
+        self.0.hi()
     }
 }
 
@@ -234,20 +80,20 @@ impl Ranged for Axis {
     type ValueType = f64;
 
     fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
-        let t = self.fraction(*value);
+        let t = self.0.fraction(*value);
         limit.0 + (t * f64::from(limit.1 - limit.0)).round() as i32
     }
 
     fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
-        let mut points = self.major.clone();
+        let mut points = self.0.major().to_vec();
         if hint.weight().allow_light_points() {
-            points.extend(&self.minor);
+            points.extend(self.0.minor());
         }
         points
     }
 
     fn range(&self) -> Range<f64> {
-        self.lo..self.hi
+        self.0.lo()..self.0.hi()
     }
 }
 
@@ -281,8 +127,8 @@ pub fn panel<'a, 'b>(area: &'a Area<'b>, spec: &PanelSpec) -> Result<Chart<'a, '
         .y_desc(spec.y_label)
         .label_style((FONT, 14))
         .axis_desc_style((FONT, 15))
-        .bold_line_style(RGBColor(205, 205, 205))
-        .light_line_style(RGBColor(238, 238, 238))
+        .bold_line_style(rgb(palette::GRID_MAJOR))
+        .light_line_style(rgb(palette::GRID_MINOR))
         .draw()?;
     Ok(chart)
 }
@@ -297,7 +143,7 @@ pub fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, at: LegendAt) -> Result<(),
         .position(at)
         .label_font((FONT, 14))
         .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(160, 160, 160))
+        .border_style(rgb(palette::LEGEND_BORDER))
         .draw()?;
     Ok(())
 }
@@ -333,8 +179,8 @@ pub fn key_box(area: &Area, entries: &[(Key, String)], columns: usize) -> Result
             Key::Line(style) => area.draw(&PathElement::new(vec![(x, y), (x + 24, y)], style))?,
             Key::Dashed(style) => area.draw(&DashedPathElement::new(
                 vec![(x, y), (x + 24, y)],
-                6,
-                4,
+                DASH.0,
+                DASH.1,
                 style,
             ))?,
             Key::Dot(style, size) => area.draw(&Circle::new((x + 12, y), size, style))?,
@@ -443,14 +289,12 @@ pub fn vlines(
         .copied()
         .filter(|x| x.is_finite() && *x >= xr.start && *x <= xr.end)
         .collect();
-    let anno = chart.draw_series(
-        on_axis
-            .iter()
-            .map(|&x| DashedPathElement::new(vec![(x, yr.start), (x, yr.end)], 6, 4, style)),
-    )?;
+    let anno = chart.draw_series(on_axis.iter().map(|&x| {
+        DashedPathElement::new(vec![(x, yr.start), (x, yr.end)], DASH.0, DASH.1, style)
+    }))?;
     if let Some(label) = label {
         anno.label(label).legend(move |(lx, ly)| {
-            DashedPathElement::new(vec![(lx, ly), (lx + 22, ly)], 6, 4, style)
+            DashedPathElement::new(vec![(lx, ly), (lx + 22, ly)], DASH.0, DASH.1, style)
         });
     }
     Ok(())
@@ -549,30 +393,9 @@ pub fn grid<'b>(area: &Area<'b>, n: usize, cols: usize) -> Vec<Area<'b>> {
         .collect()
 }
 
-/// The viridis colour map at `t` in [0, 1] (perceptually uniform, readable in grey).
+/// The viridis colour map at `t` in [0, 1] (see [`palette::viridis`]).
 pub fn viridis(t: f64) -> RGBColor {
-    const STOPS: [(u8, u8, u8); 9] = [
-        (68, 1, 84),
-        (71, 44, 122),
-        (59, 81, 139),
-        (44, 113, 142),
-        (33, 144, 141),
-        (39, 173, 129),
-        (92, 200, 99),
-        (170, 220, 50),
-        (253, 231, 37),
-    ];
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let x = t * (STOPS.len() - 1) as f64;
-    let i = (x.floor() as usize).min(STOPS.len() - 2);
-    let f = x - i as f64;
-    let mix = |a: u8, b: u8| (f64::from(a) + (f64::from(b) - f64::from(a)) * f).round() as u8;
-    let (a, b) = (STOPS[i], STOPS[i + 1]);
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+    rgb(palette::viridis(t))
 }
 
 /// A rendered figure: its file name, title, the caption the page shows under it, and the SVG.
@@ -622,45 +445,4 @@ fn with_title(svg: &str, title: &str) -> Option<String> {
         crate::html::escape(title),
         &svg[end..]
     ))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn log_ticks_are_clean_decades() {
-        let a = Axis::log(0.1, 30.0);
-        assert_eq!(a.major, vec![0.1, 1.0, 10.0]);
-        assert!(a.minor.contains(&0.2) && a.minor.contains(&30.0));
-        let b = Axis::log(0.1, 5.0);
-        let labels: Vec<String> = b.major.iter().map(|&v| tick_label(v)).collect();
-        assert_eq!(labels, ["0.1", "0.2", "0.5", "1", "2", "5"]);
-        let narrow = Axis::log(1.68e-6, 2.75e-6);
-        assert_eq!(narrow.major, vec![1.68e-6, 2e-6, 2.75e-6]);
-        let wide = Axis::log(1e-9, 1e-1);
-        assert_eq!(tick_label(wide.major[0]), "1e-9");
-        assert_eq!(wide.major.len(), 9);
-    }
-
-    #[test]
-    fn linear_ticks_step_1_2_5() {
-        let a = Axis::linear(10.0, 120.0);
-        assert_eq!(a.major, vec![20.0, 40.0, 60.0, 80.0, 100.0, 120.0]);
-        let b = Axis::linear_covering([0.013, 0.27], true);
-        assert_eq!(b.lo(), 0.0);
-        assert!(
-            b.major.iter().all(|v| tick_label(*v).len() <= 4),
-            "{:?}",
-            b.major
-        );
-    }
-
-    #[test]
-    fn map_clamps_to_the_axis() {
-        let a = Axis::log(1.0, 100.0);
-        assert_eq!(a.map(&10.0, (0, 100)), 50);
-        assert_eq!(a.map(&1e-9, (0, 100)), 0);
-        assert_eq!(a.map(&f64::NAN, (0, 100)), 0);
-    }
 }

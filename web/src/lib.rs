@@ -12,9 +12,12 @@
 //! - [`scenario_problems`]: which of several scenarios core refuses, and why (the page asks it
 //!   which controls combine instead of knowing the rules).
 //! - [`DesignJob`]: the suspension design optimisation, a few SQP iterations per call.
+//! - [`axis_ticks`], [`log_axis_covering`], [`linear_axis_covering`], [`palette`]: the report's
+//!   axis ticks and colours, so that the page's plots look like the report's figures.
 
 mod analysis_view;
 mod catalog;
+mod chart;
 mod contour;
 mod csv;
 mod design;
@@ -23,6 +26,7 @@ mod ride;
 
 pub use analysis_view::AnalysisView;
 pub use catalog::catalog;
+pub use chart::{axis_ticks, linear_axis_covering, log_axis_covering, palette};
 pub use contour::{default_contour_map, suspension_ranges, ContourJob};
 pub use design::DesignJob;
 pub use pade::PadeComparison;

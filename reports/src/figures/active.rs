@@ -15,6 +15,8 @@ use truckride::control::ControlOutcome;
 use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
 use truckride::model::vehicle::AXLES;
 
+use truckride_chart::palette;
+
 use crate::error::ReportError;
 use crate::figures::psd_panel;
 use crate::format::{fixed, sci, signed_percent};
@@ -36,7 +38,10 @@ fn psd_overlay(
     let rows = PSD_VARIABLES.len().div_ceil(2);
     let kmh = ctx.speed_kmh();
     let road = ctx.analysis.scenario.road.label();
-    let mut keys = vec![(Key::Line(BLACK.stroke_width(2)), "passive".to_string())];
+    let mut keys = vec![(
+        Key::Line(plot::rgb(palette::REFERENCE).stroke_width(2)),
+        "passive".to_string(),
+    )];
     keys.extend(
         shown
             .iter()
@@ -73,7 +78,7 @@ fn psd_overlay(
                 plot::line(
                     &mut chart,
                     &plot::xy(freqs, &passive[v]),
-                    BLACK.stroke_width(2),
+                    plot::rgb(palette::REFERENCE).stroke_width(2),
                     None,
                 )?;
                 for (i, c) in shown.iter().enumerate() {

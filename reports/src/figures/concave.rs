@@ -10,6 +10,8 @@ use truckride::analysis::studies::concave::{
 use truckride::model::frequency::psd_peaks_hz;
 use truckride::model::variables::variable_infos;
 
+use truckride_chart::palette;
+
 use crate::error::ReportError;
 use crate::figures::psd_panel;
 use crate::format::{fixed, hz_list};
@@ -37,9 +39,9 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         }
     }
     let freqs = &a.frequency_hz;
-    let red = RGBColor(214, 39, 40);
-    let purple = RGBColor(148, 103, 189);
-    let grey = RGBColor(150, 150, 150);
+    let red = plot::rgb(palette::MEASURED);
+    let purple = plot::rgb(palette::OTHER_MODEL);
+    let grey = plot::rgb(palette::MARK);
     let user_note = match user {
         Some(u) => format!(
             " The orange curve is the measured PSD of {} given with --measured ({} points).",

@@ -15,6 +15,8 @@ use truckride::design::map::{constrained_map, ConstrainedMap};
 use truckride::design::spec::Limits;
 use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
 
+use truckride_chart::palette;
+
 use crate::error::ReportError;
 use crate::format::{fixed, sci};
 use crate::html::Table;
@@ -144,7 +146,7 @@ fn contour_figure(
                         .map(|[a, b]| PathElement::new(vec![a, b], line)),
                 )?;
             }
-            let grey = RGBColor(90, 90, 90).mix(0.55).filled();
+            let grey = plot::rgb(palette::OUTSIDE).mix(0.55).filled();
             let half = |a: &[f64], i: usize| {
                 (
                     if i == 0 {
@@ -185,7 +187,7 @@ fn contour_figure(
                     WHITE,
                 )?;
             }
-            let red = RGBColor(230, 30, 30);
+            let red = plot::rgb(palette::HIGHLIGHT);
             chart.draw_series(
                 at_minimum
                     .into_iter()

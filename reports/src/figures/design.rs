@@ -9,6 +9,8 @@ use truckride::analysis::Analysis;
 use truckride::design::DesignOutcome;
 use truckride::model::variables::variable_infos;
 
+use truckride_chart::palette;
+
 use crate::error::ReportError;
 use crate::figures::psd_panel;
 use crate::format::{fixed, sci};
@@ -90,7 +92,7 @@ fn pareto_figure(d: &DesignOutcome, key: &str) -> Result<Figure, ReportError> {
                 plot::markers(
                     &mut chart,
                     &[p],
-                    RGBColor(230, 30, 30).filled(),
+                    plot::rgb(palette::HIGHLIGHT).filled(),
                     7,
                     Some("optimum"),
                 )?;
@@ -125,13 +127,13 @@ fn psd_figure(base: &Analysis, optimised: &Analysis) -> Result<Figure, ReportErr
                 plot::line(
                     &mut chart,
                     &plot::xy(freqs, &base.psd[v]),
-                    RGBColor(120, 120, 120).stroke_width(2),
+                    plot::rgb(palette::SCENARIO_MARK).stroke_width(2),
                     Some("scenario vehicle"),
                 )?;
                 plot::line(
                     &mut chart,
                     &plot::xy(freqs, &optimised.psd[v]),
-                    RGBColor(230, 30, 30).stroke_width(2),
+                    plot::rgb(palette::HIGHLIGHT).stroke_width(2),
                     Some("optimum"),
                 )?;
                 plot::legend(&mut chart, LegendAt::LowerLeft)?;

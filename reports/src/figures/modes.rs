@@ -6,6 +6,8 @@ use plotters::prelude::*;
 use truckride::linalg::eigen::constant_damping_direction;
 use truckride::model::mechanics::COORDINATE_NAMES;
 
+use truckride_chart::palette;
+
 use crate::error::ReportError;
 use crate::format::fixed;
 use crate::html::Table;
@@ -52,7 +54,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
                     y_label: "Im λ (1/s)",
                 },
             )?;
-            let grey = RGBColor(170, 170, 170).stroke_width(1);
+            let grey = plot::rgb(palette::GUIDE).stroke_width(1);
             for (i, z) in rings.iter().enumerate() {
                 // The ray λ = r (−ζ + j√(1−ζ²)), r ≥ 0, up to the frame.
                 let [dx, dy] = constant_damping_direction(*z);

@@ -6,6 +6,8 @@ use plotters::prelude::*;
 use truckride::analysis::studies::responses::responses_on_roads;
 use truckride::model::variables::{variable_infos, VariableInfo};
 
+use truckride_chart::palette;
+
 use crate::error::ReportError;
 use crate::figures::psd_panel;
 use crate::format::{hz_list, sci};
@@ -28,7 +30,7 @@ pub fn psd_figure(
 ) -> Result<Figure, ReportError> {
     let cols = 2;
     let rows = vars.len().div_ceil(cols);
-    let grey = RGBColor(150, 150, 150).stroke_width(1);
+    let grey = plot::rgb(palette::MARK).stroke_width(1);
     let mut keys = vec![(Key::Dashed(grey), "natural frequencies".to_string())];
     keys.extend(
         curves

@@ -7,6 +7,8 @@ use truckride::analysis::sweep::{standard_speeds_kmh, sweep_speed, SpeedSweep};
 use truckride::model::variables::variable_infos;
 use truckride::model::vehicle::AXLES;
 
+use truckride_chart::palette;
+
 use crate::error::ReportError;
 use crate::format::fixed;
 use crate::html::Table;
@@ -36,7 +38,7 @@ fn speed_panel<'a, 'b>(
     plot::vlines(
         &mut chart,
         &[speed],
-        RGBColor(120, 120, 120).stroke_width(1),
+        plot::rgb(palette::SCENARIO_MARK).stroke_width(1),
         Some("scenario speed"),
     )?;
     Ok(chart)

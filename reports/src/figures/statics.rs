@@ -6,6 +6,8 @@ use plotters::prelude::*;
 use truckride::model::statics::STATIC_DEFLECTION_WINDOW_M;
 use truckride::model::vehicle::AXLES;
 
+use truckride_chart::palette;
+
 use crate::error::ReportError;
 use crate::format::fixed;
 use crate::html::Table;
@@ -36,7 +38,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         .iter()
         .fold(w_hi, |m, &d| m.max(d))
         * 1.2;
-    let window = RGBColor(44, 160, 44);
+    let window = plot::rgb(palette::WINDOW);
     let bar = plot::color(0);
     let figure = plot::render(
         "fig9-statics.svg",
