@@ -4,9 +4,8 @@
 
 use proptest::prelude::*;
 use truckride::analysis::mean_squares;
-use truckride::linalg::quadrature::integrate_psd;
 
-use truckride::model::frequency::FrequencyModel;
+use truckride::model::frequency::{integrate_psd, FrequencyModel};
 use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::mechanics::Mechanics;
 use truckride::model::road::Road;

@@ -55,7 +55,35 @@ fn arbitrary_json() -> impl Strategy<Value = Value> {
     })
 }
 
-/// Results of an analysis must be finite wherever the analysis succeeds.
+/// The numerical methods of the passive analysis that may report, for an extreme but valid
+/// vehicle, that they could not reach their accuracy.
+const FALLIBLE_METHODS: [&str; 6] = [
+    "eigenvalue solver",
+    "real Schur decomposition",
+    "Lyapunov solver",
+    "matrix exponential (Padé-13 scaling and squaring)",
+    "frequency response",
+    "exact-delay integration",
+];
+
+/// Whether `e` is an error a valid-range vehicle may meet: instability (too little damping or
+/// stiffness for a steady state), a static deflection without suspension stiffness, or one of
+/// [`FALLIBLE_METHODS`] short of its accuracy. Any other invalid-input error is a defect, since
+/// the validator accepted the vehicle.
+fn is_allowed(e: &Error) -> bool {
+    match e {
+        Error::Unstable { reason } => !reason.is_empty(),
+        Error::Numerical { method, reason } => {
+            FALLIBLE_METHODS.contains(&method.as_str()) && !reason.is_empty()
+        }
+        Error::Invalid { field, reason } => {
+            field.ends_with("suspension_stiffness_n_per_m") && reason.contains("positive stiffness")
+        }
+    }
+}
+
+/// Results of an analysis must be finite wherever the analysis succeeds, and a failure must be
+/// one of the errors [`is_allowed`] names.
 fn assert_finite_or_clean(scenario: &Scenario) {
     match analyze(scenario) {
         Ok(a) => {
@@ -64,7 +92,7 @@ fn assert_finite_or_clean(scenario: &Scenario) {
             assert!(a.modes.iter().all(|m| m.natural_frequency_hz.is_finite()));
             assert!(a.dynamic_load_coefficient.iter().all(|d| d.is_finite()));
         }
-        Err(e) => assert!(!e.to_string().is_empty()),
+        Err(e) => assert!(is_allowed(&e), "unexpected error: {e:?}"),
     }
 }
 
@@ -119,6 +147,32 @@ proptest! {
     }
 }
 
+/// What [`is_allowed`] refuses: an invalid input other than a missing stiffness, or a method
+/// that is not part of the passive analysis.
+#[test]
+fn only_the_named_errors_are_allowed() {
+    assert!(!is_allowed(&Error::invalid(
+        "speed_kmh",
+        "must be positive"
+    )));
+    assert!(!is_allowed(&Error::numerical(
+        "Riccati solver",
+        "no convergence"
+    )));
+    assert!(is_allowed(&Error::numerical(
+        "Lyapunov solver",
+        "residual too large"
+    )));
+    let mut v = Vehicle::thesis_optimum();
+    v.axles[2].suspension_stiffness_n_per_m = 0.0;
+    let e = analyze(&Scenario {
+        vehicle: v,
+        ..Scenario::default()
+    })
+    .unwrap_err();
+    assert!(is_allowed(&e), "{e:?}");
+}
+
 #[test]
 fn unstable_vehicles_are_reported_not_computed() {
     let mut no_damping = Vehicle::thesis_optimum();
@@ -134,7 +188,10 @@ fn unstable_vehicles_are_reported_not_computed() {
             ..Scenario::default()
         };
         match analyze(&s) {
-            Err(Error::Unstable { reason }) => assert!(reason.contains("eigenvalue"), "{reason}"),
+            Err(e @ Error::Unstable { .. }) => {
+                assert!(is_allowed(&e));
+                assert!(e.to_string().contains("eigenvalue"), "{e}");
+            }
             other => panic!("expected an unstable-system error, got {other:?}"),
         }
     }

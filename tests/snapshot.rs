@@ -1,6 +1,7 @@
-//! Snapshot tests: the modes and the PSD peaks of every variable for the default scenario
-//! (thesis-optimum, 90 km/h, smooth road), with Padé-1 and with exact delays, against the files
-//! committed in `tests/snapshots/`.
+//! Snapshot tests: the modes and the PSD peaks (frequencies and heights) of every variable for
+//! the default scenario (thesis-optimum, 90 km/h, smooth road), with Padé-1 and with exact
+//! delays, and the Padé-N error table of that scenario, against the files committed in
+//! `tests/snapshots/`.
 //!
 //! To review a change, run `cargo test -p truckride-tests --test snapshot`: a mismatch prints
 //! every differing entry. To accept the new values, run it with `UPDATE_SNAPSHOTS=1` and review
@@ -12,6 +13,7 @@ use serde_json::{json, Value};
 use truckride::analysis::analyze;
 use truckride::analysis::results::Results;
 use truckride::analysis::scenario::Scenario;
+use truckride::analysis::sweep::pade_error_table;
 use truckride::model::inputs::InputModel;
 
 /// Relative tolerance of numbers against the snapshot.
@@ -36,31 +38,36 @@ fn pinned(results: &Results) -> Value {
         .iter()
         .map(|v| (v.key.clone(), json!(v.psd_peaks_hz)))
         .collect();
-    json!({ "modes": modes, "psd_peaks_hz": peaks })
+    let heights: serde_json::Map<String, Value> = results
+        .variables
+        .iter()
+        .map(|v| (v.key.clone(), json!(v.psd_peak_heights)))
+        .collect();
+    json!({ "modes": modes, "psd_peaks_hz": peaks, "psd_peak_heights": heights })
 }
 
-/// Differences between `got` and `want`, numbers compared to `REL_TOL`.
-fn differences(path: &str, got: &Value, want: &Value, out: &mut Vec<String>) {
+/// Differences between `got` and `want`, numbers compared to relative tolerance `tol`.
+fn differences(path: &str, got: &Value, want: &Value, tol: f64, out: &mut Vec<String>) {
     match (got, want) {
         (Value::Number(g), Value::Number(w)) => {
             let (g, w) = (
                 g.as_f64().unwrap_or(f64::NAN),
                 w.as_f64().unwrap_or(f64::NAN),
             );
-            let close = (g - w).abs() <= REL_TOL * w.abs().max(1e-12);
+            let close = (g - w).abs() <= tol * w.abs().max(1e-12);
             if !close {
                 out.push(format!("{path}: {g} (snapshot {w})"));
             }
         }
         (Value::Array(g), Value::Array(w)) if g.len() == w.len() => {
             for (i, (g, w)) in g.iter().zip(w).enumerate() {
-                differences(&format!("{path}[{i}]"), g, w, out);
+                differences(&format!("{path}[{i}]"), g, w, tol, out);
             }
         }
         (Value::Object(g), Value::Object(w)) if g.len() == w.len() => {
             for (k, w) in w {
                 match g.get(k) {
-                    Some(g) => differences(&format!("{path}.{k}"), g, w, out),
+                    Some(g) => differences(&format!("{path}.{k}"), g, w, tol, out),
                     None => out.push(format!("{path}.{k}: missing")),
                 }
             }
@@ -70,17 +77,14 @@ fn differences(path: &str, got: &Value, want: &Value, out: &mut Vec<String>) {
     }
 }
 
-fn check_snapshot(name: &str, inputs: InputModel) {
-    let scenario = Scenario {
-        inputs,
-        ..Scenario::default()
-    };
-    let got = pinned(&Results::new(&analyze(&scenario).unwrap()));
+/// `got` against the snapshot `name` (numbers to relative tolerance `tol`), or written to it
+/// with `UPDATE_SNAPSHOTS` set.
+fn check_snapshot(name: &str, got: &Value, tol: f64) {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("snapshots")
         .join(format!("{name}.json"));
     if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
-        std::fs::write(&path, serde_json::to_string_pretty(&got).unwrap() + "\n").unwrap();
+        std::fs::write(&path, serde_json::to_string_pretty(got).unwrap() + "\n").unwrap();
         return;
     }
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
@@ -91,7 +95,7 @@ fn check_snapshot(name: &str, inputs: InputModel) {
     });
     let want: Value = serde_json::from_str(&text).unwrap();
     let mut diffs = Vec::new();
-    differences(name, &got, &want, &mut diffs);
+    differences(name, got, &want, tol, &mut diffs);
     assert!(
         diffs.is_empty(),
         "{} differs from the snapshot (UPDATE_SNAPSHOTS=1 accepts the new values):\n{}",
@@ -100,14 +104,42 @@ fn check_snapshot(name: &str, inputs: InputModel) {
     );
 }
 
+fn check_default_scenario(name: &str, inputs: InputModel) {
+    let scenario = Scenario {
+        inputs,
+        ..Scenario::default()
+    };
+    let got = pinned(&Results::new(&analyze(&scenario).unwrap()));
+    check_snapshot(name, &got, REL_TOL);
+}
+
 #[test]
 fn default_scenario_pade1() {
-    check_snapshot("default-pade1", InputModel::Pade(1));
+    check_default_scenario("default-pade1", InputModel::Pade(1));
 }
 
 #[test]
 fn default_scenario_exact() {
-    check_snapshot("default-exact", InputModel::Exact);
+    check_default_scenario("default-exact", InputModel::Exact);
+}
+
+/// The Padé error table of the README and the report's figure 3: the exact-delay mean squares
+/// of every variable (closed form, docs/model.md §14) and each input model's mean squares over
+/// them.
+#[test]
+fn pade_error_table_of_the_default_scenario() {
+    let a = analyze(&Scenario::default()).unwrap();
+    let table = pade_error_table(&a.sweep_base()).unwrap();
+    let ratios: serde_json::Map<String, Value> = table
+        .rows
+        .iter()
+        .map(|r| {
+            let ratio: Vec<f64> = r.relative_error.iter().map(|e| 1.0 + e).collect();
+            (r.inputs.clone(), json!(ratio))
+        })
+        .collect();
+    let got = json!({ "exact_mean_squares": table.exact, "ratio_to_exact": ratios });
+    check_snapshot("default-pade-error-table", &got, REL_TOL);
 }
 
 /// Independent of the snapshot files: the headline frequencies of the thesis vehicle. The

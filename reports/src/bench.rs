@@ -23,8 +23,7 @@ use truckride::control::h2::{design_h2, H2Spec, Measurements};
 use truckride::control::weights::{preset_mu, ControlWeights};
 use truckride::design::optimise;
 use truckride::linalg::grids::linspace;
-use truckride::linalg::quadrature::integrate_psd;
-use truckride::model::frequency::FrequencyModel;
+use truckride::model::frequency::{integrate_psd, FrequencyModel};
 use truckride::model::inputs::InputModel;
 use truckride::model::state_space::state_space;
 

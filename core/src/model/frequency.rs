@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::linalg::grids::{linspace, logspace};
+use crate::linalg::quadrature::{integrate_spectrum, Integral};
 use crate::model::inputs::RoadInput;
 use crate::model::mechanics::{Mechanics, BODY_DOF, DOF};
 use crate::model::variables::{output_maps, VARIABLE_COUNT};
@@ -473,6 +474,16 @@ impl FrequencyModel {
     }
 }
 
+/// ∫₀^∞ PSD df of every variable of `model` to relative accuracy `rel_tol` (e.g. 1e-4): the
+/// mean squares with exact delays (docs/model.md §6.6).
+pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
+    integrate_spectrum::<VARIABLE_COUNT>(
+        "exact-delay integration",
+        |f, out| model.psd_at(f, out),
+        rel_tol,
+    )
+}
+
 /// The peaks of a sampled PSD, in ascending frequency.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct PsdPeaks {
@@ -539,4 +550,146 @@ pub fn psd_peaks(frequencies_hz: &[f64], psd: &[f64]) -> PsdPeaks {
 /// The frequencies of [`psd_peaks`], Hz.
 pub fn psd_peaks_hz(frequencies_hz: &[f64], psd: &[f64]) -> Vec<f64> {
     psd_peaks(frequencies_hz, psd).frequency_hz
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::inputs::InputModel;
+    use crate::model::road::Road;
+    use crate::model::vehicle::Vehicle;
+    use nalgebra::DVector;
+
+    fn model_of(vehicle: &Vehicle) -> FrequencyModel {
+        let input = RoadInput::new(
+            InputModel::Exact,
+            Road::preset("smooth").unwrap(),
+            25.0,
+            &vehicle.geometry_m,
+        );
+        FrequencyModel::new(&Mechanics::new(vehicle), &input)
+    }
+
+    /// The 24 variables for wheel displacements `q` at ω by a dense complex LU of
+    /// D(ω) = K − ω²M + jωC and the definitions of docs/model.md §1.3 (accelerations −ω² r,
+    /// suspension deflections g_i·r, tire deflections u_i − q_i, tire forces kt_i (u_i − q_i)):
+    /// a second method, sharing nothing with the structured solve and the output maps.
+    fn dense_response(m: &Mechanics, omega: f64, q: &[C64; AXLES]) -> Vec<C64> {
+        let d = DMatrix::from_fn(DOF, DOF, |r, c| {
+            C64::new(
+                m.stiffness[(r, c)] - omega * omega * m.mass[(r, c)],
+                omega * m.damping[(r, c)],
+            )
+        });
+        let rhs = DVector::from_fn(DOF, |r, _| {
+            if r >= BODY_DOF {
+                q[r - BODY_DOF] * m.tire_stiffness[r - BODY_DOF]
+            } else {
+                ZERO
+            }
+        });
+        let r = d.lu().solve(&rhs).expect("D(ω) is regular");
+        let acc = |j: usize| -r[j] * omega * omega;
+        let mut z: Vec<C64> = (0..BODY_DOF).map(acc).collect();
+        z.extend(
+            m.suspension_rows
+                .iter()
+                .map(|g| (0..DOF).map(|j| r[j] * g[j]).fold(ZERO, |sum, x| sum + x)),
+        );
+        z.extend((0..AXLES).map(|i| r[BODY_DOF + i] - q[i]));
+        z.extend((0..AXLES).map(|i| acc(BODY_DOF + i)));
+        z.extend((0..AXLES).map(|i| (r[BODY_DOF + i] - q[i]) * m.tire_stiffness[i]));
+        z
+    }
+
+    fn assert_close(got: &[C64], want: &[C64], what: &str) {
+        let scale = want.iter().map(|w| w.norm()).fold(0.0, f64::max);
+        for (v, (g, w)) in got.iter().zip(want).enumerate() {
+            let err = (g - w).norm() / (w.norm() + 1e-12 * scale);
+            assert!(err < 1e-9, "{what}, variable {v}: {g} vs {w} ({err:e})");
+        }
+    }
+
+    /// A road input with a different phase at every wheel.
+    fn wheels(omega: f64) -> [C64; AXLES] {
+        std::array::from_fn(|i| C64::from_polar(1.0 + 0.1 * i as f64, -0.3 * omega * i as f64))
+    }
+
+    #[test]
+    fn structured_solve_matches_a_dense_complex_solve() {
+        let vehicle = Vehicle::thesis_optimum();
+        let model = model_of(&vehicle);
+        let mech = Mechanics::new(&vehicle);
+        for omega in [0.0, 0.3, 8.6, 57.0, 63.0, 400.0] {
+            let q = wheels(omega);
+            let got = model.response_to_wheels(omega, &q).unwrap();
+            assert_close(
+                &got,
+                &dense_response(&mech, omega, &q),
+                &format!("ω {omega}"),
+            );
+        }
+    }
+
+    /// An undamped suspension leaves its axle pivot k + kt − ω²m without an imaginary part: at
+    /// that axle's hop frequency it vanishes, the Schur complement is undefined and the dense
+    /// fallback must take over — and agree with the dense solve and with the structured solve
+    /// just beside it.
+    #[test]
+    fn dense_fallback_at_an_undamped_axle_hop() {
+        let mut vehicle = Vehicle::thesis_optimum();
+        vehicle.axles[1].suspension_damping_ns_per_m = 0.0;
+        let model = model_of(&vehicle);
+        let mech = Mechanics::new(&vehicle);
+        let b = &model.blocks;
+        let hop = (b.axle_k[1] / b.axle_m[1]).sqrt();
+        assert_eq!(b.axle_c[1], 0.0);
+        assert!(matches!(model.factor(hop).unwrap(), Factored::Dense(_)));
+        assert!(matches!(
+            model.factor(hop * (1.0 + 1e-6)).unwrap(),
+            Factored::Structured { .. }
+        ));
+        let q = wheels(hop);
+        let at = model.response_to_wheels(hop, &q).unwrap();
+        assert!(at.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
+        assert_close(&at, &dense_response(&mech, hop, &q), "at the hop frequency");
+        let beside = model.response_to_wheels(hop * (1.0 + 1e-9), &q).unwrap();
+        for (v, (a, n)) in at.iter().zip(&beside).enumerate() {
+            assert!(
+                (a - n).norm() <= 1e-5 * a.norm().max(1e-12),
+                "variable {v}: {a} vs {n}"
+            );
+        }
+        let mut psd = [0.0; VARIABLE_COUNT];
+        model.psd_at(hop / std::f64::consts::TAU, &mut psd).unwrap();
+        assert!(psd.iter().all(|p| p.is_finite() && *p >= 0.0));
+    }
+
+    #[test]
+    fn peaks_of_a_resonance_curve() {
+        // |H|² of a single mode, f_n = 2 Hz, ζ = 0.05: peak at f_n √(1 − 2ζ²), height
+        // 1 / (4ζ²(1 − ζ²)).
+        let (f_n, zeta) = (2.0, 0.05);
+        let f = logspace(0.1, 30.0, 2000);
+        let s: Vec<f64> = f
+            .iter()
+            .map(|x| {
+                let r = x / f_n;
+                1.0 / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2))
+            })
+            .collect();
+        let p = psd_peaks(&f, &s);
+        assert_eq!(p.frequency_hz.len(), 1);
+        let (f_peak, height) = (
+            f_n * (1.0 - 2.0 * zeta * zeta).sqrt(),
+            1.0 / (4.0 * zeta * zeta * (1.0 - zeta * zeta)),
+        );
+        assert!((p.frequency_hz[0] / f_peak - 1.0).abs() < 1e-4, "{p:?}");
+        assert!((p.height[0] / height - 1.0).abs() < 1e-4, "{p:?}");
+        // Closer to the truth than the highest sample.
+        let sampled = s.iter().cloned().fold(0.0, f64::max);
+        assert!((p.height[0] - height).abs() <= (sampled - height).abs());
+        assert_eq!(psd_peaks_hz(&f, &s), p.frequency_hz);
+        assert!(psd_peaks(&f[..2], &s[..2]).frequency_hz.is_empty());
+    }
 }

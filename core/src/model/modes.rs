@@ -172,4 +172,79 @@ mod tests {
             );
         }
     }
+
+    fn thesis_modes() -> (Mechanics, Vec<Mode>) {
+        let vehicle = Vehicle::thesis_optimum();
+        let mech = Mechanics::new(&vehicle);
+        let road = Road::preset("smooth").unwrap();
+        let input = RoadInput::new(InputModel::Pade(1), road, 25.0, &vehicle.geometry_m);
+        let block = mechanical_block(&state_space(&mech, &input).unwrap());
+        let modes = modes(&mech, &block).unwrap();
+        (mech, modes)
+    }
+
+    #[test]
+    fn participation_is_a_kinetic_energy_share() {
+        let (mech, modes) = thesis_modes();
+        for m in &modes {
+            let total: f64 = m.participation.iter().sum();
+            assert!((total - 1.0).abs() < 1e-12, "{}: {total}", m.label);
+            assert!(m.participation.iter().all(|p| (0.0..=1.0).contains(p)));
+            // p_j = M_jj |φ_j|² / Σ M_kk |φ_k|², from the shape itself.
+            let energy: Vec<f64> = (0..DOF)
+                .map(|j| mech.mass[(j, j)] * (m.shape[j][0].powi(2) + m.shape[j][1].powi(2)))
+                .collect();
+            let sum: f64 = energy.iter().sum();
+            for j in 0..DOF {
+                assert!(
+                    (energy[j] / sum - m.participation[j]).abs() < 1e-9,
+                    "{}",
+                    m.label
+                );
+            }
+        }
+    }
+
+    /// The labels of docs/model.md §7.3, in frequency order: body modes, axle hop, and the two
+    /// real fifth-wheel modes.
+    #[test]
+    fn labels_name_the_dominant_coordinates() {
+        let (_, modes) = thesis_modes();
+        let labels: Vec<(&str, bool)> = modes
+            .iter()
+            .map(|m| (m.label.as_str(), m.overdamped))
+            .collect();
+        let body = "tractor bounce + semitrailer bounce + semitrailer pitch";
+        let drive = ("axle 2 bounce + axle 3 bounce", false);
+        let trailer = ("axle 4 bounce + axle 5 bounce", false);
+        let fifth = ("fifth wheel (overdamped)", true);
+        assert_eq!(
+            labels,
+            [
+                ("semitrailer bounce", false),
+                (body, false),
+                ("semitrailer pitch", false),
+                ("axle 1 bounce", false),
+                drive,
+                drive,
+                trailer,
+                trailer,
+                fifth,
+                fifth,
+            ]
+        );
+        // A label holds every coordinate with at least half the largest share, and no other.
+        for m in modes.iter().filter(|m| !m.overdamped) {
+            let largest = m.participation.iter().cloned().fold(0.0, f64::max);
+            for (j, name) in COORDINATE_NAMES.iter().enumerate() {
+                let named = m.label.split(" + ").any(|part| part == *name);
+                assert_eq!(
+                    named,
+                    m.participation[j] >= 0.5 * largest,
+                    "{} / {name}",
+                    m.label
+                );
+            }
+        }
+    }
 }
