@@ -128,6 +128,20 @@ fn default_report_is_complete_and_well_formed() {
     ] {
         assert!(html.contains(section), "the page lacks {section}");
     }
+    // The CONCAVE table compares the measured tractor pitch resonance with the 1.89 Hz body
+    // mode, not with the 17.8 Hz fifth-wheel mode.
+    let pitch_row = html
+        .split("<tr>")
+        .find(|row| row.contains("tractor pitch resonance"))
+        .expect("a tractor pitch row in the CONCAVE table");
+    assert!(
+        pitch_row.contains("1.89 (tractor bounce + tractor pitch)"),
+        "{pitch_row}"
+    );
+    assert!(!pitch_row.contains("17.8"), "{pitch_row}");
+    // Every sweep axis has its unit (the sensor noise intensity among them).
+    let noise = std::str::from_utf8(&files["fig8c-active-noise-sweep.svg"]).unwrap();
+    assert!(noise.contains("sensor noise intensity v ((measured unit)²·s)"));
     // results.json is the core's document of the default analysis, as text.
     let expected =
         serde_json::to_string_pretty(&Results::new(&analyze(&Scenario::default()).unwrap()))

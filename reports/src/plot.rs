@@ -112,8 +112,22 @@ pub struct PanelSpec<'s> {
     pub y_label: &'s str,
 }
 
-/// Draws a panel's frame, grid, tick labels, axis labels and title; returns it for series.
+/// Whether an axis label ends in its unit in parentheses, as `speed (km/h)` or `ζ (–)`.
+pub fn has_unit(label: &str) -> bool {
+    label.ends_with(')') && label.contains('(') && !label.ends_with("()")
+}
+
+/// Draws a panel's frame, grid, tick labels, axis labels and title; returns it for series. An
+/// axis label without its unit is an error, so that no figure can ship one.
 pub fn panel<'a, 'b>(area: &'a Area<'b>, spec: &PanelSpec) -> Result<Chart<'a, 'b>, ReportError> {
+    for label in [spec.x_label, spec.y_label] {
+        if !has_unit(label) {
+            return Err(ReportError::Render(format!(
+                "the axis label \"{label}\" of panel \"{}\" has no unit",
+                spec.title
+            )));
+        }
+    }
     let mut chart = ChartBuilder::on(area)
         .caption(spec.title, (FONT, 17))
         .margin(8)
@@ -445,4 +459,18 @@ fn with_title(svg: &str, title: &str) -> Option<String> {
         crate::html::escape(title),
         &svg[end..]
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axis_labels_need_their_unit() {
+        assert!(has_unit("speed (km/h)"));
+        assert!(has_unit("damping ratio ζ (–)"));
+        assert!(has_unit("sensor noise intensity v ((measured unit)²·s)"));
+        assert!(!has_unit("sensor noise intensity V"));
+        assert!(!has_unit("frequency ()"));
+    }
 }

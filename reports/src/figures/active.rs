@@ -313,7 +313,7 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
              V grows the filter trusts its sensors less and the performance falls back toward \
              the passive one (0 %). The set whose curve falls first needs the best sensors."
         ),
-        "sensor noise intensity V",
+        "sensor noise intensity v ((measured unit)²·s)",
         &study.noise_sweep,
     )?);
     figures.push(sweep_figure(
@@ -327,7 +327,7 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
              returns to the passive one. Choose ρ where the improvement you need costs the \
              least force."
         ),
-        "actuator weight ρ",
+        "actuator weight ρ (1/N²)",
         &study.rho_sweep,
     )?);
     let mut tables = vec![improvement_table(

@@ -159,8 +159,10 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     }
     table.note = format!(
         "PSD peak: the highest peak of the model's PSD between {} and {} Hz (body) or {} and {} Hz \
-         (axle). Natural frequency: the oscillatory mode in which that coordinate has the largest \
-         kinetic-energy share.",
+         (axle). Natural frequency: the oscillatory mode in that same band in which the \
+         resonating coordinate has the largest kinetic-energy share (over the whole spectrum, \
+         tractor pitch has its largest share in the 17.8 Hz fifth-wheel mode, no ride \
+         resonance).",
         BODY_BAND_HZ[0], BODY_BAND_HZ[1], AXLE_BAND_HZ[0], AXLE_BAND_HZ[1]
     );
     let mut tables = vec![table];

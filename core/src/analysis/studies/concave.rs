@@ -2,8 +2,13 @@
 //! road at 90 km/h, and for each measured resonance the model's strongest PSD peak in the
 //! resonance's band and the body or axle mode it refers to.
 //!
-//! The mode of a resonance is the oscillatory mode in which the resonance's coordinate has the
-//! largest kinetic-energy share.
+//! The mode of a resonance is the oscillatory mode with its natural frequency inside the
+//! resonance's band (0.5–5 Hz for the tractor's bounce and pitch, 5–30 Hz for the front axle) in
+//! which the resonance's coordinate has the largest kinetic-energy share. The band matters for
+//! tractor pitch: over the whole spectrum θ_t has its largest share (0.47) in the 17.8 Hz
+//! fifth-wheel mode, in which tractor and semitrailer pitch against each other through the
+//! fifth-wheel stiffness, a mode far above any measured body resonance; within the body band it
+//! is the 1.89 Hz tractor bounce-and-pitch mode (θ_t share 0.37).
 
 use crate::analysis::scenario::{RoadSpec, Scenario};
 use crate::analysis::{analyze, Analysis};
@@ -182,7 +187,7 @@ pub fn concave_validation(inputs: InputModel, gravity_m_per_s2: f64) -> Result<C
                         &analysis.psd_peaks_hz[variable],
                         band_hz,
                     ),
-                    model_mode: mode_in_band(&analysis.modes, coordinate, [0.0, f64::INFINITY]),
+                    model_mode: mode_in_band(&analysis.modes, coordinate, band_hz),
                 }
             },
         )
@@ -192,4 +197,41 @@ pub fn concave_validation(inputs: InputModel, gravity_m_per_s2: f64) -> Result<C
         measured,
         resonances,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_resonance_is_compared_with_its_own_mode() {
+        let v = concave_validation(InputModel::Pade(1), 9.81).unwrap();
+        let r = &v.resonances;
+        assert_eq!(r.len(), 3);
+        let mode = |i: usize| r[i].model_mode.as_ref().unwrap();
+        // Bounce and pitch both refer to the 1.89 Hz tractor body mode, not to the 17.8 Hz one
+        // in which θ_t has its largest share over the whole spectrum.
+        for i in [0, 1] {
+            assert!(
+                (mode(i).natural_frequency_hz - 1.888).abs() < 1e-3,
+                "{:?}",
+                r[i]
+            );
+            assert_eq!(mode(i).label, "tractor bounce + tractor pitch");
+        }
+        assert!((mode(1).share - 0.367).abs() < 1e-3);
+        let everywhere = mode_in_band(&v.analysis.modes, 1, [0.0, f64::INFINITY]).unwrap();
+        assert!((everywhere.natural_frequency_hz - 17.82).abs() < 0.01);
+        assert!(everywhere.share > mode(1).share);
+        assert!((mode(2).natural_frequency_hz - 10.558).abs() < 1e-3);
+        assert_eq!(mode(2).label, "axle 1 bounce");
+        // The PSD peaks of docs/model.md §9.
+        let peaks: Vec<f64> = r.iter().map(|x| x.model_peak_hz.unwrap()).collect();
+        for (got, want) in peaks.iter().zip([1.848, 1.967, 10.516]) {
+            assert!((got - want).abs() < 1e-3, "{peaks:?}");
+        }
+        assert_eq!(r[1].measured, MeasuredMark::Frequency(3.1));
+        assert_eq!(r[2].measured, MeasuredMark::Band([12.0, 15.0]));
+        assert!(mode_in_band(&v.analysis.modes, 1, [3.0, 5.0]).is_none());
+    }
 }
