@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The dashboard's end-to-end test in headless Chromium. Installs what is missing
-# (scripts/install-tools.sh), builds dist/ with `trunk build --release` and the native `report`
+# (scripts/install-tools.sh), builds dist/ with `scripts/trunk-build.sh` and the native `report`
 # binary the test compares with, serves dist/ on a free 127.0.0.1 port, runs
 # tests/browser/e2e.test.mjs and instrument.test.mjs with node's test runner (one at a time), always stops the server, and exits with
 # the test's status. The screenshot lands in tests/browser/out/dashboard.png.
@@ -8,9 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/install-tools.sh
-# wasm-opt (binaryen from npm) for trunk.
-export PATH="$PWD/tools/node_modules/.bin:$PATH"
-trunk build --release
+bash scripts/trunk-build.sh
 cargo build --release -q --bin report
 
 # The real interpreter, not a pyenv shim (a shim forks, so $! would not be the server).

@@ -17,11 +17,7 @@ if [ "$(trunk --version 2>/dev/null | awk '{print $2}')" != "$TRUNK_VERSION" ]; 
 fi
 
 # wasm-bindgen-cli must match the wasm-bindgen library in Cargo.lock exactly.
-WB_VERSION=$(awk '/^name = "wasm-bindgen"$/ {getline; gsub(/"/, "", $3); print $3; exit}' Cargo.lock)
-if [ -z "$WB_VERSION" ]; then
-  echo "install-tools: no wasm-bindgen in Cargo.lock (run cargo generate-lockfile)" >&2
-  exit 1
-fi
+WB_VERSION=$(bash scripts/wasm-bindgen-version.sh)
 if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WB_VERSION" ]; then
   # --locked fails for some releases (their lock pins a yanked dependency), so resolve afresh.
   cargo install wasm-bindgen-cli --version "$WB_VERSION"

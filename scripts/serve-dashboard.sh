@@ -7,8 +7,6 @@ cd "$(dirname "$0")/.."
 
 PORT=${PORT:-8080}
 bash scripts/install-tools.sh
-# wasm-opt (binaryen from npm) for trunk.
-export PATH="$PWD/tools/node_modules/.bin:$PATH"
-trunk build --release
+bash scripts/trunk-build.sh
 echo "The dashboard: http://127.0.0.1:$PORT/ (Ctrl-C stops the server)"
 exec python3 -m http.server --bind 127.0.0.1 --directory dist "$PORT"

@@ -1,6 +1,6 @@
 //! Standard workloads of the benchmark definitions (`analyze`, `sweep41`, `exact_ms`,
-//! `exact_sweep41`, `h2_full`, `h2_lsm2`, `design_tandems`) and the report's build time (`report`): prints one
-//! JSON object of median seconds. `exact_ms` is the closed-form delayed covariance (the
+//! `exact_sweep41`, `h2_full`, `h2_lsm2`, `design_tandems`) and the report's build time
+//! (`report`): prints one JSON object of median seconds. `exact_ms` is the closed-form delayed covariance (the
 //! library's default for exact delays); `exact_ms_quadrature` the same mean squares by adaptive
 //! quadrature of the PSD (the cross-check method), timed in the same run for the ratio.
 //!
@@ -10,11 +10,13 @@
 //! normalised sum of the body-acceleration mean squares until the driver's ISO 2631-1 a_v is
 //! available as an objective.
 //!
-//! `cargo run --release --bin bench [-- --repeats N]`
+//! `cargo run --release --bin bench [-- --repeats N]`; `bash scripts/bench-compare.sh` runs it
+//! with the Python peers beside it in `bench/`.
 
 use std::time::Instant;
 
 use truckride::analysis::scenario::Scenario;
+use truckride::analysis::studies::suspension_map::SuspensionMapSpec;
 use truckride::analysis::sweep::{sweep_suspensions, SweepBase};
 use truckride::analysis::{
     analyze, mean_squares, mean_squares_by, MeanSquareMethod, EXACT_REL_TOL,
@@ -22,7 +24,6 @@ use truckride::analysis::{
 use truckride::control::h2::{design_h2, H2Spec, Measurements};
 use truckride::control::weights::{preset_mu, ControlWeights};
 use truckride::design::optimise;
-use truckride::linalg::grids::linspace;
 use truckride::model::frequency::{integrate_psd, FrequencyModel};
 use truckride::model::inputs::InputModel;
 use truckride::model::state_space::state_space;
@@ -56,10 +57,15 @@ fn main() {
     });
     // The default scenario: thesis optimum, smooth road, 90 km/h, Padé-1.
     let base = SweepBase::from_scenario(&scenario).expect("the default scenario resolves");
-    let k = linspace(10e3, 510e3, 41);
-    let c = linspace(9e3, 59e3, 41);
+    // All five suspensions over the design ranges, 10–510 kN/m × 9–59 kN·s/m, 41 × 41 points.
+    let map = SuspensionMapSpec::design_ranges(&scenario.vehicle);
+    let (axles, k, c) = (
+        &map.axles,
+        map.stiffness_grid_n_per_m(),
+        map.damping_grid_ns_per_m(),
+    );
     let sweep_s = median_seconds(repeats.min(5), || {
-        std::hint::black_box(sweep_suspensions(&base, &[0, 1, 2, 3, 4], &k, &c).expect("sweep"));
+        std::hint::black_box(sweep_suspensions(&base, axles, &k, &c).expect("sweep"));
     });
     let analysis = analyze(&scenario).expect("default scenario analyses");
     let mech = &analysis.mechanics;
@@ -73,14 +79,13 @@ fn main() {
                 .expect("exact mean squares by quadrature"),
         );
     });
-    let exact_base = SweepBase {
+    let exact_base = SweepBase::from_scenario(&Scenario {
         inputs: InputModel::Exact,
-        ..base.clone()
-    };
+        ..scenario.clone()
+    })
+    .expect("the default scenario resolves");
     let exact_sweep_s = median_seconds(repeats.min(5), || {
-        std::hint::black_box(
-            sweep_suspensions(&exact_base, &[0, 1, 2, 3, 4], &k, &c).expect("exact sweep"),
-        );
+        std::hint::black_box(sweep_suspensions(&exact_base, axles, &k, &c).expect("exact sweep"));
     });
     let evaluations = integrate_psd(&FrequencyModel::new(mech, &exact), EXACT_REL_TOL)
         .expect("exact mean squares")
