@@ -54,55 +54,40 @@ fn info(key: String, name: String, unit: &'static str) -> VariableInfo {
 
 /// Names and units of all variables, performance variables first.
 pub fn variable_infos() -> Vec<VariableInfo> {
-    let mut v = vec![
-        info(
-            "tractor_bounce_acc".into(),
-            "tractor bounce acceleration".into(),
+    let body = [
+        ("tractor_bounce_acc", "tractor bounce acceleration", "m/s²"),
+        ("tractor_pitch_acc", "tractor pitch acceleration", "rad/s²"),
+        (
+            "semitrailer_bounce_acc",
+            "semitrailer bounce acceleration",
             "m/s²",
         ),
-        info(
-            "tractor_pitch_acc".into(),
-            "tractor pitch acceleration".into(),
-            "rad/s²",
-        ),
-        info(
-            "semitrailer_bounce_acc".into(),
-            "semitrailer bounce acceleration".into(),
-            "m/s²",
-        ),
-        info(
-            "semitrailer_pitch_acc".into(),
-            "semitrailer pitch acceleration".into(),
+        (
+            "semitrailer_pitch_acc",
+            "semitrailer pitch acceleration",
             "rad/s²",
         ),
     ];
-    for i in 1..=AXLES {
-        v.push(info(
-            format!("suspension_{i}_deflection"),
-            format!("suspension {i} deflection (rattle space)"),
+    // One variable per axle i = 1..5 of each family; `#` stands for i in key and name.
+    let per_axle = [
+        (
+            "suspension_#_deflection",
+            "suspension # deflection (rattle space)",
             "m",
-        ));
-    }
-    for i in 1..=AXLES {
-        v.push(info(
-            format!("tire_{i}_deflection"),
-            format!("tire {i} deflection"),
-            "m",
-        ));
-    }
-    for i in 1..=AXLES {
-        v.push(info(
-            format!("axle_{i}_acc"),
-            format!("axle {i} acceleration"),
-            "m/s²",
-        ));
-    }
-    for i in 1..=AXLES {
-        v.push(info(
-            format!("tire_{i}_force"),
-            format!("tire {i} dynamic force"),
-            "N",
-        ));
+        ),
+        ("tire_#_deflection", "tire # deflection", "m"),
+        ("axle_#_acc", "axle # acceleration", "m/s²"),
+        ("tire_#_force", "tire # dynamic force", "N"),
+    ];
+    let mut v: Vec<VariableInfo> = body
+        .iter()
+        .map(|&(key, name, unit)| info(key.into(), name.into(), unit))
+        .collect();
+    for (key, name, unit) in per_axle {
+        v.extend((1..=AXLES).map(|i| {
+            let n = i.to_string();
+            info(key.replace('#', &n), name.replace('#', &n), unit)
+        }));
     }
     v
 }
