@@ -15,8 +15,8 @@
 //!
 //! Constraints, each written g = value/limit − 1 ≤ 0 (g = 1 − ζ/0.2 for the damping ratio), in
 //! every condition where they depend on it:
-//! - RMS suspension deflection √E[d_i²] of every suspension;
-//! - DLC_i = √E[F_i²]/F_static,i of every axle (static tire loads do not depend on k, c);
+//! - RMS suspension deflection √E\[d_i²\] of every suspension;
+//! - DLC_i = √E\[F_i²\]/F_static,i of every axle (static tire loads do not depend on k, c);
 //! - static deflection F_i/k_i, ∂/∂y = −(F_i/k_i) ln(k_max/k_min) on the axle's own k;
 //! - road-friendly lower mode f ≤ 2 Hz, ζ ≥ 0.20 of every axle ([`super::quarter_vehicle`]).
 

@@ -47,7 +47,7 @@ pub enum ObjectiveSpec {
     MeanSquare(String),
     /// The RMS of one response variable.
     Rms(String),
-    /// Σ w_k E[z_k²] / E_0[z_k²], each mean square over its value for the scenario's vehicle
+    /// Σ w_k E\[z_k²\] / E_0\[z_k²\], each mean square over its value for the scenario's vehicle
     /// (sorted by key, as JSON objects are read).
     Weights(Vec<(String, f64)>),
 }

@@ -4,7 +4,7 @@
 //! A function is a weighted sum of output mean squares,
 //!
 //! ```text
-//! J = Σ_r w_r E[y_r²] = Σ_r w_r c_r X c_rᵀ = tr(Q X),    Q = Σ_r w_r c_rᵀ c_r,
+//! J = Σ_r w_r E\[y_r²\] = Σ_r w_r c_r X c_rᵀ = tr(Q X),    Q = Σ_r w_r c_rᵀ c_r,
 //! A X + X Aᵀ + B W Bᵀ = 0.
 //! ```
 //!
@@ -43,7 +43,7 @@ pub struct SystemDerivative {
     pub c: Option<DMatrix<f64>>,
 }
 
-/// A weighted sum of output mean squares Σ_r w_r E[y_r²]: pairs (output row r, weight w_r).
+/// A weighted sum of output mean squares Σ_r w_r E\[y_r²\]: pairs (output row r, weight w_r).
 pub type MeanSquareSum = [(usize, f64)];
 
 /// The covariance of a system on one Schur form of A, ready for adjoint gradients.

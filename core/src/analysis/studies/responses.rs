@@ -1,5 +1,5 @@
 //! The vehicle on every road of the comparison (thesis Fig. 3.8 and Table 3.4): the PSDs of every
-//! variable on each road of [`road_cases`](super::roads::road_cases), S_z(f) = 2W Σ|H(j2πf)|²
+//! variable on each road of [`road_cases`], S_z(f) = 2W Σ|H(j2πf)|²
 //! (docs/model.md §6), at the scenario's speed and input model, and the mean squares of every
 //! variable on each preset road.
 
