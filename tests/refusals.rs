@@ -5,6 +5,13 @@
 
 use serde_json::{json, Value};
 use truckride::analysis::scenario::{Scenario, MAX_SCENARIO_BYTES};
+use truckride::model::variables::variable_infos;
+
+/// The response variables' keys as an error lists them.
+fn variable_keys() -> String {
+    let keys: Vec<String> = variable_infos().into_iter().map(|v| v.key).collect();
+    keys.join(", ")
+}
 
 /// The thesis vehicle in the file form with `geometry_m`.
 fn vehicle() -> Value {
@@ -183,6 +190,52 @@ fn cases() -> Vec<(String, String)> {
             preset(r#""control": {"kind": "lqg", "tune": {"max_iterations": 4294967301}}"#),
             "invalid control.tune.max_iterations: must be a whole number from 1 to 200, not 4294967301".into(),
         ),
+        // The design optimisation: bounds inside the suspension's parameter ranges, operating
+        // conditions inside the scenario's ranges, limits and fronts inside their own.
+        (
+            preset(r#""design": {"bounds": {"stiffness_n_per_m": [1000, 5e5]}}"#),
+            "invalid design.bounds.stiffness_n_per_m[0]: 1000 N/m is outside the allowed range 10000 to 1000000000 N/m".into(),
+        ),
+        (
+            preset(r#""design": {"bounds": {"damping_ns_per_m": [0, 5e4]}}"#),
+            "invalid design.bounds.damping_ns_per_m[0]: 0 N·s/m must be greater than 0 and at most 100000000 N·s/m".into(),
+        ),
+        (
+            preset(r#""design": {"bounds": {"damping_ns_per_m": [1e4, "5e4"]}}"#),
+            r#"invalid design.bounds.damping_ns_per_m[1]: must be a number, not "5e4""#.into(),
+        ),
+        (
+            preset(r#""design": {"conditions": [{"speed_kmh": 90}, {"speed_kmh": 5}]}"#),
+            format!("invalid design.conditions[1].speed_kmh: 5 km/h is outside the allowed range 10 to 300 km/h {RANGE_NOTE}"),
+        ),
+        (
+            preset(r#""design": {"conditions": [{"road": {"alpha_per_m": 0.2, "sigma_m": 0.01, "class": "A"}}]}"#),
+            format!("invalid design.conditions[0].road.class: unknown field; the road is {ROAD_FORMS}"),
+        ),
+        (
+            preset(r#""design": {"constraints": {"dlc": 0.1}, "pareto": {"constraint": "dlc", "range": [0.05, 20]}}"#),
+            "invalid design.pareto.range[1]: 20 must be greater than 0 and at most 10".into(),
+        ),
+        (
+            preset(r#""design": {"constraints": {"rms_suspension_deflection_m": 5}}"#),
+            "invalid design.constraints.rms_suspension_deflection_m: 5 m must be greater than 0 and at most 1 m".into(),
+        ),
+        (
+            preset(r#""design": {"starts": 4294967301}"#),
+            "invalid design.starts: 4294967301 is outside the allowed range 1 to 32".into(),
+        ),
+        (
+            preset(r#""design": {"optimisation_inputs": {"pade": 11}}"#),
+            "invalid design.optimisation_inputs: Padé order 11 is outside the allowed range 1 to 10".into(),
+        ),
+        (
+            preset(&format!(r#""design": {{"objective": {{"weights": {{"{long}": 1}}}}}}"#)),
+            format!(r#"invalid design.objective.weights."{shown}…": unknown objective "{shown}…"; the response variables are {}"#, variable_keys()),
+        ),
+        (
+            preset(&format!(r#""design": {{"{long}": 1}}"#)),
+            format!(r#"invalid design."{shown}…": unknown field; the fields are objective, suspensions, bounds, constraints, conditions, pareto, starts, optimisation_inputs"#),
+        ),
         // What an error echoes is bounded; what is read too.
         (
             format!(r#"{{"vehicle": "{long}"}}"#),
@@ -190,7 +243,7 @@ fn cases() -> Vec<(String, String)> {
         ),
         (
             format!(r#"{{"vehicle": "thesis-optimum", "{long}": 1}}"#),
-            format!(r#"invalid "{}…": unknown field; the fields are vehicle, speed_kmh, road, inputs, frequency, gravity_m_per_s2, control"#, "x".repeat(80)),
+            format!(r#"invalid "{}…": unknown field; the fields are vehicle, speed_kmh, road, inputs, frequency, gravity_m_per_s2, control, design"#, "x".repeat(80)),
         ),
         (
             preset(&format!(r#""road": "{long}""#)),
@@ -261,6 +314,9 @@ fn what_the_checks_must_not_refuse() {
             v["fifth_wheel"]["stiffness_n_per_m"] = json!(1e5);
             v["measured"] = measured(|_| {});
         }),
+        preset(
+            r#""design": {"bounds": {"stiffness_n_per_m": [1e4, 1e9], "damping_ns_per_m": [1e-3, 1e8]}, "constraints": {"rms_suspension_deflection_m": 1, "dlc": 10, "static_deflection_m": 2}, "conditions": [{"speed_kmh": 10}, {"speed_kmh": 300, "weight": 1e6}], "pareto": {"constraint": "dlc"}, "starts": 32}"#,
+        ),
         preset(
             r#""control": {"kind": "lqg", "weights": [1e6, 1e6, 1e6, 1e6, 1e12, 1e12, 1e12, 1e12, 1e12, 1e12, 1e12, 1e12, 1e12, 1e12], "rho": 1e-12, "tune": {"max_iterations": 200}}"#,
         ),

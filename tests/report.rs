@@ -128,6 +128,20 @@ fn default_report_is_complete_and_well_formed() {
     ] {
         assert!(html.contains(section), "the page lacks {section}");
     }
+    // The CONCAVE table compares the measured tractor pitch resonance with the 1.89 Hz body
+    // mode, not with the 17.8 Hz fifth-wheel mode.
+    let pitch_row = html
+        .split("<tr>")
+        .find(|row| row.contains("tractor pitch resonance"))
+        .expect("a tractor pitch row in the CONCAVE table");
+    assert!(
+        pitch_row.contains("1.89 (tractor bounce + tractor pitch)"),
+        "{pitch_row}"
+    );
+    assert!(!pitch_row.contains("17.8"), "{pitch_row}");
+    // Every sweep axis has its unit (the sensor noise intensity among them).
+    let noise = std::str::from_utf8(&files["fig8c-active-noise-sweep.svg"]).unwrap();
+    assert!(noise.contains("sensor noise intensity v ((measured unit)²·s)"));
     // results.json is the core's document of the default analysis, as text.
     let expected =
         serde_json::to_string_pretty(&Results::new(&analyze(&Scenario::default()).unwrap()))
@@ -187,7 +201,7 @@ fn expect_clean_failure(dir: &Path, args: &[&str], needles: &[&str]) -> ReportEr
 #[test]
 fn bad_scenarios_fail_cleanly() {
     let dir = scratch("bad-scenario");
-    let cases: [(&str, &[&str]); 5] = [
+    let cases: [(&str, &[&str]); 6] = [
         (
             r#"{"vehicle": "thesis-optimum", "speed_kmh": -5}"#,
             &["speed_kmh", "outside the allowed range 10 to 300 km/h"],
@@ -204,6 +218,13 @@ fn bad_scenarios_fail_cleanly() {
         (
             r#"{"vehicle": "thesis-optimum", "frequency": {"min_hz": 10, "max_hz": 1}}"#,
             &["frequency.max_hz"],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "design": {"bounds": {"stiffness_n_per_m": [1000, 5e5]}}}"#,
+            &[
+                "design.bounds.stiffness_n_per_m[0]",
+                "outside the allowed range 10000 to 1000000000 N/m",
+            ],
         ),
     ];
     for (i, (json, needles)) in cases.iter().enumerate() {

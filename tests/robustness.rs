@@ -51,6 +51,11 @@ fn arbitrary_json() -> impl Strategy<Value = Value> {
                     "spacing",
                     "alpha_per_m",
                     "sigma_m",
+                    "design",
+                    "objective",
+                    "starts",
+                    "conditions",
+                    "weight",
                     "x",
                 ])
                 .prop_map(String::from),

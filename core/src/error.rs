@@ -136,6 +136,15 @@ pub fn number(x: f64) -> String {
     }
 }
 
+/// `x` as [`number`] shows it, followed by `unit` unless the quantity has none (`""`).
+fn quantity(x: f64, unit: &str) -> String {
+    if unit.is_empty() {
+        number(x)
+    } else {
+        format!("{} {unit}", number(x))
+    }
+}
+
 /// Checks that `value` is finite and within `[min, max]`; `unit` is shown in the message.
 pub fn check_range(field: &str, value: f64, min: f64, max: f64, unit: &str) -> Result<()> {
     if value.is_finite() && value >= min && value <= max {
@@ -144,10 +153,10 @@ pub fn check_range(field: &str, value: f64, min: f64, max: f64, unit: &str) -> R
         Err(Error::invalid(
             field,
             format!(
-                "{} {unit} is outside the allowed range {} to {} {unit}",
-                number(value),
+                "{} is outside the allowed range {} to {}",
+                quantity(value, unit),
                 number(min),
-                number(max)
+                quantity(max, unit)
             ),
         ))
     }
@@ -161,10 +170,10 @@ pub fn check_above(field: &str, value: f64, min: f64, max: f64, unit: &str) -> R
         Err(Error::invalid(
             field,
             format!(
-                "{} {unit} must be greater than {} and at most {} {unit}",
-                number(value),
+                "{} must be greater than {} and at most {}",
+                quantity(value, unit),
                 number(min),
-                number(max)
+                quantity(max, unit)
             ),
         ))
     }
@@ -202,6 +211,12 @@ mod tests {
         assert_eq!(number(2000.0), "2000");
         assert_eq!(number(0.05), "0.05");
         assert_eq!(number(0.0), "0");
+        assert_eq!(
+            check_range("n", 1.0, 2.0, 50.0, "")
+                .unwrap_err()
+                .to_string(),
+            "invalid n: 1 is outside the allowed range 2 to 50"
+        );
         assert_eq!(number(f64::NAN), "NaN");
         let e = Error::invalid("k".repeat(1000), "r\n".repeat(1000)).to_string();
         assert!(e.chars().count() < 1000 && !e.contains('\n'), "{e}");

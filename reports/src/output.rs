@@ -21,9 +21,10 @@
 //!
 //! An existing NAME must be empty or a report directory (with the manifest, or with
 //! `index.html` and `results.json` from a version of the report without manifest, whose files
-//! are then `index.html`, `results.json` and `fig*.svg`); any other directory is refused, so
-//! the report never takes over a directory of other files. A failure before the swap changes
-//! nothing in NAME, and every error names NAME as the user gave it, never the staging name.
+//! are then `index.html`, `results.json`, `optimised-scenario.json` and `fig*.svg`); any other
+//! directory is refused, so the report never takes over a directory of other files. A failure
+//! before the swap changes nothing in NAME, and every error names NAME as the user gave it,
+//! never the staging name.
 
 use std::collections::BTreeSet;
 use std::fs::{self, File, OpenOptions, TryLockError};
@@ -31,6 +32,7 @@ use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 use crate::error::ReportError;
+use crate::figures::design::OPTIMISED_SCENARIO_FILE;
 
 /// A file of the report: name (no directories) and contents.
 pub type OutputFile = (String, Vec<u8>);
@@ -179,6 +181,7 @@ fn report_names(dir: &Path) -> BTreeSet<String> {
                 .filter(|n| {
                     n == "index.html"
                         || n == "results.json"
+                        || n == OPTIMISED_SCENARIO_FILE
                         || (n.starts_with("fig") && n.ends_with(".svg"))
                 })
                 .collect()

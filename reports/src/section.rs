@@ -1,8 +1,8 @@
 //! What every part of the report hands to the page: a numbered section with an introduction,
 //! its figures (each with a caption) and its tables, and the shared inputs the sections read.
 
-use truckride::analysis::sweep::SweepBase;
 use truckride::analysis::Analysis;
+use truckride::design::DesignOutcome;
 
 use crate::html::Table;
 use crate::measured::MeasuredCurve;
@@ -27,19 +27,13 @@ pub struct Context<'a> {
     pub analysis: &'a Analysis,
     /// A measured PSD to overlay on the CONCAVE figure, if the user gave one.
     pub measured: Option<&'a MeasuredCurve>,
+    /// The scenario's suspension design, if it has one.
+    pub design: Option<&'a DesignOutcome>,
+    /// The passive analysis of the optimised scenario, with the design.
+    pub optimised: Option<&'a Analysis>,
 }
 
 impl Context<'_> {
-    /// The scenario's vehicle, road, speed and input model, as the base of sweeps.
-    pub fn sweep_base(&self) -> SweepBase {
-        SweepBase {
-            vehicle: self.analysis.scenario.vehicle.clone(),
-            road: self.analysis.input.road,
-            speed_m_per_s: self.analysis.input.speed_m_per_s,
-            inputs: self.analysis.scenario.inputs,
-        }
-    }
-
     /// Speed of the scenario, km/h.
     pub fn speed_kmh(&self) -> f64 {
         self.analysis.scenario.speed_kmh

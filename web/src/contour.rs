@@ -4,12 +4,9 @@
 //! within the vehicle parameter ranges of the suspensions.
 
 use truckride::analysis::scenario::Scenario;
+use truckride::analysis::studies::suspension_map::{explorable_ranges, SuspensionMapSpec};
 use truckride::analysis::sweep::{grid_minima, sweep_suspensions, SweepBase};
 use truckride::error::number;
-use truckride::linalg::grids::linspace;
-use truckride::model::parameter_ranges::{
-    SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M,
-};
 use truckride::model::variables::VARIABLE_COUNT;
 use wasm_bindgen::prelude::*;
 
@@ -28,59 +25,18 @@ pub struct ContourJob {
 }
 
 impl ContourJob {
-    /// A job over `nk` × `nc` evenly spaced points of [k_min, k_max] × [c_min, c_max] for the
-    /// 0-based suspensions `axles` of the scenario's vehicle.
-    #[allow(clippy::too_many_arguments)]
-    pub fn create(
-        scenario: &Scenario,
-        axles: &[usize],
-        k_range: [f64; 2],
-        nk: usize,
-        c_range: [f64; 2],
-        nc: usize,
-    ) -> truckride::Result<ContourJob> {
+    /// A job over the grid of `spec` for the scenario's vehicle, road, speed and input model;
+    /// the scenario is validated first.
+    pub fn create(scenario: &Scenario, spec: &SuspensionMapSpec) -> truckride::Result<ContourJob> {
         scenario.validate()?;
-        for (field, [lo, hi], n, (min, max), unit) in [
-            (
-                "stiffness",
-                k_range,
-                nk,
-                SUSPENSION_STIFFNESS_N_PER_M,
-                "N/m",
-            ),
-            ("damping", c_range, nc, SUSPENSION_DAMPING_NS_PER_M, "N·s/m"),
-        ] {
-            if !(lo.is_finite() && hi.is_finite() && min <= lo && lo < hi && hi <= max) {
-                return Err(truckride::Error::invalid(
-                    format!("contour.{field}"),
-                    format!(
-                        "[{}, {}] {unit} must satisfy {min} <= min < max <= {max}",
-                        number(lo),
-                        number(hi)
-                    ),
-                ));
-            }
-            if !(2..=201).contains(&n) {
-                return Err(truckride::Error::invalid(
-                    format!("contour.{field}_points"),
-                    format!("{n} is outside the allowed range 2 to 201"),
-                ));
-            }
-        }
-        let base = SweepBase {
-            vehicle: scenario.vehicle.clone(),
-            road: scenario.road.resolve()?,
-            speed_m_per_s: scenario.speed_m_per_s(),
-            inputs: scenario.inputs,
-        };
-        // An empty or out-of-range axle list is reported by the sweep itself, here at once.
-        sweep_suspensions(&base, axles, &[], &[])?;
+        spec.validate("contour")?;
+        let nc = spec.damping_points;
         Ok(ContourJob {
-            base,
-            axles: axles.to_vec(),
-            stiffness_n_per_m: linspace(k_range[0], k_range[1], nk),
-            damping_ns_per_m: linspace(c_range[0], c_range[1], nc),
-            mean_squares: vec![vec![Vec::with_capacity(nc); nk]; VARIABLE_COUNT],
+            base: SweepBase::from_scenario(scenario)?,
+            axles: spec.axles.clone(),
+            stiffness_n_per_m: spec.stiffness_grid_n_per_m(),
+            damping_ns_per_m: spec.damping_grid_ns_per_m(),
+            mean_squares: vec![vec![Vec::with_capacity(nc); spec.stiffness_points]; VARIABLE_COUNT],
             columns_done: 0,
         })
     }
@@ -102,9 +58,10 @@ impl ContourJob {
 
 #[wasm_bindgen]
 impl ContourJob {
-    /// See [`ContourJob::create`]; `axles` are 0-based suspension indices. Counts and indices
-    /// arrive as JavaScript numbers (f64) and are checked before any conversion, which for
-    /// `usize` or `u32` would wrap them (4294967301 would become 5).
+    /// A job over `nk` × `nc` evenly spaced points of [k_min, k_max] (N/m) × [c_min, c_max]
+    /// (N·s/m) for the 0-based suspensions `axles` (see [`ContourJob::create`]). Counts and
+    /// indices arrive as JavaScript numbers (f64) and are checked before any conversion, which
+    /// for `usize` or `u32` would wrap them (4294967301 would become 5).
     #[wasm_bindgen(constructor)]
     #[allow(clippy::too_many_arguments)]
     pub fn new(
@@ -118,18 +75,19 @@ impl ContourJob {
         nc: f64,
     ) -> Result<ContourJob, JsError> {
         let scenario = parse_scenario(scenario_json).map_err(js_error)?;
-        let (nk, nc) = (
-            whole(nk, "contour.stiffness_points").map_err(js_error)?,
-            whole(nc, "contour.damping_points").map_err(js_error)?,
-        );
-        let axles = axles
-            .iter()
-            .enumerate()
-            .map(|(i, &a)| whole(a, &format!("contour.axles[{i}]")))
-            .collect::<truckride::Result<Vec<usize>>>()
-            .map_err(js_error)?;
-        ContourJob::create(&scenario, &axles, [k_min, k_max], nk, [c_min, c_max], nc)
-            .map_err(js_error)
+        let spec = SuspensionMapSpec {
+            axles: axles
+                .iter()
+                .enumerate()
+                .map(|(i, &a)| whole(a, &format!("contour.axles[{i}]")))
+                .collect::<truckride::Result<Vec<usize>>>()
+                .map_err(js_error)?,
+            stiffness_n_per_m: [k_min, k_max],
+            stiffness_points: whole(nk, "contour.stiffness_points").map_err(js_error)?,
+            damping_ns_per_m: [c_min, c_max],
+            damping_points: whole(nc, "contour.damping_points").map_err(js_error)?,
+        };
+        ContourJob::create(&scenario, &spec).map_err(js_error)
     }
 
     /// Computes the next damping column; returns true while columns remain.
@@ -197,16 +155,44 @@ fn whole(x: f64, field: &str) -> truckride::Result<usize> {
     }
 }
 
+/// The ranges of the suspension sliders and of the (k, c) map for the vehicle of
+/// `scenario_json`, as JSON `{"stiffness_n_per_m": [min, max], "damping_ns_per_m": [min, max]}`
+/// (N/m, N·s/m): its design ranges widened to hold its own suspensions, rounded to the slider
+/// steps of 1000 N/m and 100 N·s/m.
+#[wasm_bindgen]
+pub fn suspension_ranges(scenario_json: &str) -> Result<String, JsError> {
+    let scenario = parse_scenario(scenario_json).map_err(js_error)?;
+    Ok(serde_json::to_string(&explorable_ranges(&scenario.vehicle)).expect("ranges serialize"))
+}
+
+/// The (k, c) map the report draws for `scenario_json`, as JSON: `axles` (0-based),
+/// `stiffness_n_per_m` and `damping_ns_per_m` ([min, max]) and the points per axis.
+#[wasm_bindgen]
+pub fn default_contour_map(scenario_json: &str) -> Result<String, JsError> {
+    let s = parse_scenario(scenario_json).map_err(js_error)?;
+    let spec = SuspensionMapSpec::design_ranges(&s.vehicle);
+    Ok(serde_json::to_string(&spec).expect("a map spec serializes"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use truckride::analysis::analyze;
 
+    fn spec(axles: &[usize], k: [f64; 2]) -> SuspensionMapSpec {
+        SuspensionMapSpec {
+            axles: axles.to_vec(),
+            stiffness_n_per_m: k,
+            stiffness_points: 3,
+            damping_ns_per_m: [1e4, 3e4],
+            damping_points: 2,
+        }
+    }
+
     #[test]
     fn columns_match_single_analyses() {
         let scenario = Scenario::default();
-        let mut job =
-            ContourJob::create(&scenario, &[0, 1, 2, 3, 4], [1e5, 3e5], 3, [1e4, 3e4], 2).unwrap();
+        let mut job = ContourJob::create(&scenario, &spec(&[0, 1, 2, 3, 4], [1e5, 3e5])).unwrap();
         assert_eq!(job.values(0), Vec::<f64>::new());
         assert!(job.compute_column().unwrap());
         assert!(!job.compute_column().unwrap());
@@ -239,25 +225,37 @@ mod tests {
     #[test]
     fn bad_grids_are_errors() {
         let s = Scenario::default();
-        assert!(ContourJob::create(&s, &[], [1e5, 3e5], 3, [1e4, 3e4], 2).is_err());
-        assert!(ContourJob::create(&s, &[5], [1e5, 3e5], 3, [1e4, 3e4], 2).is_err());
-        let e = ContourJob::create(&s, &[0], [3e5, 1e5], 3, [1e4, 3e4], 2)
+        assert!(ContourJob::create(&s, &spec(&[], [1e5, 3e5])).is_err());
+        let e = ContourJob::create(&s, &spec(&[5], [1e5, 3e5]))
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains("contour.axles"), "{e}");
+        let e = ContourJob::create(&s, &spec(&[0], [3e5, 1e5]))
             .err()
             .unwrap();
         assert!(e.to_string().contains("contour.stiffness"), "{e}");
         for (k, c) in [
             ([0.0, 3e5], [1e4, 3e4]),
+            ([1e3, 3e5], [1e4, 3e4]),
             ([1e5, 1e300], [1e4, 3e4]),
             ([1e5, 3e5], [-1.0, 3e4]),
         ] {
-            let e = ContourJob::create(&s, &[0], k, 3, c, 2).err().unwrap();
+            let grid = SuspensionMapSpec {
+                damping_ns_per_m: c,
+                ..spec(&[0], k)
+            };
+            let e = ContourJob::create(&s, &grid).err().unwrap();
             assert!(e.to_string().contains("must satisfy"), "{e}");
         }
         let mut bad = Scenario::default();
         bad.vehicle.tractor.mass_kg = 1e-300;
-        let e = ContourJob::create(&bad, &[0], [1e5, 3e5], 3, [1e4, 3e4], 2)
+        let e = ContourJob::create(&bad, &spec(&[0], [1e5, 3e5]))
             .err()
             .unwrap();
         assert!(e.to_string().contains("vehicle.tractor.mass_kg"), "{e}");
+        let r: serde_json::Value =
+            serde_json::from_str(&suspension_ranges(r#"{"vehicle": "thesis-optimum"}"#).unwrap())
+                .unwrap();
+        assert_eq!(r["damping_ns_per_m"][1], 59_000.0);
     }
 }

@@ -3,7 +3,7 @@
 //! offending value.
 //!
 //! serde_json's `Value` keeps the last of duplicate keys silently, so the text is read through
-//! [`StrictValue`], a visitor that builds the same `Value` and refuses a key seen before in its
+//! `StrictValue`, a visitor that builds the same `Value` and refuses a key seen before in its
 //! object, naming the key's path. Typed parts (the vehicle, the frequency grid, a road's
 //! coefficients) are deserialized from that value through `serde_path_to_error`, which tracks
 //! where in the value serde failed; [`typed`] turns serde's message into the library's: the

@@ -14,6 +14,7 @@ use serde_json::{Map, Value};
 
 use crate::analysis::json_input::{parse_strict, typed};
 use crate::control::ControlSpec;
+use crate::design::DesignSpec;
 use crate::error::{check_above, check_range, echo, echo_value, join_key, Error, Result};
 use crate::model::frequency::FrequencyGrid;
 use crate::model::inputs::InputModel;
@@ -134,6 +135,9 @@ pub struct Scenario {
     /// Active suspension to design and evaluate (see [`crate::control::spec`]); none by default.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub control: Option<ControlSpec>,
+    /// Passive suspension design to run (see [`crate::design::spec`]); none by default.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design: Option<DesignSpec>,
 }
 
 impl Default for Scenario {
@@ -147,11 +151,12 @@ impl Default for Scenario {
             frequency: FrequencyGrid::default(),
             gravity_m_per_s2: DEFAULT_GRAVITY,
             control: None,
+            design: None,
         }
     }
 }
 
-const FIELDS: [&str; 7] = [
+const FIELDS: [&str; 8] = [
     "vehicle",
     "speed_kmh",
     "road",
@@ -159,6 +164,7 @@ const FIELDS: [&str; 7] = [
     "frequency",
     "gravity_m_per_s2",
     "control",
+    "design",
 ];
 
 fn field<T: DeserializeOwned>(obj: &Map<String, Value>, name: &str) -> Result<Option<T>> {
@@ -210,7 +216,7 @@ impl Scenario {
         };
         vehicle.validate().map_err(|e| e.within("vehicle"))?;
         let defaults = Scenario::default();
-        let scenario = Scenario {
+        let mut scenario = Scenario {
             vehicle,
             speed_kmh: field(obj, "speed_kmh")?.unwrap_or(defaults.speed_kmh),
             road: obj
@@ -225,8 +231,19 @@ impl Scenario {
                 None | Some(Value::Null) => None,
                 Some(v) => Some(ControlSpec::from_value(v)?),
             },
+            design: None,
         };
         scenario.validate()?;
+        // The design's defaults are the scenario's own vehicle, speed and road, checked above.
+        scenario.design = match obj.get("design") {
+            None | Some(Value::Null) => None,
+            Some(v) => Some(DesignSpec::from_value(
+                v,
+                &scenario.vehicle,
+                scenario.speed_kmh,
+                &scenario.road,
+            )?),
+        };
         Ok(scenario)
     }
 
@@ -244,6 +261,12 @@ impl Scenario {
             100.0,
             "m/s²",
         )?;
+        if let Some(design) = &self.design {
+            // The parser is the design's validator: the resolved design, written out, must parse.
+            let value = serde_json::to_value(design)
+                .map_err(|e| Error::invalid("design", e.to_string()))?;
+            DesignSpec::from_value(&value, &self.vehicle, self.speed_kmh, &self.road)?;
+        }
         if let Some(control) = &self.control {
             control.validate()?;
             if self.inputs == InputModel::Exact {
