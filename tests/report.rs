@@ -125,6 +125,12 @@ fn default_report_is_complete_and_well_formed() {
         "RMS cab",
         "worst rattle space",
         "worst dynamic load coefficient",
+        "Ride comfort at the driver",
+        "Pavement loading and road-friendliness",
+        "ISO 2631-1 total value a_v",
+        "road-friendly suspensions (Directive 96/53/EC)",
+        "ISO 8608 class A",
+        "No linear-model assumption fails",
     ] {
         assert!(html.contains(section), "the page lacks {section}");
     }
@@ -187,7 +193,7 @@ fn expect_clean_failure(dir: &Path, args: &[&str], needles: &[&str]) -> ReportEr
 #[test]
 fn bad_scenarios_fail_cleanly() {
     let dir = scratch("bad-scenario");
-    let cases: [(&str, &[&str]); 5] = [
+    let cases: [(&str, &[&str]); 9] = [
         (
             r#"{"vehicle": "thesis-optimum", "speed_kmh": -5}"#,
             &["speed_kmh", "greater than 0"],
@@ -204,6 +210,22 @@ fn bad_scenarios_fail_cleanly() {
         (
             r#"{"vehicle": "thesis-optimum", "frequency": {"min_hz": 10, "max_hz": 1}}"#,
             &["frequency.max_hz"],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "road": {"iso8608": "J"}}"#,
+            &["road.iso8608", "A to H"],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "driver": {"x_m": -6}}"#,
+            &["driver.x_m", "outside the tractor"],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "driver": {"height_m": 0}}"#,
+            &["driver.height_m", "greater than 0"],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "exposure_hours": 30}"#,
+            &["exposure_hours", "at most 24"],
         ),
     ];
     for (i, (json, needles)) in cases.iter().enumerate() {
@@ -316,4 +338,87 @@ fn command_line_errors_exit_with_2() {
         assert_eq!(e.exit_code(), 2, "{e}");
     }
     assert!(matches!(report(&["--help"]).unwrap(), Outcome::Help));
+}
+
+/// An ISO 8608 road shows its class, α and σ in the resolved scenario, the results and the page.
+#[test]
+fn an_iso_road_shows_its_class() {
+    let dir = scratch("iso-road");
+    let path = dir.join("scenario.json");
+    fs::write(
+        &path,
+        r#"{"vehicle": "thesis-optimum", "road": {"iso8608": "C"}, "exposure_hours": 4}"#,
+    )
+    .unwrap();
+    let out = dir.join("out");
+    report(&[
+        "--scenario",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .unwrap();
+    let results: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    assert_eq!(results["scenario"]["road"]["iso8608"], "C");
+    assert_eq!(results["scenario"]["road"]["alpha_per_m"], 0.05);
+    let sigma = results["scenario"]["road"]["sigma_m"].as_f64().unwrap();
+    assert!((sigma - 0.022_479).abs() < 1e-5, "{sigma}");
+    assert_eq!(results["road"]["iso8608"]["class"], "C");
+    assert_eq!(results["comfort"]["exposure_hours"], 4.0);
+    assert_eq!(results["road_damage"].as_array().unwrap().len(), 5);
+    let html = fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("ISO 8608 class C"));
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Dampers of 1 N·s/m: every wheel lifts off and suspensions reach their stops; the report
+/// runs and lists the warnings on its page and in results.json.
+#[test]
+fn failed_linear_assumptions_are_warned_about() {
+    let dir = scratch("warnings");
+    let mut vehicle =
+        serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
+    for axle in vehicle["axles"].as_array_mut().unwrap() {
+        axle["suspension_damping_ns_per_m"] = serde_json::json!(1.0);
+    }
+    let path = dir.join("scenario.json");
+    fs::write(&path, serde_json::json!({ "vehicle": vehicle }).to_string()).unwrap();
+    let out = dir.join("out");
+    report(&[
+        "--scenario",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .unwrap();
+    let results: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let warnings: Vec<&str> = results["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap())
+        .collect();
+    for axle in 1..=5 {
+        assert!(
+            warnings
+                .iter()
+                .any(|w| w.starts_with(&format!("axle {axle}: the wheel lifts off"))),
+            "{warnings:?}"
+        );
+    }
+    assert!(warnings.iter().any(|w| w.contains("reach its stops")));
+    let html = fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("Warnings: where the linear model does not hold"));
+    for w in &warnings {
+        assert!(
+            html.contains(&w.replace('\'', "&#39;")),
+            "the page lacks {w}"
+        );
+    }
+    // The default vehicle has none.
+    let default = Results::new(&analyze(&Scenario::default()).unwrap());
+    assert!(default.warnings.is_empty(), "{:?}", default.warnings);
+    fs::remove_dir_all(&dir).unwrap();
 }

@@ -27,7 +27,6 @@ use truckride::linalg::quadrature::integrate_psd;
 use truckride::model::frequency::FrequencyModel;
 use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::mechanics::Mechanics;
-use truckride::model::road::Road;
 use truckride::model::state_space::state_space;
 use truckride::model::vehicle::Vehicle;
 
@@ -58,12 +57,7 @@ fn main() {
     let analyze_s = median_seconds(repeats, || {
         std::hint::black_box(analyze(&scenario).expect("default scenario analyses"));
     });
-    let base = SweepBase {
-        vehicle: Vehicle::thesis_optimum(),
-        road: Road::preset("smooth").expect("preset"),
-        speed_m_per_s: 25.0,
-        inputs: InputModel::Pade(1),
-    };
+    let base = SweepBase::from_scenario(&scenario).expect("default scenario");
     let k = linspace(10e3, 510e3, 41);
     let c = linspace(9e3, 59e3, 41);
     let sweep_s = median_seconds(repeats.min(5), || {

@@ -4,6 +4,7 @@
 
 use truckride::analysis::{dynamic_load_coefficients, Analysis, MeanSquareMethod};
 use truckride::model::frequency::Spacing;
+use truckride::model::iso8608::RoadClassification;
 use truckride::model::variables::{variable_index, variable_infos};
 use truckride::model::vehicle::AXLES;
 
@@ -91,6 +92,7 @@ tbody th { text-align: left; font-weight: normal; background: #fafafa; }
 .card { border: 1px solid #ccc; border-radius: 6px; padding: 8px 14px; min-width: 200px; }
 .card .v { font-size: 1.5em; font-weight: bold; }
 .card .k { font-size: 0.85em; color: #555; }
+.warnings { border: 2px solid #c62828; background: #fff4f4; border-radius: 6px; padding: 4px 14px; margin: 12px 0; }
 pre { background: #f6f6f6; padding: 8px; overflow-x: auto; font-size: 0.8em; }
 ";
 
@@ -107,6 +109,7 @@ fn scenario_tables(a: &Analysis) -> Vec<Table> {
     let s = &a.scenario;
     let v = &s.vehicle;
     let road = a.input.road;
+    let classification = RoadClassification::of(&road);
     let spacing = match s.frequency.spacing {
         Spacing::Log => "log",
         Spacing::Linear => "linear",
@@ -133,10 +136,12 @@ fn scenario_tables(a: &Analysis) -> Vec<Table> {
         (
             "road",
             format!(
-                "{} (α = {} 1/m, σ = {} m)",
+                "{} (α = {} 1/m, σ = {} m; ISO 8608 class {}, PSD {} m³ at 0.1 cycles/m)",
                 s.road.label(),
                 road.alpha_per_m,
-                road.sigma_m
+                sci(road.sigma_m, 4),
+                classification.class,
+                sci(classification.gd_n0_m3, 3)
             ),
         ),
         ("wheel inputs", s.inputs.label()),
@@ -148,6 +153,13 @@ fn scenario_tables(a: &Analysis) -> Vec<Table> {
             ),
         ),
         ("gravity", format!("{} m/s²", s.gravity_m_per_s2)),
+        (
+            "driver's seat",
+            format!(
+                "{} m ahead of and {} m above the tractor's CG; daily exposure {} h",
+                s.driver.x_m, s.driver.height_m, s.exposure_hours
+            ),
+        ),
         (
             "mean squares by",
             format!("{method}: {}", sci(a.mean_square_accuracy, 2)),
@@ -287,7 +299,46 @@ fn summary_html(a: &Analysis) -> String {
             .collect::<Vec<_>>()
             .join("; "),
     );
+    let comfort = &a.assessment.comfort;
+    h += &card(
+        "driver's ISO 2631-1 total value a_v, passive",
+        &format!("{} m/s²", fixed(comfort.a_v_m_per_s2, 3)),
+        &format!(
+            "{}; A(8) {} m/s², {} (Directive 2002/44/EC){}",
+            comfort.comfort_bands.join(" / "),
+            fixed(comfort.a8_m_per_s2, 3),
+            comfort.eu_2002_44,
+            match &a.control_assessment {
+                Some(c) => format!(
+                    "; with the scenario's control a_v {} m/s²",
+                    fixed(c.comfort.a_v_m_per_s2, 3)
+                ),
+                None => String::new(),
+            }
+        ),
+    );
+    let unfriendly: Vec<String> = a
+        .assessment
+        .road_damage
+        .iter()
+        .filter(|d| !d.road_friendly)
+        .map(|d| d.axle.to_string())
+        .collect();
+    h += &card(
+        "road-friendly suspensions (Directive 96/53/EC)",
+        &format!(
+            "{} of {}",
+            a.assessment.road_damage.len() - unfriendly.len(),
+            a.assessment.road_damage.len()
+        ),
+        &if unfriendly.is_empty() {
+            "every axle's quarter vehicle has f ≤ 2 Hz and ζ ≥ 0.20".to_string()
+        } else {
+            format!("not axle {} (section 11)", unfriendly.join(", "))
+        },
+    );
     h += "</div>\n";
+    h += &warnings_html(&a.shown_assessment().warnings);
     let mut modes = Table::new(
         "Modes (all; details and participation in section 4)",
         &["mode", "f_n (Hz)", "ζ", "label"],
@@ -301,6 +352,24 @@ fn summary_html(a: &Analysis) -> String {
         ]);
     }
     h += &modes.to_html();
+    h
+}
+
+/// The warnings of the results (docs/model.md §13.4), or a line saying there are none.
+fn warnings_html(warnings: &[String]) -> String {
+    if warnings.is_empty() {
+        return "<p class=\"note\" id=\"warnings\">No linear-model assumption fails: no wheel lifts \
+                off more than 1 % of the time and every suspension stays within its travel.</p>\n"
+            .into();
+    }
+    let mut h = String::from(
+        "<div class=\"warnings\" id=\"warnings\"><p><b>Warnings: where the linear model does not \
+         hold</b> (also in results.json)</p>\n<ul>\n",
+    );
+    for w in warnings {
+        h += &format!("<li>{}</li>\n", escape(w));
+    }
+    h += "</ul></div>\n";
     h
 }
 

@@ -42,6 +42,7 @@ impl Context<'_> {
             road: self.analysis.input.road,
             speed_m_per_s: self.analysis.input.speed_m_per_s,
             inputs: self.analysis.scenario.inputs,
+            driver: self.analysis.scenario.driver,
         }
     }
 

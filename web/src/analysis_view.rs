@@ -1,13 +1,17 @@
 //! One analysis held on the WASM side: the page reads its small summary as JSON and only the
 //! PSDs it plots as `Float64Array`s, so a slider step moves no large JSON. With a `control` in
-//! the scenario the numbers are the closed loop's, exactly as in `results.json`.
+//! the scenario the numbers are the closed loop's, exactly as in `results.json`. The summary
+//! carries the ISO 2631-1 comfort (without its PSD arrays, read by
+//! [`AnalysisView::weighted_psd`]), the road damage per axle and the warnings.
 
 use serde::Serialize;
-use truckride::analysis::results::Results;
+use truckride::analysis::results::{Results, RoadSummary};
+use truckride::analysis::road_damage::AxleRoadDamage;
 use truckride::analysis::scenario::Scenario;
 use truckride::analysis::{analyze, MeanSquareMethod};
 use truckride::control::ControlOutcome;
 use truckride::model::modes::Mode;
+use truckride::model::seat::SEAT_WEIGHTINGS;
 use truckride::model::side_view::side_view;
 use truckride::model::vehicle::AXLES;
 use wasm_bindgen::prelude::*;
@@ -33,6 +37,12 @@ struct Summary<'a> {
     static_deflection_m: [f64; AXLES],
     static_tire_load_n: [f64; AXLES],
     dynamic_load_coefficient: [f64; AXLES],
+    road: &'a RoadSummary,
+    /// `results.json`'s `comfort` with `weighted_psd\[\].psd` left out.
+    comfort: serde_json::Value,
+    road_damage: &'a [AxleRoadDamage],
+    pavement_wear_factor: f64,
+    warnings: &'a [String],
     control: Option<&'a ControlOutcome>,
 }
 
@@ -71,6 +81,19 @@ impl AnalysisView {
             static_deflection_m: r.static_deflection_m,
             static_tire_load_n: r.static_tire_load_n,
             dynamic_load_coefficient: r.dynamic_load_coefficient,
+            road: &r.road,
+            comfort: {
+                let mut c = serde_json::to_value(&r.comfort).expect("comfort serializes");
+                if let Some(list) = c["weighted_psd"].as_array_mut() {
+                    for w in list.iter_mut().filter_map(|w| w.as_object_mut()) {
+                        w.remove("psd");
+                    }
+                }
+                c
+            },
+            road_damage: &r.road_damage,
+            pavement_wear_factor: r.pavement_wear_factor,
+            warnings: &r.warnings,
             control: r.control.as_ref(),
         };
         serde_json::to_string(&summary).expect("the summary serializes")
@@ -86,7 +109,8 @@ impl AnalysisView {
         AnalysisView::from_json(scenario_json).map_err(js_error)
     }
 
-    /// Modes, mean squares, RMS, PSD peaks, statics, dynamic load coefficients and the control
+    /// Modes, mean squares, RMS, PSD peaks, statics, dynamic load coefficients, the road (α, σ,
+    /// ISO 8608 class), comfort, road damage, pavement-wear factor, warnings and the control
     /// section as JSON: the fields of `results.json` without `scenario`, `frequency_hz` and the
     /// PSD arrays.
     pub fn summary(&self) -> String {
@@ -111,6 +135,26 @@ impl AnalysisView {
             .variables
             .get(index)
             .map(|v| v.psd.clone())
+            .unwrap_or_default()
+    }
+
+    /// The ISO 2631-1 weighted seat PSD `index` on the grid, per Hz: 0 Wk on the vertical seat
+    /// acceleration ((m/s²)²/Hz), 1 Wd on the fore-aft one ((m/s²)²/Hz), 2 We on the tractor
+    /// pitch acceleration ((rad/s²)²/Hz); empty for an index out of range.
+    pub fn weighted_psd(&self, index: usize) -> Vec<f64> {
+        self.results
+            .comfort
+            .weighted_psd
+            .get(index)
+            .map(|w| w.psd.clone())
+            .unwrap_or_default()
+    }
+
+    /// |W(f)| of weighting `index` (0 Wk, 1 Wd, 2 We) on the grid; empty out of range.
+    pub fn weighting_magnitude(&self, index: usize) -> Vec<f64> {
+        SEAT_WEIGHTINGS
+            .get(index)
+            .map(|(_, w)| w.magnitudes(&self.results.frequency_hz))
             .unwrap_or_default()
     }
 
@@ -148,7 +192,7 @@ mod tests {
         let results_text =
             serde_json::to_string(&Results::new(&analyze(&Scenario::default()).unwrap())).unwrap();
         let results: serde_json::Value = serde_json::from_str(&results_text).unwrap();
-        for i in 0..24 {
+        for i in 0..truckride::model::variables::VARIABLE_COUNT {
             assert_eq!(
                 summary["variables"][i]["key"],
                 results["variables"][i]["key"]
@@ -163,7 +207,30 @@ mod tests {
         let ms = summary["variables"][0]["mean_square"].as_f64().unwrap();
         assert!((ms / 1.976e-1 - 1.0).abs() < 1e-3);
         assert_eq!(view.psd(0).len(), 2000);
-        assert!(view.psd(24).is_empty());
+        assert!(view
+            .psd(truckride::model::variables::VARIABLE_COUNT)
+            .is_empty());
+        // Comfort, road damage and warnings as in results.json, the PSD arrays apart.
+        for key in ["a_v_m_per_s2", "a8_m_per_s2", "eu_2002_44", "comfort_bands"] {
+            assert_eq!(summary["comfort"][key], results["comfort"][key]);
+        }
+        assert!(summary["comfort"]["weighted_psd"][0].get("psd").is_none());
+        assert_eq!(summary["comfort"]["weighted_psd"][0]["weighting"], "Wk");
+        assert_eq!(summary["road_damage"], results["road_damage"]);
+        assert_eq!(summary["road"], results["road"]);
+        assert_eq!(summary["warnings"], serde_json::json!([]));
+        let wk = view.weighted_psd(0);
+        assert_eq!(wk.len(), 2000);
+        let from_results = results["comfort"]["weighted_psd"][0]["psd"]
+            .as_array()
+            .unwrap();
+        assert_eq!(from_results.len(), wk.len());
+        for (a, b) in wk.iter().zip(from_results) {
+            // JSON text parses back to within an ulp.
+            assert!((a - b.as_f64().unwrap()).abs() <= 1e-15 * a.abs());
+        }
+        assert_eq!(view.weighting_magnitude(1).len(), 2000);
+        assert!(view.weighted_psd(3).is_empty() && view.weighting_magnitude(3).is_empty());
     }
 
     #[test]

@@ -2,6 +2,11 @@
 //! a range or a unit.
 
 use serde::Serialize;
+use truckride::analysis::comfort::{
+    COMFORT_BANDS, DEFAULT_EXPOSURE_HOURS, EU_ACTION_VALUE_M_PER_S2, EU_LIMIT_VALUE_M_PER_S2,
+    MAX_EXPOSURE_HOURS,
+};
+use truckride::analysis::quantity::{sweep_quantities, QuantityInfo};
 use truckride::analysis::scenario::{Scenario, MAX_SCENARIO_BYTES, MAX_SPEED_KMH};
 use truckride::control::h2::SENSOR_NOISE_RANGE;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
@@ -9,8 +14,15 @@ use truckride::control::weights::{RHO_RANGE, WEIGHT_PRESETS};
 use truckride::control::Measurements;
 use truckride::model::concave::{VALIDATION_ROAD, VALIDATION_SPEED_KMH};
 use truckride::model::inputs::{InputModel, MAX_PADE_ORDER};
+use truckride::model::iso8608::{
+    RoadClass, DEFAULT_ALPHA_PER_M, REFERENCE_WAVENUMBER_CYCLES_PER_M,
+};
 use truckride::model::mechanics::{COORDINATE_NAMES, DOF};
+use truckride::model::pavement::{ROAD_FRIENDLY_MAX_FREQUENCY_HZ, ROAD_FRIENDLY_MIN_DAMPING_RATIO};
 use truckride::model::road::ROAD_PRESETS;
+use truckride::model::seat::{
+    DriverSeat, DEFAULT_HEIGHT_M, MAX_AHEAD_OF_STEER_AXLE_M, MAX_HEIGHT_M,
+};
 use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
 use truckride::model::vehicle::{SuspensionRanges, Vehicle, PRESETS};
 use wasm_bindgen::prelude::*;
@@ -41,6 +53,54 @@ struct ControlOptions {
     sensor_noise_range: (f64, f64),
 }
 
+/// One ISO 8608 class as the road selector offers it.
+#[derive(Serialize)]
+struct IsoClass {
+    /// `A` … `H`, the scenario's `{"iso8608": class}`.
+    class: &'static str,
+    /// Geometric-mean displacement PSD at n0, m³.
+    gd_n0_m3: f64,
+    /// The band of Gd(n0) the class spans, m³ (`null` for H's open upper end).
+    band_m3: [Option<f64>; 2],
+    /// σ of the class's first-order road at the default α, m.
+    sigma_m: f64,
+}
+
+/// The ISO 8608 road classes.
+#[derive(Serialize)]
+struct IsoRoads {
+    classes: Vec<IsoClass>,
+    default_alpha_per_m: f64,
+    reference_wavenumber_cycles_per_m: f64,
+}
+
+/// One comfort band of ISO 2631-1 Annex C, m/s² (`upper` `null` for the open last band).
+#[derive(Serialize)]
+struct ComfortBand {
+    name: &'static str,
+    lower_m_per_s2: f64,
+    upper_m_per_s2: Option<f64>,
+}
+
+/// What the comfort panel needs to colour, bound and label its inputs and values.
+#[derive(Serialize)]
+struct ComfortOptions {
+    bands: Vec<ComfortBand>,
+    eu_action_value_m_per_s2: f64,
+    eu_limit_value_m_per_s2: f64,
+    default_exposure_hours: f64,
+    /// Exposure range (0, max], h.
+    max_exposure_hours: f64,
+    default_driver_height_m: f64,
+    max_driver_height_m: f64,
+    /// The seat may lie from the rearmost tractor axle to this far ahead of the steer axle, m.
+    max_driver_ahead_of_steer_axle_m: f64,
+    /// The default seat of each vehicle of `vehicles`, in the same order.
+    default_drivers: Vec<DriverSeat>,
+    road_friendly_max_frequency_hz: f64,
+    road_friendly_min_damping_ratio: f64,
+}
+
 #[derive(Serialize)]
 struct Catalog {
     /// Built-in vehicles by preset name, as full vehicle objects.
@@ -57,17 +117,64 @@ struct Catalog {
     default_suspension_ranges: SuspensionRanges,
     concave_test: TestConditions,
     control: ControlOptions,
+    /// ISO 8608 classes for the road selector.
+    iso8608: IsoRoads,
+    comfort: ComfortOptions,
+    /// What a sweep or (k, c) map can show: every variable's mean square, then `driver_a_v`.
+    quantities: Vec<QuantityInfo>,
     default_scenario: Scenario,
     /// Largest scenario file accepted, bytes.
     max_scenario_bytes: usize,
 }
 
+fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
 fn build() -> Catalog {
+    let vehicles: Vec<Vehicle> = PRESETS
+        .iter()
+        .map(|name| Vehicle::preset(name).expect("the built-in presets parse"))
+        .collect();
     Catalog {
-        vehicles: PRESETS
-            .iter()
-            .map(|name| Vehicle::preset(name).expect("the built-in presets parse"))
-            .collect(),
+        iso8608: IsoRoads {
+            classes: RoadClass::all()
+                .iter()
+                .map(|c| {
+                    let [lo, hi] = c.band_m3();
+                    IsoClass {
+                        class: c.letter(),
+                        gd_n0_m3: c.gd_n0_m3(),
+                        band_m3: [Some(lo), finite(hi)],
+                        sigma_m: c.road(DEFAULT_ALPHA_PER_M).sigma_m,
+                    }
+                })
+                .collect(),
+            default_alpha_per_m: DEFAULT_ALPHA_PER_M,
+            reference_wavenumber_cycles_per_m: REFERENCE_WAVENUMBER_CYCLES_PER_M,
+        },
+        comfort: ComfortOptions {
+            bands: COMFORT_BANDS
+                .iter()
+                .map(|&(name, lo, hi)| ComfortBand {
+                    name,
+                    lower_m_per_s2: lo,
+                    upper_m_per_s2: finite(hi),
+                })
+                .collect(),
+            eu_action_value_m_per_s2: EU_ACTION_VALUE_M_PER_S2,
+            eu_limit_value_m_per_s2: EU_LIMIT_VALUE_M_PER_S2,
+            default_exposure_hours: DEFAULT_EXPOSURE_HOURS,
+            max_exposure_hours: MAX_EXPOSURE_HOURS,
+            default_driver_height_m: DEFAULT_HEIGHT_M,
+            max_driver_height_m: MAX_HEIGHT_M,
+            max_driver_ahead_of_steer_axle_m: MAX_AHEAD_OF_STEER_AXLE_M,
+            default_drivers: vehicles.iter().map(DriverSeat::default_for).collect(),
+            road_friendly_max_frequency_hz: ROAD_FRIENDLY_MAX_FREQUENCY_HZ,
+            road_friendly_min_damping_ratio: ROAD_FRIENDLY_MIN_DAMPING_RATIO,
+        },
+        quantities: sweep_quantities(),
+        vehicles,
         roads: ROAD_PRESETS
             .iter()
             .map(|&(key, description, road)| RoadPreset {
@@ -108,8 +215,9 @@ fn build() -> Catalog {
     }
 }
 
-/// Presets, roads, variables (keys, names, units), input models, coordinate names and the
-/// default scenario, as JSON.
+/// Presets, roads (with the ISO 8608 classes), variables (keys, names, units), input models,
+/// coordinate names, the comfort bands and limits, the sweep quantities and the default
+/// scenario, as JSON.
 #[wasm_bindgen]
 pub fn catalog() -> String {
     serde_json::to_string(&build()).expect("the catalog serializes")
@@ -125,7 +233,25 @@ mod tests {
         assert_eq!(v["vehicles"][0]["name"], "thesis-optimum");
         assert_eq!(v["vehicles"][1]["name"], "concave-test-vehicle");
         assert_eq!(v["roads"][2]["key"], "rough");
-        assert_eq!(v["variables"].as_array().unwrap().len(), 24);
+        assert_eq!(
+            v["variables"].as_array().unwrap().len(),
+            truckride::model::variables::VARIABLE_COUNT
+        );
+        assert_eq!(v["variables"][24]["key"], "driver_vertical_acc");
+        assert_eq!(v["iso8608"]["classes"][2]["class"], "C");
+        assert_eq!(
+            v["iso8608"]["classes"][7]["band_m3"][1],
+            serde_json::Value::Null
+        );
+        assert_eq!(
+            v["comfort"]["bands"][5]["upper_m_per_s2"],
+            serde_json::Value::Null
+        );
+        assert_eq!(v["comfort"]["default_drivers"][0]["x_m"], 1.5);
+        assert_eq!(
+            v["quantities"].as_array().unwrap().last().unwrap()["key"],
+            "driver_a_v"
+        );
         assert_eq!(
             v["inputs"],
             serde_json::json!(["pade1", "exact", "uncorrelated"])

@@ -1,10 +1,15 @@
 //! The (k, c) contour map computed in steps: each call of [`ContourJob::step`] evaluates one
 //! damping column of the grid with `truckride::analysis::sweep::sweep_suspensions`, so the page can draw
-//! progress and stay responsive between calls.
+//! progress and stay responsive between calls. Every point carries the mean squares of all
+//! variables and the ISO-weighted seat values, so the map can show any sweep quantity of the
+//! catalog (`quantities`), the driver's a_v (`driver_a_v`) included.
 
+use serde::Serialize;
+use truckride::analysis::quantity::SweepQuantity;
 use truckride::analysis::scenario::Scenario;
 use truckride::analysis::sweep::{grid_minima, sweep_suspensions, SweepBase};
 use truckride::linalg::grids::linspace;
+use truckride::model::seat::SeatMeanSquares;
 use truckride::model::variables::VARIABLE_COUNT;
 use wasm_bindgen::prelude::*;
 
@@ -17,13 +22,24 @@ pub struct ContourJob {
     axles: Vec<usize>,
     stiffness_n_per_m: Vec<f64>,
     damping_ns_per_m: Vec<f64>,
-    /// `mean_squares[variable][k index][c index]` for the columns computed so far.
+    /// `mean_squares\[variable\]\[k index\][c index]` for the columns computed so far.
     mean_squares: Vec<Vec<Vec<f64>>>,
+    /// `seat\[k index\][c index]`: a_wz², a_wx², pitch a_w² for the columns computed so far.
+    seat: Vec<Vec<SeatMeanSquares>>,
     columns_done: usize,
 }
 
+/// Where a quantity is smallest on the grid.
+#[derive(Serialize)]
+struct QuantityMinimum<'a> {
+    key: &'a str,
+    value: f64,
+    stiffness_n_per_m: f64,
+    damping_ns_per_m: f64,
+}
+
 impl ContourJob {
-    /// A job over `nk` × `nc` evenly spaced points of [k_min, k_max] × [c_min, c_max] for the
+    /// A job over `nk` × `nc` evenly spaced points of \[k_min, k_max\] × \[c_min, c_max\] for the
     /// 0-based suspensions `axles` of the scenario's vehicle.
     #[allow(clippy::too_many_arguments)]
     pub fn create(
@@ -48,12 +64,7 @@ impl ContourJob {
                 ));
             }
         }
-        let base = SweepBase {
-            vehicle: scenario.vehicle.clone(),
-            road: scenario.road.resolve()?,
-            speed_m_per_s: scenario.speed_m_per_s(),
-            inputs: scenario.inputs,
-        };
+        let base = SweepBase::from_scenario(scenario)?;
         // An empty or out-of-range axle list is reported by the sweep itself, here at once.
         sweep_suspensions(&base, axles, &[], &[])?;
         Ok(ContourJob {
@@ -62,6 +73,7 @@ impl ContourJob {
             stiffness_n_per_m: linspace(k_range[0], k_range[1], nk),
             damping_ns_per_m: linspace(c_range[0], c_range[1], nc),
             mean_squares: vec![vec![Vec::with_capacity(nc); nk]; VARIABLE_COUNT],
+            seat: vec![Vec::with_capacity(nc); nk],
             columns_done: 0,
         })
     }
@@ -75,9 +87,53 @@ impl ContourJob {
                     self.mean_squares[variable][ik].extend(row);
                 }
             }
+            for (ik, row) in column.seat_mean_squares.into_iter().enumerate() {
+                self.seat[ik].extend(row);
+            }
             self.columns_done += 1;
         }
         Ok(self.columns_done < self.damping_ns_per_m.len())
+    }
+
+    /// `quantity` at (k\[ik\], c\[ic\]) of a computed column.
+    fn quantity_at(&self, quantity: SweepQuantity, ik: usize, ic: usize) -> f64 {
+        match quantity {
+            SweepQuantity::MeanSquare(v) => self.mean_squares[v][ik][ic],
+            SweepQuantity::DriverAv => self.seat[ik][ic].a_v(),
+        }
+    }
+
+    /// Values of the quantity `key` on the computed columns, column after column.
+    pub fn values_of(&self, key: &str) -> truckride::Result<Vec<f64>> {
+        let q = SweepQuantity::parse(key, "contour.quantity")?;
+        let nk = self.stiffness_n_per_m.len();
+        Ok((0..self.columns_done)
+            .flat_map(|ic| (0..nk).map(move |ik| (ik, ic)))
+            .map(|(ik, ic)| self.quantity_at(q, ik, ic))
+            .collect())
+    }
+
+    /// The grid minimum of `key` as JSON once every column is computed, `null` before.
+    pub fn minimum_of(&self, key: &str) -> truckride::Result<String> {
+        let q = SweepQuantity::parse(key, "contour.quantity")?;
+        if self.columns_done < self.damping_ns_per_m.len() {
+            return Ok("null".into());
+        }
+        let mut best = QuantityMinimum {
+            key,
+            value: f64::INFINITY,
+            stiffness_n_per_m: f64::NAN,
+            damping_ns_per_m: f64::NAN,
+        };
+        for (ik, &k) in self.stiffness_n_per_m.iter().enumerate() {
+            for (ic, &c) in self.damping_ns_per_m.iter().enumerate() {
+                let v = self.quantity_at(q, ik, ic);
+                if v < best.value {
+                    (best.value, best.stiffness_n_per_m, best.damping_ns_per_m) = (v, k, c);
+                }
+            }
+        }
+        Ok(serde_json::to_string(&best).expect("a minimum serializes"))
     }
 }
 
@@ -123,7 +179,7 @@ impl ContourJob {
     }
 
     /// Mean squares of `variable` on the computed columns, column after column:
-    /// element `ic * nk + ik` is at `(k[ik], c[ic])`; empty for an index out of range.
+    /// element `ic * nk + ik` is at `(k\[ik\], c\[ic\])`; empty for an index out of range.
     pub fn values(&self, variable: usize) -> Vec<f64> {
         let Some(grid) = self.mean_squares.get(variable) else {
             return Vec::new();
@@ -131,6 +187,20 @@ impl ContourJob {
         (0..self.columns_done)
             .flat_map(|ic| grid.iter().map(move |row| row[ic]))
             .collect()
+    }
+
+    /// Values of the sweep quantity `key` (a variable key for its mean square, or `driver_a_v`
+    /// for the driver's ISO 2631-1 a_v in m/s²) on the computed columns, column after column as
+    /// in [`ContourJob::values`]; throws for an unknown key.
+    pub fn quantity_values(&self, key: &str) -> Result<Vec<f64>, JsError> {
+        self.values_of(key).map_err(js_error)
+    }
+
+    /// The grid minimum of the sweep quantity `key` as JSON (`key`, `value`,
+    /// `stiffness_n_per_m`, `damping_ns_per_m`) once every column is computed; `null` before;
+    /// throws for an unknown key.
+    pub fn quantity_minimum(&self, key: &str) -> Result<String, JsError> {
+        self.minimum_of(key).map_err(js_error)
     }
 
     /// The grid minimum of `variable` as JSON (`key`, `mean_square`, `stiffness_n_per_m`,
@@ -174,6 +244,20 @@ mod tests {
         let min: serde_json::Value = serde_json::from_str(&job.minimum(0)).unwrap();
         let smallest = values.iter().cloned().fold(f64::INFINITY, f64::min);
         assert_eq!(min["mean_square"].as_f64().unwrap(), smallest);
+        // The driver's a_v, by key, as the analysis gives it.
+        assert_eq!(job.values_of("tractor_bounce_acc").unwrap(), values);
+        let a_v = job.values_of("driver_a_v").unwrap();
+        let direct_av = analyze(&s).unwrap().assessment.comfort.a_v_m_per_s2;
+        assert!((a_v[5] / direct_av - 1.0).abs() < 1e-12);
+        let min: serde_json::Value =
+            serde_json::from_str(&job.minimum_of("driver_a_v").unwrap()).unwrap();
+        let smallest = a_v.iter().cloned().fold(f64::INFINITY, f64::min);
+        assert_eq!(min["value"].as_f64().unwrap(), smallest);
+        assert!(job
+            .values_of("nope")
+            .unwrap_err()
+            .to_string()
+            .contains("contour.quantity"));
     }
 
     #[test]

@@ -2,10 +2,13 @@
 //! and hand its results to the page as JSON text or `Float64Array`s. No model maths lives here;
 //! every number comes from core, and this crate only selects, serializes and formats it.
 //!
-//! - [`catalog`]: presets, roads, variables and input models for the page's controls.
+//! - [`catalog`]: presets, roads and ISO 8608 classes, variables, input models, comfort bands and
+//!   sweep quantities for the page's controls.
 //! - [`normalize_scenario`]: scenario validation exactly as the `report` binary does it.
-//! - [`AnalysisView`]: one passive analysis (tables, PSDs, exports).
-//! - [`ContourJob`]: a (k, c) grid of mean squares computed one damping column per call.
+//! - [`AnalysisView`]: one analysis (tables, PSDs, ISO 2631-1 comfort, road damage, warnings,
+//!   exports).
+//! - [`ContourJob`]: a (k, c) grid of mean squares and of the driver's a_v computed one damping
+//!   column per call.
 //! - [`PadeComparison`]: Padé-N and uncorrelated inputs against exact delays, in steps.
 //! - [`RideView`]: a simulated ride over a sampled road.
 //! - [`scenario_problems`]: which of several scenarios core refuses, and why (the page asks it
@@ -49,7 +52,7 @@ pub fn normalize_scenario(json: &str) -> Result<String, JsError> {
 }
 
 /// What is wrong with scenario JSON `json` as `{"field", "message"}`, or `None` when core accepts
-/// it; `field` is the dotted path of the error (`control`, `vehicle.axles[2].name`), `scenario`
+/// it; `field` is the dotted path of the error (`control`, `vehicle.axles\[2\].name`), `scenario`
 /// for malformed text.
 fn problem(json: &serde_json::Value) -> serde_json::Value {
     match Scenario::from_value(json) {

@@ -26,12 +26,7 @@ impl PadeComparison {
     /// The comparison for the passive vehicle of `scenario` (its own input model and control are
     /// ignored: exact delays have no state-space form to control); nothing is computed yet.
     pub fn create(scenario: &Scenario) -> truckride::Result<PadeComparison> {
-        let base = SweepBase {
-            vehicle: scenario.vehicle.clone(),
-            road: scenario.road.resolve()?,
-            speed_m_per_s: scenario.speed_m_per_s(),
-            inputs: scenario.inputs,
-        };
+        let base = SweepBase::from_scenario(scenario)?;
         Ok(PadeComparison {
             scenario: Scenario {
                 control: None,

@@ -1,12 +1,17 @@
 //! Scenarios in, results out: the scenario file, the passive analysis of one scenario, the
 //! parameter sweeps and the `results.json` document.
 
+pub mod assessment;
+pub mod comfort;
 pub mod passive;
+pub mod quantity;
 pub mod results;
+pub mod road_damage;
 pub mod scenario;
 pub mod sweep;
+pub mod warnings;
 
 pub use passive::{
-    analyze, dynamic_load_coefficients, mean_squares, mean_squares_by, Analysis, MeanSquareMethod,
-    EXACT_REL_TOL,
+    analyze, dynamic_load_coefficients, mean_squares, mean_squares_by, mean_squares_with_seat,
+    Analysis, MeanSquareMethod, MeanSquares, EXACT_REL_TOL,
 };

@@ -2,6 +2,7 @@
 //! or the closed-form delayed covariance for exact delays, with quadrature of the PSD as a
 //! cross-check), static deflections and dynamic load coefficients.
 
+use crate::analysis::assessment::Assessment;
 use crate::analysis::scenario::Scenario;
 use crate::control::{evaluate_control, ControlOutcome};
 use crate::error::{Error, Result};
@@ -10,9 +11,10 @@ use crate::model::frequency::{psd_peaks_hz, FrequencyModel};
 use crate::model::inputs::{InputModel, RoadInput};
 use crate::model::mechanics::Mechanics;
 use crate::model::modes::{modes, Mode};
+use crate::model::seat::{seat_filters, SeatMeanSquares};
 use crate::model::state_space::{delayed_wheel_inputs, mechanical_block, state_space};
 use crate::model::statics::{static_state, StaticState};
-use crate::model::variables::{variable_index, PERFORMANCE_COUNT};
+use crate::model::variables::{variable_index, PERFORMANCE_COUNT, VARIABLE_COUNT};
 use crate::model::vehicle::AXLES;
 
 /// Relative accuracy asked of the PSD quadrature (the analysis promises 0.1 %).
@@ -39,7 +41,7 @@ pub struct Analysis {
     pub input: RoadInput,
     pub modes: Vec<Mode>,
     pub frequency_hz: Vec<f64>,
-    /// PSD per Hz of every variable on `frequency_hz`: `psd[variable][point]`.
+    /// PSD per Hz of every variable on `frequency_hz`: `psd\[variable\][point]`.
     pub psd: Vec<Vec<f64>>,
     pub psd_peaks_hz: Vec<Vec<f64>>,
     /// E\[z²\] of every variable.
@@ -51,9 +53,59 @@ pub struct Analysis {
     pub statics: StaticState,
     /// RMS dynamic tire force over static tire load, per axle.
     pub dynamic_load_coefficient: [f64; AXLES],
+    /// a_wz², a_wx², pitch a_w² at the driver's seat.
+    pub seat_mean_squares: SeatMeanSquares,
+    /// Comfort, road damage and warnings of the passive vehicle.
+    pub assessment: Assessment,
     /// With a `control` in the scenario: the active suspension and its closed loop (the fields
     /// above stay those of the passive vehicle).
     pub control: Option<ControlOutcome>,
+    /// The assessment of the closed loop, with a `control`.
+    pub control_assessment: Option<Assessment>,
+}
+
+/// The mean squares of every variable and the ISO-weighted seat mean squares.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeanSquares {
+    /// E\[z²\] of every variable.
+    pub values: Vec<f64>,
+    /// a_wz², a_wx², pitch a_w² at the driver's seat.
+    pub seat: SeatMeanSquares,
+    pub method: MeanSquareMethod,
+    /// Lyapunov relative residual, or the largest relative error estimate of the integrals.
+    pub accuracy: f64,
+}
+
+/// Mean squares of every variable and at the driver's seat of `mech` under `input`: one
+/// covariance of the system with the seat's weighting filters appended
+/// ([`crate::linalg::system::LinearSystem::with_output_filters`]), by the Lyapunov equation
+/// for finite realizations and by the closed-form delayed covariance for exact delays
+/// (docs/model.md §12.4, §14).
+pub fn mean_squares_with_seat(mech: &Mechanics, input: &RoadInput) -> Result<MeanSquares> {
+    let filters = seat_filters();
+    let (cov, method) = if input.model == InputModel::Exact {
+        (
+            delayed_wheel_inputs(mech, input)
+                .with_output_filters(&filters)
+                .delayed_covariance(&input.delays_s)?,
+            MeanSquareMethod::DelayedLyapunov,
+        )
+    } else {
+        (
+            state_space(mech, input)?
+                .with_output_filters(&filters)
+                .covariance()?,
+            MeanSquareMethod::Lyapunov,
+        )
+    };
+    let mut values = cov.mean_squares;
+    let seat = values.split_off(VARIABLE_COUNT);
+    Ok(MeanSquares {
+        seat: SeatMeanSquares::from_slice(&seat),
+        values,
+        method,
+        accuracy: cov.relative_residual,
+    })
 }
 
 /// Mean squares of `mech` under `input` by the default method: Lyapunov for finite
@@ -118,7 +170,7 @@ pub fn dynamic_load_coefficients(mean_squares: &[f64], statics: &StaticState) ->
 pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
     scenario.validate()?;
     let vehicle = &scenario.vehicle;
-    let mechanics = Mechanics::new(vehicle);
+    let mechanics = Mechanics::with_seat(vehicle, scenario.driver);
     let input = RoadInput::new(
         scenario.inputs,
         scenario.road.resolve()?,
@@ -139,8 +191,12 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
     let frequency_hz = scenario.frequency.frequencies_hz();
     let psd = FrequencyModel::new(&mechanics, &input).psd(&frequency_hz)?;
     let psd_peaks_hz = psd.iter().map(|s| psd_peaks_hz(&frequency_hz, s)).collect();
-    let (mean_squares, mean_square_method, mean_square_accuracy) =
-        mean_squares(&mechanics, &input)?;
+    let MeanSquares {
+        values: mean_squares,
+        seat: seat_mean_squares,
+        method: mean_square_method,
+        accuracy: mean_square_accuracy,
+    } = mean_squares_with_seat(&mechanics, &input)?;
     let statics = static_state(vehicle, scenario.gravity_m_per_s2)?;
     let dynamic_load_coefficient = dynamic_load_coefficients(&mean_squares, &statics);
     let control = match &scenario.control {
@@ -152,6 +208,27 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
         )?),
         None => None,
     };
+    let assessment = Assessment::new(
+        scenario,
+        &statics,
+        &mean_squares,
+        &seat_mean_squares,
+        &psd,
+        &frequency_hz,
+    )?;
+    let control_assessment = control
+        .as_ref()
+        .map(|c| {
+            Assessment::new(
+                scenario,
+                &statics,
+                &c.mean_squares,
+                &c.seat_mean_squares,
+                &c.psd,
+                &frequency_hz,
+            )
+        })
+        .transpose()?;
     Ok(Analysis {
         scenario: scenario.clone(),
         mechanics,
@@ -165,13 +242,111 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
         mean_square_accuracy,
         statics,
         dynamic_load_coefficient,
+        seat_mean_squares,
+        assessment,
         control,
+        control_assessment,
     })
 }
 
 impl Analysis {
+    /// The assessment results show: the closed loop's with a `control`, else the passive one.
+    pub fn shown_assessment(&self) -> &Assessment {
+        self.control_assessment.as_ref().unwrap_or(&self.assessment)
+    }
+
     /// The 14 performance mean squares (thesis Table 3.4 order).
     pub fn performance_mean_squares(&self) -> &[f64] {
         &self.mean_squares[..PERFORMANCE_COUNT]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::quadrature::integrate_spectra;
+    use crate::model::road::Road;
+    use crate::model::seat::{seat_variable_indices, SEAT_WEIGHTINGS};
+    use crate::model::vehicle::Vehicle;
+
+    fn input(v: &Vehicle, model: InputModel) -> RoadInput {
+        RoadInput::new(model, Road::preset("smooth").unwrap(), 25.0, &v.geometry_m)
+    }
+
+    /// ∫ |W(f)|² S(f) df of the seat signals by adaptive quadrature.
+    fn weighted_integrals(mech: &Mechanics, input: &RoadInput) -> Vec<f64> {
+        let model = FrequencyModel::new(mech, input);
+        let weightings = SEAT_WEIGHTINGS.map(|(_, w)| w.cascade());
+        let seat = seat_variable_indices();
+        let mut at = [0.0; VARIABLE_COUNT];
+        integrate_spectra(3, 1e-7, |f, out| {
+            model.psd_at(f, &mut at)?;
+            for k in 0..3 {
+                out[k] = weightings[k].magnitude_hz(f).powi(2) * at[seat[k]];
+            }
+            Ok(())
+        })
+        .unwrap()
+        .values
+    }
+
+    /// The weighted PSDs integrate to the Lyapunov mean squares of the augmented system, for
+    /// Padé-1 and uncorrelated inputs and a seat off the default.
+    #[test]
+    fn weighted_lyapunov_matches_the_weighted_psd_integral() {
+        let v = Vehicle::thesis_optimum();
+        let seat = crate::model::seat::DriverSeat {
+            x_m: -1.0,
+            height_m: 2.0,
+        };
+        for (mech, model) in [
+            (Mechanics::new(&v), InputModel::Pade(1)),
+            (Mechanics::with_seat(&v, seat), InputModel::Pade(1)),
+            (Mechanics::new(&v), InputModel::Uncorrelated),
+        ] {
+            let input = input(&v, model);
+            let lyapunov = mean_squares_with_seat(&mech, &input).unwrap();
+            assert_eq!(lyapunov.method, MeanSquareMethod::Lyapunov);
+            let quadrature = weighted_integrals(&mech, &input);
+            for (l, q) in lyapunov.seat.to_array().iter().zip(&quadrature) {
+                assert!((l / q - 1.0).abs() < 1e-6, "{model:?}: {l} vs {q}");
+            }
+            // The unweighted mean squares are those of the plain covariance.
+            let plain = mean_squares(&mech, &input).unwrap().0;
+            for (a, b) in lyapunov.values.iter().zip(&plain) {
+                assert!((a / b - 1.0).abs() < 1e-10);
+            }
+        }
+    }
+
+    /// With exact delays the weighted values come from the closed-form delayed covariance and
+    /// agree with the adaptive integral of the weighted exact-delay PSDs.
+    #[test]
+    fn exact_delay_weighted_values_by_quadrature() {
+        let v = Vehicle::thesis_optimum();
+        let mech = Mechanics::new(&v);
+        let input = input(&v, InputModel::Exact);
+        let exact = mean_squares_with_seat(&mech, &input).unwrap();
+        assert_eq!(exact.method, MeanSquareMethod::DelayedLyapunov);
+        assert!(exact.accuracy < 1e-9, "{}", exact.accuracy);
+        for (e, q) in exact
+            .seat
+            .to_array()
+            .iter()
+            .zip(weighted_integrals(&mech, &input))
+        {
+            assert!((e / q - 1.0).abs() < 1e-5, "{e} vs {q}");
+        }
+        // The unweighted values are those of the default exact-delay method.
+        let plain = mean_squares(&mech, &input).unwrap().0;
+        for (a, b) in exact.values.iter().zip(&plain) {
+            assert!((a / b - 1.0).abs() < 1e-10);
+        }
+        // Weighting only removes energy here: Wk ≤ 1.06, Wd ≤ 1.02 everywhere, and the seat
+        // PSDs lie mostly where the weightings are below one.
+        let seat = seat_variable_indices();
+        for (k, w) in exact.seat.to_array().iter().enumerate() {
+            assert!(*w < exact.values[seat[k]], "{k}: {w}");
+        }
     }
 }

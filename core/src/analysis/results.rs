@@ -3,10 +3,13 @@
 
 use serde::Serialize;
 
+use crate::analysis::comfort::Comfort;
+use crate::analysis::road_damage::AxleRoadDamage;
 use crate::analysis::scenario::Scenario;
 use crate::analysis::{dynamic_load_coefficients, Analysis, MeanSquareMethod};
 use crate::control::ControlOutcome;
 use crate::design::DesignOutcome;
+use crate::model::iso8608::RoadClassification;
 use crate::model::modes::Mode;
 use crate::model::variables::variable_infos;
 use crate::model::vehicle::AXLES;
@@ -40,13 +43,33 @@ pub struct Results {
     pub static_deflection_m: [f64; AXLES],
     pub static_tire_load_n: [f64; AXLES],
     pub dynamic_load_coefficient: [f64; AXLES],
-    /// The active suspension, if the scenario has one; `variables` and
-    /// `dynamic_load_coefficient` are then the closed loop's.
+    /// The road as run: its α, σ and ISO 8608 class.
+    pub road: RoadSummary,
+    /// ISO 2631-1 comfort at the driver's seat.
+    pub comfort: Comfort,
+    /// Pavement loading and road-friendliness, one entry per axle.
+    pub road_damage: Vec<AxleRoadDamage>,
+    /// The vehicle's fourth-power wear relative to its static loads.
+    pub pavement_wear_factor: f64,
+    /// Where a linear-model assumption fails: one sentence each.
+    pub warnings: Vec<String>,
+    /// The active suspension, if the scenario has one; `variables`,
+    /// `dynamic_load_coefficient`, `comfort`, `road_damage` and `warnings` are then the closed
+    /// loop's.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub control: Option<ControlOutcome>,
     /// The passive suspension design, if the scenario asks for one and it was run.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub design: Option<DesignOutcome>,
+}
+
+/// The road of a scenario as run.
+#[derive(Debug, Clone, Serialize)]
+pub struct RoadSummary {
+    pub alpha_per_m: f64,
+    pub sigma_m: f64,
+    /// The ISO 8608 class the road falls in and its PSD at n0 = 0.1 cycles/m.
+    pub iso8608: RoadClassification,
 }
 
 impl Results {
@@ -60,6 +83,7 @@ impl Results {
                 &analysis.psd_peaks_hz,
             ),
         };
+        let assessment = analysis.shown_assessment();
         let variables = variable_infos()
             .into_iter()
             .enumerate()
@@ -88,6 +112,15 @@ impl Results {
                 Some(c) => dynamic_load_coefficients(&c.mean_squares, &analysis.statics),
                 None => analysis.dynamic_load_coefficient,
             },
+            road: RoadSummary {
+                alpha_per_m: analysis.input.road.alpha_per_m,
+                sigma_m: analysis.input.road.sigma_m,
+                iso8608: RoadClassification::of(&analysis.input.road),
+            },
+            comfort: assessment.comfort.clone(),
+            road_damage: assessment.road_damage.clone(),
+            pavement_wear_factor: assessment.pavement_wear_factor,
+            warnings: assessment.warnings.clone(),
             control: analysis.control.clone(),
             design: None,
         }

@@ -10,12 +10,15 @@
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
+use crate::analysis::comfort::{validate_exposure, DEFAULT_EXPOSURE_HOURS};
 use crate::control::ControlSpec;
 use crate::design::DesignSpec;
 use crate::error::{check_above, Error, Result};
 use crate::model::frequency::FrequencyGrid;
 use crate::model::inputs::InputModel;
+use crate::model::iso8608::{RoadClass, DEFAULT_ALPHA_PER_M};
 use crate::model::road::{Road, ROAD_PRESETS};
+use crate::model::seat::{DriverSeat, DriverSeatSpec};
 use crate::model::vehicle::Vehicle;
 
 /// Largest scenario file, bytes (a full vehicle object takes about 2 KB).
@@ -27,12 +30,49 @@ pub const DEFAULT_SPEED_KMH: f64 = 90.0;
 /// Default gravity, m/s².
 pub const DEFAULT_GRAVITY: f64 = 9.81;
 
-/// A road given by preset name or by its coefficients.
+/// A road given by preset name, by its coefficients, or by its ISO 8608 class.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum RoadSpec {
     Preset(String),
     Custom(Road),
+    Iso8608(IsoRoad),
+}
+
+/// `{"iso8608": "C", "alpha_per_m": α}`: an ISO 8608 class as a first-order road
+/// ([`crate::model::iso8608`]). The resolved scenario fills in α (default
+/// [`DEFAULT_ALPHA_PER_M`]) and the σ they stand for; a σ given on input must be that one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IsoRoad {
+    pub iso8608: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha_per_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_m: Option<f64>,
+}
+
+impl IsoRoad {
+    /// The class, its cut-on α and the first-order road they stand for.
+    pub fn resolve(&self) -> Result<(RoadClass, Road)> {
+        let class = RoadClass::parse(&self.iso8608, "road.iso8608")?;
+        let alpha = self.alpha_per_m.unwrap_or(DEFAULT_ALPHA_PER_M);
+        check_above("road.alpha_per_m", alpha, 0.0, 10.0, "1/m")?;
+        let road = class.road(alpha);
+        if let Some(sigma) = self.sigma_m {
+            if !(sigma.is_finite() && (sigma / road.sigma_m - 1.0).abs() <= 1e-9) {
+                return Err(Error::invalid(
+                    "road.sigma_m",
+                    format!(
+                        "{sigma} m is not the σ of ISO 8608 class {} with α = {alpha} 1/m ({} m); leave it out or give that value",
+                        class.letter(),
+                        road.sigma_m
+                    ),
+                ));
+            }
+        }
+        Ok((class, road))
+    }
 }
 
 impl RoadSpec {
@@ -44,7 +84,7 @@ impl RoadSpec {
                 Error::invalid(
                     "road",
                     format!(
-                        "unknown road \"{name}\"; the roads are {}",
+                        "unknown road \"{name}\"; the roads are {}, {{\"alpha_per_m\": α, \"sigma_m\": σ}} or {{\"iso8608\": \"A\" … \"H\"}}",
                         names.join(", ")
                     ),
                 )
@@ -53,14 +93,34 @@ impl RoadSpec {
                 road.validate("road")?;
                 Ok(*road)
             }
+            RoadSpec::Iso8608(iso) => Ok(iso.resolve()?.1),
         }
     }
 
-    /// A short label: the preset name, or `α=…, σ=…`.
+    /// The same road with every default filled in: an ISO road gets its α and σ.
+    pub fn resolved_form(&self) -> Result<RoadSpec> {
+        Ok(match self {
+            RoadSpec::Iso8608(iso) => {
+                let (class, road) = iso.resolve()?;
+                RoadSpec::Iso8608(IsoRoad {
+                    iso8608: class.letter().into(),
+                    alpha_per_m: Some(road.alpha_per_m),
+                    sigma_m: Some(road.sigma_m),
+                })
+            }
+            other => {
+                other.resolve()?;
+                other.clone()
+            }
+        })
+    }
+
+    /// A short label: the preset name, `ISO 8608 class C`, or `α=…, σ=…`.
     pub fn label(&self) -> String {
         match self {
             RoadSpec::Preset(name) => name.clone(),
             RoadSpec::Custom(r) => format!("α = {} 1/m, σ = {} m", r.alpha_per_m, r.sigma_m),
+            RoadSpec::Iso8608(iso) => format!("ISO 8608 class {}", iso.iso8608),
         }
     }
 }
@@ -74,6 +134,10 @@ pub struct Scenario {
     pub inputs: InputModel,
     pub frequency: FrequencyGrid,
     pub gravity_m_per_s2: f64,
+    /// Where the driver sits ([`crate::model::seat`]); by default over the steer axle.
+    pub driver: DriverSeat,
+    /// Daily exposure of the driver for VDV and A(8), h.
+    pub exposure_hours: f64,
     /// Active suspension to design and evaluate (see [`crate::control::spec`]); none by default.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub control: Option<ControlSpec>,
@@ -83,10 +147,14 @@ pub struct Scenario {
 }
 
 impl Default for Scenario {
-    /// Thesis-optimum, 90 km/h, smooth road, Padé-1, 0.1–30 Hz at 2000 log points, g = 9.81.
+    /// Thesis-optimum, 90 km/h, smooth road, Padé-1, 0.1–30 Hz at 2000 log points, g = 9.81,
+    /// the driver over the steer axle for 8 h.
     fn default() -> Self {
+        let vehicle = Vehicle::thesis_optimum();
         Scenario {
-            vehicle: Vehicle::thesis_optimum(),
+            driver: DriverSeat::default_for(&vehicle),
+            exposure_hours: DEFAULT_EXPOSURE_HOURS,
+            vehicle,
             speed_kmh: DEFAULT_SPEED_KMH,
             road: RoadSpec::Preset("smooth".into()),
             inputs: InputModel::default(),
@@ -98,13 +166,15 @@ impl Default for Scenario {
     }
 }
 
-const FIELDS: [&str; 8] = [
+const FIELDS: [&str; 10] = [
     "vehicle",
     "speed_kmh",
     "road",
     "inputs",
     "frequency",
     "gravity_m_per_s2",
+    "driver",
+    "exposure_hours",
     "control",
     "design",
 ];
@@ -163,23 +233,30 @@ impl Scenario {
         vehicle.validate().map_err(|e| e.within("vehicle"))?;
         let defaults = Scenario::default();
         let speed_kmh = field(obj, "speed_kmh")?.unwrap_or(defaults.speed_kmh);
-        let road: RoadSpec = field(obj, "road")?.unwrap_or(defaults.road);
+        let road: RoadSpec = field::<RoadSpec>(obj, "road")?
+            .unwrap_or(defaults.road)
+            .resolved_form()?;
         let design = match obj.get("design") {
             None | Some(Value::Null) => None,
             Some(v) => Some(DesignSpec::from_value(v, &vehicle, speed_kmh, &road)?),
         };
         let scenario = Scenario {
-            vehicle,
             speed_kmh,
             road,
             inputs: field(obj, "inputs")?.unwrap_or(defaults.inputs),
             frequency: field(obj, "frequency")?.unwrap_or(defaults.frequency),
             gravity_m_per_s2: field(obj, "gravity_m_per_s2")?.unwrap_or(defaults.gravity_m_per_s2),
+            driver: DriverSeat::from_spec(
+                &field::<DriverSeatSpec>(obj, "driver")?.unwrap_or_default(),
+                &vehicle,
+            )?,
+            exposure_hours: field(obj, "exposure_hours")?.unwrap_or(defaults.exposure_hours),
             control: match obj.get("control") {
                 None | Some(Value::Null) => None,
                 Some(v) => Some(ControlSpec::from_value(v)?),
             },
             design,
+            vehicle,
         };
         scenario.validate()?;
         Ok(scenario)
@@ -199,6 +276,8 @@ impl Scenario {
             100.0,
             "m/s²",
         )?;
+        self.driver.validate(&self.vehicle)?;
+        validate_exposure(self.exposure_hours)?;
         if let Some(control) = &self.control {
             control.validate()?;
             if self.inputs == InputModel::Exact {
@@ -264,5 +343,63 @@ mod tests {
             "{}",
             err(&text)
         );
+    }
+
+    #[test]
+    fn iso_roads_resolve_and_rerun() {
+        let s = Scenario::from_json(r#"{"vehicle": "thesis-optimum", "road": {"iso8608": "C"}}"#)
+            .unwrap();
+        let RoadSpec::Iso8608(iso) = &s.road else {
+            panic!("{:?}", s.road)
+        };
+        assert_eq!(iso.alpha_per_m, Some(DEFAULT_ALPHA_PER_M));
+        let road = s.road.resolve().unwrap();
+        assert_eq!(Some(road.sigma_m), iso.sigma_m);
+        assert!((road.sigma_m - 0.022_479).abs() < 1e-5);
+        // The resolved scenario re-runs as itself.
+        let again = Scenario::from_value(&serde_json::to_value(&s).unwrap()).unwrap();
+        assert_eq!(again, s);
+        assert_eq!(s.road.label(), "ISO 8608 class C");
+        let with_alpha = Scenario::from_json(
+            r#"{"vehicle": "thesis-optimum", "road": {"iso8608": "A", "alpha_per_m": 0.1}}"#,
+        )
+        .unwrap();
+        assert_eq!(with_alpha.road.resolve().unwrap().alpha_per_m, 0.1);
+        for (road, field) in [
+            (r#"{"iso8608": "Q"}"#, "road.iso8608"),
+            (r#"{"iso8608": "C", "alpha_per_m": 0}"#, "road.alpha_per_m"),
+            (r#"{"iso8608": "C", "alpha_per_m": 11}"#, "road.alpha_per_m"),
+            (r#"{"iso8608": "C", "sigma_m": 0.01}"#, "road.sigma_m"),
+        ] {
+            let e = err(&format!(
+                r#"{{"vehicle": "thesis-optimum", "road": {road}}}"#
+            ));
+            assert!(e.contains(field), "{road}: {e}");
+        }
+    }
+
+    #[test]
+    fn driver_and_exposure_fields() {
+        let s = Scenario::from_json(
+            r#"{"vehicle": "thesis-optimum", "driver": {"x_m": 1.0}, "exposure_hours": 4}"#,
+        )
+        .unwrap();
+        assert_eq!(s.driver.x_m, 1.0);
+        assert_eq!(s.driver.height_m, 1.0);
+        assert_eq!(s.exposure_hours, 4.0);
+        let concave = Scenario::from_json(r#"{"vehicle": "concave-test-vehicle"}"#).unwrap();
+        assert_eq!(concave.driver.x_m, concave.vehicle.geometry_m.A1);
+        for (text, field) in [
+            (r#""driver": {"x_m": -5}"#, "driver.x_m"),
+            (r#""driver": {"x_m": 3.6}"#, "driver.x_m"),
+            (r#""driver": {"height_m": 0}"#, "driver.height_m"),
+            (r#""driver": {"height_m": 6}"#, "driver.height_m"),
+            (r#""driver": {"seat": 1}"#, "driver"),
+            (r#""exposure_hours": 0"#, "exposure_hours"),
+            (r#""exposure_hours": 25"#, "exposure_hours"),
+        ] {
+            let e = err(&format!(r#"{{"vehicle": "thesis-optimum", {text}}}"#));
+            assert!(e.contains(field), "{text}: {e}");
+        }
     }
 }

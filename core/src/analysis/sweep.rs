@@ -1,14 +1,26 @@
 //! Parameter sweeps: mean squares over a (stiffness, damping) grid of chosen suspensions with the
 //! grid minimum of each variable (thesis Table 3.2, Fig. 3.3–3.7), over speed (with dynamic load
-//! coefficients), over roads, and the error of Padé-N delays against exact delays.
+//! coefficients and road stress factors), over roads, the driver's a_v over speed on the eight
+//! ISO 8608 classes, and the error of Padé-N delays against exact delays.
+//!
+//! Every grid and speed point carries the ISO-weighted seat mean squares beside the mean
+//! squares of the variables (one Lyapunov equation of the weighted system), so that any
+//! [`SweepQuantity`], the driver's a_v included, can be read from it.
 
 use serde::Serialize;
 
-use crate::analysis::{dynamic_load_coefficients, mean_squares};
+use crate::analysis::quantity::SweepQuantity;
+use crate::analysis::scenario::Scenario;
+use crate::analysis::{
+    dynamic_load_coefficients, mean_squares, mean_squares_with_seat, MeanSquares,
+};
 use crate::error::{Error, Result};
 use crate::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
+use crate::model::iso8608::{RoadClass, DEFAULT_ALPHA_PER_M};
 use crate::model::mechanics::Mechanics;
+use crate::model::pavement::road_stress_factor;
 use crate::model::road::Road;
+use crate::model::seat::{DriverSeat, SeatMeanSquares};
 use crate::model::statics::static_state;
 use crate::model::variables::{variable_infos, VARIABLE_COUNT};
 use crate::model::vehicle::{Vehicle, AXLES};
@@ -29,10 +41,39 @@ pub struct SuspensionGrid {
     pub axles: Vec<usize>,
     pub stiffness_n_per_m: Vec<f64>,
     pub damping_ns_per_m: Vec<f64>,
-    /// `mean_squares[variable][k index][c index]`.
+    /// `mean_squares\[variable\]\[k index\][c index]`.
     pub mean_squares: Vec<Vec<Vec<f64>>>,
+    /// `seat_mean_squares\[k index\][c index]`: a_wz², a_wx², pitch a_w².
+    pub seat_mean_squares: Vec<Vec<SeatMeanSquares>>,
     /// The grid minimum of every variable.
     pub minima: Vec<GridMinimum>,
+}
+
+impl SuspensionGrid {
+    /// `values\[k index\][c index]` of `quantity`.
+    pub fn values(&self, quantity: SweepQuantity) -> Vec<Vec<f64>> {
+        match quantity {
+            SweepQuantity::MeanSquare(v) => self.mean_squares[v].clone(),
+            SweepQuantity::DriverAv => self
+                .seat_mean_squares
+                .iter()
+                .map(|row| row.iter().map(SeatMeanSquares::a_v).collect())
+                .collect(),
+        }
+    }
+
+    /// Where `quantity` is smallest on the grid: (value, k, c).
+    pub fn minimum(&self, quantity: SweepQuantity) -> (f64, f64, f64) {
+        let mut best = (f64::INFINITY, f64::NAN, f64::NAN);
+        for (ik, row) in self.values(quantity).iter().enumerate() {
+            for (ic, &v) in row.iter().enumerate() {
+                if v < best.0 {
+                    best = (v, self.stiffness_n_per_m[ik], self.damping_ns_per_m[ic]);
+                }
+            }
+        }
+        best
+    }
 }
 
 /// The vehicle and road of a sweep.
@@ -42,9 +83,34 @@ pub struct SweepBase {
     pub road: Road,
     pub speed_m_per_s: f64,
     pub inputs: InputModel,
+    /// Where the seat accelerations are taken.
+    pub driver: DriverSeat,
 }
 
 impl SweepBase {
+    /// The vehicle, road, speed, input model and driver's seat of `scenario`.
+    pub fn from_scenario(scenario: &Scenario) -> Result<SweepBase> {
+        Ok(SweepBase {
+            vehicle: scenario.vehicle.clone(),
+            road: scenario.road.resolve()?,
+            speed_m_per_s: scenario.speed_m_per_s(),
+            inputs: scenario.inputs,
+            driver: scenario.driver,
+        })
+    }
+
+    /// Mean squares of all variables and at the seat of `vehicle` (a variant of the base
+    /// vehicle).
+    pub fn point_of(&self, vehicle: &Vehicle) -> Result<MeanSquares> {
+        let input = RoadInput::new(
+            self.inputs,
+            self.road,
+            self.speed_m_per_s,
+            &vehicle.geometry_m,
+        );
+        mean_squares_with_seat(&Mechanics::with_seat(vehicle, self.driver), &input)
+    }
+
     /// Mean squares of all variables of `vehicle` (a variant of the base vehicle).
     pub fn mean_squares_of(&self, vehicle: &Vehicle) -> Result<Vec<f64>> {
         let input = RoadInput::new(
@@ -53,14 +119,14 @@ impl SweepBase {
             self.speed_m_per_s,
             &vehicle.geometry_m,
         );
-        Ok(mean_squares(&Mechanics::new(vehicle), &input)?.0)
+        Ok(mean_squares(&Mechanics::with_seat(vehicle, self.driver), &input)?.0)
     }
 
-    /// Mean squares with suspensions `axles` set to (k, c).
-    pub fn mean_squares_at(&self, axles: &[usize], k: f64, c: f64) -> Result<Vec<f64>> {
+    /// Mean squares and seat values with suspensions `axles` set to (k, c).
+    pub fn point_at(&self, axles: &[usize], k: f64, c: f64) -> Result<MeanSquares> {
         let mut v = self.vehicle.clone();
         v.set_suspension(axles, k, c);
-        self.mean_squares_of(&v)
+        self.point_of(&v)
     }
 }
 
@@ -85,14 +151,16 @@ pub fn sweep_suspensions(
     damping_ns_per_m: &[f64],
 ) -> Result<SuspensionGrid> {
     check_axles(axles)?;
-    let mut ms =
-        vec![vec![vec![0.0; damping_ns_per_m.len()]; stiffness_n_per_m.len()]; VARIABLE_COUNT];
+    let (nk, nc) = (stiffness_n_per_m.len(), damping_ns_per_m.len());
+    let mut ms = vec![vec![vec![0.0; nc]; nk]; VARIABLE_COUNT];
+    let mut seat = vec![vec![SeatMeanSquares::default(); nc]; nk];
     for (ik, &k) in stiffness_n_per_m.iter().enumerate() {
         for (ic, &c) in damping_ns_per_m.iter().enumerate() {
-            let point = base.mean_squares_at(axles, k, c)?;
-            for (v, value) in point.into_iter().enumerate() {
+            let point = base.point_at(axles, k, c)?;
+            for (v, value) in point.values.into_iter().enumerate() {
                 ms[v][ik][ic] = value;
             }
+            seat[ik][ic] = point.seat;
         }
     }
     let minima = grid_minima(&ms, stiffness_n_per_m, damping_ns_per_m);
@@ -101,6 +169,7 @@ pub fn sweep_suspensions(
         stiffness_n_per_m: stiffness_n_per_m.to_vec(),
         damping_ns_per_m: damping_ns_per_m.to_vec(),
         mean_squares: ms,
+        seat_mean_squares: seat,
         minima,
     })
 }
@@ -129,14 +198,20 @@ pub fn grid_minima(ms: &[Vec<Vec<f64>>], k: &[f64], c: &[f64]) -> Vec<GridMinimu
         .collect()
 }
 
-/// Mean squares and dynamic load coefficients over speed.
+/// Mean squares, seat values, dynamic load coefficients and road stress factors over speed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SpeedSweep {
     pub speed_kmh: Vec<f64>,
-    /// `mean_squares[variable][speed index]`.
+    /// `mean_squares\[variable\][speed index]`.
     pub mean_squares: Vec<Vec<f64>>,
-    /// `dynamic_load_coefficient[axle][speed index]`.
+    /// a_wz², a_wx², pitch a_w² at each speed.
+    pub seat_mean_squares: Vec<SeatMeanSquares>,
+    /// The driver's a_v at each speed, m/s².
+    pub driver_a_v_m_per_s2: Vec<f64>,
+    /// `dynamic_load_coefficient\[axle\][speed index]`.
     pub dynamic_load_coefficient: Vec<Vec<f64>>,
+    /// `road_stress_factor\[axle\][speed index]`: E\[(F/F_static)⁴\].
+    pub road_stress_factor: Vec<Vec<f64>>,
 }
 
 /// Sweeps speed (km/h) for `base` (its own speed is ignored), gravity `g` for the DLC.
@@ -146,38 +221,96 @@ pub fn sweep_speed(
     gravity_m_per_s2: f64,
 ) -> Result<SpeedSweep> {
     let statics = static_state(&base.vehicle, gravity_m_per_s2)?;
+    let axles = base.vehicle.axles.len();
     let mut ms = vec![Vec::new(); VARIABLE_COUNT];
-    let mut dlc = vec![Vec::new(); AXLES];
+    let mut dlc = vec![Vec::new(); axles];
+    let mut stress = vec![Vec::new(); axles];
+    let mut seat = Vec::new();
     for &kmh in speeds_kmh {
-        if !(kmh.is_finite() && kmh > 0.0) {
-            return Err(Error::invalid(
-                "speed_kmh",
-                format!("{kmh} km/h must be positive"),
-            ));
-        }
+        check_speed(kmh)?;
         let at = SweepBase {
             speed_m_per_s: kmh / 3.6,
             ..base.clone()
         };
-        let point = at.mean_squares_of(&base.vehicle)?;
-        for (axle, d) in dynamic_load_coefficients(&point, &statics)
+        let point = at.point_of(&base.vehicle)?;
+        for (axle, d) in dynamic_load_coefficients(&point.values, &statics)
             .into_iter()
             .enumerate()
         {
             dlc[axle].push(d);
+            stress[axle].push(road_stress_factor(d));
         }
-        for (v, value) in point.into_iter().enumerate() {
+        for (v, value) in point.values.into_iter().enumerate() {
             ms[v].push(value);
         }
+        seat.push(point.seat);
     }
     Ok(SpeedSweep {
         speed_kmh: speeds_kmh.to_vec(),
         mean_squares: ms,
+        driver_a_v_m_per_s2: seat.iter().map(SeatMeanSquares::a_v).collect(),
+        seat_mean_squares: seat,
         dynamic_load_coefficient: dlc,
+        road_stress_factor: stress,
     })
 }
 
-/// Mean squares of every variable on each road: `result[road index][variable]`.
+/// The driver's a_v over speed on each ISO 8608 class.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RoadClassComfort {
+    /// `A` … `H`.
+    pub classes: Vec<&'static str>,
+    /// Cut-on α of every class road, 1/m.
+    pub alpha_per_m: f64,
+    pub speed_kmh: Vec<f64>,
+    /// `a_v_m_per_s2\[class\][speed index]`.
+    pub a_v_m_per_s2: Vec<Vec<f64>>,
+}
+
+/// a_v of `base`'s vehicle and seat (its road and speed ignored) over `speeds_kmh` on the eight
+/// ISO 8608 classes with the default cut-on α. The classes share α and their σ² steps by 4, and
+/// every mean square is proportional to σ² (the model is linear in the road), so class k's a_v
+/// is class A's times 2^(k−1): one sweep gives all eight curves.
+pub fn comfort_by_road_class(base: &SweepBase, speeds_kmh: &[f64]) -> Result<RoadClassComfort> {
+    let classes = RoadClass::all();
+    let reference = classes[0];
+    let road = reference.road(DEFAULT_ALPHA_PER_M);
+    let mut a_v_a = Vec::with_capacity(speeds_kmh.len());
+    for &kmh in speeds_kmh {
+        check_speed(kmh)?;
+        let at = SweepBase {
+            road,
+            speed_m_per_s: kmh / 3.6,
+            ..base.clone()
+        };
+        a_v_a.push(at.point_of(&base.vehicle)?.seat.a_v());
+    }
+    Ok(RoadClassComfort {
+        classes: classes.iter().map(RoadClass::letter).collect(),
+        alpha_per_m: DEFAULT_ALPHA_PER_M,
+        speed_kmh: speeds_kmh.to_vec(),
+        a_v_m_per_s2: classes
+            .iter()
+            .map(|c| {
+                let scale = (c.gd_n0_m3() / reference.gd_n0_m3()).sqrt();
+                a_v_a.iter().map(|a| a * scale).collect()
+            })
+            .collect(),
+    })
+}
+
+fn check_speed(kmh: f64) -> Result<()> {
+    if kmh.is_finite() && kmh > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            "speed_kmh",
+            format!("{kmh} km/h must be positive"),
+        ))
+    }
+}
+
+/// Mean squares of every variable on each road: `result\[road index\][variable]`.
 pub fn sweep_roads(base: &SweepBase, roads: &[Road]) -> Result<Vec<Vec<f64>>> {
     roads
         .iter()
@@ -245,4 +378,68 @@ pub fn pade_error_table(base: &SweepBase) -> Result<PadeErrorTable> {
         .map(|m| pade_error_row(base, m, &exact))
         .collect::<Result<_>>()?;
     Ok(PadeErrorTable { exact, rows })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::analyze;
+    use crate::analysis::quantity::DRIVER_A_V_KEY;
+    use crate::analysis::scenario::{IsoRoad, RoadSpec};
+
+    /// The class family's curves are the direct analyses of each class road.
+    #[test]
+    fn road_class_comfort_matches_direct_analyses() {
+        let base = SweepBase::from_scenario(&Scenario::default()).unwrap();
+        let family = comfort_by_road_class(&base, &[60.0, 90.0]).unwrap();
+        assert_eq!(family.classes.len(), 8);
+        for (class, letter) in [(0, "A"), (2, "C"), (7, "H")] {
+            let s = Scenario {
+                road: RoadSpec::Iso8608(IsoRoad {
+                    iso8608: letter.into(),
+                    alpha_per_m: None,
+                    sigma_m: None,
+                }),
+                speed_kmh: 90.0,
+                ..Scenario::default()
+            };
+            let direct = analyze(&s).unwrap().assessment.comfort.a_v_m_per_s2;
+            let swept = family.a_v_m_per_s2[class][1];
+            assert!(
+                (swept / direct - 1.0).abs() < 1e-9,
+                "{letter}: {swept} {direct}"
+            );
+        }
+        // a_v doubles from class to class.
+        assert!((family.a_v_m_per_s2[3][0] / family.a_v_m_per_s2[2][0] - 2.0).abs() < 1e-12);
+    }
+
+    /// Grid points carry the seat values of a direct analysis, and a_v can be selected.
+    #[test]
+    fn grids_and_speed_sweeps_carry_the_driver_a_v() {
+        let base = SweepBase::from_scenario(&Scenario::default()).unwrap();
+        let grid = sweep_suspensions(&base, &[0, 1, 2, 3, 4], &[2e5, 3e5], &[2e4]).unwrap();
+        let av = SweepQuantity::parse(DRIVER_A_V_KEY, "q").unwrap();
+        let values = grid.values(av);
+        let mut s = Scenario::default();
+        s.vehicle.set_suspension(&[0, 1, 2, 3, 4], 3e5, 2e4);
+        let direct = analyze(&s).unwrap().assessment.comfort.a_v_m_per_s2;
+        assert!((values[1][0] / direct - 1.0).abs() < 1e-12);
+        let (min, k, c) = grid.minimum(av);
+        assert_eq!(min, values[0][0].min(values[1][0]));
+        assert!(k == 2e5 || k == 3e5);
+        assert_eq!(c, 2e4);
+        let ms = grid.values(SweepQuantity::MeanSquare(3));
+        assert_eq!(ms, grid.mean_squares[3]);
+        let speeds = sweep_speed(&base, &[90.0], 9.81).unwrap();
+        let at90 = analyze(&Scenario::default()).unwrap();
+        assert!(
+            (speeds.driver_a_v_m_per_s2[0] / at90.assessment.comfort.a_v_m_per_s2 - 1.0).abs()
+                < 1e-12
+        );
+        assert_eq!(
+            speeds.road_stress_factor[0][0],
+            at90.assessment.road_damage[0].road_stress_factor
+        );
+    }
 }

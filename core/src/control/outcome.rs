@@ -9,6 +9,7 @@ use serde::Serialize;
 use crate::error::Result;
 use crate::linalg::system::LinearSystem;
 use crate::model::frequency::psd_peaks_hz;
+use crate::model::seat::{seat_filters, SeatMeanSquares};
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
@@ -60,14 +61,17 @@ pub struct ControlOutcome {
     /// The iterative weighting procedure, if asked for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tuning: Option<Tuning>,
-    /// E\[z²\] of every response variable (24), closed loop.
+    /// E\[z²\] of every response variable, closed loop.
     #[serde(skip)]
     pub mean_squares: Vec<f64>,
-    /// Closed-loop PSD per Hz of every variable on the scenario's grid: `psd[variable][point]`.
+    /// Closed-loop PSD per Hz of every variable on the scenario's grid: `psd\[variable\][point]`.
     #[serde(skip)]
     pub psd: Vec<Vec<f64>>,
     #[serde(skip)]
     pub psd_peaks_hz: Vec<Vec<f64>>,
+    /// a_wz², a_wx², pitch a_w² at the driver's seat, closed loop.
+    #[serde(skip)]
+    pub seat_mean_squares: SeatMeanSquares,
 }
 
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
@@ -141,6 +145,12 @@ pub fn evaluate_control(
     };
     let d = design(ss, spec.kind, &weights)?;
     let psd = d.closed_loop.psd(frequency_hz)?;
+    let seat = d
+        .closed_loop
+        .system
+        .with_output_filters(&seat_filters())
+        .covariance()?;
+    let seat_values = &seat.mean_squares[d.closed_loop.system.outputs()..];
     let psd_peaks_hz = psd.iter().map(|s| psd_peaks_hz(frequency_hz, s)).collect();
     let (measurements, sensor_noise) = match spec.kind {
         ControlKind::Lqg => (None, None),
@@ -171,5 +181,6 @@ pub fn evaluate_control(
         mean_squares: p.mean_squares.clone(),
         psd,
         psd_peaks_hz,
+        seat_mean_squares: SeatMeanSquares::from_slice(seat_values),
     })
 }

@@ -73,15 +73,7 @@ pub fn constrained_map(
         .into_iter()
         .zip(&grid.mean_squares)
         .map(|(info, values)| {
-            let mut best: Option<(f64, usize, usize)> = None;
-            for (ik, row) in values.iter().enumerate() {
-                for (ic, &x) in row.iter().enumerate() {
-                    if feasible[ik][ic] && best.is_none_or(|b| x < b.0) {
-                        best = Some((x, ik, ic));
-                    }
-                }
-            }
-            best.map(|(x, ik, ic)| GridMinimum {
+            feasible_minimum(&feasible, values).map(|(x, ik, ic)| GridMinimum {
                 key: info.key,
                 mean_square: x,
                 stiffness_n_per_m: grid.stiffness_n_per_m[ik],
@@ -90,6 +82,27 @@ pub fn constrained_map(
         })
         .collect();
     Ok(ConstrainedMap { feasible, minima })
+}
+
+/// The smallest of `values[ik][ic]` over the points marked `feasible`, with its indices.
+fn feasible_minimum(feasible: &[Vec<bool>], values: &[Vec<f64>]) -> Option<(f64, usize, usize)> {
+    let mut best: Option<(f64, usize, usize)> = None;
+    for (ik, row) in values.iter().enumerate() {
+        for (ic, &x) in row.iter().enumerate() {
+            if feasible[ik][ic] && best.is_none_or(|b| x < b.0) {
+                best = Some((x, ik, ic));
+            }
+        }
+    }
+    best
+}
+
+impl ConstrainedMap {
+    /// The smallest of any grid quantity `values[k index][c index]` within the limits, with
+    /// the indices of its point; None if no point is within them.
+    pub fn minimum_of(&self, values: &[Vec<f64>]) -> Option<(f64, usize, usize)> {
+        feasible_minimum(&self.feasible, values)
+    }
 }
 
 #[cfg(test)]
@@ -110,6 +123,7 @@ mod tests {
             road: Road::preset("smooth").unwrap(),
             speed_m_per_s: 25.0,
             inputs: InputModel::Pade(1),
+            driver: crate::analysis::scenario::Scenario::default().driver,
         };
         let k = [20e3, 100e3, 200e3, 400e3];
         let c = [10e3, 30e3];

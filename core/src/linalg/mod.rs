@@ -5,12 +5,14 @@
 //! - [`schur`]: real Schur form A = U T Uᵀ (Householder–Hessenberg reduction, Francis
 //!   double-shift QR) and eigenvalues.
 //! - [`dense`]: small dense inverses by Gauss–Jordan elimination.
-//! - [`lyapunov`]: A X + X Aᵀ + Q = 0 by Bartels–Stewart, with a residual check.
+//! - [`lyapunov`]: A X + X Aᵀ + Q = 0 by Bartels–Stewart, dense or on a block-triangular chain,
+//!   with a residual check.
 //! - [`sensitivity`]: output mean squares of a system and their exact parameter gradients by
 //!   adjoint Lyapunov equations on one Schur form.
 //! - [`qp`]: dense strictly convex quadratic programmes (Goldfarb–Idnani dual active set).
 //! - [`sqp`]: smooth programmes with bounds by SQP (damped BFGS, ℓ1 merit, elastic mode), stepwise.
 //! - [`riccati`]: the continuous algebraic Riccati equations of control and filtering.
+//! - [`sections`]: filters as cascades of second-order sections and their state spaces.
 //! - [`quadrature`]: adaptive Gauss–Kronrod integration of vector-valued spectra over [0, ∞).
 //! - [`expm`]: e^{T h} of a quasi-triangular Schur factor by Padé-13 scaling and squaring.
 //! - [`delayed`]: the stationary covariance of a system driven by delayed copies of one white
@@ -28,6 +30,7 @@ pub mod qp;
 pub mod quadrature;
 pub mod riccati;
 pub mod schur;
+pub mod sections;
 pub mod sensitivity;
 pub mod sqp;
 pub mod system;

@@ -2,27 +2,33 @@
 //! is a value of (the passive vehicle on its road, the closed loops of the active suspensions):
 //!
 //! ```text
-//! ẋ = A x + B w + B_u u,     y = C x + D_u u,     E[w_j(t) w_k(τ)] = W_j δ_jk δ(t − τ)
+//! ẋ = A x + B w + B_u u,     y = C x + D_u u,     E\[w_j(t) w_k(τ)\] = W_j δ_jk δ(t − τ)
 //! ```
 //!
 //! with optional control inputs u (B_u, D_u with zero columns when there are none). Implemented
 //! once here for every such system:
-//! - stationary covariance X from A X + X Aᵀ + B W Bᵀ = 0 ([`super::lyapunov`]), using an exact
-//!   block-triangular structure A = [A₁₁ A₁₂; 0 A₂₂] with the noise entering the trailing block
-//!   only (the road driving the mechanics) when there is one; its relative residual;
+//! - stationary covariance X from A X + X Aᵀ + B W Bᵀ = 0 ([`super::lyapunov`]), using the exact
+//!   block-triangular structure of A (each block driven only by those after it, the noise
+//!   entering the trailing block: the road driving the mechanics, the mechanics driving output
+//!   filters) when there is one; its relative residual;
 //! - the same covariance when the columns of B are one white noise at different delays,
 //!   ẋ = A x + Σ_j b_j w(t − τ_j), in closed form ([`super::delayed`]);
 //! - output mean squares E\[y_i²\] = (C X Cᵀ)_ii;
 //! - poles with natural frequencies and damping ratios ([`super::eigen`]);
-//! - single-sided output PSDs per Hz ([`super::frequency_response`]).
+//! - single-sided output PSDs per Hz ([`super::frequency_response`]);
+//! - the series connection of some outputs into filters ([`LinearSystem::with_output_filters`]):
+//!   ẇ = A_f w + B_f (c x + d u), y_f = C_f w + D_f (c x + d u) for output row (c, d), on the
+//!   states \[w; x\], A' = \[A_f, B_f c; 0, A\], so that the filters' covariance comes from the
+//!   same Lyapunov equation, block-triangular by construction.
 
 use nalgebra::DMatrix;
 
 use super::delayed::delayed_covariance;
 use super::eigen::{check_stable, damp, distinct_poles, eigenvalues, Pole};
 use super::lyapunov::{
-    relative_residual, solve_lyapunov, solve_lyapunov_block_triangular, LyapunovSolution,
+    relative_residual, solve_lyapunov, solve_lyapunov_block_chain, LyapunovSolution,
 };
+use super::sections::SisoStateSpace;
 use crate::error::{Error, Result};
 
 /// ẋ = A x + B w + B_u u, y = C x + D_u u (module doc).
@@ -94,31 +100,76 @@ impl LinearSystem {
         noise_term(&self.b, &self.noise_intensity)
     }
 
-    /// Every k with A[k.., ..k] = 0 exactly ([`triangular_splits`]).
+    /// Every k with A\[k.., ..k\] = 0 exactly ([`triangular_splits`]).
     pub fn triangular_splits(&self) -> Vec<usize> {
         triangular_splits(&self.a)
     }
 
-    /// The stationary state covariance: A X + X Aᵀ + B W Bᵀ = 0. With a triangular split k
-    /// whose leading block the noise does not enter (B[..k, :] = 0), the block-triangular
-    /// solver works on the Schur forms of the two diagonal blocks (the split of least
-    /// k³ + (n − k)³ is taken); otherwise the dense solver. An error if A is not stable or the
-    /// residual exceeds the solver's bound.
+    /// The stationary state covariance: A X + X Aᵀ + B W Bᵀ = 0. The triangular splits k whose
+    /// leading block the noise does not enter (B\[..k, :\] = 0) cut A into a chain of diagonal
+    /// blocks, each driven only by those after it, solved by
+    /// [`super::lyapunov::solve_lyapunov_block_chain`] on the Schur forms of the blocks; without
+    /// such a split, the dense solver. An error if A is not stable or the residual exceeds the
+    /// solver's bound.
     pub fn state_covariance(&self) -> Result<LyapunovSolution> {
         let n = self.states();
         let quiet_leading = |k: usize| self.b.rows(0, k).iter().all(|v| *v == 0.0);
-        let cube = |k: usize| (k.pow(3) + (n - k).pow(3)) as f64;
-        let split = self
+        let splits: Vec<usize> = self
             .triangular_splits()
             .into_iter()
             .filter(|&k| quiet_leading(k))
-            .min_by(|&x, &y| cube(x).total_cmp(&cube(y)));
-        match split {
-            Some(k) => {
-                let q22 = noise_term(&self.b.rows(k, n - k).into_owned(), &self.noise_intensity);
-                solve_lyapunov_block_triangular(&self.a, k, &q22)
+            .collect();
+        match splits.last() {
+            Some(&k) => {
+                let q_last = noise_term(&self.b.rows(k, n - k).into_owned(), &self.noise_intensity);
+                let mut sizes = Vec::with_capacity(splits.len() + 1);
+                let mut start = 0;
+                for &s in splits.iter().chain(std::iter::once(&n)) {
+                    sizes.push(s - start);
+                    start = s;
+                }
+                solve_lyapunov_block_chain(&self.a, &sizes, &q_last)
             }
             None => solve_lyapunov(&self.a, &self.noise_covariance()),
+        }
+    }
+
+    /// The system with output row `row` of C (and D_u) fed into each `filter`: states
+    /// \[w_1; …; w_m; x\], the outputs of C first, then one filtered output per filter (module
+    /// doc).
+    pub fn with_output_filters(&self, filters: &[(usize, SisoStateSpace)]) -> LinearSystem {
+        let (n, p, k) = (self.states(), self.outputs(), self.b_u.ncols());
+        let nw: usize = filters.iter().map(|(_, f)| f.a.nrows()).sum();
+        let mut a = DMatrix::zeros(nw + n, nw + n);
+        let mut b = DMatrix::zeros(nw + n, self.b.ncols());
+        let mut c = DMatrix::zeros(p + filters.len(), nw + n);
+        let mut b_u = DMatrix::zeros(nw + n, k);
+        let mut d_u = DMatrix::zeros(p + filters.len(), k);
+        let mut offset = 0;
+        for (i, (row, f)) in filters.iter().enumerate() {
+            let m = f.a.nrows();
+            let (feed, through) = (self.c.row(*row), self.d_u.row(*row));
+            a.view_mut((offset, offset), (m, m)).copy_from(&f.a);
+            a.view_mut((offset, nw), (m, n)).copy_from(&(&f.b * feed));
+            b_u.view_mut((offset, 0), (m, k))
+                .copy_from(&(&f.b * through));
+            c.view_mut((p + i, offset), (1, m)).copy_from(&f.c);
+            c.view_mut((p + i, nw), (1, n)).copy_from(&(feed * f.d));
+            d_u.view_mut((p + i, 0), (1, k)).copy_from(&(through * f.d));
+            offset += m;
+        }
+        a.view_mut((nw, nw), (n, n)).copy_from(&self.a);
+        b.view_mut((nw, 0), self.b.shape()).copy_from(&self.b);
+        c.view_mut((0, nw), (p, n)).copy_from(&self.c);
+        b_u.view_mut((nw, 0), (n, k)).copy_from(&self.b_u);
+        d_u.view_mut((0, 0), (p, k)).copy_from(&self.d_u);
+        LinearSystem {
+            a,
+            b,
+            noise_intensity: self.noise_intensity.clone(),
+            c,
+            b_u,
+            d_u,
         }
     }
 
@@ -174,14 +225,14 @@ impl LinearSystem {
             .collect())
     }
 
-    /// Single-sided PSD per Hz of every output on `frequency_hz`: `psd[output][point]`
+    /// Single-sided PSD per Hz of every output on `frequency_hz`: `psd\[output\][point]`
     /// ([`super::frequency_response::psd`]).
     pub fn psd(&self, frequency_hz: &[f64]) -> Result<Vec<Vec<f64>>> {
         super::frequency_response::psd(self, frequency_hz)
     }
 }
 
-/// Every k with A[k.., ..k] = 0 exactly: A is block upper triangular with a leading block of
+/// Every k with A\[k.., ..k\] = 0 exactly: A is block upper triangular with a leading block of
 /// order k.
 pub fn triangular_splits(a: &DMatrix<f64>) -> Vec<usize> {
     let n = a.nrows();
@@ -219,8 +270,8 @@ pub fn output_mean_squares(c: &DMatrix<f64>, x: &DMatrix<f64>) -> Vec<f64> {
 mod tests {
     use super::*;
 
-    /// A mass on a spring and damper under white-noise force: E[x²] = W / (2 c k),
-    /// E[ẋ²] = W / (2 c m) (with unit mass here), from either solver path.
+    /// A mass on a spring and damper under white-noise force: E\[x²\] = W / (2 c k),
+    /// E\[ẋ²\] = W / (2 c m) (with unit mass here), from either solver path.
     #[test]
     fn oscillator_covariance_is_the_textbook_one() {
         let (k, c, w) = (40.0, 3.0, 2.0);
@@ -261,6 +312,58 @@ mod tests {
             Err(Error::Invalid { field, .. }) => assert_eq!(field, "noise_intensity"),
             other => panic!("{other:?}"),
         }
+    }
+
+    /// A filter on an output: its covariance from the chain solve equals the dense solve of the
+    /// augmented system and the integral of |H_f|² S over frequency; the system's own outputs
+    /// keep their mean squares.
+    #[test]
+    fn output_filters_append_to_the_chain() {
+        use crate::linalg::sections::{Cascade, Section};
+        let a = DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 0.0, -40.0, -3.0, 40.0, 0.0, 0.0, -2.0]);
+        let b = DMatrix::from_row_slice(3, 1, &[0.0, 0.0, 1.0]);
+        let sys = LinearSystem::new(a, b, vec![0.7], DMatrix::identity(3, 3));
+        let filter = Cascade {
+            sections: vec![
+                Section {
+                    numerator: [1.0, 0.0, 0.0],
+                    omega: 3.0,
+                    q: 0.7,
+                },
+                Section {
+                    numerator: [0.0, 2.0, 9.0],
+                    omega: 12.0,
+                    q: 0.6,
+                },
+            ],
+        };
+        let weighted = sys.with_output_filters(&[(1, filter.state_space())]);
+        assert_eq!(weighted.triangular_splits(), vec![2, 4, 6]);
+        let chain = weighted.covariance().unwrap();
+        let dense = solve_lyapunov(&weighted.a, &weighted.noise_covariance()).unwrap();
+        let dense_ms = weighted.output_mean_squares(&dense.x);
+        let plain = sys.covariance().unwrap();
+        for i in 0..3 {
+            assert!((chain.mean_squares[i] / plain.mean_squares[i] - 1.0).abs() < 1e-12);
+        }
+        assert!((chain.mean_squares[3] / dense_ms[3] - 1.0).abs() < 1e-12);
+        // ∫₀^∞ |H_f(jω) H_1(jω)|² W/π dω with H_1 the velocity response, by the trapezoid rule
+        // on a fine log grid.
+        let omegas = crate::linalg::grids::logspace(1e-3, 1e4, 200_001);
+        let integrand = |w: f64| {
+            let s = num_complex::Complex64::new(0.0, w);
+            let h1 = s * 40.0 / ((s * s + s * 3.0 + 40.0) * (s + 2.0));
+            (filter.response(s) * h1).norm_sqr() * 0.7 / std::f64::consts::PI
+        };
+        let integral: f64 = omegas
+            .windows(2)
+            .map(|p| 0.5 * (integrand(p[0]) + integrand(p[1])) * (p[1] - p[0]))
+            .sum();
+        assert!(
+            (chain.mean_squares[3] / integral - 1.0).abs() < 1e-6,
+            "{} {integral}",
+            chain.mean_squares[3]
+        );
     }
 
     /// A block-triangular system (a first-order filter driving the oscillator) is solved on its

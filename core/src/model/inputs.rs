@@ -251,7 +251,7 @@ impl RoadInput {
     /// [`RoadInput::wheel_filters`] for the realization with delayed inputs).
     ///
     /// Padé-1 uses the thesis' states x_q = q (Eq. 2.8): q̇1 = −αv q1 + ξ,
-    /// q̇n = (αv + 2/Δn) q1 − (2/Δn) qn − ξ. Padé-N ≥ 2 uses x_q = [q1; w2; …; w5], each w_n
+    /// q̇n = (αv + 2/Δn) q1 − (2/Δn) qn − ξ. Padé-N ≥ 2 uses x_q = \[q1; w2; …; w5\], each w_n
     /// (N states) the controllable canonical form of the approximant in the scaled variable
     /// s″ = sΔ/ρ, ρ = (c_0/c_N)^{1/N}, which keeps the companion coefficients near one.
     pub fn dynamics(&self) -> Result<RoadDynamics> {

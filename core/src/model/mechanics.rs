@@ -1,11 +1,12 @@
 //! The 9-DOF equations of motion M r̈ + C ṙ + K r = K_q q (docs/model.md §1, thesis Eq. 2.1, 3.1).
 //!
-//! Coordinates r = [z_t, θ_t, z_s, θ_s, u_1..u_5]. Each suspension i has a deflection row g_i
+//! Coordinates r = \[z_t, θ_t, z_s, θ_s, u_1..u_5\]. Each suspension i has a deflection row g_i
 //! (d_i = g_i·r), the fifth wheel g_f; K = Σ k_i g_i g_iᵀ + k_f g_f g_fᵀ + diag(0,0,0,0,kt),
 //! C likewise without tires, M = diag(m_t, I_t, m_s, I_s, m_u).
 
 use nalgebra::{DMatrix, SMatrix, SVector};
 
+use crate::model::seat::DriverSeat;
 use crate::model::vehicle::{Vehicle, AXLES};
 
 /// Number of generalized coordinates.
@@ -37,7 +38,7 @@ pub struct Mechanics {
     pub mass: Mat9,
     pub damping: Mat9,
     pub stiffness: Mat9,
-    /// Tire stiffnesses kt_i; K_q[4+i, i] = kt_i.
+    /// Tire stiffnesses kt_i; K_q\[4+i, i\] = kt_i.
     pub tire_stiffness: [f64; AXLES],
     /// Suspension deflection rows g_1..g_5.
     pub suspension_rows: [Row9; AXLES],
@@ -45,11 +46,19 @@ pub struct Mechanics {
     pub fifth_wheel_row: Row9,
     /// Fifth-wheel damping c_f, N·s/m.
     pub fifth_wheel_damping: f64,
+    /// Where the driver's seat accelerations are taken.
+    pub driver_seat: DriverSeat,
 }
 
 impl Mechanics {
-    /// Builds the matrices of `v` (which should be validated).
+    /// Builds the matrices of `v` (which should be validated), with the driver's seat at its
+    /// default ([`DriverSeat::default_for`]).
     pub fn new(v: &Vehicle) -> Self {
+        Mechanics::with_seat(v, DriverSeat::default_for(v))
+    }
+
+    /// Builds the matrices of `v` with the driver's seat at `driver_seat`.
+    pub fn with_seat(v: &Vehicle, driver_seat: DriverSeat) -> Self {
         let g = &v.geometry_m;
         let row = |body: usize, lever: f64, axle: usize| {
             let mut r = Row9::zeros();
@@ -96,6 +105,7 @@ impl Mechanics {
             suspension_rows,
             fifth_wheel_row,
             fifth_wheel_damping: fw.damping_ns_per_m,
+            driver_seat,
         }
     }
 
@@ -108,7 +118,7 @@ impl Mechanics {
         kq
     }
 
-    /// F = [g_1ᵀ … g_5ᵀ] (9 × 5): how actuator forces in parallel with the suspensions enter.
+    /// F = \[g_1ᵀ … g_5ᵀ\] (9 × 5): how actuator forces in parallel with the suspensions enter.
     pub fn actuator_matrix(&self) -> DMatrix<f64> {
         DMatrix::from_fn(DOF, AXLES, |r, i| self.suspension_rows[i][r])
     }

@@ -6,12 +6,16 @@
 pub mod concave;
 pub mod frequency;
 pub mod inputs;
+pub mod iso8608;
 pub mod mechanics;
 pub mod modes;
+pub mod pavement;
 pub mod ride;
 pub mod road;
+pub mod seat;
 pub mod side_view;
 pub mod state_space;
 pub mod statics;
 pub mod variables;
 pub mod vehicle;
+pub mod weighting;

@@ -93,6 +93,13 @@ impl Road {
         (2.0 * a * self.sigma_m * self.sigma_m / std::f64::consts::PI)
             / (a * a + wavenumber_rad_per_m * wavenumber_rad_per_m)
     }
+
+    /// Spatial PSD per cycles/m at `n` (cycles/m), m³, the unit of ISO 8608:
+    /// G(n) = 2π Φ(Ω = 2πn) = 4ασ² / (α² + 4π²n²).
+    pub fn spatial_psd_per_cycle_per_m(&self, n_cycles_per_m: f64) -> f64 {
+        let tau = std::f64::consts::TAU;
+        tau * self.spatial_psd_per_rad_per_m(tau * n_cycles_per_m)
+    }
 }
 
 #[cfg(test)]

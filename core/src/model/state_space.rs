@@ -1,4 +1,4 @@
-//! The state-space model (docs/model.md §4, thesis Eq. 3.8): x = [ṙ; r; x_q],
+//! The state-space model (docs/model.md §4, thesis Eq. 3.8): x = \[ṙ; r; x_q\],
 //! ẋ = A x + B ξ + B_u u, z = C_z x + D u, as a [`LinearSystem`].
 
 use nalgebra::DMatrix;
@@ -10,7 +10,7 @@ use crate::model::inputs::{RoadDynamics, RoadInput};
 use crate::model::mechanics::{Mechanics, DOF};
 use crate::model::variables::output_maps;
 
-/// Number of mechanical states [ṙ; r].
+/// Number of mechanical states \[ṙ; r\].
 pub const MECHANICAL_STATES: usize = 2 * DOF;
 
 /// The state-space model of `mech` driven by `input` (not `Exact`, which has no realization):
@@ -122,7 +122,7 @@ pub fn suspension_derivatives(mech: &Mechanics, states: usize) -> Vec<[SystemDer
         .collect()
 }
 
-/// The mechanical block of A ([ṙ; r], 2 × DOF states), whose eigenvalues are the vehicle's
+/// The mechanical block of A (\[ṙ; r\], 2 × DOF states), whose eigenvalues are the vehicle's
 /// modes.
 pub fn mechanical_block(system: &LinearSystem) -> DMatrix<f64> {
     system

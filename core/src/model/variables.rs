@@ -1,5 +1,6 @@
 //! The response variables: the 14 performance variables of thesis Eq. 3.8 (in its order) and
-//! the extras (axle accelerations, dynamic tire forces). Each is one linear map
+//! the extras (axle accelerations, dynamic tire forces, then the driver's seat accelerations
+//! of docs/model.md §12: vertical z̈_t + x·θ̈_t and fore-aft −h·θ̈_t). Each is one linear map
 //! z = a·r̈ + d·r + e·q, used both for the state-space output matrix and for the frequency
 //! response, so that the two can never disagree.
 
@@ -10,8 +11,16 @@ use crate::model::vehicle::AXLES;
 
 /// Number of performance variables (thesis Eq. 3.8a–n).
 pub const PERFORMANCE_COUNT: usize = 14;
+/// Number of driver's seat variables (vertical and fore-aft acceleration).
+pub const DRIVER_VARIABLES: usize = 2;
 /// Number of all response variables.
-pub const VARIABLE_COUNT: usize = PERFORMANCE_COUNT + 2 * AXLES;
+pub const VARIABLE_COUNT: usize = PERFORMANCE_COUNT + 2 * AXLES + DRIVER_VARIABLES;
+/// Key of the driver's vertical seat acceleration.
+pub const DRIVER_VERTICAL_KEY: &str = "driver_vertical_acc";
+/// Key of the driver's fore-aft seat acceleration.
+pub const DRIVER_FORE_AFT_KEY: &str = "driver_fore_aft_acc";
+/// Key of the tractor pitch acceleration, the driver's rotational input.
+pub const TRACTOR_PITCH_KEY: &str = "tractor_pitch_acc";
 
 /// What a variable is called and measured in.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -104,6 +113,16 @@ pub fn variable_infos() -> Vec<VariableInfo> {
             "N",
         ));
     }
+    v.push(info(
+        DRIVER_VERTICAL_KEY.into(),
+        "driver's seat vertical acceleration".into(),
+        "m/s²",
+    ));
+    v.push(info(
+        DRIVER_FORE_AFT_KEY.into(),
+        "driver's seat fore-aft acceleration".into(),
+        "m/s²",
+    ));
     v
 }
 
@@ -152,6 +171,17 @@ pub fn output_maps(mech: &Mechanics) -> Vec<OutputMap> {
         road: [0.0; AXLES],
     }));
     maps.extend((0..AXLES).map(|i| tire(i, mech.tire_stiffness[i])));
+    // Driver's seat: z̈_t + x θ̈_t and −h θ̈_t.
+    let seat = mech.driver_seat;
+    let mut vertical = unit(0);
+    vertical[1] = seat.x_m;
+    for acceleration in [vertical, unit(1) * -seat.height_m] {
+        maps.push(OutputMap {
+            acceleration,
+            displacement: none,
+            road: [0.0; AXLES],
+        });
+    }
     maps
 }
 
@@ -173,5 +203,11 @@ mod tests {
         assert_eq!(infos[23].key, "tire_5_force");
         assert_eq!(maps[23].road[4], -1_576_000.0);
         assert_eq!(variable_index("suspension_3_deflection"), Some(6));
+        assert_eq!(infos[24].key, DRIVER_VERTICAL_KEY);
+        assert_eq!(maps[24].acceleration[0], 1.0);
+        assert_eq!(maps[24].acceleration[1], 1.5);
+        assert_eq!(infos[25].key, DRIVER_FORE_AFT_KEY);
+        assert_eq!(maps[25].acceleration[1], -1.0);
+        assert_eq!(variable_index(TRACTOR_PITCH_KEY), Some(1));
     }
 }

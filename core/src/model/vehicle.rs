@@ -153,6 +153,13 @@ impl Vehicle {
         self.suspension_ranges.clone().unwrap_or_default()
     }
 
+    /// Longitudinal position of each of the tractor's axles, m ahead of the tractor's CG
+    /// (behind it negative), steer axle first.
+    pub fn tractor_axle_positions_m(&self) -> Vec<f64> {
+        let g = &self.geometry_m;
+        vec![g.A1, -g.B1, -g.B2]
+    }
+
     /// Sets stiffness `k` (N/m) and damping `c` (N·s/m) of the suspensions whose indices
     /// (0-based) are in `axles`.
     pub fn set_suspension(&mut self, axles: &[usize], k: f64, c: f64) {

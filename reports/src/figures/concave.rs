@@ -8,6 +8,7 @@ use truckride::analysis::scenario::{RoadSpec, Scenario};
 use truckride::analysis::{analyze, Analysis};
 use truckride::model::concave::{MeasuredResponse, VALIDATION_ROAD, VALIDATION_SPEED_KMH};
 use truckride::model::frequency::{psd_peaks_hz, FrequencyGrid};
+use truckride::model::seat::DriverSeat;
 use truckride::model::variables::{variable_index, variable_infos};
 use truckride::model::vehicle::Vehicle;
 
@@ -87,8 +88,11 @@ fn panels(m: &MeasuredResponse) -> Vec<Panel> {
 /// The CONCAVE scenario: the test vehicle, medium-rough road, 90 km/h, the report scenario's
 /// input model and gravity, 0.1–30 Hz, passive.
 fn validation_scenario(ctx: &Context) -> Scenario {
+    let vehicle = Vehicle::concave();
     Scenario {
-        vehicle: Vehicle::concave(),
+        driver: DriverSeat::default_for(&vehicle),
+        exposure_hours: ctx.analysis.scenario.exposure_hours,
+        vehicle,
         speed_kmh: VALIDATION_SPEED_KMH,
         road: RoadSpec::Preset(VALIDATION_ROAD.into()),
         inputs: ctx.analysis.scenario.inputs,

@@ -4,14 +4,16 @@
 //! covariance (docs/model.md §5; the closed-form delayed covariance of docs/model.md §14 for
 //! exact delays), on a log colour scale, with the scenario's suspensions and the constrained grid
 //! minimum marked and the points outside the design limits shaded (the scenario's design limits,
-//! or the static deflection of thesis Table 3.2 without a design; docs/model.md §15).
+//! or the static deflection of thesis Table 3.2 without a design; docs/model.md §15); and the
+//! map of the driver's ISO 2631-1 a_v (docs/model.md §12.6).
 
 use plotters::prelude::*;
+use truckride::analysis::quantity::{SweepQuantity, DRIVER_A_V_KEY};
 use truckride::analysis::sweep::{sweep_suspensions, SuspensionGrid};
 use truckride::design::map::{constrained_map, ConstrainedMap};
 use truckride::design::spec::Limits;
 use truckride::linalg::grids::linspace;
-use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
+use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
 use truckride::model::vehicle::AXLES;
 
 use crate::error::ReportError;
@@ -50,8 +52,26 @@ fn suspension_points(ctx: &Context) -> Vec<((f64, f64), String)> {
         .collect()
 }
 
+/// `s` with its first letter in upper case.
+fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map(|f| f.to_uppercase().chain(c).collect())
+        .unwrap_or_default()
+}
+
+impl MapQuantity<'_> {
+    /// The colour bar's label with its unit.
+    fn axis_label(&self) -> String {
+        match self.quantity {
+            SweepQuantity::MeanSquare(_) => format!("mean square ({})", self.unit),
+            SweepQuantity::DriverAv => format!("a_v ({})", self.unit),
+        }
+    }
+}
+
 /// Draws the log colour bar of `[lo, hi]` with the contour `levels` on `area`.
-fn colorbar(area: &Area, lo: f64, hi: f64, levels: &[f64], unit: &str) -> Result<(), ReportError> {
+fn colorbar(area: &Area, lo: f64, hi: f64, levels: &[f64], label: &str) -> Result<(), ReportError> {
     let y = Axis::log(lo, hi);
     let mut chart = ChartBuilder::on(area)
         .margin_top(40)
@@ -63,7 +83,7 @@ fn colorbar(area: &Area, lo: f64, hi: f64, levels: &[f64], unit: &str) -> Result
         .configure_mesh()
         .disable_mesh()
         .disable_x_axis()
-        .y_desc(format!("mean square ({unit})"))
+        .y_desc(label)
         .label_style((FONT, 13))
         .axis_desc_style((FONT, 14))
         .draw()?;
@@ -85,16 +105,27 @@ fn colorbar(area: &Area, lo: f64, hi: f64, levels: &[f64], unit: &str) -> Result
     Ok(())
 }
 
+/// What one map shows: a quantity of the grid with its key, name and unit.
+struct MapQuantity<'a> {
+    key: &'a str,
+    /// E.g. `mean square of the tractor bounce acceleration`.
+    what: String,
+    /// The panel's title.
+    name: &'a str,
+    unit: &'a str,
+    quantity: SweepQuantity,
+}
+
 fn contour_figure(
     ctx: &Context,
     grid: &SuspensionGrid,
     map: &ConstrainedMap,
-    v: usize,
-    info: &VariableInfo,
+    drawn: &MapQuantity,
 ) -> Result<Figure, ReportError> {
     let k: Vec<f64> = grid.stiffness_n_per_m.iter().map(|x| x / 1e3).collect();
     let c: Vec<f64> = grid.damping_ns_per_m.iter().map(|x| x / 1e3).collect();
-    let ms = &grid.mean_squares[v];
+    let values = grid.values(drawn.quantity);
+    let ms = &values;
     let log_ms: Vec<Vec<f64>> = ms
         .iter()
         .map(|row| {
@@ -112,29 +143,27 @@ fn contour_figure(
     let level_logs: Vec<f64> = (1..=LEVELS)
         .map(|i| llo + (lhi - llo) * i as f64 / (LEVELS + 1) as f64)
         .collect();
-    let at_minimum = map.minima[v]
-        .as_ref()
-        .map(|m| (m.stiffness_n_per_m / 1e3, m.damping_ns_per_m / 1e3));
+    let at_minimum = map.minimum_of(&values).map(|(_, ik, ic)| (k[ik], c[ic]));
     let scenario_points = suspension_points(ctx);
-    let title = format!("Mean square of the {} over k and c", info.name);
+    let title = format!("{} over k and c", capitalised(&drawn.what));
     let caption = format!(
-        "E[z²] of the {} with all five suspensions set to the stiffness and damping of each \
+        "The {} with all five suspensions set to the stiffness and damping of each \
          point, on a log colour scale with {LEVELS} contour lines evenly spaced in log between \
          the grid's extremes ({} to {} {}). Grey hatching covers the points outside the design \
          limits; the red cross is the smallest value within them ({}); white dots are the \
-         scenario's own suspensions (axle numbers). Read the direction in which the variable \
+         scenario's own suspensions (axle numbers). Read the direction in which the quantity \
          improves, where the limits stop it, and how flat the map is there.",
-        info.name,
+        drawn.what,
         sci(lo, 3),
         sci(hi, 3),
-        info.mean_square_unit,
+        drawn.unit,
         at_minimum.map_or_else(
             || "no point of the grid is within the limits".to_string(),
             |(k, c)| format!("{} kN/m, {} kN·s/m", fixed(k, 0), fixed(c, 1))
         ),
     );
     plot::render(
-        &format!("fig5-{}.svg", info.key),
+        &format!("fig5-{}.svg", drawn.key),
         &title,
         &caption,
         (680, 540),
@@ -144,7 +173,7 @@ fn contour_figure(
             let mut chart = plot::panel(
                 &map_area,
                 &PanelSpec {
-                    title: &format!("{} ({})", info.name, info.mean_square_unit),
+                    title: &format!("{} ({})", drawn.name, drawn.unit),
                     x: Axis::linear(k[0], k[k.len() - 1]),
                     y: Axis::linear(c[0], c[c.len() - 1]),
                     x_label: "suspension stiffness k (kN/m)",
@@ -232,7 +261,7 @@ fn contour_figure(
                 2,
             )?;
             let levels: Vec<f64> = level_logs.iter().map(|l| 10f64.powf(*l)).collect();
-            colorbar(&bar, lo, hi, &levels, info.mean_square_unit)
+            colorbar(&bar, lo, hi, &levels, &drawn.axis_label())
         },
     )
 }
@@ -245,7 +274,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let n = GRID_POINTS;
     let k = linspace(ranges.stiffness_n_per_m[0], ranges.stiffness_n_per_m[1], n);
     let c = linspace(ranges.damping_ns_per_m[0], ranges.damping_ns_per_m[1], n);
-    let grid = sweep_suspensions(&ctx.sweep_base(), &[0, 1, 2, 3, 4], &k, &c)
+    let all: Vec<usize> = (0..vehicle.axles.len()).collect();
+    let grid = sweep_suspensions(&ctx.sweep_base(), &all, &k, &c)
         .map_err(ReportError::analysis("suspension grid"))?;
     let scenario = &ctx.analysis.scenario;
     let limits = scenario
@@ -255,8 +285,28 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let map = constrained_map(&grid, vehicle, scenario.gravity_m_per_s2, &limits)
         .map_err(ReportError::analysis("design limits on the grid"))?;
     let infos = variable_infos();
-    let figures = (0..PERFORMANCE_COUNT)
-        .map(|v| contour_figure(ctx, &grid, &map, v, &infos[v]))
+    let mut maps: Vec<MapQuantity> = infos
+        .iter()
+        .take(PERFORMANCE_COUNT)
+        .enumerate()
+        .map(|(v, info)| MapQuantity {
+            key: &info.key,
+            what: format!("mean square E[z²] of the {}", info.name),
+            name: &info.name,
+            unit: info.mean_square_unit,
+            quantity: SweepQuantity::MeanSquare(v),
+        })
+        .collect();
+    maps.push(MapQuantity {
+        key: DRIVER_A_V_KEY,
+        what: "driver's ISO 2631-1 total value a_v".into(),
+        name: "driver's a_v",
+        unit: "m/s²",
+        quantity: SweepQuantity::DriverAv,
+    });
+    let figures = maps
+        .iter()
+        .map(|m| contour_figure(ctx, &grid, &map, m))
         .collect::<Result<Vec<_>, _>>()?;
     let mut table = Table::new(
         format!(
@@ -293,11 +343,28 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         row.push(within.map_or_else(String::new, |w| fixed(w.stiffness_n_per_m / 1e3, 1)));
         row.push(within.map_or_else(String::new, |w| fixed(w.damping_ns_per_m / 1e3, 2)));
     }
+    let (av_min, av_k, av_c) = grid.minimum(SweepQuantity::DriverAv);
+    let own_av = ctx.analysis.assessment.comfort.a_v_m_per_s2;
+    table.row(vec![
+        "driver's a_v (ISO 2631-1)".into(),
+        sci(own_av, 4),
+        sci(av_min, 4),
+        "m/s²".into(),
+        fixed(av_k / 1e3, 1),
+        fixed(av_c / 1e3, 2),
+        fixed(own_av / av_min, 3),
+    ]);
+    let av_within = map.minimum_of(&grid.values(SweepQuantity::DriverAv));
+    let row = table.rows.last_mut().expect("a row");
+    row.push(av_within.map_or_else(|| "none".into(), |w| sci(w.0, 4)));
+    row.push(av_within.map_or_else(String::new, |w| fixed(k[w.1] / 1e3, 1)));
+    row.push(av_within.map_or_else(String::new, |w| fixed(c[w.2] / 1e3, 2)));
     table.note = "A minimum on the edge of the grid means the variable keeps improving beyond the \
                   design range in that direction; the variables disagree on where the best \
                   suspension lies, which is the compromise of thesis Table 3.2. The last columns \
                   keep to the design limits (the scenario's, or a static deflection of at most \
-                  0.15 m)."
+                  0.15 m). The last row is the driver's total value a_v (an RMS value, not a mean \
+                  square), from the ISO-weighted seat mean squares every grid point carries."
         .into();
     Ok(Section {
         id: "contours".into(),

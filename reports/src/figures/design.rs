@@ -48,7 +48,7 @@ fn pareto_figure(d: &DesignOutcome, key: &str) -> Result<Figure, ReportError> {
         .map(|p| p.objective)
         .chain([d.objective.value, d.objective.baseline_value]);
     plot::render(
-        "fig10a-design-pareto.svg",
+        "fig12a-design-pareto.svg",
         &format!("Pareto front: {} against {key}", d.objective.name),
         &format!(
             "The smallest objective that the free suspensions reach when the limit of {key} is \
@@ -113,7 +113,7 @@ fn psd_figure(base: &Analysis, optimised: &Analysis) -> Result<Figure, ReportErr
     let infos = variable_infos();
     let freqs = &base.frequency_hz;
     plot::render(
-        "fig10b-design-psd.svg",
+        "fig12b-design-psd.svg",
         "Body-acceleration PSDs: optimum against the scenario's vehicle",
         "PSDs of the four body accelerations of the scenario's vehicle (grey) and of the \
          optimised vehicle (red) at the scenario's speed and road, with its input model.",
@@ -277,7 +277,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     };
     Ok(Section {
         id: "design".into(),
-        heading: "10. Suspension design optimisation".into(),
+        heading: "12. Suspension design optimisation".into(),
         intro: format!(
             "The springs and dampers of the free suspensions (groups {}) minimising {} ({}) \
              over {} operating condition(s), solved by SQP with exact adjoint gradients on the \

@@ -1,12 +1,14 @@
 //! The report's sections, one module per figure family (thesis figure numbers in each).
 
 pub mod active;
+pub mod comfort;
 pub mod concave;
 pub mod contours;
 pub mod design;
 pub mod modes;
 pub mod pade;
 pub mod responses;
+pub mod road_damage;
 pub mod roads;
 pub mod speed;
 pub mod statics;
@@ -31,6 +33,8 @@ pub const SECTIONS: &[(&str, SectionFn)] = &[
     ("concave", concave::section),
     ("active", active::section),
     ("statics", statics::section),
+    ("comfort", comfort::section),
+    ("road_damage", road_damage::section),
     ("design", design::section),
 ];
 

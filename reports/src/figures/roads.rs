@@ -1,10 +1,15 @@
 //! Figure 1: the road elevation PSDs of the three preset roads (thesis Fig. 2.2–2.3), in
 //! temporal frequency at the scenario's speed, Φ(f) = 2π Φ(ω = 2πf) with
-//! Φ(ω) = (2αvσ²/π)/(α²v² + ω²), and in wavenumber, Φ(Ω) = (2ασ²/π)/(α² + Ω²).
+//! Φ(ω) = (2αvσ²/π)/(α²v² + ω²), and in wavenumber, Φ(Ω) = (2ασ²/π)/(α² + Ω²); and the same
+//! roads per cycles/m, G(n) = 4ασ²/(α² + 4π²n²), among the eight ISO 8608 classes
+//! (docs/model.md §3.6), with the class each road falls in.
 
 use plotters::prelude::*;
 use truckride::analysis::scenario::RoadSpec;
 use truckride::linalg::grids::logspace;
+use truckride::model::iso8608::{
+    RoadClass, RoadClassification, DEFAULT_ALPHA_PER_M, WAVENUMBER_RANGE_CYCLES_PER_M,
+};
 use truckride::model::road::{Road, ROAD_PRESETS};
 
 use crate::error::ReportError;
@@ -19,8 +24,13 @@ pub fn roads_to_show(ctx: &Context) -> Vec<(String, Road)> {
         .iter()
         .map(|(key, _, road)| (key.to_string(), *road))
         .collect();
-    if let RoadSpec::Custom(road) = ctx.analysis.scenario.road {
-        roads.push(("scenario road".into(), road));
+    match &ctx.analysis.scenario.road {
+        RoadSpec::Preset(_) => {}
+        RoadSpec::Custom(_) => roads.push(("scenario road".into(), ctx.analysis.input.road)),
+        RoadSpec::Iso8608(iso) => roads.push((
+            format!("scenario road (ISO class {})", iso.iso8608),
+            ctx.analysis.input.road,
+        )),
     }
     roads
 }
@@ -47,12 +57,29 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
                 .collect()
         })
         .collect();
-    let title = format!("Road elevation PSDs (thesis Fig. 2.2–2.3), {kmh} km/h");
+    let [n_lo, n_hi] = WAVENUMBER_RANGE_CYCLES_PER_M;
+    let cycles = logspace(n_lo, n_hi, 200);
+    let iso_curve = |r: &Road| -> Vec<(f64, f64)> {
+        cycles
+            .iter()
+            .map(|&n| (n, r.spatial_psd_per_cycle_per_m(n)))
+            .collect()
+    };
+    let classes: Vec<(RoadClass, Vec<(f64, f64)>)> = RoadClass::all()
+        .into_iter()
+        .map(|c| (c, iso_curve(&c.road(DEFAULT_ALPHA_PER_M))))
+        .collect();
+    let iso_roads: Vec<Vec<(f64, f64)>> = roads.iter().map(|(_, r)| iso_curve(r)).collect();
+    let title =
+        format!("Road elevation PSDs (thesis Fig. 2.2–2.3) and ISO 8608 classes, {kmh} km/h");
     let caption = format!(
-        "Left: single-sided PSD of the road elevation seen by the front wheel at {kmh} km/h, per Hz. \
-         Right: the same roads in wavenumber, independent of speed. Each spectrum is flat below its \
+        "Top left: single-sided PSD of the road elevation seen by the front wheel at {kmh} km/h, per Hz. \
+         Top right: the same roads in wavenumber, independent of speed. Each spectrum is flat below its \
          corner (αv/2π in time, α in space) and falls as 1/f² above it; rougher roads lie higher \
-         everywhere. The response PSDs of section 2 are these inputs filtered by the vehicle."
+         everywhere. The response PSDs of section 2 are these inputs filtered by the vehicle. Bottom: \
+         the roads per cycles/m over ISO 8608's band (thick), among the eight ISO classes A (lowest) \
+         to H realised as first-order roads with α = {DEFAULT_ALPHA_PER_M} 1/m (thin grey, labelled); \
+         a road belongs to the class whose band holds its PSD at 0.1 cycles/m (table)."
     );
     let temporal_title = format!("Temporal PSD at {kmh} km/h");
     let panels = [
@@ -71,8 +98,38 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             y_label: "elevation PSD (m²/(rad/m))",
         },
     ];
-    let figure = plot::render("fig1-road-psd.svg", &title, &caption, (1100, 460), |root| {
-        let areas = plot::grid(root, 2, 2);
+    let iso_panel = PanelSpec {
+        title: "Displacement PSD per cycles/m and the ISO 8608 classes",
+        x: Axis::log(n_lo, n_hi),
+        y: Axis::log_covering(
+            classes
+                .iter()
+                .flat_map(|(_, c)| c.iter().map(|p| p.1))
+                .chain(iso_roads.iter().flatten().map(|p| p.1)),
+            12.0,
+        ),
+        x_label: "spatial frequency n (cycles/m)",
+        y_label: "displacement PSD Gd (m³)",
+    };
+    let figure = plot::render("fig1-road-psd.svg", &title, &caption, (1100, 900), |root| {
+        let (top, bottom) = root.split_vertically(440);
+        let areas = plot::grid(&top, 2, 2);
+        let mut chart = plot::panel(&bottom, &iso_panel)?;
+        let grey = RGBColor(150, 150, 150);
+        for (class, curve) in &classes {
+            plot::line(&mut chart, curve, grey.stroke_width(1), None)?;
+            let (n, g) = curve[curve.len() * 3 / 4];
+            plot::text(&mut chart, (n, g * 1.3), class.letter(), 14, grey)?;
+        }
+        for (i, ((label, _), curve)) in roads.iter().zip(&iso_roads).enumerate() {
+            plot::line(
+                &mut chart,
+                curve,
+                plot::color(i).stroke_width(3),
+                Some(label),
+            )?;
+        }
+        plot::legend(&mut chart, LegendAt::LowerLeft)?;
         for ((area, spec), data) in areas.iter().zip(&panels).zip([&temporal, &spatial]) {
             let mut chart = plot::panel(area, spec)?;
             for (i, ((label, _), series)) in roads.iter().zip(data).enumerate() {
@@ -95,9 +152,12 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             "σ (m)",
             "white-noise intensity 2αvσ² (m²/s)",
             "corner frequency αv/2π (Hz)",
+            "PSD at 0.1 cycles/m (m³)",
+            "ISO 8608 class",
         ],
     );
     for (label, r) in &roads {
+        let classification = RoadClassification::of(r);
         let described = ROAD_PRESETS
             .iter()
             .find(|(key, _, _)| key == label)
@@ -109,6 +169,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             sci(r.sigma_m, 3),
             sci(r.noise_intensity(v), 3),
             fixed(r.pole_rad_per_s(v) / std::f64::consts::TAU, 3),
+            sci(classification.gd_n0_m3, 3),
+            classification.class,
         ]);
     }
     Ok(Section {
@@ -116,7 +178,9 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         heading: "1. Road elevation PSDs".into(),
         intro: "The random road of docs/model.md §3: a first-order spectrum with roughness α and RMS \
                 elevation σ. Every later wheel sees the front wheel's profile delayed by its distance \
-                over the speed."
+                over the speed. An ISO 8608 class (scenario road {\"iso8608\": \"A\" … \"H\"}) is \
+                the first-order road with σ² = π² Gd(n0) n0²/α, whose spectrum follows ISO's n⁻² above \
+                the cut-on α/2π (docs/model.md §3.6)."
             .into(),
         figures: vec![figure],
         tables: vec![table],
