@@ -142,8 +142,10 @@ mod tests {
         for v in 0..14 {
             let row = table["rows"][0]["mean_squares"][v].as_f64().unwrap();
             assert!((row / pade1.mean_squares[v] - 1.0).abs() < 1e-12);
+            // The analysis solves the delayed covariance with the seat's weighting filters
+            // appended, the table without: the same values to rounding.
             let e = table["exact"][v].as_f64().unwrap();
-            assert!((e / exact.mean_squares[v] - 1.0).abs() < 1e-12);
+            assert!((e / exact.mean_squares[v] - 1.0).abs() < 1e-9);
         }
         assert_eq!(c.psd_exact(0).len(), c.frequency_hz().len());
     }
