@@ -8,6 +8,7 @@ use serde::Serialize;
 use truckride::analysis::results::{Results, RoadSummary};
 use truckride::analysis::road_damage::AxleRoadDamage;
 use truckride::analysis::scenario::Scenario;
+use truckride::analysis::summary::RideSummary;
 use truckride::analysis::{analyze, MeanSquareMethod};
 use truckride::control::ControlOutcome;
 use truckride::model::modes::Mode;
@@ -25,6 +26,7 @@ struct VariableSummary<'a> {
     mean_square: f64,
     rms: f64,
     psd_peaks_hz: &'a [f64],
+    psd_peak_heights: &'a [f64],
 }
 
 /// Everything of `results.json` except the scenario, the frequency grid and the PSD arrays.
@@ -43,6 +45,9 @@ struct Summary<'a> {
     road_damage: &'a [AxleRoadDamage],
     pavement_wear_factor: f64,
     warnings: &'a [String],
+    /// RMS cab acceleration, worst rattle space and worst dynamic load coefficient of the
+    /// numbers shown (the closed loop's with a control).
+    ride_summary: RideSummary,
     control: Option<&'a ControlOutcome>,
 }
 
@@ -76,6 +81,7 @@ impl AnalysisView {
                     mean_square: v.mean_square,
                     rms: v.rms,
                     psd_peaks_hz: &v.psd_peaks_hz,
+                    psd_peak_heights: &v.psd_peak_heights,
                 })
                 .collect(),
             static_deflection_m: r.static_deflection_m,
@@ -94,6 +100,13 @@ impl AnalysisView {
             road_damage: &r.road_damage,
             pavement_wear_factor: r.pavement_wear_factor,
             warnings: &r.warnings,
+            ride_summary: RideSummary::of(
+                &r.variables
+                    .iter()
+                    .map(|v| v.mean_square)
+                    .collect::<Vec<_>>(),
+                &r.dynamic_load_coefficient,
+            ),
             control: r.control.as_ref(),
         };
         serde_json::to_string(&summary).expect("the summary serializes")
@@ -112,7 +125,9 @@ impl AnalysisView {
     /// Modes, mean squares, RMS, PSD peaks, statics, dynamic load coefficients, the road (α, σ,
     /// ISO 8608 class), comfort, road damage, pavement-wear factor, warnings and the control
     /// section as JSON: the fields of `results.json` without `scenario`, `frequency_hz` and the
-    /// PSD arrays.
+    /// PSD arrays, plus `ride_summary` (`cab_acceleration_mean_square`,
+    /// `rms_cab_acceleration_m_per_s2`, `worst_rattle_space` {`suspension`, `rms_m`},
+    /// `worst_dynamic_load` {`axle`, `coefficient`}).
     pub fn summary(&self) -> String {
         self.summary_json()
     }
@@ -203,6 +218,10 @@ mod tests {
             );
         }
         assert_eq!(summary["modes"], results["modes"]);
+        assert_eq!(
+            summary["ride_summary"]["rms_cab_acceleration_m_per_s2"],
+            results["variables"][0]["rms"]
+        );
         // Thesis Table 3.4: tractor bounce acceleration 1.976e-1 (m/s²)².
         let ms = summary["variables"][0]["mean_square"].as_f64().unwrap();
         assert!((ms / 1.976e-1 - 1.0).abs() < 1e-3);

@@ -1,5 +1,5 @@
 //! Scenarios in, results out: the scenario file, the passive analysis of one scenario, the
-//! parameter sweeps and the `results.json` document.
+//! parameter sweeps, the studies behind the report's figures and the `results.json` document.
 
 pub mod assessment;
 pub mod comfort;
@@ -8,10 +8,12 @@ pub mod quantity;
 pub mod results;
 pub mod road_damage;
 pub mod scenario;
+pub mod studies;
+pub mod summary;
 pub mod sweep;
 pub mod warnings;
 
 pub use passive::{
     analyze, dynamic_load_coefficients, mean_squares, mean_squares_by, mean_squares_with_seat,
-    Analysis, MeanSquareMethod, MeanSquares, EXACT_REL_TOL,
+    root_mean_squares, Analysis, MeanSquareMethod, MeanSquares, EXACT_REL_TOL,
 };

@@ -11,8 +11,9 @@ use serde::Serialize;
 
 use crate::analysis::quantity::SweepQuantity;
 use crate::analysis::scenario::Scenario;
+use crate::analysis::summary::{worst_rattle_space, WorstRattleSpace};
 use crate::analysis::{
-    dynamic_load_coefficients, mean_squares, mean_squares_with_seat, MeanSquares,
+    dynamic_load_coefficients, mean_squares, mean_squares_with_seat, root_mean_squares, MeanSquares,
 };
 use crate::error::{Error, Result};
 use crate::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
@@ -22,7 +23,7 @@ use crate::model::pavement::road_stress_factor;
 use crate::model::road::Road;
 use crate::model::seat::{DriverSeat, SeatMeanSquares};
 use crate::model::statics::static_state;
-use crate::model::variables::{variable_infos, VARIABLE_COUNT};
+use crate::model::variables::{variable_index, variable_infos, VARIABLE_COUNT};
 use crate::model::vehicle::{Vehicle, AXLES};
 
 /// Where a variable's mean square is smallest on a grid.
@@ -88,15 +89,22 @@ pub struct SweepBase {
 }
 
 impl SweepBase {
-    /// The vehicle, road, speed, input model and driver's seat of `scenario`.
+    /// The vehicle, road, speed, input model and driver's seat of `scenario` (its road resolved
+    /// here).
     pub fn from_scenario(scenario: &Scenario) -> Result<SweepBase> {
-        Ok(SweepBase {
+        Ok(SweepBase::on_road(scenario, scenario.road.resolve()?))
+    }
+
+    /// The vehicle, speed, input model and driver's seat of `scenario` on the already resolved
+    /// `road`.
+    pub(crate) fn on_road(scenario: &Scenario, road: Road) -> SweepBase {
+        SweepBase {
             vehicle: scenario.vehicle.clone(),
-            road: scenario.road.resolve()?,
+            road,
             speed_m_per_s: scenario.speed_m_per_s(),
             inputs: scenario.inputs,
             driver: scenario.driver,
-        })
+        }
     }
 
     /// Mean squares of all variables and at the seat of `vehicle` (a variant of the base
@@ -130,10 +138,11 @@ impl SweepBase {
     }
 }
 
-fn check_axles(axles: &[usize]) -> Result<()> {
+/// Checks that `axles` names one or more suspensions, 0-based; `field` names them in the error.
+pub(crate) fn check_axles(field: &str, axles: &[usize]) -> Result<()> {
     if axles.is_empty() || axles.iter().any(|&i| i >= AXLES) {
         return Err(Error::invalid(
-            "axles",
+            field,
             format!(
                 "choose one or more suspensions among 0 to {} (0-based)",
                 AXLES - 1
@@ -150,7 +159,7 @@ pub fn sweep_suspensions(
     stiffness_n_per_m: &[f64],
     damping_ns_per_m: &[f64],
 ) -> Result<SuspensionGrid> {
-    check_axles(axles)?;
+    check_axles("axles", axles)?;
     let (nk, nc) = (stiffness_n_per_m.len(), damping_ns_per_m.len());
     let mut ms = vec![vec![vec![0.0; nc]; nk]; VARIABLE_COUNT];
     let mut seat = vec![vec![SeatMeanSquares::default(); nc]; nk];
@@ -198,17 +207,25 @@ pub fn grid_minima(ms: &[Vec<Vec<f64>>], k: &[f64], c: &[f64]) -> Vec<GridMinimu
         .collect()
 }
 
-/// Mean squares, seat values, dynamic load coefficients and road stress factors over speed.
+/// The speeds of the standard speed sweep, km/h: 10 to 120 in steps of 5.
+pub fn standard_speeds_kmh() -> Vec<f64> {
+    (2..=24).map(|i| 5.0 * i as f64).collect()
+}
+
+/// Mean squares, RMS values, seat values, dynamic load coefficients and road stress factors
+/// over speed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SpeedSweep {
     pub speed_kmh: Vec<f64>,
-    /// `mean_squares\[variable\][speed index]`.
+    /// `mean_squares[variable][speed index]`, in the variable's mean-square unit.
     pub mean_squares: Vec<Vec<f64>>,
+    /// `rms[variable][speed index]` = √E\[z²\], in the variable's unit.
+    pub rms: Vec<Vec<f64>>,
     /// a_wz², a_wx², pitch a_w² at each speed.
     pub seat_mean_squares: Vec<SeatMeanSquares>,
     /// The driver's a_v at each speed, m/s².
     pub driver_a_v_m_per_s2: Vec<f64>,
-    /// `dynamic_load_coefficient\[axle\][speed index]`.
+    /// `dynamic_load_coefficient[axle][speed index]`.
     pub dynamic_load_coefficient: Vec<Vec<f64>>,
     /// `road_stress_factor\[axle\][speed index]`: E\[(F/F_static)⁴\].
     pub road_stress_factor: Vec<Vec<f64>>,
@@ -247,6 +264,7 @@ pub fn sweep_speed(
     }
     Ok(SpeedSweep {
         speed_kmh: speeds_kmh.to_vec(),
+        rms: ms.iter().map(|m| root_mean_squares(m)).collect(),
         mean_squares: ms,
         driver_a_v_m_per_s2: seat.iter().map(SeatMeanSquares::a_v).collect(),
         seat_mean_squares: seat,
@@ -310,7 +328,15 @@ fn check_speed(kmh: f64) -> Result<()> {
     }
 }
 
-/// Mean squares of every variable on each road: `result\[road index\][variable]`.
+impl SpeedSweep {
+    /// The largest RMS suspension deflection at speed index `point`.
+    pub fn worst_rattle_space(&self, point: usize) -> WorstRattleSpace {
+        let first = variable_index("suspension_1_deflection").expect("deflection variables exist");
+        worst_rattle_space((0..AXLES).map(|i| self.rms[first + i][point]))
+    }
+}
+
+/// Mean squares of every variable on each road: `result[road index][variable]`.
 pub fn sweep_roads(base: &SweepBase, roads: &[Road]) -> Result<Vec<Vec<f64>>> {
     roads
         .iter()

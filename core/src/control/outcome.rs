@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::linalg::system::LinearSystem;
-use crate::model::frequency::psd_peaks_hz;
+use crate::model::frequency::psd_peaks;
 use crate::model::seat::{seat_filters, SeatMeanSquares};
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
@@ -44,6 +44,8 @@ pub struct ControlOutcome {
     pub improvement_percent: [f64; PERFORMANCE_COUNT],
     /// E\[u_j²\], N².
     pub actuator_mean_square_force_n2: [f64; AXLES],
+    /// √E\[u_j²\], the RMS actuator forces, N.
+    pub actuator_rms_force_n: [f64; AXLES],
     /// ρ_j E\[u_j²\].
     pub actuator_variants: [f64; AXLES],
     /// K (5 × states): u = −K x (LQG) or u = −K x̂ (H2).
@@ -72,6 +74,9 @@ pub struct ControlOutcome {
     /// a_wz², a_wx², pitch a_w² at the driver's seat, closed loop.
     #[serde(skip)]
     pub seat_mean_squares: SeatMeanSquares,
+    /// Closed-loop PSD at each of those peaks, in the variable's PSD unit.
+    #[serde(skip)]
+    pub psd_peak_heights: Vec<Vec<f64>>,
 }
 
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
@@ -151,7 +156,13 @@ pub fn evaluate_control(
         .with_output_filters(&seat_filters())
         .covariance()?;
     let seat_values = &seat.mean_squares[d.closed_loop.system.outputs()..];
-    let psd_peaks_hz = psd.iter().map(|s| psd_peaks_hz(frequency_hz, s)).collect();
+    let (psd_peaks_hz, psd_peak_heights) = psd
+        .iter()
+        .map(|s| {
+            let p = psd_peaks(frequency_hz, s);
+            (p.frequency_hz, p.height)
+        })
+        .unzip();
     let (measurements, sensor_noise) = match spec.kind {
         ControlKind::Lqg => (None, None),
         ControlKind::H2 {
@@ -170,6 +181,7 @@ pub fn evaluate_control(
         passive_mean_square: std::array::from_fn(|i| passive[i]),
         improvement_percent: improvement_percent(&p.mean_squares, passive),
         actuator_mean_square_force_n2: p.actuator_mean_squares,
+        actuator_rms_force_n: p.actuator_mean_squares.map(f64::sqrt),
         actuator_variants: p.actuator_variants,
         gain: rows(&d.gain),
         filter_gain: d.filter_gain.as_ref().map(rows),
@@ -182,5 +194,6 @@ pub fn evaluate_control(
         psd,
         psd_peaks_hz,
         seat_mean_squares: SeatMeanSquares::from_slice(seat_values),
+        psd_peak_heights,
     })
 }

@@ -13,11 +13,11 @@ use truckride::model::seat::{seat_variable_indices, SEAT_WEIGHTINGS};
 use truckride::model::variables::variable_infos;
 
 use crate::error::ReportError;
-use crate::figures::speed::speeds_kmh;
 use crate::format::{fixed, sci};
 use crate::html::Table;
 use crate::plot::{self, Axis, Figure, Key, LegendAt, PanelSpec};
 use crate::section::{Context, Section};
+use truckride::analysis::sweep::standard_speeds_kmh;
 
 /// Unweighted and weighted seat PSDs, one panel per signal, and the weightings' magnitudes.
 fn psd_figure(ctx: &Context, comfort: &Comfort) -> Result<Figure, ReportError> {
@@ -210,7 +210,7 @@ fn scale_figure(comfort: &Comfort, closed_loop: Option<&Comfort>) -> Result<Figu
 
 /// a_v over speed on the eight ISO classes, with the comfort bands' limits.
 fn classes_figure(ctx: &Context) -> Result<Figure, ReportError> {
-    let family = comfort_by_road_class(&ctx.sweep_base(), &speeds_kmh())
+    let family = comfort_by_road_class(&ctx.analysis.sweep_base(), &standard_speeds_kmh())
         .map_err(ReportError::analysis("comfort over road classes"))?;
     let y = Axis::log_covering(family.a_v_m_per_s2.iter().flatten().copied(), 4.0);
     let inputs = ctx.analysis.scenario.inputs.label();

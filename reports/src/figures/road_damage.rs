@@ -8,11 +8,11 @@ use truckride::analysis::sweep::sweep_speed;
 use truckride::model::pavement::{ROAD_FRIENDLY_MAX_FREQUENCY_HZ, ROAD_FRIENDLY_MIN_DAMPING_RATIO};
 
 use crate::error::ReportError;
-use crate::figures::speed::speeds_kmh;
 use crate::format::{fixed, sci};
 use crate::html::Table;
 use crate::plot::{self, Axis, Key, PanelSpec};
 use crate::section::{Context, Section};
+use truckride::analysis::sweep::standard_speeds_kmh;
 
 /// `yes`, or which condition fails.
 fn verdict(friendly: bool, f: f64, zeta: f64) -> String {
@@ -33,8 +33,8 @@ fn verdict(friendly: bool, f: f64, zeta: f64) -> String {
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let a = ctx.analysis;
     let sweep = sweep_speed(
-        &ctx.sweep_base(),
-        &speeds_kmh(),
+        &ctx.analysis.sweep_base(),
+        &standard_speeds_kmh(),
         a.scenario.gravity_m_per_s2,
     )
     .map_err(ReportError::analysis("road damage over speed"))?;

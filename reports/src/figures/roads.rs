@@ -5,12 +5,8 @@
 //! (docs/model.md §3.6), with the class each road falls in.
 
 use plotters::prelude::*;
-use truckride::analysis::scenario::RoadSpec;
-use truckride::linalg::grids::logspace;
-use truckride::model::iso8608::{
-    RoadClass, RoadClassification, DEFAULT_ALPHA_PER_M, WAVENUMBER_RANGE_CYCLES_PER_M,
-};
-use truckride::model::road::{Road, ROAD_PRESETS};
+use truckride::analysis::studies::roads::{road_spectra, WAVENUMBER_RANGE_RAD_PER_M};
+use truckride::model::iso8608::{DEFAULT_ALPHA_PER_M, WAVENUMBER_RANGE_CYCLES_PER_M};
 
 use crate::error::ReportError;
 use crate::format::{fixed, sci};
@@ -18,58 +14,40 @@ use crate::html::Table;
 use crate::plot::{self, Axis, LegendAt, PanelSpec};
 use crate::section::{Context, Section};
 
-/// The preset roads (by key) plus the scenario's own road if it is not a preset: (label, road).
-pub fn roads_to_show(ctx: &Context) -> Vec<(String, Road)> {
-    let mut roads: Vec<(String, Road)> = ROAD_PRESETS
-        .iter()
-        .map(|(key, _, road)| (key.to_string(), *road))
-        .collect();
-    match &ctx.analysis.scenario.road {
-        RoadSpec::Preset(_) => {}
-        RoadSpec::Custom(_) => roads.push(("scenario road".into(), ctx.analysis.input.road)),
-        RoadSpec::Iso8608(iso) => roads.push((
-            format!("scenario road (ISO class {})", iso.iso8608),
-            ctx.analysis.input.road,
-        )),
-    }
-    roads
-}
-
 /// Section 1.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
-    let v = ctx.analysis.input.speed_m_per_s;
     let kmh = ctx.speed_kmh();
-    let roads = roads_to_show(ctx);
-    let span = plot::frequency_axis(&ctx.analysis.frequency_hz);
-    let (f_lo, f_hi) = (span.lo(), span.hi());
-    let freqs = logspace(f_lo, f_hi, 400);
-    let wavenumbers = logspace(0.01, 10.0, 400);
-    let temporal: Vec<Vec<(f64, f64)>> = roads
+    let spectra = road_spectra(ctx.analysis);
+    let temporal: Vec<Vec<(f64, f64)>> = spectra
+        .roads
         .iter()
-        .map(|(_, r)| freqs.iter().map(|&f| (f, r.psd_per_hz(v, f))).collect())
+        .map(|r| plot::xy(&spectra.frequency_hz, &r.temporal_psd_m2_per_hz))
         .collect();
-    let spatial: Vec<Vec<(f64, f64)>> = roads
+    let spatial: Vec<Vec<(f64, f64)>> = spectra
+        .roads
         .iter()
-        .map(|(_, r)| {
-            wavenumbers
-                .iter()
-                .map(|&w| (w, r.spatial_psd_per_rad_per_m(w)))
-                .collect()
+        .map(|r| {
+            plot::xy(
+                &spectra.wavenumber_rad_per_m,
+                &r.spatial_psd_m2_per_rad_per_m,
+            )
         })
         .collect();
-    let [n_lo, n_hi] = WAVENUMBER_RANGE_CYCLES_PER_M;
-    let cycles = logspace(n_lo, n_hi, 200);
-    let iso_curve = |r: &Road| -> Vec<(f64, f64)> {
-        cycles
-            .iter()
-            .map(|&n| (n, r.spatial_psd_per_cycle_per_m(n)))
-            .collect()
-    };
-    let classes: Vec<(RoadClass, Vec<(f64, f64)>)> = RoadClass::all()
-        .into_iter()
-        .map(|c| (c, iso_curve(&c.road(DEFAULT_ALPHA_PER_M))))
+    let classes: Vec<(&str, Vec<(f64, f64)>)> = spectra
+        .classes
+        .iter()
+        .map(|c| {
+            (
+                c.class,
+                plot::xy(&spectra.cycles_per_m, &c.displacement_psd_m3),
+            )
+        })
         .collect();
-    let iso_roads: Vec<Vec<(f64, f64)>> = roads.iter().map(|(_, r)| iso_curve(r)).collect();
+    let iso_roads: Vec<Vec<(f64, f64)>> = spectra
+        .roads
+        .iter()
+        .map(|r| plot::xy(&spectra.cycles_per_m, &r.displacement_psd_m3))
+        .collect();
     let title =
         format!("Road elevation PSDs (thesis Fig. 2.2–2.3) and ISO 8608 classes, {kmh} km/h");
     let caption = format!(
@@ -85,19 +63,20 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let panels = [
         PanelSpec {
             title: &temporal_title,
-            x: Axis::log(f_lo, f_hi),
+            x: plot::frequency_axis(&ctx.analysis.frequency_hz),
             y: Axis::log_covering(temporal.iter().flatten().map(|p| p.1), 8.0),
             x_label: "frequency f (Hz)",
             y_label: "elevation PSD (m²/Hz)",
         },
         PanelSpec {
             title: "Spatial PSD",
-            x: Axis::log(0.01, 10.0),
+            x: Axis::log(WAVENUMBER_RANGE_RAD_PER_M[0], WAVENUMBER_RANGE_RAD_PER_M[1]),
             y: Axis::log_covering(spatial.iter().flatten().map(|p| p.1), 8.0),
             x_label: "wavenumber Ω (rad/m)",
             y_label: "elevation PSD (m²/(rad/m))",
         },
     ];
+    let [n_lo, n_hi] = WAVENUMBER_RANGE_CYCLES_PER_M;
     let iso_panel = PanelSpec {
         title: "Displacement PSD per cycles/m and the ISO 8608 classes",
         x: Axis::log(n_lo, n_hi),
@@ -119,25 +98,25 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         for (class, curve) in &classes {
             plot::line(&mut chart, curve, grey.stroke_width(1), None)?;
             let (n, g) = curve[curve.len() * 3 / 4];
-            plot::text(&mut chart, (n, g * 1.3), class.letter(), 14, grey)?;
+            plot::text(&mut chart, (n, g * 1.3), class, 14, grey)?;
         }
-        for (i, ((label, _), curve)) in roads.iter().zip(&iso_roads).enumerate() {
+        for (i, (road, curve)) in spectra.roads.iter().zip(&iso_roads).enumerate() {
             plot::line(
                 &mut chart,
                 curve,
                 plot::color(i).stroke_width(3),
-                Some(label),
+                Some(&road.case.label),
             )?;
         }
         plot::legend(&mut chart, LegendAt::LowerLeft)?;
         for ((area, spec), data) in areas.iter().zip(&panels).zip([&temporal, &spatial]) {
             let mut chart = plot::panel(area, spec)?;
-            for (i, ((label, _), series)) in roads.iter().zip(data).enumerate() {
+            for (i, (road, series)) in spectra.roads.iter().zip(data).enumerate() {
                 plot::line(
                     &mut chart,
                     series,
                     plot::color(i).stroke_width(2),
-                    Some(label),
+                    Some(&road.case.label),
                 )?;
             }
             plot::legend(&mut chart, LegendAt::LowerLeft)?;
@@ -156,21 +135,20 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             "ISO 8608 class",
         ],
     );
-    for (label, r) in &roads {
-        let classification = RoadClassification::of(r);
-        let described = ROAD_PRESETS
-            .iter()
-            .find(|(key, _, _)| key == label)
-            .map(|(key, description, _)| format!("{key} ({description})"))
-            .unwrap_or_else(|| label.clone());
+    for r in &spectra.roads {
+        let case = &r.case;
+        let described = match case.description {
+            Some(description) => format!("{} ({description})", case.label),
+            None => case.label.clone(),
+        };
         table.row(vec![
             described,
-            fixed(r.alpha_per_m, 2),
-            sci(r.sigma_m, 3),
-            sci(r.noise_intensity(v), 3),
-            fixed(r.pole_rad_per_s(v) / std::f64::consts::TAU, 3),
-            sci(classification.gd_n0_m3, 3),
-            classification.class,
+            fixed(case.road.alpha_per_m, 2),
+            sci(case.road.sigma_m, 3),
+            sci(r.noise_intensity_m2_per_s, 3),
+            fixed(r.corner_frequency_hz, 3),
+            sci(r.classification.gd_n0_m3, 3),
+            r.classification.class.clone(),
         ]);
     }
     Ok(Section {
