@@ -49,8 +49,7 @@ fn preset(extra: &str) -> String {
 }
 
 const RANGE_NOTE: &str = "(below 10 km/h the road wavelengths that excite the axle hop are shorter than a tire's contact patch, which the point-contact tire model does not describe)";
-const ROAD_FORMS: &str =
-    r#"a preset name ("smooth", "medium", "rough") or {"alpha_per_m": α, "sigma_m": σ}"#;
+const ROAD_FORMS: &str = r#"a preset name ("smooth", "medium", "rough"), {"alpha_per_m": α, "sigma_m": σ} or {"iso8608": "A" … "H"}"#;
 
 fn cases() -> Vec<(String, String)> {
     let long = "x".repeat(100_000);
@@ -243,11 +242,11 @@ fn cases() -> Vec<(String, String)> {
         ),
         (
             format!(r#"{{"vehicle": "thesis-optimum", "{long}": 1}}"#),
-            format!(r#"invalid "{}…": unknown field; the fields are vehicle, speed_kmh, road, inputs, frequency, gravity_m_per_s2, control, design"#, "x".repeat(80)),
+            format!(r#"invalid "{}…": unknown field; the fields are vehicle, speed_kmh, road, inputs, frequency, gravity_m_per_s2, driver, exposure_hours, control, design"#, "x".repeat(80)),
         ),
         (
             preset(&format!(r#""road": "{long}""#)),
-            format!(r#"invalid road: unknown road "{shown}…"; the roads are smooth, medium, rough, or give {{"alpha_per_m": α, "sigma_m": σ}}"#),
+            format!(r#"invalid road: unknown road "{shown}…"; the roads are smooth, medium, rough, {{"alpha_per_m": α, "sigma_m": σ}} or {{"iso8608": "A" … "H"}}"#),
         ),
         (
             oversized.clone(),

@@ -15,7 +15,7 @@ pub const ECHO_CHARS: usize = 80;
 /// Longest field path of an error, characters.
 const MAX_FIELD_CHARS: usize = 200;
 /// Longest reason of an error, characters.
-const MAX_REASON_CHARS: usize = 600;
+const MAX_REASON_CHARS: usize = 1200;
 
 /// `text` cut to `max` characters (with `…` when cut) and with control characters escaped, so
 /// that it stays on one line.

@@ -173,13 +173,17 @@ mod tests {
         for v in 0..14 {
             let row = table["rows"][0]["mean_squares"][v].as_f64().unwrap();
             assert!((row / pade1.mean_squares[v] - 1.0).abs() < 1e-12);
+            // The analysis solves the delayed covariance with the seat's weighting filters
+            // appended, the table without: the same values to rounding.
             let e = table["exact"][v].as_f64().unwrap();
-            assert!((e / exact.mean_squares[v] - 1.0).abs() < 1e-12);
+            assert!((e / exact.mean_squares[v] - 1.0).abs() < 1e-9);
         }
         assert_eq!(c.psd_exact(0), exact.psd[0]);
         assert_eq!(c.psd_pade1(3), pade1.psd[3]);
         assert_eq!(c.psd_uncorrelated(0).len(), c.frequency_hz().len());
-        assert!(c.psd_exact(24).is_empty());
+        assert!(c
+            .psd_exact(truckride::model::variables::VARIABLE_COUNT)
+            .is_empty());
         let curves: serde_json::Value = serde_json::from_str(&c.error_curves()).unwrap();
         assert_eq!(curves["error_curves"].as_array().unwrap().len(), 6);
         assert_eq!(curves["orders"].as_array().unwrap().len(), 10);

@@ -10,6 +10,7 @@
 //! fifth-wheel stiffness, a mode far above any measured body resonance; within the body band it
 //! is the 1.89 Hz tractor bounce-and-pitch mode (θ_t share 0.37).
 
+use crate::analysis::comfort::DEFAULT_EXPOSURE_HOURS;
 use crate::analysis::scenario::{RoadSpec, Scenario};
 use crate::analysis::{analyze, Analysis};
 use crate::error::{Error, Result};
@@ -17,6 +18,7 @@ use crate::model::concave::{MeasuredResponse, VALIDATION_ROAD, VALIDATION_SPEED_
 use crate::model::frequency::FrequencyGrid;
 use crate::model::inputs::InputModel;
 use crate::model::modes::Mode;
+use crate::model::seat::DriverSeat;
 use crate::model::variables::variable_index;
 use crate::model::vehicle::Vehicle;
 
@@ -98,8 +100,11 @@ pub struct ConcaveValidation {
 /// The CONCAVE scenario: the test vehicle, medium-rough road, 90 km/h, input model `inputs`
 /// and gravity `gravity_m_per_s2`, 0.1–30 Hz, passive.
 pub fn validation_scenario(inputs: InputModel, gravity_m_per_s2: f64) -> Scenario {
+    let vehicle = Vehicle::concave();
     Scenario {
-        vehicle: Vehicle::concave(),
+        driver: DriverSeat::default_for(&vehicle),
+        exposure_hours: DEFAULT_EXPOSURE_HOURS,
+        vehicle,
         speed_kmh: VALIDATION_SPEED_KMH,
         road: RoadSpec::Preset(VALIDATION_ROAD.into()),
         inputs,
