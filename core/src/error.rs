@@ -219,6 +219,7 @@ mod tests {
         );
         assert_eq!(number(f64::NAN), "NaN");
         let e = Error::invalid("k".repeat(1000), "r\n".repeat(1000)).to_string();
-        assert!(e.chars().count() < 1000 && !e.contains('\n'), "{e}");
+        let bound = "invalid : ".len() + MAX_FIELD_CHARS + MAX_REASON_CHARS + 2;
+        assert!(e.chars().count() <= bound && !e.contains('\n'), "{e}");
     }
 }
