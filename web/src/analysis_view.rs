@@ -138,6 +138,11 @@ impl AnalysisView {
         serde_json::to_string(&side_view(&self.scenario.vehicle)).expect("the side view serializes")
     }
 
+    /// Number of response variables (PSDs of [`AnalysisView::psd`]); it follows the axle layout.
+    pub fn variable_count(&self) -> usize {
+        self.results.variables.len()
+    }
+
     /// The analysis frequency grid, Hz.
     pub fn frequency_hz(&self) -> Vec<f64> {
         self.results.frequency_hz.clone()
@@ -226,6 +231,10 @@ mod tests {
         let ms = summary["variables"][0]["mean_square"].as_f64().unwrap();
         assert!((ms / 1.976e-1 - 1.0).abs() < 1e-3);
         assert_eq!(view.psd(0).len(), 2000);
+        assert_eq!(
+            view.variable_count(),
+            summary["variables"].as_array().unwrap().len()
+        );
         assert!(view
             .psd(truckride::model::variables::VARIABLE_COUNT)
             .is_empty());

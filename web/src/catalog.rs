@@ -15,7 +15,7 @@ use truckride::control::Measurements;
 use truckride::model::concave::{VALIDATION_ROAD, VALIDATION_SPEED_KMH};
 use truckride::model::inputs::{InputModel, MAX_PADE_ORDER};
 use truckride::model::iso8608::{
-    RoadClass, DEFAULT_ALPHA_PER_M, REFERENCE_WAVENUMBER_CYCLES_PER_M,
+    RoadClass, RoadClassification, DEFAULT_ALPHA_PER_M, REFERENCE_WAVENUMBER_CYCLES_PER_M,
 };
 use truckride::model::mechanics::{COORDINATE_NAMES, DOF};
 use truckride::model::pavement::{ROAD_FRIENDLY_MAX_FREQUENCY_HZ, ROAD_FRIENDLY_MIN_DAMPING_RATIO};
@@ -33,6 +33,8 @@ struct RoadPreset {
     description: &'static str,
     alpha_per_m: f64,
     sigma_m: f64,
+    /// The ISO 8608 class the road falls in.
+    iso8608_class: String,
 }
 
 /// Speed and road of the CONCAVE road test.
@@ -184,6 +186,7 @@ fn build() -> Catalog {
                 description,
                 alpha_per_m: road.alpha_per_m,
                 sigma_m: road.sigma_m,
+                iso8608_class: RoadClassification::of(&road).class,
             })
             .collect(),
         variables: variable_infos(),
@@ -236,6 +239,20 @@ mod tests {
         assert_eq!(v["vehicles"][0]["name"], "thesis-optimum");
         assert_eq!(v["vehicles"][1]["name"], "concave-test-vehicle");
         assert_eq!(v["roads"][2]["key"], "rough");
+        // The thesis roads' ISO 8608 classes, as the analysis classifies them.
+        for (i, road) in ["smooth", "medium", "rough"].iter().enumerate() {
+            let s = Scenario::from_value(
+                &serde_json::json!({"vehicle": "thesis-optimum", "road": road}),
+            )
+            .unwrap();
+            let class = truckride::analysis::results::Results::new(
+                &truckride::analysis::analyze(&s).unwrap(),
+            )
+            .road
+            .iso8608
+            .class;
+            assert_eq!(v["roads"][i]["iso8608_class"], class.as_str());
+        }
         assert_eq!(
             v["variables"].as_array().unwrap().len(),
             truckride::model::variables::VARIABLE_COUNT

@@ -119,6 +119,11 @@ impl PadeComparison {
         serde_json::json!({ "orders": orders, "error_curves": curves }).to_string()
     }
 
+    /// Number of response variables of the PSDs (0 until computed); it follows the axle layout.
+    pub fn variable_count(&self) -> usize {
+        self.psd.as_ref().map_or(0, |p| p.psd[0].len())
+    }
+
     /// The frequency grid of the PSDs, Hz (empty until computed).
     pub fn frequency_hz(&self) -> Vec<f64> {
         self.psd
@@ -181,6 +186,7 @@ mod tests {
         assert_eq!(c.psd_exact(0), exact.psd[0]);
         assert_eq!(c.psd_pade1(3), pade1.psd[3]);
         assert_eq!(c.psd_uncorrelated(0).len(), c.frequency_hz().len());
+        assert_eq!(c.variable_count(), exact.psd.len());
         assert!(c
             .psd_exact(truckride::model::variables::VARIABLE_COUNT)
             .is_empty());
