@@ -4,16 +4,14 @@
 // scripts/browser-test.sh builds dist/ and the report, serves dist/ and runs this file.
 
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { after, before, test } from 'node:test';
 import { fileURLToPath } from 'node:url';
-import { andSettle as settle, baseUrl, downloadText as download, openDashboard, settled, startDashboard } from './harness.mjs';
+import { andSettle as settle, baseUrl, downloadText as download, nativeResults as native, openDashboard, settled, startDashboard } from './harness.mjs';
 
 const HERE = dirname(fileURLToPath(import.meta.url));
-const ROOT = join(HERE, '..', '..');
 const OUT = join(HERE, 'out');
 const work = mkdtempSync(join(tmpdir(), 'truckride-e2e-'));
 /** Relative agreement asked of page and native numbers (see matchesNative). */
@@ -35,16 +33,7 @@ after(async () => {
 // ---------- helpers ----------
 
 /** results.json of the native report for the scenario file `path`. */
-function nativeResults(path) {
-  const out = mkdtempSync(join(work, 'report-'));
-  const args = ['--scenario', path, '--out', out];
-  if (process.env.REPORT_BIN) {
-    execFileSync(process.env.REPORT_BIN, args, { stdio: 'pipe' });
-  } else {
-    execFileSync('cargo', ['run', '--release', '-q', '--bin', 'report', '--', ...args], { cwd: ROOT, stdio: 'pipe' });
-  }
-  return JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
-}
+const nativeResults = (path) => native(path, work);
 
 /** Clicks `selector` and returns the text of the file it downloads. */
 const downloadText = (selector) => download(page, selector);
@@ -184,7 +173,7 @@ test('switching roads, input models and presets updates the views as the native 
   await matchesNative('concave');
 
   await andSettle(() => page.selectOption('#inputs', 'exact'));
-  assert.match(await page.textContent('#ms-method'), /exact-delay PSD/);
+  assert.match(await page.textContent('#ms-method'), /exact delays/);
   await matchesNative('concave-exact');
 
   await andSettle(() => page.selectOption('#vehicle', 'thesis-optimum'));

@@ -1,12 +1,30 @@
 // Shared by the end-to-end test and the update benchmark: Debian's Chromium driven by
 // playwright-core, with a fresh profile, and a page that records console errors.
 
+import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
 export const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
+
+/**
+ * results.json of the native report (REPORT_BIN, else `cargo run --release -q --bin report`)
+ * for the scenario file `path`, written into a new directory under `work`.
+ */
+export function nativeResults(path, work) {
+  const out = mkdtempSync(join(work, 'report-'));
+  const args = ['--scenario', path, '--out', out];
+  if (process.env.REPORT_BIN) {
+    execFileSync(process.env.REPORT_BIN, args, { stdio: 'pipe' });
+  } else {
+    execFileSync('cargo', ['run', '--release', '-q', '--bin', 'report', '--', ...args], { cwd: ROOT, stdio: 'pipe' });
+  }
+  return JSON.parse(readFileSync(join(out, 'results.json'), 'utf8'));
+}
 
 /** The served dashboard, e.g. http://127.0.0.1:8123/ (scripts/browser-test.sh sets it). */
 export function baseUrl() {
