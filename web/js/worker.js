@@ -1,5 +1,6 @@
 // The dashboard's worker: runs the heavy core computations (analyses that take more than a
-// frame, the suspension map, the Padé comparison, rides, exports of worker-made analyses) off
+// frame, the suspension map, the Padé comparison, rides, the suspension design, exports of
+// worker-made analyses) off
 // the page's thread. The page sends {type: 'init', module} once (a compiled WebAssembly.Module),
 // then {type: 'run', id, kind, args}; the worker answers {id, type: 'progress', done, total, …},
 // then {id, type: 'result', …} or {id, type: 'error', message}. A job is cancelled by
@@ -9,10 +10,17 @@ import init, * as wasm from '../truckride-web.js';
 
 let ready = null;
 let lastView = null; // the last analysis, for exports
-const VARIABLES = 24;
 
-function allPsd(view) {
-  return Array.from({ length: VARIABLES }, (_, i) => Float64Array.from(view.psd(i)));
+/** The PSDs of every variable (as many as the vehicle's axle layout gives) and the weighted seat PSDs. */
+function analysisOf(view) {
+  const summary = view.summary();
+  return {
+    summary,
+    frequency: Float64Array.from(view.frequency_hz()),
+    psd: Array.from({ length: view.variable_count() }, (_, i) => Float64Array.from(view.psd(i))),
+    weighted: JSON.parse(summary).comfort.weighted_psd.map((_, i) => Float64Array.from(view.weighted_psd(i))),
+    sideView: view.side_view(),
+  };
 }
 
 const jobs = {
@@ -21,11 +29,7 @@ const jobs = {
     const view = new wasm.AnalysisView(scenario);
     const ms = performance.now() - t0;
     const base = baseline ? new wasm.AnalysisView(baseline) : null;
-    const out = {
-      current: { summary: view.summary(), frequency: Float64Array.from(view.frequency_hz()), psd: allPsd(view), sideView: view.side_view() },
-      baseline: base ? { summary: base.summary(), frequency: Float64Array.from(base.frequency_hz()), psd: allPsd(base), sideView: base.side_view() } : null,
-      ms,
-    };
+    const out = { current: analysisOf(view), baseline: base ? analysisOf(base) : null, ms };
     base?.free();
     lastView?.free();
     lastView = view;
@@ -40,7 +44,8 @@ const jobs = {
     if (what === 'results') return { text: lastView.results_json() };
     return { text: lastView.psd_csv() };
   },
-  contour({ scenario, axles, k, c, n }, progress) {
+  // `quantities`: the sweep quantity keys to send (variable keys, `driver_a_v`).
+  contour({ scenario, axles, k, c, n, quantities }, progress) {
     const job = new wasm.ContourJob(scenario, Uint32Array.from(axles), k[0], k[1], n, c[0], c[1], n);
     const stiffness = Float64Array.from(job.stiffness_n_per_m());
     const damping = Float64Array.from(job.damping_ns_per_m());
@@ -48,10 +53,10 @@ const jobs = {
     while (more) {
       more = job.step();
       const done = job.columns_done();
-      const values = Array.from({ length: VARIABLES }, (_, v) => Float64Array.from(job.values(v).slice((done - 1) * n, done * n)));
+      const values = quantities.map((key) => Float64Array.from(job.quantity_values(key).slice((done - 1) * n, done * n)));
       progress({ done, total: damping.length, column: done - 1, values, stiffness, damping });
     }
-    const minima = Array.from({ length: VARIABLES }, (_, v) => JSON.parse(job.minimum(v)));
+    const minima = quantities.map((key) => JSON.parse(job.quantity_minimum(key)));
     job.free();
     return { minima, stiffness, damping };
   },
@@ -59,13 +64,23 @@ const jobs = {
     const cmp = new wasm.PadeComparison(scenario);
     const total = cmp.total_steps();
     while (cmp.step()) progress({ done: cmp.steps_done(), total });
+    const count = cmp.variable_count();
     const out = {
       table: JSON.parse(cmp.table()),
       frequency: Float64Array.from(cmp.frequency_hz()),
-      pade1: Array.from({ length: VARIABLES }, (_, i) => Float64Array.from(cmp.psd_pade1(i))),
-      exact: Array.from({ length: VARIABLES }, (_, i) => Float64Array.from(cmp.psd_exact(i))),
+      pade1: Array.from({ length: count }, (_, i) => Float64Array.from(cmp.psd_pade1(i))),
+      exact: Array.from({ length: count }, (_, i) => Float64Array.from(cmp.psd_exact(i))),
     };
     cmp.free();
+    return out;
+  },
+  // The passive suspension design of a scenario with a `design` field, a few SQP iterations per
+  // step; the page stops it by terminating the worker.
+  design({ scenario }, progress) {
+    const job = new wasm.DesignJob(scenario);
+    while (!job.done()) progress(JSON.parse(job.step(2)));
+    const out = { result: JSON.parse(job.result()), optimised: job.optimised_scenario() };
+    job.free();
     return out;
   },
   ride({ scenario, duration, rate, seed }) {
