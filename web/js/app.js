@@ -5,7 +5,9 @@
 // run in workers (jobs.js), cancellable, with progress.
 //
 // Test hooks (stable): ids k1…kN, c1…cN (from the vehicle's axles), speed, road, inputs,
-// vehicle, control, psd-plot, modes-table, ms-table, truck-view, ride-view, pin-scenario; body
+// vehicle, control, psd-plot, modes-table, ms-table, truck-view, ride-view, pin-scenario,
+// driver-x, driver-height, exposure-hours, comfort-panel (comfort-av, comfort-a8, comfort-eu,
+// comfort-plot), road-damage-table, warnings, optimise, design-box data-state; body
 // data-ready="1" after start-up; body data-update-ms (compute and render time of the last
 // update, ms), data-compute-ms (its analysis alone, on the page or in the worker),
 // data-update-count and data-update-where ("page" or "worker") after each update;
@@ -13,10 +15,12 @@
 // pade-plot data-state ("running", "done"); truck-view data-frame (animation frames drawn),
 // data-mode and data-state ("mode", "ride").
 
+import { buildComfortLegend, renderComfort, renderPavement, renderRoadClass } from './assessment.js';
+import { setupDesign } from './design.js';
 import { download, html } from './dom.js';
 import { clearFieldErrors, controlOf, fromKilo, showFieldError, toKilo } from './fields.js';
 import {
-  contourCheck, contourStopped, drawContour, drawPade, mapSettled, placeContourPoint, setContext, startContour, startPade, startRide,
+  contourCheck, contourStopped, drawContour, drawPade, mapSettled, passiveScenario, placeContourPoint, setContext, startContour, startPade, startRide,
   stopPade, stopRide, syncContourAxles,
 } from './background.js';
 import { sig4 } from './format.js';
@@ -34,6 +38,7 @@ const DEFER_MS = 200; // quiet time before the URL, the map, the Padé view and 
 const SYNC_MS = 30; // analyses measured faster than this run on the page's thread
 const CONTROL_LABELS = ['passive', 'lqg', 'h2-full', 'h2-lsm1', 'h2-lsm2'];
 const PIN_LETTERS = ['A', 'B', 'C'];
+const PLOTS = ['psd-plot', 'comfort-plot', 'pole-map', 'contour-plot', 'pade-plot'];
 
 let wasm;
 let catalog;
@@ -73,6 +78,7 @@ function start(bindings) {
   catalog = JSON.parse(wasm.catalog());
   variableIndex = Object.fromEntries(catalog.variables.map((v, i) => [v.key, i]));
   truck = new TruckView($('truck-view'), $('truck-status'));
+  buildComfortLegend(catalog);
   setContext({
     get state() { return state; },
     get lastGood() { return lastGood; },
@@ -89,7 +95,17 @@ function start(bindings) {
     modes: new ModesTable($('modes-table'), catalog.coordinates, selectMode),
     statics: new StaticsTable($('statics-table'), []),
   };
-  for (const id of ['psd-plot', 'pole-map', 'contour-plot', 'pade-plot']) enableReadout($(id));
+  setupDesign({
+    catalog,
+    scenario: () => passiveScenario(lastGood.scenario),
+    apply: (stiffness, damping) => change(CURRENT, null, (s) => {
+      s.scenario.vehicle.axles.forEach((a, i) => {
+        a.suspension_stiffness_n_per_m = stiffness[i];
+        a.suspension_damping_ns_per_m = damping[i];
+      });
+    }),
+  });
+  for (const id of PLOTS) enableReadout($(id));
   watchDetails();
   let initial;
   try {
@@ -107,7 +123,7 @@ function start(bindings) {
   window.addEventListener('resize', () => {
     clearTimeout(resizeTimer);
     resizeTimer = setTimeout(() => {
-      forgetPlotWidths(['psd-plot', 'pole-map', 'contour-plot', 'pade-plot'].map($));
+      forgetPlotWidths(PLOTS.map($));
       if (current) { render(true); drawContour(); drawPade(); truck.build(); }
     }, 150);
   });
@@ -158,16 +174,30 @@ function buildControls() {
   vehicle.addEventListener('change', () => choosePreset(vehicle.value));
 
   const road = $('road');
-  for (const r of catalog.roads) option(road, r.key, `${r.key}: ${r.description} (α ${r.alpha_per_m} 1/m, σ ${r.sigma_m} m)`);
+  for (const r of catalog.roads) option(road, r.key, `${r.key}: ${r.description} (α ${r.alpha_per_m} 1/m, σ ${r.sigma_m} m; ISO 8608 class ${r.iso8608_class})`);
+  const iso = catalog.iso8608;
+  for (const c of iso.classes) {
+    const band = c.band_m3[1] === null ? `Gd(n0) above ${c.band_m3[0]} m³` : `Gd(n0) ${c.band_m3[0]}–${c.band_m3[1]} m³`;
+    option(road, `iso8608-${c.class}`, `ISO 8608 class ${c.class} (${band}; σ ${Number(c.sigma_m.toPrecision(3))} m at α ${iso.default_alpha_per_m} 1/m)`);
+  }
   option(road, 'custom', 'custom α and σ');
   road.addEventListener('change', () => change(BASELINE, 'road', (s) => {
     if (road.value === 'custom') {
       const r = resolvedRoad();
       s.scenario.road = { alpha_per_m: r.alpha_per_m, sigma_m: r.sigma_m };
+    } else if (road.value.startsWith('iso8608-')) {
+      s.scenario.road = { iso8608: road.value.slice('iso8608-'.length) };
     } else {
       s.scenario.road = road.value;
     }
   }));
+  for (const [id, set] of [
+    ['driver-x', (s, v) => { s.scenario.driver = { ...s.scenario.driver, x_m: v }; }],
+    ['driver-height', (s, v) => { s.scenario.driver = { ...s.scenario.driver, height_m: v }; }],
+    ['exposure-hours', (s, v) => { s.scenario.exposure_hours = v; }],
+  ]) {
+    $(id).addEventListener('change', () => change(CURRENT, id, (s) => set(s, $(id).value.trim() === '' ? NaN : Number($(id).value))));
+  }
   for (const id of ['road-alpha', 'road-sigma']) {
     $(id).addEventListener('change', () => change(BASELINE, id, (s) => {
       s.scenario.road = { alpha_per_m: Number($('road-alpha').value), sigma_m: Number($('road-sigma').value) };
@@ -210,7 +240,7 @@ function buildControls() {
   });
 
   const mapVar = $('contour-var');
-  for (const v of catalog.variables) option(mapVar, v.key, v.name);
+  for (const q of catalog.quantities) option(mapVar, q.key, q.name);
   mapVar.addEventListener('change', () => { state.view.map = mapVar.value; lastGood.view.map = mapVar.value; drawContour(); scheduleDeferred(); });
   $('contour-axles').addEventListener('change', () => { state.view.sweep = $('contour-axles').value; lastGood.view.sweep = state.view.sweep; contourCheck(); scheduleDeferred(); });
   $('contour-n').addEventListener('change', () => { state.view.grid = Number($('contour-n').value); lastGood.view.grid = state.view.grid; contourCheck(); scheduleDeferred(); });
@@ -333,9 +363,15 @@ function sliderRanges(vehicle) {
   };
 }
 
+/** The road's α and σ: a preset's, an ISO class's (at its α, by default the catalog's), or its own. */
 function resolvedRoad() {
   const r = state.scenario.road;
-  return typeof r === 'string' ? catalog.roads.find((x) => x.key === r) : r;
+  if (typeof r === 'string') return catalog.roads.find((x) => x.key === r);
+  if (r.iso8608 && r.sigma_m === undefined) {
+    const c = catalog.iso8608.classes.find((x) => x.class === r.iso8608);
+    return c && { alpha_per_m: catalog.iso8608.default_alpha_per_m, sigma_m: c.sigma_m };
+  }
+  return r;
 }
 
 /** Asks core which control and input options combine with the rest of the scenario. */
@@ -393,7 +429,7 @@ function syncControls() {
   speed.value = String(s.speed_kmh);
   $('speed-value').value = String(s.speed_kmh);
   const road = $('road');
-  road.value = typeof s.road === 'string' ? s.road : 'custom';
+  road.value = typeof s.road === 'string' ? s.road : s.road.iso8608 ? `iso8608-${s.road.iso8608}` : 'custom';
   $('custom-road').hidden = road.value !== 'custom';
   const r = resolvedRoad();
   if (r) {
@@ -401,6 +437,13 @@ function syncControls() {
     $('road-sigma').value = String(r.sigma_m);
   }
   $('inputs').value = inputsLabel(s.inputs);
+  $('driver-x').value = String(s.driver?.x_m ?? '');
+  $('driver-height').value = String(s.driver?.height_m ?? '');
+  $('exposure-hours').value = String(s.exposure_hours ?? '');
+  const cf = catalog.comfort;
+  $('driver-height').max = String(cf.max_driver_height_m);
+  $('exposure-hours').max = String(cf.max_exposure_hours);
+  $('driver-hint').textContent = `The seat lies from the rearmost tractor axle to ${cf.max_driver_ahead_of_steer_axle_m} m ahead of the steer axle, 0 to ${cf.max_driver_height_m} m above the tractor's CG (a preset puts it ${cf.default_driver_height_m} m up, over the steer axle); exposure over 0 up to ${cf.max_exposure_hours} h a day (default ${cf.default_exposure_hours} h).`;
   ranges = sliderRanges(state.baselineVehicle);
   s.vehicle.axles.forEach((a, i) => {
     const title = $(`axle${i + 1}-title`);
@@ -461,6 +504,7 @@ function choosePreset(name) {
     s.preset = name;
     s.baselineVehicle = clone(v);
     s.scenario.vehicle = clone(v);
+    s.scenario.driver = clone(catalog.comfort.default_drivers[catalog.vehicles.indexOf(v)]);
   });
 }
 
@@ -526,13 +570,19 @@ function wrapView(view) {
       if (!cache.has(i)) cache.set(i, view.psd(i));
       return cache.get(i);
     },
+    weighted(i) {
+      if (!cache.has(`w${i}`)) cache.set(`w${i}`, view.weighted_psd(i));
+      return cache.get(`w${i}`);
+    },
     free() { view.free(); },
   };
 }
 
 /** An analysis made in a worker. */
 function wrapResult(r) {
-  return { view: null, summary: JSON.parse(r.summary), frequency: r.frequency, sideView: JSON.parse(r.sideView), psd: (i) => r.psd[i], free() {} };
+  return {
+    view: null, summary: JSON.parse(r.summary), frequency: r.frequency, sideView: JSON.parse(r.sideView), psd: (i) => r.psd[i], weighted: (i) => r.weighted[i], free() {},
+  };
 }
 
 function runUpdate() {
@@ -674,6 +724,7 @@ function render(everything = false) {
   const summary = current.summary;
   const mode = Math.min(state.view.mode ?? 0, summary.modes.length - 1);
   renderPsd();
+  renderRoadClass(summary);
   keyNumbers($('key-numbers'), shownIndices(), catalog.variables, summary, baseline.summary, pins);
   syncContourAxles(current.sideView);
   truck.setVehicle(current.sideView);
@@ -706,6 +757,8 @@ function renderDetails() {
   detailsDirty = false;
   const summary = current.summary;
   const base = baseline.summary;
+  renderComfort(catalog, summary, base, current.frequency, current.weighted, baseline.weighted, `baseline${baselineGeneration}`);
+  renderPavement(catalog, summary, state.scenario.vehicle.axles.map((a) => a.name));
   tables.ms.update(summary, base, pins);
   const method = {
     lyapunov: 'Lyapunov covariance analysis',
@@ -856,7 +909,7 @@ function pinLabel(s) {
     .map((a, i) => (a.suspension_stiffness_n_per_m !== state.baselineVehicle.axles[i]?.suspension_stiffness_n_per_m
       || a.suspension_damping_ns_per_m !== state.baselineVehicle.axles[i]?.suspension_damping_ns_per_m ? i + 1 : null))
     .filter((i) => i !== null);
-  const road = typeof s.road === 'string' ? s.road : `α ${s.road.alpha_per_m}, σ ${s.road.sigma_m}`;
+  const road = typeof s.road === 'string' ? s.road : s.road.iso8608 ? `ISO 8608 class ${s.road.iso8608}` : `α ${s.road.alpha_per_m}, σ ${s.road.sigma_m}`;
   return `${s.vehicle.name || 'imported'}, ${s.speed_kmh} km/h, ${road}, ${inputsLabel(s.inputs)}, ${controlLabel(s.control)}${changed.length ? `, suspensions of axle ${changed.join(', ')} changed` : ''}`;
 }
 

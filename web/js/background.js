@@ -45,7 +45,7 @@ export function stopRide() {
 }
 
 // The suspension map, computed in the 'background' worker.
-let contour = null; // { key, n, k, c, values[24], done, total, minima, t0 }
+let contour = null; // { key, n, k, c, values[quantity], done, total, minima, t0 }
 
 export function contourAxles() {
   const count = ctx.state.scenario.vehicle.axles.length;
@@ -106,13 +106,14 @@ export function startContour() {
   if (contour) return;
   const n = GRID_SIZES.includes(ctx.state.view.grid) ? ctx.state.view.grid : DEFAULT_VIEW.grid;
   const key = contourKey();
-  const job = { key, n, k: null, c: null, values: ctx.catalog.variables.map(() => new Float64Array(n * n)), done: 0, total: n, minima: null, t0: performance.now() };
+  const quantities = ctx.catalog.quantities.map((q) => q.key);
+  const job = { key, n, k: null, c: null, values: quantities.map(() => new Float64Array(n * n)), done: 0, total: n, minima: null, t0: performance.now() };
   contour = job;
   $('contour-plot').dataset.state = 'running';
   $('contour-progress').value = 0;
   $('contour-status').textContent = 'computing…';
   $('contour-cancel').hidden = false;
-  const args = { scenario: JSON.stringify(passiveScenario(ctx.lastGood.scenario)), axles: contourAxles(), k: ctx.ranges.k, c: ctx.ranges.c, n };
+  const args = { scenario: JSON.stringify(passiveScenario(ctx.lastGood.scenario)), axles: contourAxles(), k: ctx.ranges.k, c: ctx.ranges.c, n, quantities };
   jobs.run('background', 'contour', args, (p) => {
     if (contour !== job) return;
     job.k = p.stiffness;
@@ -151,16 +152,19 @@ function contourPoint() {
 
 export function drawContour() {
   if (!contour?.k) return;
-  const i = ctx.variableIndex[ctx.state.view.map];
-  const info = ctx.catalog.variables[i];
+  // A variable's mean square (its mean-square unit), or the driver's a_v (m/s²).
+  const i = Math.max(0, ctx.catalog.quantities.findIndex((q) => q.key === ctx.state.view.map));
+  const q = ctx.catalog.quantities[i];
+  const variable = ctx.catalog.variables[ctx.variableIndex[q.key]];
+  const info = variable ? { name: `${variable.name} mean square`, unit: variable.mean_square_unit } : { name: q.name, unit: q.unit };
   const { done, total, n } = contour;
   const minimum = contour.minima?.[i] ?? null;
   const point = contourPoint();
   const a = contourAxles()[0];
   const pinned = ctx.pins.map((p) => ({ letter: p.letter, k: p.scenario.vehicle.axles[a]?.suspension_stiffness_n_per_m, c: p.scenario.vehicle.axles[a]?.suspension_damping_ns_per_m }));
   contour.placeCurrent = drawHeatMap($('contour-plot'), {
-    title: `${info.name} mean square over k and c`, k: contour.k, c: contour.c, values: contour.values[i].subarray(0, done * n),
-    unit: info.mean_square_unit, current: point, minimum, pins: pinned,
+    title: `${info.name} over k and c`, k: contour.k, c: contour.c, values: contour.values[i].subarray(0, done * n),
+    unit: info.unit, current: point, minimum, pins: pinned,
   });
   $('contour-progress').value = done / total;
   if (!contour.minima) {
@@ -173,7 +177,7 @@ export function drawContour() {
     + (ctx.state.scenario.control ? ' The map is of the passive vehicle.' : '')
     + (ctx.pins.length ? ' Letters: the pinned scenarios\' suspensions.' : '');
   $('contour-status').textContent = minimum
-    ? `Grid minimum ${exp3(minimum.mean_square)} ${info.mean_square_unit} at k = ${sig4(minimum.stiffness_n_per_m / 1000)} kN/m, c = ${sig4(minimum.damping_ns_per_m / 1000)} kN·s/m (${contour.k.length} × ${total} grid in ${secs} s).${where}`
+    ? `Grid minimum ${exp3(minimum.value)} ${info.unit} at k = ${sig4(minimum.stiffness_n_per_m / 1000)} kN/m, c = ${sig4(minimum.damping_ns_per_m / 1000)} kN·s/m (${contour.k.length} × ${total} grid in ${secs} s).${where}`
     : '';
 }
 

@@ -18,10 +18,13 @@ export function toKilo(v) {
 export function controlOf(field, scenario) {
   if (field === 'speed_kmh') return 'speed-value';
   if (field.startsWith('road')) {
-    if (typeof scenario.road === 'string') return 'road';
+    if (typeof scenario.road === 'string' || scenario.road?.iso8608) return 'road';
     return field.endsWith('sigma_m') ? 'road-sigma' : 'road-alpha';
   }
   if (field === 'inputs') return 'inputs';
+  if (field.startsWith('driver.height')) return 'driver-height';
+  if (field.startsWith('driver')) return 'driver-x';
+  if (field.startsWith('exposure_hours')) return 'exposure-hours';
   if (field.startsWith('control.rho')) return 'control-rho';
   if (field.startsWith('control.sensor_noise')) return 'control-noise';
   if (field.startsWith('control.weights')) return 'control-weights';

@@ -4,7 +4,9 @@
 // `vehicle` names a preset other than the default; an imported vehicle travels as its
 // differences from a preset (`base=thesis-optimum&v.tractor.mass_kg=2100&v.name="My truck"`,
 // JSON values); `k`, `c` list the suspensions that differ from the vehicle's own (empty entries
-// are unchanged); a road given by coefficients is `road=α,σ`; a non-default frequency grid
+// are unchanged); a road given by coefficients is `road=α,σ`, an ISO 8608 class `road=iso-C`
+// (`road=iso-C,α` at another α); the driver's seat `driver=x,h` when it is not the preset's
+// (always for an imported vehicle), the exposure `exposure=h`; a non-default frequency grid
 // `freq=min,max,points,spacing`, gravity `g`; an active suspension `control=lqg|h2-full|h2-lsm1|
 // h2-lsm2` with `weights` (a preset or 14 numbers), `rho` (one or five numbers), `noise` (H2)
 // and `tune` (`1`, or max_iterations,factor). A link longer than MAX_HASH (an imported vehicle
@@ -154,8 +156,10 @@ export function encodeState(state, catalog) {
     if (now.some((v, i) => v !== own[i])) p.set(name, now.map((v, i) => (v === own[i] ? '' : String(v))).join(','));
   }
   if (s.speed_kmh !== d.speed_kmh) p.set('speed', String(s.speed_kmh));
-  const road = typeof s.road === 'string' ? s.road : `${s.road.alpha_per_m},${s.road.sigma_m}`;
-  if (road !== d.road) p.set('road', road);
+  if (roadParam(s.road, catalog) !== d.road) p.set('road', roadParam(s.road, catalog));
+  const seat = presetDriver(state, catalog);
+  if (s.driver && (!seat || s.driver.x_m !== seat.x_m || s.driver.height_m !== seat.height_m)) p.set('driver', `${s.driver.x_m},${s.driver.height_m}`);
+  if (s.exposure_hours !== undefined && s.exposure_hours !== d.exposure_hours) p.set('exposure', String(s.exposure_hours));
   if (inputsLabel(s.inputs) !== inputsLabel(d.inputs)) p.set('inputs', inputsLabel(s.inputs));
   const f = s.frequency;
   const df = d.frequency;
@@ -190,6 +194,22 @@ export function encodeState(state, catalog) {
   p.set('vehicle', 'unlinked');
   hash = text();
   return { hash, complete: false };
+}
+
+/** The `road` link parameter of a scenario's road. */
+function roadParam(road, catalog) {
+  if (typeof road === 'string') return road;
+  if (road.iso8608) {
+    const alpha = road.alpha_per_m ?? catalog.iso8608.default_alpha_per_m;
+    return alpha === catalog.iso8608.default_alpha_per_m ? `iso-${road.iso8608}` : `iso-${road.iso8608},${alpha}`;
+  }
+  return `${road.alpha_per_m},${road.sigma_m}`;
+}
+
+/** The default driver's seat of the state's preset; null for an imported vehicle. */
+function presetDriver(state, catalog) {
+  const i = catalog.vehicles.findIndex((v) => v.name === state.preset);
+  return state.preset === 'custom' || i < 0 ? null : catalog.comfort.default_drivers[i];
 }
 
 function numbers(text, name, count) {
@@ -244,7 +264,11 @@ export function decodeState(hash, catalog) {
   if (p.has('speed')) scenario.speed_kmh = numbers(p.get('speed'), 'speed', 1)[0];
   if (p.has('road')) {
     const r = p.get('road');
-    if (r.includes(',')) {
+    if (r.startsWith('iso-')) {
+      const [cls, alpha] = r.slice(4).split(',');
+      scenario.road = { iso8608: cls };
+      if (alpha !== undefined) scenario.road.alpha_per_m = numbers(alpha, 'road', 1)[0];
+    } else if (r.includes(',')) {
       const [alpha, sigma] = numbers(r, 'road', 2);
       scenario.road = { alpha_per_m: alpha, sigma_m: sigma };
     } else {
@@ -252,6 +276,13 @@ export function decodeState(hash, catalog) {
     }
   }
   if (p.has('inputs')) scenario.inputs = inputsValue(p.get('inputs'));
+  // Without `driver` the core seats the driver where the vehicle's default is.
+  delete scenario.driver;
+  if (p.has('driver')) {
+    const [x, h] = numbers(p.get('driver'), 'driver', 2);
+    scenario.driver = { x_m: x, height_m: h };
+  }
+  if (p.has('exposure')) scenario.exposure_hours = numbers(p.get('exposure'), 'exposure', 1)[0];
   if (p.has('freq')) {
     const parts = p.get('freq').split(',');
     if (parts.length !== 4) throw new Error('link parameter "freq" must be min_hz,max_hz,points,spacing');
@@ -288,7 +319,7 @@ export function decodeState(hash, catalog) {
     const psd = p.get('psd').split(',').filter((k) => keys.has(k));
     if (psd.length) view.psd = psd;
   }
-  if (keys.has(p.get('map'))) view.map = p.get('map');
+  if (catalog.quantities.some((q) => q.key === p.get('map'))) view.map = p.get('map');
   if (p.has('sweep') && /^\d{1,2}(,\d{1,2})*$/.test(p.get('sweep'))) view.sweep = p.get('sweep');
   if (GRID_SIZES.includes(Number(p.get('grid')))) view.grid = Number(p.get('grid'));
   view.link = p.get('link') === '1';

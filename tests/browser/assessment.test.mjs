@@ -1,0 +1,189 @@
+// Browser tests of the dashboard's assessment views against the native `report` binary for the
+// same scenario: the ISO 2631-1 comfort panel, the ISO 8608 road classes, the driver's seat and
+// exposure inputs, the pavement loading with the road-friendly check and the warnings, the
+// driver's a_v on the (k, c) map, and "Optimise suspension" (core's design run in a worker).
+// scripts/browser-test.sh builds, serves and runs it.
+
+import assert from 'node:assert/strict';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+import { andSettle, downloadText, nativeResults, startDashboard } from './harness.mjs';
+
+/** Relative agreement of page and native numbers (wasm and native libm differ in the last bits). */
+const REL = 1e-7;
+
+let session;
+let page;
+let errors;
+const work = mkdtempSync(join(tmpdir(), 'truckride-assessment-'));
+let files = 0;
+
+before(async () => {
+  ({ session, page, errors } = await startDashboard());
+});
+
+after(async () => {
+  await session?.close();
+  rmSync(work, { recursive: true, force: true });
+});
+
+/** The page's scenario as exported, and its native results.json (with `extra` fields added). */
+async function native(extra = {}) {
+  const scenario = { ...JSON.parse(await downloadText(page, '#export-scenario')), ...extra };
+  const file = join(work, `scenario-${++files}.json`);
+  writeFileSync(file, JSON.stringify(scenario));
+  return nativeResults(file, work);
+}
+
+function close(actual, expected, rel, what) {
+  assert.ok(Math.abs(actual - expected) <= rel * Math.abs(expected), `${what}: page ${actual}, expected ${expected}`);
+}
+
+const value = (selector) => page.$eval(selector, (e) => Number(e.dataset.value));
+
+/** Types `text` into field `id` and presses Enter, waiting for the update. */
+const type = (id, text) => andSettle(page, async () => {
+  await page.fill(`#${id}`, text);
+  await page.press(`#${id}`, 'Enter');
+});
+
+async function comfortMatches(r, what) {
+  close(await value('#comfort-av'), r.comfort.a_v_m_per_s2, REL, `${what}: a_v`);
+  close(await value('#comfort-a8'), r.comfort.a8_m_per_s2, REL, `${what}: A(8)`);
+  close(await value('#comfort-awz'), r.comfort.a_wz_m_per_s2, REL, `${what}: a_wz`);
+  close(await value('#comfort-awx'), r.comfort.a_wx_m_per_s2, REL, `${what}: a_wx`);
+  assert.deepEqual(await page.$$eval('#comfort-bands .band', (bs) => bs.map((b) => b.textContent)), r.comfort.comfort_bands, `${what}: bands`);
+  assert.equal(await page.textContent('#comfort-eu'), r.comfort.eu_2002_44, `${what}: EU status`);
+}
+
+test('the comfort panel shows a_v with its coloured bands, A(8) against 2002/44/EC and the weighted seat PSDs; it follows the sliders', async () => {
+  const r = await native();
+  await comfortMatches(r, 'default');
+  // The band is coloured: its class is the catalog's band and its background is not transparent.
+  const band = await page.$eval('#comfort-bands .band', (b) => ({ cls: b.className, bg: getComputedStyle(b).backgroundColor }));
+  assert.match(band.cls, /band-\d/);
+  assert.notEqual(band.bg, 'rgba(0, 0, 0, 0)');
+  assert.match(await page.textContent('#comfort-eu-note'), /action value 0\.5 m\/s², limit value 1\.15 m\/s²/);
+  close(await page.$eval('#comfort-a8-meter', (m) => m.value), r.comfort.a8_m_per_s2, REL, 'A(8) meter');
+  // Wk, Wd and We weighted PSDs (current and baseline), in two unit panels.
+  assert.equal(await page.locator('#comfort-plot path[data-series]').count(), 6);
+  assert.match(await page.textContent('#comfort-plot'), /weighted PSD, \(m\/s²\)²\/Hz/);
+  const a0 = await value('#comfort-av');
+  await andSettle(page, async () => {
+    await page.focus('#c1');
+    for (let i = 0; i < 20; i++) await page.keyboard.press('ArrowRight');
+  });
+  assert.notEqual(await value('#comfort-av'), a0, 'a_v moved with the slider');
+  assert.doesNotMatch(await page.textContent('#comfort-av-change'), /0\.0 %/);
+  await comfortMatches(await native(), 'after the slider');
+  await andSettle(page, () => page.click('#reset-suspensions'));
+});
+
+test('the road selector offers ISO 8608 classes A–H and shows the thesis roads\' classes', async () => {
+  const values = await page.$$eval('#road option', (os) => os.map((o) => o.value));
+  assert.deepEqual(values.filter((v) => v.startsWith('iso8608-')), 'ABCDEFGH'.split('').map((c) => `iso8608-${c}`));
+  const r = await native();
+  assert.match(await page.textContent('#road option[value="smooth"]'), new RegExp(`ISO 8608 class ${r.road.iso8608.class}\\)`));
+  assert.equal(await page.getAttribute('#road-class', 'data-class'), r.road.iso8608.class);
+  await andSettle(page, () => page.selectOption('#road', 'iso8608-E'));
+  assert.equal(await page.getAttribute('#road-class', 'data-class'), 'E');
+  const e = await native();
+  assert.equal(e.road.iso8608.class, 'E');
+  assert.deepEqual(e.scenario.road.iso8608, 'E');
+  assert.match(page.url(), /road=iso-E/);
+  await comfortMatches(e, 'ISO class E');
+});
+
+test('the road-damage table and the warnings are the native report\'s (ISO class E)', async () => {
+  const r = await native();
+  const rows = await page.$$eval('#road-damage-table tbody tr', (trs) => trs.map((tr) => Object.fromEntries(
+    [...tr.querySelectorAll('td')].map((td) => [td.classList[td.classList.length - 1], td.dataset.value]),
+  )));
+  assert.equal(rows.length, r.road_damage.length);
+  r.road_damage.forEach((a, i) => {
+    const row = rows[i];
+    close(Number(row.load), a.static_load_n, 1e-12, `static load ${i + 1}`);
+    close(Number(row.dlc), a.dlc, REL, `DLC ${i + 1}`);
+    close(Number(row.stress), a.road_stress_factor, REL, `stress factor ${i + 1}`);
+    close(Number(row['lift-off']), a.lift_off_probability, 1e-6, `lift-off ${i + 1}`);
+    close(Number(row['qv-f']), a.quarter_vehicle_frequency_hz, REL, `quarter-vehicle f ${i + 1}`);
+    close(Number(row['qv-zeta']), a.quarter_vehicle_damping_ratio, REL, `quarter-vehicle ζ ${i + 1}`);
+  });
+  const verdicts = await page.$$eval('#road-damage-table td.friendly', (tds) => tds.map((td) => td.textContent));
+  assert.deepEqual(verdicts, r.road_damage.map((a) => (a.road_friendly ? 'pass' : 'fail')));
+  assert.ok(verdicts.includes('fail') && verdicts.includes('pass'), `class E fails one axle: ${verdicts}`);
+  assert.ok(r.warnings.length > 0);
+  assert.deepEqual(await page.$$eval('#warnings li.warning', (ls) => ls.map((l) => l.textContent)), r.warnings);
+  await andSettle(page, () => page.selectOption('#road', 'smooth'));
+  assert.equal(await page.locator('#warnings li.warning').count(), 0);
+  assert.match(await page.textContent('#warnings'), /None/);
+});
+
+test('the driver\'s seat and exposure change the comfort as in the native report; a seat off the tractor is refused next to its field', async () => {
+  assert.match(await page.textContent('#driver-hint'), /2 m ahead of the steer axle/);
+  await type('driver-x', '0.5');
+  await type('exposure-hours', '4');
+  const r = await native();
+  assert.equal(r.comfort.driver_x_m, 0.5);
+  assert.equal(r.comfort.exposure_hours, 4);
+  await comfortMatches(r, 'seat 0.5 m, 4 h');
+  assert.match(page.url(), /driver=0\.5,1/);
+  assert.match(page.url(), /exposure=4/);
+  const failures = await page.evaluate(() => Number(document.body.dataset.failed ?? 0));
+  await page.fill('#driver-x', '50');
+  await page.press('#driver-x', 'Enter');
+  await page.waitForFunction((n) => Number(document.body.dataset.failed ?? 0) > n, failures);
+  assert.match(await page.textContent('#driver-x-error'), /driver\.x_m.*rearmost tractor axle/);
+  assert.equal(await page.getAttribute('#driver-x', 'aria-invalid'), 'true');
+  await type('driver-x', '1.5');
+  await type('exposure-hours', '8');
+  assert.equal(await page.locator('#driver-x-error').count(), 0);
+});
+
+test('the (k, c) map shows the driver\'s a_v', async () => {
+  await page.selectOption('#contour-var', 'driver_a_v');
+  await page.waitForSelector('#contour-plot[data-state="done"]', { timeout: 180_000 });
+  assert.match(await page.textContent('#contour-status'), /Grid minimum .* m\/s² at k = .* kN\/m/);
+  assert.match(await page.textContent('#contour-plot'), /a_v/);
+  assert.match(page.url(), /map=driver_a_v/);
+  await page.selectOption('#contour-var', 'tractor_bounce_acc');
+});
+
+test('"Optimise suspension" runs in the worker with progress, stops, and applies the native optimum to the sliders', async () => {
+  // A long run to stop: every suspension free, four starts, on Padé-10 inputs (seconds).
+  await andSettle(page, () => page.selectOption('#inputs', 'pade10'));
+  await page.selectOption('#design-suspensions', 'all');
+  await page.selectOption('#design-starts', '4');
+  await page.click('#optimise');
+  await page.waitForFunction(() => /optimising/.test(document.getElementById('design-status').textContent));
+  assert.equal(await page.getAttribute('#design-box', 'data-state'), 'running');
+  const progress = await page.$eval('#design-progress', (p) => p.value);
+  assert.ok(progress >= 0 && progress < 1, `progress ${progress}: ${await page.textContent('#design-status')}`);
+  await page.$eval('#design-cancel', (b) => b.click());
+  assert.equal(await page.getAttribute('#design-box', 'data-state'), 'stopped');
+  assert.match(await page.textContent('#design-status'), /Stopped/);
+  await andSettle(page, () => page.selectOption('#inputs', 'pade1'));
+  await page.selectOption('#design-suspensions', 'tandems');
+  await page.selectOption('#design-starts', '2');
+  await page.click('#optimise');
+  await page.waitForSelector('#design-box[data-state="done"]', { timeout: 180_000 });
+  const r = await native({ design: { suspensions: 'tandems', starts: 2 } });
+  const optimum = await page.$$eval('#design-table td.optimum', (tds) => tds.map((td) => Number(td.dataset.value)));
+  assert.equal(optimum.length, 2 * r.design.stiffness_n_per_m.length);
+  // The same optimum: the objective to rounding, the springs and dampers to the optimiser's
+  // stopping tolerance (the objective is flat there, so rounding moves the point more).
+  close(Number(await page.getAttribute('#design-summary', 'data-objective')), r.design.objective.value, 1e-8, 'objective');
+  r.design.stiffness_n_per_m.forEach((k, i) => {
+    close(optimum[2 * i], k, 1e-4, `optimum k${i + 1}`);
+    close(optimum[2 * i + 1], r.design.damping_ns_per_m[i], 1e-4, `optimum c${i + 1}`);
+  });
+  assert.match(await page.textContent('#design-summary'), /every limit holds/);
+  await andSettle(page, () => page.click('#design-apply'));
+  for (let i = 1; i <= r.design.stiffness_n_per_m.length; i++) {
+    close(Number(await page.inputValue(`#k${i}-value`)) * 1000, optimum[2 * i - 2], 1e-11, `slider k${i}`);
+    close(Number(await page.inputValue(`#c${i}-value`)) * 1000, optimum[2 * i - 1], 1e-11, `slider c${i}`);
+  }
+  assert.deepEqual(errors, []);
+});
