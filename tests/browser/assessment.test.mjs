@@ -185,5 +185,28 @@ test('"Optimise suspension" runs in the worker with progress, stops, and applies
     close(Number(await page.inputValue(`#k${i}-value`)) * 1000, optimum[2 * i - 2], 1e-11, `slider k${i}`);
     close(Number(await page.inputValue(`#c${i}-value`)) * 1000, optimum[2 * i - 1], 1e-11, `slider c${i}`);
   }
+  // The optimum of one road is not offered for another.
+  await andSettle(page, () => page.selectOption('#road', 'medium'));
+  assert.ok(await page.isHidden('#design-apply'));
+  assert.ok(await page.isVisible('#design-stale'));
+  await andSettle(page, () => page.selectOption('#road', 'smooth'));
+  assert.ok(await page.isVisible('#design-apply'));
+  assert.deepEqual(errors, []);
+});
+
+test('an analysis made in the worker carries every variable of the layout, the driver\'s seat accelerations included', async () => {
+  await andSettle(page, () => page.selectOption('#inputs', 'exact'));
+  assert.equal(await page.getAttribute('body', 'data-update-where'), 'worker', 'the first exact-delay analysis runs in the worker');
+  await page.click('#psd-vars-box summary');
+  const last = await page.$$eval('#psd-vars input', (boxes) => boxes[boxes.length - 1].id);
+  assert.equal(last, 'psd-var-driver_fore_aft_acc');
+  await page.check(`#${last}`);
+  const d = await page.$$eval('#psd-plot path[data-series]', (ps) => ps.map((e) => e.getAttribute('d')));
+  const shown = await page.$$eval('#psd-vars input:checked', (boxes) => boxes.length);
+  assert.equal(d.length, 2 * shown);
+  assert.ok(d.every((x) => x.length > 100 && !/NaN|undefined/.test(x)), 'every curve is drawn');
+  assert.equal(await page.locator('#comfort-plot path[data-series]').count(), 6, 'the weighted seat PSDs came from the worker');
+  await page.uncheck(`#${last}`);
+  await andSettle(page, () => page.selectOption('#inputs', 'pade1'));
   assert.deepEqual(errors, []);
 });

@@ -138,7 +138,7 @@ test('heavy work runs in workers: the page keeps drawing frames, shows progress 
   // A tuned design (H2 with Padé-10, AS5 and tuning took 3.5 s per update on the page's
   // thread): computed in a worker, with a Stop button.
   await andSettle(p, () => p.selectOption('#control', 'h2-full'));
-  await p.selectOption('#control-weights', 'AS5');
+  await andSettle(p, () => p.selectOption('#control-weights', 'AS5'));
   const before = await updateCount(p);
   await p.check('#control-tune');
   await p.waitForSelector('#compute-status:not([hidden])');

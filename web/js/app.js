@@ -16,7 +16,7 @@
 // data-mode and data-state ("mode", "ride").
 
 import { buildComfortLegend, renderComfort, renderPavement, renderRoadClass } from './assessment.js';
-import { setupDesign } from './design.js';
+import { designCheck, setupDesign } from './design.js';
 import { download, html } from './dom.js';
 import { clearFieldErrors, controlOf, fromKilo, showFieldError, toKilo } from './fields.js';
 import {
@@ -711,6 +711,7 @@ function show(next, nextBase, t0, where) {
   document.body.dataset.updateCount = String(updateCount);
   document.body.dataset.updateWhere = where;
   document.body.dataset.ready = '1';
+  designCheck();
   contourCheck();
   scheduleDeferred();
 }

@@ -8,12 +8,13 @@ import { clear, html } from './dom.js';
 import { sig4 } from './format.js';
 import * as jobs from './jobs.js';
 import { toKilo } from './fields.js';
+import { clone } from './state.js';
 
 const $ = (id) => document.getElementById(id);
 
 /** { catalog, scenario() (the passive scenario shown), apply(stiffness, damping) }, set by app.js. */
 let ctx = null;
-let result = null; // the last finished design: { result, scenario }
+let result = null; // the last finished design: { result, key (see designKey) }
 
 /** Fills the design controls and wires the buttons. */
 export function setupDesign(context) {
@@ -31,6 +32,25 @@ export function setupDesign(context) {
   $('design-apply').addEventListener('click', () => {
     if (result) ctx.apply(result.result.stiffness_n_per_m, result.result.damping_ns_per_m);
   });
+}
+
+/** What a design depends on: the scenario without its design and its suspensions' values. */
+function designKey(scenario) {
+  const s = clone(scenario);
+  delete s.design;
+  for (const a of s.vehicle.axles) {
+    a.suspension_stiffness_n_per_m = 0;
+    a.suspension_damping_ns_per_m = 0;
+  }
+  return JSON.stringify(s);
+}
+
+/** After an update: the optimum applies only to the scenario it was computed for. */
+export function designCheck() {
+  if (!result) return;
+  const stale = designKey(ctx.scenario()) !== result.key;
+  $('design-apply').hidden = stale;
+  $('design-stale').hidden = !stale;
 }
 
 /** The `design` field of the controls' choice. */
@@ -61,7 +81,7 @@ function start() {
     const best = p.best_objective === null ? '' : `, best objective so far ${sig4(p.best_objective)}`;
     $('design-status').textContent = `optimising: run ${Math.min(p.runs_done + 1, runs)} of ${runs} (${p.stage}), SQP iteration ${p.iteration}${best}`;
   }).then((r) => {
-    result = { result: r.result, scenario };
+    result = { result: r.result, key: designKey(scenario) };
     $('design-progress').value = 1;
     finish('');
     $('design-box').dataset.state = 'done';
@@ -88,5 +108,5 @@ function show(d, scenario, secs) {
       html('td', { class: `num optimum${best !== now ? ' changed' : ''}`, 'data-value': String(best) }, sig4(toKilo(best)), tr);
     }
   });
-  $('design-apply').hidden = false;
+  designCheck();
 }
