@@ -76,6 +76,9 @@ test('the comfort panel shows a_v with its coloured bands, A(8) against 2002/44/
     for (let i = 0; i < 20; i++) await page.keyboard.press('ArrowRight');
   });
   assert.notEqual(await value('#comfort-av'), a0, 'a_v moved with the slider');
+  // Beside the PSD plot too, where it stays in view while the slider moves.
+  assert.equal(await value('#comfort-line'), await value('#comfort-av'));
+  assert.match(await page.textContent('#comfort-line'), /a_v .* m\/s²/);
   assert.doesNotMatch(await page.textContent('#comfort-av-change'), /0\.0 %/);
   await comfortMatches(await native(), 'after the slider');
   await andSettle(page, () => page.click('#reset-suspensions'));

@@ -4,15 +4,19 @@
 // data-update-count; 1 means every input was drawn), the page's own data-update-ms (analysis and
 // drawing), data-compute-ms (the analysis alone) and how many updates the worker made, for the
 // passive vehicle and with H2-LSM2. The suspension map and the Padé comparison are left to
-// finish first (they run in workers and would share the two cores).
+// finish first (they run in workers and would share the two cores). `--scroll ID` scrolls that
+// element (e.g. comfort-panel) into view first: the views below the results column are drawn
+// with every update only while one of them is on screen.
 //
-//   DASHBOARD_URL=http://127.0.0.1:8080/ node measure-update.mjs [--frames 300] [--slider k1]
+//   DASHBOARD_URL=http://127.0.0.1:8080/ node measure-update.mjs [--frames 300] [--slider k1] [--scroll comfort-panel]
 
 import { parseArgs } from 'node:util';
 import { launch, openDashboard } from './harness.mjs';
 
 const { values: args } = parseArgs({
-  options: { frames: { type: 'string', default: '300' }, slider: { type: 'string', default: 'k1' }, url: { type: 'string' } },
+  options: {
+    frames: { type: 'string', default: '300' }, slider: { type: 'string', default: 'k1' }, url: { type: 'string' }, scroll: { type: 'string' },
+  },
 });
 const frames = Number(args.frames);
 const url = args.url ?? process.env.DASHBOARD_URL;
@@ -84,6 +88,10 @@ const session = await launch();
 try {
   const { page, errors } = await openDashboard(session.context, url);
   await settle(page);
+  if (args.scroll) {
+    await page.evaluate((id) => document.getElementById(id).scrollIntoView({ block: 'start' }), args.scroll);
+    await page.waitForTimeout(300);
+  }
   const out = [summarise('passive', await drag(page, args.slider, frames))];
   await page.selectOption('#control', 'h2-lsm2');
   await page.waitForFunction(() => document.body.dataset.updateWhere !== undefined && document.getElementById('compute-status').hidden);
@@ -92,7 +100,7 @@ try {
   await drag(page, args.slider, 10);
   await settle(page);
   out.push(summarise('h2-lsm2', await drag(page, args.slider, frames)));
-  console.log(JSON.stringify({ slider: args.slider, results: out, console_errors: errors.length }, null, 1));
+  console.log(JSON.stringify({ slider: args.slider, scrolled_to: args.scroll ?? null, results: out, console_errors: errors.length }, null, 1));
 } finally {
   await session.close();
 }

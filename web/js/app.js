@@ -15,7 +15,7 @@
 // pade-plot data-state ("running", "done"); truck-view data-frame (animation frames drawn),
 // data-mode and data-state ("mode", "ride").
 
-import { buildComfortLegend, renderComfort, renderPavement, renderRoadClass } from './assessment.js';
+import { buildComfortLegend, renderComfort, renderComfortLine, renderPavement, renderRoadClass } from './assessment.js';
 import { designCheck, setupDesign } from './design.js';
 import { download, html } from './dom.js';
 import { clearFieldErrors, controlOf, fromKilo, showFieldError, toKilo } from './fields.js';
@@ -27,7 +27,7 @@ import { sig4 } from './format.js';
 import * as jobs from './jobs.js';
 import { drawLogLog, drawPoles, enableReadout, forgetPlotWidths, PALETTE } from './plot.js';
 import {
-  clone, controlFromLabel, controlLabel, decodeState, DEFAULT_VIEW, encodeState, GRID_SIZES, inputsLabel, inputsValue, presetOf,
+  clone, controlFromLabel, controlLabel, decodeState, DEFAULT_VIEW, encodeState, GRID_SIZES, inputsLabel, inputsValue, presetOf, roadLabel,
 } from './state.js';
 import { TruckView } from './truck.js';
 import { concaveRows, controlRows, keyNumbers, MeanSquareTable, ModesTable, StaticsTable } from './views.js';
@@ -196,7 +196,8 @@ function buildControls() {
     ['driver-height', (s, v) => { s.scenario.driver = { ...s.scenario.driver, height_m: v }; }],
     ['exposure-hours', (s, v) => { s.scenario.exposure_hours = v; }],
   ]) {
-    $(id).addEventListener('change', () => change(CURRENT, id, (s) => set(s, $(id).value.trim() === '' ? NaN : Number($(id).value))));
+    // The baseline sits in the same seat for the same time: it is recomputed too.
+    $(id).addEventListener('change', () => change(BASELINE, id, (s) => set(s, $(id).value.trim() === '' ? NaN : Number($(id).value))));
   }
   for (const id of ['road-alpha', 'road-sigma']) {
     $(id).addEventListener('change', () => change(BASELINE, id, (s) => {
@@ -726,15 +727,19 @@ function render(everything = false) {
   const mode = Math.min(state.view.mode ?? 0, summary.modes.length - 1);
   renderPsd();
   renderRoadClass(summary);
+  renderComfortLine(catalog, summary);
   keyNumbers($('key-numbers'), shownIndices(), catalog.variables, summary, baseline.summary, pins);
   syncContourAxles(current.sideView);
   truck.setVehicle(current.sideView);
   truck.setMode(summary.modes[mode], mode);
   detailsDirty = true;
-  if (everything || detailsOnScreen()) renderDetails();
+  if (everything || detailsOnScreen()) renderDetails(everything);
 }
 
 let detailsDirty = false;
+let comfortPlotDirty = false; // the weighted seat PSDs wait while their panel is off screen
+let comfortPlotAt = -Infinity; // when they were drawn last
+const COMFORT_PLOT_MS = 100; // while a slider moves they follow at most ten times a second
 const onScreen = new Set(); // sections of the views that intersect the viewport
 
 function detailsOnScreen() {
@@ -748,17 +753,22 @@ function watchDetails() {
     for (const e of entries) {
       if (e.isIntersecting) onScreen.add(e.target); else onScreen.delete(e.target);
     }
-    if (detailsDirty && onScreen.size && current) renderDetails();
+    if ((detailsDirty || comfortPlotDirty) && onScreen.size && current) renderDetails();
   });
   for (const section of document.querySelectorAll('.views > section')) observer.observe(section);
 }
 
 /** The tables, the pole map and the panels of the views below the results column. */
-function renderDetails() {
+function renderDetails(settledNow = false) {
   detailsDirty = false;
   const summary = current.summary;
   const base = baseline.summary;
-  renderComfort(catalog, summary, base, current.frequency, current.weighted, baseline.weighted, `baseline${baselineGeneration}`);
+  const now = performance.now();
+  const seen = !('IntersectionObserver' in window) || onScreen.has($('comfort-panel'));
+  const plot = settledNow || (seen && now - comfortPlotAt >= COMFORT_PLOT_MS);
+  comfortPlotDirty = !plot;
+  if (plot) comfortPlotAt = now;
+  renderComfort(catalog, summary, base, plot && { x: current.frequency, y: current.weighted, base: baseline.weighted, key: `baseline${baselineGeneration}` });
   renderPavement(catalog, summary, state.scenario.vehicle.axles.map((a) => a.name));
   tables.ms.update(summary, base, pins);
   const method = {
@@ -850,7 +860,7 @@ function renderConcave() {
   const m = state.scenario.vehicle.measured;
   $('concave-panel').hidden = !m;
   if (!m) return;
-  const road = typeof state.scenario.road === 'string' ? state.scenario.road : 'custom';
+  const road = roadLabel(state.scenario.road);
   const same = state.scenario.speed_kmh === catalog.concave_test.speed_kmh && road === catalog.concave_test.road;
   $('concave-note').textContent = `Measured at ${m.speed_kmh} km/h on ${m.road}. ` +
     (same ? 'The scenario has the test conditions.' : `The scenario runs at ${state.scenario.speed_kmh} km/h on the ${road} road.`) +
@@ -910,7 +920,7 @@ function pinLabel(s) {
     .map((a, i) => (a.suspension_stiffness_n_per_m !== state.baselineVehicle.axles[i]?.suspension_stiffness_n_per_m
       || a.suspension_damping_ns_per_m !== state.baselineVehicle.axles[i]?.suspension_damping_ns_per_m ? i + 1 : null))
     .filter((i) => i !== null);
-  const road = typeof s.road === 'string' ? s.road : s.road.iso8608 ? `ISO 8608 class ${s.road.iso8608}` : `α ${s.road.alpha_per_m}, σ ${s.road.sigma_m}`;
+  const road = roadLabel(s.road);
   return `${s.vehicle.name || 'imported'}, ${s.speed_kmh} km/h, ${road}, ${inputsLabel(s.inputs)}, ${controlLabel(s.control)}${changed.length ? `, suspensions of axle ${changed.join(', ')} changed` : ''}`;
 }
 
@@ -953,7 +963,7 @@ function scheduleDeferred() {
 }
 
 function runDeferred() {
-  if (detailsDirty && current) renderDetails();
+  if ((detailsDirty || comfortPlotDirty) && current) renderDetails(true);
   writeUrl();
   startContour();
   if (mapSettled()) startPade();

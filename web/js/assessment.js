@@ -34,86 +34,139 @@ export function buildComfortLegend(catalog) {
   meter.optimum = 0;
 }
 
+// Text and nodes change only where they differ: a slider step then restyles only the numbers.
+
+function setText(e, text) {
+  if (e.textContent !== text) e.textContent = text;
+}
+
 function setValue(id, text, value) {
   const e = $(id);
-  e.textContent = text;
+  setText(e, text);
   e.dataset.value = String(value);
+}
+
+/** Rebuilds `container`'s children with `build` only when `key` changed. */
+function rebuild(container, key, build) {
+  if (container.dataset.key === key) return;
+  container.dataset.key = key;
+  clear(container);
+  build();
+}
+
+/** The band chips of `names` in `container`. */
+function bandChips(catalog, container, names) {
+  rebuild(container, names.join('|'), () => {
+    for (const name of names) html('span', { class: `band band-${bandIndex(catalog, name)}`, 'data-band': name }, name, container);
+  });
 }
 
 /**
  * The comfort panel for `summary` (and the baseline's, for the change): a_v and its bands,
- * A(8) and its EU status, the weighted RMS values, the VDVs, and the weighted seat PSDs
- * `weighted(i)` on `frequency`; `baseWeighted(i)` are the baseline's, drawn thin.
+ * A(8) and its EU status, the weighted RMS values, the VDVs, and, when `psd` is given, the
+ * weighted seat PSDs `psd.y(i)` on `psd.x` with the baseline's `psd.base(i)` drawn thin (cached
+ * under `psd.key`).
  */
-export function renderComfort(catalog, summary, base, frequency, weighted, baseWeighted, baseKey) {
+export function renderComfort(catalog, summary, base, psd) {
   const c = summary.comfort;
   const b = base.comfort;
   setValue('comfort-av', `${sig4(c.a_v_m_per_s2)} m/s²`, c.a_v_m_per_s2);
   const av = $('comfort-av');
-  av.className = `value band band-${bandIndex(catalog, c.comfort_bands[c.comfort_bands.length - 1])}`;
-  $('comfort-av-change').textContent = ` (${change(c.a_v_m_per_s2, b.a_v_m_per_s2)} against the baseline, ${sig4(b.a_v_m_per_s2)} m/s²)`;
-  const bands = $('comfort-bands');
-  clear(bands);
-  for (const name of c.comfort_bands) html('span', { class: `band band-${bandIndex(catalog, name)}`, 'data-band': name }, name, bands);
+  const avClass = `value band band-${bandIndex(catalog, c.comfort_bands[c.comfort_bands.length - 1])}`;
+  if (av.className !== avClass) av.className = avClass;
+  setText($('comfort-av-change'), ` (${change(c.a_v_m_per_s2, b.a_v_m_per_s2)} against the baseline, ${sig4(b.a_v_m_per_s2)} m/s²)`);
+  bandChips(catalog, $('comfort-bands'), c.comfort_bands);
   setValue('comfort-a8', `${sig4(c.a8_m_per_s2)} m/s²`, c.a8_m_per_s2);
   $('comfort-a8-meter').value = Math.min(c.a8_m_per_s2, $('comfort-a8-meter').max);
   const eu = $('comfort-eu');
-  eu.textContent = c.eu_2002_44;
+  setText(eu, c.eu_2002_44);
   eu.dataset.status = c.eu_2002_44;
-  eu.className = `eu ${c.eu_2002_44.replace(/ /g, '-')}`;
+  const euClass = `eu ${c.eu_2002_44.replace(/ /g, '-')}`;
+  if (eu.className !== euClass) eu.className = euClass;
   const lim = catalog.comfort;
-  $('comfort-eu-note').textContent = `Directive 2002/44/EC: action value ${lim.eu_action_value_m_per_s2} m/s², limit value ${lim.eu_limit_value_m_per_s2} m/s², for ${c.exposure_hours} h a day.`;
+  setText($('comfort-eu-note'), `Directive 2002/44/EC: action value ${lim.eu_action_value_m_per_s2} m/s², limit value ${lim.eu_limit_value_m_per_s2} m/s², for ${c.exposure_hours} h a day.`);
   setValue('comfort-awz', `${sig4(c.a_wz_m_per_s2)} m/s²`, c.a_wz_m_per_s2);
   setValue('comfort-awx', `${sig4(c.a_wx_m_per_s2)} m/s²`, c.a_wx_m_per_s2);
   setValue('comfort-awp', `${sig4(c.a_w_pitch_rad_per_s2)} rad/s²`, c.a_w_pitch_rad_per_s2);
   setValue('comfort-vdv', `${sig4(c.vdv_estimated_m_per_s1_75)} m/s¹·⁷⁵ (Gaussian ${sig4(c.vdv_gaussian_m_per_s1_75)})`, c.vdv_estimated_m_per_s1_75);
-  $('comfort-seat').textContent = `Seat ${c.driver_x_m} m ahead of and ${c.driver_height_m} m above the tractor's CG; daily exposure ${c.exposure_hours} h.`;
+  setText($('comfort-seat'), `Seat ${c.driver_x_m} m ahead of and ${c.driver_height_m} m above the tractor's CG; daily exposure ${c.exposure_hours} h.`);
+  if (!psd) return;
   const groups = new Map();
   c.weighted_psd.forEach((w, i) => {
     if (!groups.has(w.psd_unit)) groups.set(w.psd_unit, []);
     const color = PALETTE[i % PALETTE.length];
     const label = `${w.weighting}-weighted ${w.key}`;
     groups.get(w.psd_unit).push(
-      { name: label, color, y: weighted(i), width: 2.2 },
-      { name: `${label}, baseline`, color, y: baseWeighted(i), width: 1.1, cacheKey: `${baseKey}:w${i}` },
+      { name: label, color, y: psd.y(i), width: 2.2 },
+      { name: `${label}, baseline`, color, y: psd.base(i), width: 1.1, cacheKey: `${psd.key}:w${i}` },
     );
   });
   drawLogLog($('comfort-plot'), {
-    title: 'ISO 2631-1 weighted seat PSDs', x: frequency,
+    title: 'ISO 2631-1 weighted seat PSDs', x: psd.x,
     panels: [...groups].map(([unit, series]) => ({ yLabel: `weighted PSD, ${unit}`, series })),
   });
+}
+
+/** The driver's a_v with its band(s) and A(8) with its EU status, beside the PSD plot (every update). */
+export function renderComfortLine(catalog, summary) {
+  const c = summary.comfort;
+  const line = $('comfort-line');
+  rebuild(line, 'built', () => {
+    html('span', { class: 'av' }, null, line);
+    html('span', { class: 'bands' }, null, line);
+    html('span', { class: 'a8' }, null, line);
+  });
+  setText(line.querySelector('.av'), `Driver (ISO 2631-1): a_v ${sig4(c.a_v_m_per_s2)} m/s² `);
+  bandChips(catalog, line.querySelector('.bands'), c.comfort_bands);
+  setText(line.querySelector('.a8'), `; A(8) ${sig4(c.a8_m_per_s2)} m/s², ${c.eu_2002_44}.`);
+  line.dataset.value = String(c.a_v_m_per_s2);
 }
 
 /** The ISO 8608 class of the road analysed, under the road selector. */
 export function renderRoadClass(summary) {
   const r = summary.road;
   const e = $('road-class');
-  e.textContent = `ISO 8608 class ${r.iso8608.class}: Gd(n0) = ${exp3(r.iso8608.gd_n0_m3)} m³ (α ${sig4(r.alpha_per_m)} 1/m, σ ${sig4(r.sigma_m)} m).`;
+  setText(e, `ISO 8608 class ${r.iso8608.class}: Gd(n0) = ${exp3(r.iso8608.gd_n0_m3)} m³ (α ${sig4(r.alpha_per_m)} 1/m, σ ${sig4(r.sigma_m)} m).`);
   e.dataset.class = r.iso8608.class;
 }
 
 /** Pavement loading per axle and the road-friendly verdict, then the warnings. */
 export function renderPavement(catalog, summary, axleNames) {
   const body = $('road-damage-table').tBodies[0];
-  clear(body);
+  const columns = ['load', 'dlc', 'stress', 'lift-off', 'qv-f', 'qv-zeta'];
+  rebuild(body, JSON.stringify(axleNames), () => axleNames.forEach((name, i) => {
+    const tr = html('tr', { 'data-axle': String(i + 1) }, null, body);
+    html('th', { scope: 'row' }, name ? `${i + 1} (${name})` : String(i + 1), tr);
+    for (const cls of columns) html('td', { class: `num ${cls}` }, '', tr);
+    html('td', { class: 'friendly' }, '', tr);
+  }));
   summary.road_damage.forEach((a, i) => {
-    const tr = html('tr', { 'data-axle': String(a.axle) }, null, body);
-    html('th', { scope: 'row' }, axleNames[i] ? `${a.axle} (${axleNames[i]})` : String(a.axle), tr);
-    const cell = (cls, text, value) => html('td', { class: `num ${cls}`, 'data-value': String(value) }, text, tr);
-    cell('load', sig4(a.static_load_n), a.static_load_n);
-    cell('dlc', fixed(a.dlc, 4), a.dlc);
-    cell('stress', fixed(a.road_stress_factor, 4), a.road_stress_factor);
-    cell('lift-off', a.lift_off_probability < 1e-4 ? a.lift_off_probability.toExponential(2) : fixed(a.lift_off_probability, 4), a.lift_off_probability);
-    cell('qv-f', fixed(a.quarter_vehicle_frequency_hz, 3), a.quarter_vehicle_frequency_hz);
-    cell('qv-zeta', fixed(a.quarter_vehicle_damping_ratio, 3), a.quarter_vehicle_damping_ratio);
-    html('td', { class: `friendly ${a.road_friendly ? 'better' : 'worse'}`, 'data-value': String(a.road_friendly) }, a.road_friendly ? 'pass' : 'fail', tr);
+    const tr = body.rows[i];
+    if (!tr) return;
+    const texts = [
+      sig4(a.static_load_n), fixed(a.dlc, 4), fixed(a.road_stress_factor, 4),
+      a.lift_off_probability < 1e-4 ? a.lift_off_probability.toExponential(2) : fixed(a.lift_off_probability, 4),
+      fixed(a.quarter_vehicle_frequency_hz, 3), fixed(a.quarter_vehicle_damping_ratio, 3),
+    ];
+    const values = [a.static_load_n, a.dlc, a.road_stress_factor, a.lift_off_probability, a.quarter_vehicle_frequency_hz, a.quarter_vehicle_damping_ratio];
+    columns.forEach((_, j) => {
+      const td = tr.cells[j + 1];
+      setText(td, texts[j]);
+      td.dataset.value = String(values[j]);
+    });
+    const verdict = tr.cells[columns.length + 1];
+    setText(verdict, a.road_friendly ? 'pass' : 'fail');
+    verdict.dataset.value = String(a.road_friendly);
+    verdict.classList.toggle('better', a.road_friendly);
+    verdict.classList.toggle('worse', !a.road_friendly);
   });
   const c = catalog.comfort;
   const passed = summary.road_damage.filter((a) => a.road_friendly).length;
-  $('pavement-summary').textContent = `Road-friendly (Directive 96/53/EC, Annex II): f ≤ ${c.road_friendly_max_frequency_hz} Hz and ζ ≥ ${c.road_friendly_min_damping_ratio} of the axle's quarter vehicle; ${passed} of ${summary.road_damage.length} axles pass. Pavement-wear factor (fourth-power wear relative to the static loads) ${fixed(summary.pavement_wear_factor, 4)}.`;
+  setText($('pavement-summary'), `Road-friendly (Directive 96/53/EC, Annex II): f ≤ ${c.road_friendly_max_frequency_hz} Hz and ζ ≥ ${c.road_friendly_min_damping_ratio} of the axle's quarter vehicle; ${passed} of ${summary.road_damage.length} axles pass. Pavement-wear factor (fourth-power wear relative to the static loads) ${fixed(summary.pavement_wear_factor, 4)}.`);
   const list = $('warnings');
-  clear(list);
-  if (summary.warnings.length === 0) html('li', { class: 'none' }, 'None: every linear-model assumption checked holds.', list);
-  for (const w of summary.warnings) html('li', { class: 'warning' }, w, list);
+  rebuild(list, JSON.stringify(summary.warnings), () => {
+    if (summary.warnings.length === 0) html('li', { class: 'none' }, 'None: every linear-model assumption checked holds.', list);
+    for (const w of summary.warnings) html('li', { class: 'warning' }, w, list);
+  });
   list.dataset.count = String(summary.warnings.length);
 }

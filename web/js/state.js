@@ -196,6 +196,12 @@ export function encodeState(state, catalog) {
   return { hash, complete: false };
 }
 
+/** A road in words: the preset name, `ISO 8608 class C`, or its α and σ. */
+export function roadLabel(road) {
+  if (typeof road === 'string') return road;
+  return road.iso8608 ? `ISO 8608 class ${road.iso8608}` : `α ${road.alpha_per_m}, σ ${road.sigma_m}`;
+}
+
 /** The `road` link parameter of a scenario's road. */
 function roadParam(road, catalog) {
   if (typeof road === 'string') return road;
