@@ -17,6 +17,7 @@ pub mod control;
 pub mod error;
 pub mod linalg;
 pub mod model;
+pub mod parallel;
 
 pub use analysis::results::Results;
 pub use analysis::scenario::Scenario;

@@ -12,6 +12,7 @@ use crate::model::road::Road;
 use crate::model::statics::static_state;
 use crate::model::variables::{variable_infos, VARIABLE_COUNT};
 use crate::model::vehicle::{Vehicle, AXLES};
+use crate::parallel::par_map;
 
 /// Where a variable's mean square is smallest on a grid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -85,14 +86,17 @@ pub fn sweep_suspensions(
     damping_ns_per_m: &[f64],
 ) -> Result<SuspensionGrid> {
     check_axles(axles)?;
+    let points: Vec<(usize, usize)> = (0..stiffness_n_per_m.len())
+        .flat_map(|ik| (0..damping_ns_per_m.len()).map(move |ic| (ik, ic)))
+        .collect();
+    let values = par_map(&points, |&(ik, ic)| {
+        base.mean_squares_at(axles, stiffness_n_per_m[ik], damping_ns_per_m[ic])
+    })?;
     let mut ms =
         vec![vec![vec![0.0; damping_ns_per_m.len()]; stiffness_n_per_m.len()]; VARIABLE_COUNT];
-    for (ik, &k) in stiffness_n_per_m.iter().enumerate() {
-        for (ic, &c) in damping_ns_per_m.iter().enumerate() {
-            let point = base.mean_squares_at(axles, k, c)?;
-            for (v, value) in point.into_iter().enumerate() {
-                ms[v][ik][ic] = value;
-            }
+    for (&(ik, ic), point) in points.iter().zip(values) {
+        for (v, value) in point.into_iter().enumerate() {
+            ms[v][ik][ic] = value;
         }
     }
     let minima = grid_minima(&ms, stiffness_n_per_m, damping_ns_per_m);
@@ -146,20 +150,22 @@ pub fn sweep_speed(
     gravity_m_per_s2: f64,
 ) -> Result<SpeedSweep> {
     let statics = static_state(&base.vehicle, gravity_m_per_s2)?;
-    let mut ms = vec![Vec::new(); VARIABLE_COUNT];
-    let mut dlc = vec![Vec::new(); AXLES];
-    for &kmh in speeds_kmh {
-        if !(kmh.is_finite() && kmh > 0.0) {
-            return Err(Error::invalid(
-                "speed_kmh",
-                format!("{kmh} km/h must be positive"),
-            ));
-        }
-        let at = SweepBase {
+    if let Some(kmh) = speeds_kmh.iter().find(|v| !(v.is_finite() && **v > 0.0)) {
+        return Err(Error::invalid(
+            "speed_kmh",
+            format!("{kmh} km/h must be positive"),
+        ));
+    }
+    let points = par_map(speeds_kmh, |&kmh| {
+        SweepBase {
             speed_m_per_s: kmh / 3.6,
             ..base.clone()
-        };
-        let point = at.mean_squares_of(&base.vehicle)?;
+        }
+        .mean_squares_of(&base.vehicle)
+    })?;
+    let mut ms = vec![Vec::new(); VARIABLE_COUNT];
+    let mut dlc = vec![Vec::new(); AXLES];
+    for point in points {
         for (axle, d) in dynamic_load_coefficients(&point, &statics)
             .into_iter()
             .enumerate()
@@ -179,16 +185,13 @@ pub fn sweep_speed(
 
 /// Mean squares of every variable on each road: `result[road index][variable]`.
 pub fn sweep_roads(base: &SweepBase, roads: &[Road]) -> Result<Vec<Vec<f64>>> {
-    roads
-        .iter()
-        .map(|&road| {
-            SweepBase {
-                road,
-                ..base.clone()
-            }
-            .mean_squares_of(&base.vehicle)
-        })
-        .collect()
+    par_map(roads, |&road| {
+        SweepBase {
+            road,
+            ..base.clone()
+        }
+        .mean_squares_of(&base.vehicle)
+    })
 }
 
 /// One input model's mean squares against the exact-delay ones.
@@ -240,9 +243,6 @@ pub fn pade_error_row(base: &SweepBase, model: InputModel, exact: &[f64]) -> Res
 /// monotonically with N: it is a ratio of truncated series evaluated far beyond ωΔ ≈ 2N.
 pub fn pade_error_table(base: &SweepBase) -> Result<PadeErrorTable> {
     let exact = mean_squares_with(base, InputModel::Exact)?;
-    let rows = pade_table_models()
-        .into_iter()
-        .map(|m| pade_error_row(base, m, &exact))
-        .collect::<Result<_>>()?;
+    let rows = par_map(&pade_table_models(), |&m| pade_error_row(base, m, &exact))?;
     Ok(PadeErrorTable { exact, rows })
 }

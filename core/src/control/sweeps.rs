@@ -1,8 +1,9 @@
 //! Sweeps of the active suspension over the sensor noise intensity v and the actuator weight ρ
 //! for each measurement set, with the full-state LQG alongside (the data of the thesis'
 //! Figures 5.1–5.12): at each value, the improvement over passive of the 14 variables and the
-//! actuator mean-square forces. At each point the control Riccati equation is solved once
-//! (K does not depend on the sensors) and one filter equation per set.
+//! actuator mean-square forces. K does not depend on the sensors: the sensor-noise sweep solves
+//! the control Riccati equation once, the ρ sweep once per point; each point solves one filter
+//! equation per set. The points run in parallel ([`crate::parallel::par_map`]).
 
 use serde::Serialize;
 
@@ -17,6 +18,8 @@ use super::h2::{design_h2_with_gain, H2Spec, Measurements};
 use super::iterate::improvement_percent;
 use super::lqg::{lqg_closed_loop, lqg_gain};
 use super::weights::ControlWeights;
+use crate::linalg::riccati::RiccatiSolution;
+use crate::parallel::par_map;
 
 /// One controller's results along a sweep.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -63,36 +66,41 @@ impl SweepCurve {
     }
 }
 
-/// One sweep point: the full-state LQG of `weights` (curve 0) and H2 with each set of
-/// `sets` at sensor noise `v` (curves 1..), appended to `curves`.
+/// One sweep point: the full-state LQG of `weights` with its gain `control` (curve 0) and H2
+/// with each set of `sets` at sensor noise `v` (curves 1..).
 fn sweep_point(
     ss: &LinearSystem,
     weights: &ControlWeights,
+    control: &RiccatiSolution,
     v: f64,
     sets: &[Measurements],
-    passive: &[f64],
-    curves: &mut [SweepCurve],
-) -> Result<()> {
-    let control = lqg_gain(ss, weights)?;
-    let lqg = lqg_closed_loop(ss, &control.gain).performance(weights)?;
-    curves[0].push(&lqg, passive);
-    for (curve, &set) in curves[1..].iter_mut().zip(sets) {
+) -> Result<Vec<Performance>> {
+    let mut performances = vec![lqg_closed_loop(ss, &control.gain).performance(weights)?];
+    for &set in sets {
         let spec = H2Spec {
             weights: *weights,
             measurements: set,
             sensor_noise: v,
         };
-        let p = design_h2_with_gain(ss, &spec, &control.gain, control.report())?.performance;
-        curve.push(&p, passive);
+        performances.push(
+            design_h2_with_gain(ss, &spec, &control.gain, control.report())?.performance,
+        );
     }
-    Ok(())
+    Ok(performances)
 }
 
-fn curves(sets: &[Measurements]) -> Vec<SweepCurve> {
-    std::iter::once(None)
+/// The curves of `sets` (LQG first) from the performances of every point.
+fn curves(sets: &[Measurements], points: &[Vec<Performance>], passive: &[f64]) -> Vec<SweepCurve> {
+    let mut curves: Vec<SweepCurve> = std::iter::once(None)
         .chain(sets.iter().copied().map(Some))
         .map(SweepCurve::new)
-        .collect()
+        .collect();
+    for point in points {
+        for (curve, p) in curves.iter_mut().zip(point) {
+            curve.push(p, passive);
+        }
+    }
+    curves
 }
 
 /// H2 results of `weights` for every sensor noise intensity in `noises` and set in `sets`.
@@ -104,14 +112,13 @@ pub fn sensor_noise_sweep(
 ) -> Result<ControlSweep> {
     check_values("sensor_noise", noises)?;
     let passive = ss.covariance()?.mean_squares;
-    let mut curves = curves(sets);
-    for &v in noises {
-        sweep_point(ss, weights, v, sets, &passive, &mut curves)?;
-    }
+    // K does not depend on the sensors: one control Riccati equation for the whole sweep.
+    let control = lqg_gain(ss, weights)?;
+    let points = par_map(noises, |&v| sweep_point(ss, weights, &control, v, sets))?;
     Ok(ControlSweep {
         parameter: "sensor_noise",
         values: noises.to_vec(),
-        curves,
+        curves: curves(sets, &points, &passive),
     })
 }
 
@@ -126,17 +133,17 @@ pub fn rho_sweep(
 ) -> Result<ControlSweep> {
     check_values("rho", rhos)?;
     let passive = ss.covariance()?.mean_squares;
-    let mut curves = curves(sets);
-    for &rho in rhos {
+    let points = par_map(rhos, |&rho| {
         let weights = ControlWeights {
             mu: *mu,
             rho: [rho; AXLES],
         };
-        sweep_point(ss, &weights, sensor_noise, sets, &passive, &mut curves)?;
-    }
+        let control = lqg_gain(ss, &weights)?;
+        sweep_point(ss, &weights, &control, sensor_noise, sets)
+    })?;
     Ok(ControlSweep {
         parameter: "rho",
         values: rhos.to_vec(),
-        curves,
+        curves: curves(sets, &points, &passive),
     })
 }
