@@ -7,7 +7,7 @@ use nalgebra::DMatrix;
 use truckride::analysis::{
     analyze, mean_squares, mean_squares_by, MeanSquareMethod, EXACT_REL_TOL,
 };
-use truckride::linalg::delayed::delayed_covariance;
+use truckride::linalg::delayed::{delayed_covariance, DelayedInputs};
 use truckride::linalg::lyapunov::solve_lyapunov;
 use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::mechanics::Mechanics;
@@ -163,7 +163,7 @@ fn covariance_is_symmetric_positive_semidefinite() {
         for kmh in [5.0, 90.0, 200.0] {
             let exact = input(&vehicle, InputModel::Exact, road, kmh);
             let cov = delayed_wheel_inputs(&Mechanics::new(&vehicle), &exact)
-                .delayed_covariance(&exact.delays_s)
+                .delayed_covariance(&DelayedInputs::one_noise(&exact.delays_s))
                 .unwrap();
             let x: &DMatrix<f64> = &cov.state;
             assert_eq!(x, &x.transpose());

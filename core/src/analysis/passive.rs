@@ -5,6 +5,7 @@
 use crate::analysis::scenario::Scenario;
 use crate::control::{evaluate_control, ControlOutcome};
 use crate::error::{Error, Result};
+use crate::linalg::delayed::DelayedInputs;
 use crate::linalg::quadrature::integrate_psd;
 use crate::model::frequency::{psd_peaks_hz, FrequencyModel};
 use crate::model::inputs::{InputModel, RoadInput};
@@ -93,7 +94,8 @@ pub fn mean_squares_by(
         }
         MeanSquareMethod::Lyapunov if !exact => state_space(mech, input)?.covariance()?,
         MeanSquareMethod::DelayedLyapunov if exact => {
-            delayed_wheel_inputs(mech, input).delayed_covariance(&input.delays_s)?
+            delayed_wheel_inputs(mech, input)
+                .delayed_covariance(&DelayedInputs::one_noise(&input.delays_s))?
         }
         _ => {
             return Err(Error::invalid(

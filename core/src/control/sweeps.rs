@@ -82,9 +82,8 @@ fn sweep_point(
             measurements: set,
             sensor_noise: v,
         };
-        performances.push(
-            design_h2_with_gain(ss, &spec, &control.gain, control.report())?.performance,
-        );
+        performances
+            .push(design_h2_with_gain(ss, &spec, &control.gain, control.report())?.performance);
     }
     Ok(performances)
 }

@@ -24,6 +24,13 @@
 //! a single Lyapunov equation whose symmetric, generally indefinite Q carries the delays; with
 //! all τ_i = 0 it is the fully correlated Q = W (Σ b_i)(Σ b_i)ᵀ.
 //!
+//! Several independent white noises w_g (intensities W_g), each entering through its own
+//! delayed columns, ẋ = A x + Σ_g Σ_{i∈g} b_i w_g(t − τ_i), add up: the cross terms of two
+//! independent noises vanish, so Q = Σ_g Q_g with each Q_g formed as above from its own columns
+//! ([`DelayedInputs`] says which column is which noise at which delay). An undelayed noise
+//! with one column contributes the usual W_g b bᵀ; this is how a closed loop's sensor noise
+//! joins its delayed road noise in one Lyapunov equation.
+//!
 //! Computation. A is first balanced by a diagonal similarity of powers of two, Ã = D⁻¹ A D
 //! (Parlett–Reinsch, nalgebra's `balance_parlett_reinsch`; exact in floating point, b̃ = D⁻¹ b,
 //! P = D P̃ D): for the truck it lowers ‖A‖₁ from 1.2·10⁵ to about 10³ 1/s against a spectral
@@ -58,6 +65,53 @@ use crate::linalg::lyapunov::{check_solution, solve_in_schur_basis, LyapunovSolu
 use crate::linalg::schur::{real_schur, RealSchur};
 use crate::linalg::system::triangular_splits;
 
+/// Which white noise drives each column of B, and with what delay: column j is noise
+/// `source[j]` delayed by `delays_s[j]` (s). Columns of one source are delayed copies of one
+/// noise; different sources are independent.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DelayedInputs {
+    pub source: Vec<usize>,
+    pub delays_s: Vec<f64>,
+}
+
+impl DelayedInputs {
+    /// Every column a copy of one noise, column j delayed by `delays_s[j]`.
+    pub fn one_noise(delays_s: &[f64]) -> Self {
+        DelayedInputs {
+            source: vec![0; delays_s.len()],
+            delays_s: delays_s.to_vec(),
+        }
+    }
+
+    /// `count` further columns, each its own undelayed noise (independent of the others).
+    pub fn with_independent(mut self, count: usize) -> Self {
+        let next = self.sources();
+        self.source.extend(next..next + count);
+        self.delays_s.extend(std::iter::repeat_n(0.0, count));
+        self
+    }
+
+    /// Number of columns.
+    pub fn columns(&self) -> usize {
+        self.source.len()
+    }
+
+    /// Number of sources (one more than the largest source index).
+    pub fn sources(&self) -> usize {
+        self.source.iter().map(|s| s + 1).max().unwrap_or(0)
+    }
+
+    /// The columns of each source, in source order (sources without columns are skipped).
+    pub fn groups(&self) -> Vec<Vec<usize>> {
+        let mut groups = vec![Vec::new(); self.sources()];
+        for (j, &s) in self.source.iter().enumerate() {
+            groups[s].push(j);
+        }
+        groups.retain(|g| !g.is_empty());
+        groups
+    }
+}
+
 /// The stationary covariance P of ẋ = A x + Σ_i b_i w(t − τ_i): `b` holds the columns b_i,
 /// `delays_s` the τ_i (s, finite, ≥ 0), `intensity` the W of the white noise. Returns P with the
 /// relative residual of its Lyapunov equation; an error if A is not asymptotically stable, an
@@ -68,7 +122,20 @@ pub fn delayed_covariance(
     delays_s: &[f64],
     intensity: f64,
 ) -> Result<LyapunovSolution> {
-    check_input(a, b, delays_s, intensity)?;
+    let inputs = DelayedInputs::one_noise(delays_s);
+    delayed_covariance_of(a, b, &inputs, &vec![intensity; delays_s.len()])
+}
+
+/// The stationary covariance P of ẋ = A x + Σ_g Σ_{i∈g} b_i w_g(t − τ_i) for independent white
+/// noises w_g (module doc): `inputs` names each column's noise and delay, `intensity[j]` is the
+/// intensity of column j's noise (equal within a noise). Errors as [`delayed_covariance`].
+pub fn delayed_covariance_of(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    inputs: &DelayedInputs,
+    intensity: &[f64],
+) -> Result<LyapunovSolution> {
+    check_input(a, b, inputs, intensity)?;
     // x = D x̃ with D = diag(d) a power-of-two balancing: Ã = D⁻¹ A D, b̃ = D⁻¹ b, P = D P̃ D.
     let mut a_bal = a.clone();
     let d = balance_parlett_reinsch(&mut a_bal);
@@ -82,16 +149,20 @@ pub fn delayed_covariance(
     let n = a.nrows();
     // Q in the Schur basis for the solve, and in the original one for the residual check.
     let (mut q_schur, mut q) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
-    let mut earlier = DVector::zeros(n);
-    let mut previous: Option<(f64, DVector<f64>)> = None;
-    for (delay, beta) in delay_groups(&b_bal, delays_s) {
-        let beta_schur = u.tr_mul(&beta);
-        if let Some((before, beta_before)) = previous {
-            earlier = expm_quasi_triangular(t, delay - before)? * (earlier + beta_before);
+    for columns in inputs.groups() {
+        let w = intensity[columns[0]];
+        let delays: Vec<f64> = columns.iter().map(|&j| inputs.delays_s[j]).collect();
+        let mut earlier = DVector::zeros(n);
+        let mut previous: Option<(f64, DVector<f64>)> = None;
+        for (delay, beta) in delay_groups(&b_bal.select_columns(&columns), &delays) {
+            let beta_schur = u.tr_mul(&beta);
+            if let Some((before, beta_before)) = previous {
+                earlier = expm_quasi_triangular(t, delay - before)? * (earlier + beta_before);
+            }
+            add_noise_term(&mut q_schur, &beta_schur, &earlier, w);
+            add_noise_term(&mut q, &beta, &(u * &earlier), w);
+            previous = Some((delay, beta_schur));
         }
-        add_noise_term(&mut q_schur, &beta_schur, &earlier, intensity);
-        add_noise_term(&mut q, &beta, &(u * &earlier), intensity);
-        previous = Some((delay, beta_schur));
     }
     let mut y = -q_schur;
     solve_in_schur_basis(t, &mut y)?;
@@ -100,8 +171,14 @@ pub fn delayed_covariance(
     check_solution(a, &unbalance(&q), unbalance(&((&x + x.transpose()) * 0.5)))
 }
 
-fn check_input(a: &DMatrix<f64>, b: &DMatrix<f64>, delays_s: &[f64], intensity: f64) -> Result<()> {
+fn check_input(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    inputs: &DelayedInputs,
+    intensity: &[f64],
+) -> Result<()> {
     let n = a.nrows();
+    let columns = inputs.columns();
     if a.ncols() != n || !a.iter().all(|v| v.is_finite()) {
         return Err(Error::invalid(
             "a",
@@ -112,18 +189,24 @@ fn check_input(a: &DMatrix<f64>, b: &DMatrix<f64>, delays_s: &[f64], intensity: 
             ),
         ));
     }
-    if b.nrows() != n || b.ncols() != delays_s.len() || !b.iter().all(|v| v.is_finite()) {
+    if b.nrows() != n || b.ncols() != columns || !b.iter().all(|v| v.is_finite()) {
         return Err(Error::invalid(
             "b",
             format!(
-                "must be {n} × {} (one column per delay) with finite entries ({} × {} given)",
-                delays_s.len(),
+                "must be {n} × {columns} (one column per delay) with finite entries ({} × {} given)",
                 b.nrows(),
                 b.ncols()
             ),
         ));
     }
-    if let Some((i, d)) = delays_s
+    if inputs.delays_s.len() != columns {
+        return Err(Error::invalid(
+            "delays_s",
+            format!("has {} delays for {columns} columns", inputs.delays_s.len()),
+        ));
+    }
+    if let Some((i, d)) = inputs
+        .delays_s
         .iter()
         .enumerate()
         .find(|(_, d)| !(d.is_finite() && **d >= 0.0))
@@ -133,10 +216,23 @@ fn check_input(a: &DMatrix<f64>, b: &DMatrix<f64>, delays_s: &[f64], intensity: 
             format!("{d} s must be finite and at least 0 s"),
         ));
     }
-    if !(intensity.is_finite() && intensity >= 0.0) {
+    if intensity.len() != columns {
         return Err(Error::invalid(
             "intensity",
-            format!("{intensity} must be finite and at least 0"),
+            format!("has {} values for {columns} columns", intensity.len()),
+        ));
+    }
+    if let Some(w) = intensity.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
+        return Err(Error::invalid(
+            "intensity",
+            format!("{w} must be finite and at least 0"),
+        ));
+    }
+    let first_of = |s: usize| inputs.source.iter().position(|&t| t == s).unwrap_or(0);
+    if let Some(j) = (0..columns).find(|&j| intensity[j] != intensity[first_of(inputs.source[j])]) {
+        return Err(Error::invalid(
+            format!("intensity[{j}]"),
+            "delayed copies of one white noise need the same intensity in every column of that noise",
         ));
     }
     Ok(())
@@ -257,6 +353,35 @@ mod tests {
             assert_eq!(got.x, got.x.transpose());
             let eig = got.x.clone().symmetric_eigenvalues();
             assert!(eig.min() >= -1e-12 * eig.max(), "{eig}");
+        }
+    }
+
+    /// Independent noises add: a delayed road-like noise on three columns and two undelayed
+    /// sensor-like noises on their own columns give the sum of the pairwise sum of the first
+    /// and the two Lyapunov solutions of the others; unequal intensities within one noise are
+    /// refused by column.
+    #[test]
+    fn independent_noises_add_up() {
+        let n = 6;
+        let a = stable_matrix(n, 7, Some(4));
+        let b = DMatrix::from_fn(n, 5, |i, j| ((i * 3 + j * 7) as f64 * 0.4).cos());
+        let inputs = DelayedInputs::one_noise(&[0.4, 0.0, 0.9]).with_independent(2);
+        assert_eq!(inputs.source, [0, 0, 0, 1, 2]);
+        let intensity = [0.8, 0.8, 0.8, 0.3, 0.05];
+        let got = delayed_covariance_of(&a, &b, &inputs, &intensity).unwrap();
+        let mut want = pairwise(&a, &b.columns(0, 3).into_owned(), &[0.4, 0.0, 0.9], 0.8);
+        for (j, w) in [(3, 0.3), (4, 0.05)] {
+            let column = b.column(j);
+            want += solve_lyapunov(&a, &(column * column.transpose() * w))
+                .unwrap()
+                .x;
+        }
+        let err = (&got.x - &want).norm() / want.norm();
+        assert!(err < 1e-12, "{err:e}");
+        let uneven = [0.8, 0.8, 0.7, 0.3, 0.05];
+        match delayed_covariance_of(&a, &b, &inputs, &uneven) {
+            Err(Error::Invalid { field, .. }) => assert_eq!(field, "intensity[2]"),
+            other => panic!("{other:?}"),
         }
     }
 

@@ -20,6 +20,11 @@
 //!   changes no such norm. The split, if any, is the one with the fewest estimated
 //!   multiply–adds.
 //!
+//! - Delayed inputs ([`delayed_psd`]): when columns of B are copies of one white noise at
+//!   different delays (a truck whose wheels meet the road one after the other, in a closed
+//!   loop or not), the columns of one noise are summed with their phases e^{−jωτ_j} into one
+//!   complex right-hand side per frequency before the solve.
+//!
 //! For the 46-state H2 loop of a five-axle truck this is, per frequency, the factorisations of
 //! the diagonal blocks (orders 18, 5 and 23) and 2r + 1 = 11 solves, instead of a 46-state solve
 //! for every noise column. The results agree with a dense complex LU per frequency to a few
@@ -30,6 +35,7 @@
 
 use nalgebra::DMatrix;
 
+use super::delayed::DelayedInputs;
 use super::hessenberg::hessenberg;
 use super::system::{triangular_splits, LinearSystem};
 use crate::error::{Error, Result};
@@ -38,8 +44,44 @@ use crate::error::{Error, Result};
 /// `psd[output][point]`, by the method of the module doc. An error if jωI − A is singular at a
 /// grid frequency.
 pub fn psd(system: &LinearSystem, frequency_hz: &[f64]) -> Result<Vec<Vec<f64>>> {
+    sample(system, FrequencyResponse::new(system), frequency_hz)
+}
+
+/// The PSDs of `system` when column j of B is the white noise `inputs.source[j]` delayed by
+/// `inputs.delays_s[j]`: for each noise w_g, S_ii(f) += 2 W_g |Σ_{j∈g} H_ij(jω) e^{−jωτ_j}|²,
+/// ω = 2πf. At each ω the right-hand side of noise g is the complex column
+/// Σ_{j∈g} Qᵀ b_j √(2W_g) e^{−jωτ_j}, solved in the Hessenberg blocks of A (the low-rank
+/// split of the module doc assumes independent columns and is not used). Errors as [`psd`];
+/// `inputs` must have one entry per column of B.
+pub fn delayed_psd(
+    system: &LinearSystem,
+    inputs: &DelayedInputs,
+    frequency_hz: &[f64],
+) -> Result<Vec<Vec<f64>>> {
+    if inputs.columns() != system.b.ncols() || inputs.delays_s.len() != inputs.columns() {
+        return Err(Error::invalid(
+            "delays_s",
+            format!(
+                "needs one source and one delay for each of the {} columns of B",
+                system.b.ncols()
+            ),
+        ));
+    }
+    sample(
+        system,
+        FrequencyResponse::delayed(system, inputs),
+        frequency_hz,
+    )
+}
+
+/// The PSDs of `response` (None: zero) on `frequency_hz`.
+fn sample(
+    system: &LinearSystem,
+    response: Option<FrequencyResponse>,
+    frequency_hz: &[f64],
+) -> Result<Vec<Vec<f64>>> {
     let mut psd = vec![Vec::with_capacity(frequency_hz.len()); system.c.nrows()];
-    let Some(mut response) = FrequencyResponse::new(system) else {
+    let Some(mut response) = response else {
         for s in &mut psd {
             s.resize(frequency_hz.len(), 0.0);
         }
@@ -499,6 +541,9 @@ struct FrequencyResponse {
     /// C₁ Q₁ times x: C₁ R₁ B₁ S^½ of the direct columns, then C₁ R₁ U₁ (+ U₂ once coupled).
     z_re: Vec<f64>,
     z_im: Vec<f64>,
+    /// For delayed inputs ([`delayed_psd`]): `first_rhs` holds Qᵀ b_j √(2W_j) of every column
+    /// of B, and solve column g is Σ_{(j, τ) in phased[g]} (that column) e^{−jωτ}.
+    phased: Option<Vec<Vec<(usize, f64)>>>,
 }
 
 /// The trailing block of a split, in the form [`ShiftedBlocks`] of A₂₂ᵀ = Q₂ Ã₂ Q₂ᵀ, so that
@@ -602,6 +647,62 @@ impl FrequencyResponse {
             active: vec![0; columns],
             z_re: vec![0.0; outputs * columns],
             z_im: vec![0.0; outputs * columns],
+            phased: None,
+        }
+    }
+
+    /// The form of [`delayed_psd`]: A whole (its Hessenberg blocks), one solve column per noise.
+    fn delayed(cl: &LinearSystem, inputs: &DelayedInputs) -> Option<Self> {
+        let (n, m, p) = (cl.a.nrows(), cl.b.ncols(), cl.c.nrows());
+        if n == 0 || m == 0 || p == 0 {
+            return None;
+        }
+        let b = DMatrix::from_fn(n, m, |r, c| {
+            cl.b[(r, c)] * (2.0 * cl.noise_intensity[c]).sqrt()
+        });
+        let phased: Vec<Vec<(usize, f64)>> = inputs
+            .groups()
+            .into_iter()
+            .map(|g| g.into_iter().map(|j| (j, inputs.delays_s[j])).collect())
+            .collect();
+        let solves = phased.len();
+        let mut response = Self::assemble(cl.a.clone(), &b, solves, &cl.c, None);
+        response.x_re.truncate(n * solves);
+        response.x_im.truncate(n * solves);
+        response.active.truncate(solves);
+        response.z_re.truncate(p * solves);
+        response.z_im.truncate(p * solves);
+        response.phased = Some(phased);
+        Some(response)
+    }
+
+    /// The right-hand sides at ω into x: `first_rhs`, or for delayed inputs each noise's
+    /// phased sum of its columns.
+    fn load_rhs(&mut self, omega: f64) {
+        let Some(phased) = &self.phased else {
+            self.x_re.copy_from_slice(&self.first_rhs);
+            self.x_im.fill(0.0);
+            return;
+        };
+        let n = self.first.n();
+        self.x_re.fill(0.0);
+        self.x_im.fill(0.0);
+        for (g, members) in phased.iter().enumerate() {
+            let (xr, xi) = (
+                &mut self.x_re[g * n..(g + 1) * n],
+                &mut self.x_im[g * n..(g + 1) * n],
+            );
+            for &(j, delay) in members {
+                let (sin, cos) = (-omega * delay).sin_cos();
+                for ((r, i), &v) in xr
+                    .iter_mut()
+                    .zip(xi.iter_mut())
+                    .zip(&self.first_rhs[j * n..(j + 1) * n])
+                {
+                    *r += cos * v;
+                    *i += sin * v;
+                }
+            }
         }
     }
 
@@ -611,8 +712,7 @@ impl FrequencyResponse {
         if !self.first.factor(omega) {
             return false;
         }
-        self.x_re.copy_from_slice(&self.first_rhs);
-        self.x_im.fill(0.0);
+        self.load_rhs(omega);
         self.first
             .solve_columns(&mut self.x_re, &mut self.x_im, &mut self.active);
         self.z_re.fill(0.0);
@@ -895,8 +995,9 @@ mod tests {
     use nalgebra::DMatrix;
     use num_complex::Complex64;
 
-    use super::psd;
+    use super::{delayed_psd, psd};
     use crate::error::Error;
+    use crate::linalg::delayed::DelayedInputs;
     use crate::linalg::system::LinearSystem;
 
     /// An undamped mode on a grid frequency is named as an error, not returned as infinity.
@@ -966,5 +1067,59 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Delayed copies of one noise on three columns and an independent noise on a fourth: the
+    /// PSD equals 2W |Σ_j H_ij e^{−jωτ_j}|² from a dense complex solve, plus the independent
+    /// noise's share; with zero delays and independent noises it equals [`psd`].
+    #[test]
+    fn delayed_psd_matches_a_dense_solve() {
+        let n = 8;
+        let mut a = DMatrix::from_fn(n, n, |i, j| ((i * 5 + j * 3) as f64 * 0.9).sin());
+        for r in 6..n {
+            for c in 0..6 {
+                a[(r, c)] = 0.0;
+            }
+        }
+        for i in 0..n {
+            a[(i, i)] -= 3.5;
+        }
+        let b = DMatrix::from_fn(n, 4, |r, c| ((r + 2 * c) as f64).cos());
+        let c = DMatrix::from_fn(3, n, |r, c| ((r * n + c) as f64 * 0.37).sin());
+        let system = LinearSystem::new(a.clone(), b.clone(), vec![0.7, 0.7, 0.7, 0.2], c.clone());
+        let delays = [0.0, 0.35, 1.2];
+        let inputs = DelayedInputs::one_noise(&delays).with_independent(1);
+        let f = [0.02, 0.4, 1.3, 6.0];
+        let fast = delayed_psd(&system, &inputs, &f).unwrap();
+        for (k, &fk) in f.iter().enumerate() {
+            let w = std::f64::consts::TAU * fk;
+            let m = DMatrix::<Complex64>::identity(n, n) * Complex64::new(0.0, w)
+                - a.map(Complex64::from);
+            let h = c.map(Complex64::from) * m.lu().solve(&b.map(Complex64::from)).unwrap();
+            for i in 0..3 {
+                let road: Complex64 = (0..3)
+                    .map(|j| h[(i, j)] * Complex64::from_polar(1.0, -w * delays[j]))
+                    .sum();
+                let want = 2.0 * 0.7 * road.norm_sqr() + 2.0 * 0.2 * h[(i, 3)].norm_sqr();
+                assert!(
+                    (fast[i][k] / want - 1.0).abs() < 1e-10,
+                    "output {i} at {fk} Hz: {} vs {want}",
+                    fast[i][k]
+                );
+            }
+        }
+        let independent = DelayedInputs {
+            source: vec![0, 1, 2, 3],
+            delays_s: vec![0.0; 4],
+        };
+        let plain = psd(&system, &f).unwrap();
+        let same = delayed_psd(&system, &independent, &f).unwrap();
+        for (x, y) in plain.iter().flatten().zip(same.iter().flatten()) {
+            assert!((x / y - 1.0).abs() < 1e-12, "{x} vs {y}");
+        }
+        assert!(matches!(
+            delayed_psd(&system, &DelayedInputs::one_noise(&delays), &f),
+            Err(Error::Invalid { .. })
+        ));
     }
 }

@@ -10,15 +10,15 @@
 //! - stationary covariance X from A X + X Aᵀ + B W Bᵀ = 0 ([`super::lyapunov`]), using an exact
 //!   block-triangular structure A = [A₁₁ A₁₂; 0 A₂₂] with the noise entering the trailing block
 //!   only (the road driving the mechanics) when there is one; its relative residual;
-//! - the same covariance when the columns of B are one white noise at different delays,
-//!   ẋ = A x + Σ_j b_j w(t − τ_j), in closed form ([`super::delayed`]);
+//! - the same covariance and the PSDs when the columns of B are white noises at different
+//!   delays, ẋ = A x + Σ_j b_j w_{g(j)}(t − τ_j), in closed form ([`super::delayed`]);
 //! - output mean squares E\[y_i²\] = (C X Cᵀ)_ii;
 //! - poles with natural frequencies and damping ratios ([`super::eigen`]);
 //! - single-sided output PSDs per Hz ([`super::frequency_response`]).
 
 use nalgebra::DMatrix;
 
-use super::delayed::delayed_covariance;
+use super::delayed::{delayed_covariance_of, DelayedInputs};
 use super::eigen::{check_stable, damp, distinct_poles, eigenvalues, Pole};
 use super::lyapunov::{
     relative_residual, solve_lyapunov, solve_lyapunov_block_triangular, LyapunovSolution,
@@ -132,19 +132,19 @@ impl LinearSystem {
         })
     }
 
-    /// The state covariance and output mean squares when the columns b_j of B are copies of one
-    /// white noise delayed by `delays_s[j]` (s, ≥ 0), ẋ = A x + Σ_j b_j w(t − τ_j)
-    /// ([`super::delayed::delayed_covariance`]; the residual is that of its Lyapunov equation).
-    /// Every column must carry the same intensity W.
-    pub fn delayed_covariance(&self, delays_s: &[f64]) -> Result<Covariance> {
-        let w = self.noise_intensity.first().copied().unwrap_or(0.0);
-        if self.noise_intensity.iter().any(|v| *v != w) {
-            return Err(Error::invalid(
-                "noise_intensity",
-                "delayed copies of one white noise need the same intensity in every column of B",
-            ));
-        }
-        let solution = delayed_covariance(&self.a, &self.b, delays_s, w)?;
+    /// The state covariance and output mean squares when column j of B is the white noise
+    /// `inputs.source[j]` delayed by `inputs.delays_s[j]` (s, ≥ 0), e.g.
+    /// ẋ = A x + Σ_j b_j w(t − τ_j) for [`DelayedInputs::one_noise`]
+    /// ([`super::delayed::delayed_covariance_of`]; the residual is that of its Lyapunov
+    /// equation). The columns of one noise must carry the same intensity.
+    pub fn delayed_covariance(&self, inputs: &DelayedInputs) -> Result<Covariance> {
+        let solution = delayed_covariance_of(&self.a, &self.b, inputs, &self.noise_intensity)
+            .map_err(|e| match e {
+                Error::Invalid { field, reason } if field.starts_with("intensity") => {
+                    Error::invalid(format!("noise_{field}"), reason)
+                }
+                other => other,
+            })?;
         Ok(Covariance {
             mean_squares: self.output_mean_squares(&solution.x),
             state: solution.x,
@@ -178,6 +178,17 @@ impl LinearSystem {
     /// ([`super::frequency_response::psd`]).
     pub fn psd(&self, frequency_hz: &[f64]) -> Result<Vec<Vec<f64>>> {
         super::frequency_response::psd(self, frequency_hz)
+    }
+
+    /// The PSDs when the columns of B are delayed copies of noises as `inputs` says: for each
+    /// noise w_g, S_ii += 2 W_g |Σ_{j∈g} H_ij(jω) e^{−jωτ_j}|²
+    /// ([`super::frequency_response::delayed_psd`]).
+    pub fn delayed_psd(
+        &self,
+        inputs: &DelayedInputs,
+        frequency_hz: &[f64],
+    ) -> Result<Vec<Vec<f64>>> {
+        super::frequency_response::delayed_psd(self, inputs, frequency_hz)
     }
 }
 
@@ -246,19 +257,23 @@ mod tests {
         let column = DMatrix::from_column_slice(3, 1, b.column_sum().as_slice());
         let sum = LinearSystem::new(a, column, vec![0.7], DMatrix::identity(3, 3));
         let (delayed, direct) = (
-            sys.delayed_covariance(&[0.0, 0.0]).unwrap(),
+            sys.delayed_covariance(&DelayedInputs::one_noise(&[0.0, 0.0]))
+                .unwrap(),
             sum.covariance().unwrap(),
         );
         assert!((&delayed.state - &direct.state).norm() < 1e-13 * direct.state.norm());
         assert!(
-            sys.delayed_covariance(&[0.0, 0.3]).unwrap().mean_squares[0] != direct.mean_squares[0]
+            sys.delayed_covariance(&DelayedInputs::one_noise(&[0.0, 0.3]))
+                .unwrap()
+                .mean_squares[0]
+                != direct.mean_squares[0]
         );
         let uneven = LinearSystem {
             noise_intensity: vec![0.7, 0.8],
             ..sys
         };
-        match uneven.delayed_covariance(&[0.0, 0.3]) {
-            Err(Error::Invalid { field, .. }) => assert_eq!(field, "noise_intensity"),
+        match uneven.delayed_covariance(&DelayedInputs::one_noise(&[0.0, 0.3])) {
+            Err(Error::Invalid { field, .. }) => assert_eq!(field, "noise_intensity[1]"),
             other => panic!("{other:?}"),
         }
     }
