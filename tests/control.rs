@@ -472,7 +472,10 @@ fn bad_control_input_is_named() {
     }
     let exact = r#"{"vehicle": "thesis-optimum", "inputs": "exact", "control": {"kind": "lqg"}}"#;
     let e = Scenario::from_json(exact).unwrap_err().to_string();
-    assert!(e.contains("invalid control:") && e.contains("exact"), "{e}");
+    assert!(
+        e.contains("invalid control.kind:") && e.contains("Padé road states"),
+        "{e}"
+    );
 }
 
 /// Sweep data for the report: one curve per set plus LQG; the H2 curves fall to passive at

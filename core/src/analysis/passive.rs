@@ -3,7 +3,10 @@
 //! cross-check), static deflections and dynamic load coefficients.
 
 use crate::analysis::scenario::Scenario;
-use crate::control::{evaluate_control, ControlOutcome};
+use crate::control::{
+    design_order_sweep, evaluate_control, evaluate_control_exactly, ControlOutcome, ControlSpec,
+    ExactPlant,
+};
 use crate::error::{Error, Result};
 use crate::linalg::delayed::DelayedInputs;
 use crate::linalg::quadrature::integrate_psd;
@@ -146,9 +149,11 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
     let statics = static_state(vehicle, scenario.gravity_m_per_s2)?;
     let dynamic_load_coefficient = dynamic_load_coefficients(&mean_squares, &statics);
     let control = match &scenario.control {
-        Some(spec) => Some(evaluate_control(
+        Some(spec) => Some(active_suspension(
             spec,
-            &state_space(&mechanics, &input)?,
+            scenario,
+            &mechanics,
+            &input,
             &mean_squares,
             &frequency_hz,
         )?),
@@ -169,6 +174,59 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
         dynamic_load_coefficient,
         control,
     })
+}
+
+/// The controller of `spec` for the scenario: designed and evaluated on the scenario's own
+/// road model, or, under exact delays, designed on its Padé design model and evaluated on the
+/// truck with exact delays (docs/model.md §14.6); with the design-order sweep if asked.
+fn active_suspension(
+    spec: &ControlSpec,
+    scenario: &Scenario,
+    mechanics: &Mechanics,
+    input: &RoadInput,
+    mean_squares: &[f64],
+    frequency_hz: &[f64],
+) -> Result<ControlOutcome> {
+    let mut outcome = if input.model == InputModel::Exact {
+        let design_input = RoadInput::new(
+            spec.design_model(),
+            input.road,
+            input.speed_m_per_s,
+            &scenario.vehicle.geometry_m,
+        );
+        let design_ss = state_space(mechanics, &design_input)?;
+        let design_passive = design_ss.covariance()?.mean_squares;
+        let plant = delayed_wheel_inputs(mechanics, input);
+        let plant_inputs = DelayedInputs::one_noise(&input.delays_s);
+        evaluate_control_exactly(
+            spec,
+            &design_ss,
+            &design_passive,
+            &ExactPlant {
+                system: &plant,
+                inputs: &plant_inputs,
+                passive_mean_squares: mean_squares,
+            },
+            frequency_hz,
+        )?
+    } else {
+        evaluate_control(
+            spec,
+            &state_space(mechanics, input)?,
+            mean_squares,
+            frequency_hz,
+        )?
+    };
+    if !spec.design_order_sweep.is_empty() {
+        outcome.design_order_sweep = Some(design_order_sweep(
+            &scenario.vehicle,
+            input.road,
+            input.speed_m_per_s,
+            spec,
+            &spec.design_order_sweep,
+        )?);
+    }
+    Ok(outcome)
 }
 
 impl Analysis {

@@ -188,12 +188,7 @@ impl Scenario {
         )?;
         if let Some(control) = &self.control {
             control.validate()?;
-            if self.inputs == InputModel::Exact {
-                return Err(Error::invalid(
-                    "control",
-                    "needs a finite state-space model, which inputs \"exact\" has not; use \"pade1\" or {\"pade\": N}",
-                ));
-            }
+            control.validate_with_inputs(self.inputs)?;
         }
         Ok(())
     }

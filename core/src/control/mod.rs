@@ -10,12 +10,17 @@
 //! - [`h2`]: measurement sets `full`, `lsm1`, `lsm2`, the Kalman filter and the 46-state loop.
 //! - [`closed_loop`]: covariance, mean squares, variants, actuator forces, PSDs and modes of a
 //!   closed loop.
+//! - [`exact`]: an H2 controller designed on a Padé-N road model driving the truck on the
+//!   exactly delayed road, and [`design_orders`]: how much of the promised improvement
+//!   survives, for each design order.
 //! - [`iterate`]: the thesis' iterative weighting procedure (§4.5.2), automated.
 //! - [`sweeps`]: results over sensor noise and ρ for each measurement set (Figures 5.1–5.12).
 //! - [`spec`], [`outcome`]: the scenario's `control` field and what `results.json` reports.
 //!
-//! Control needs a finite state-space model: a scenario with `inputs: "exact"` and a `control`
-//! is rejected (use `{"pade": N}`).
+//! Control is designed on a finite state-space model. With `inputs: "exact"` the H2 controllers
+//! measuring LSM1 or LSM2 are designed on a Padé-N model of the road (`control.design_inputs`,
+//! default Padé-1) and evaluated on the truck with exact delays ([`exact`]); full-state LQG and
+//! H2 measuring every state need the Padé road states as measurements and are refused.
 //!
 //! ```
 //! use truckride::control::{design_h2, ControlWeights, H2Spec, Measurements};
@@ -33,6 +38,8 @@
 //! ```
 
 pub mod closed_loop;
+pub mod design_orders;
+pub mod exact;
 pub mod h2;
 pub mod iterate;
 pub mod lqg;
@@ -42,9 +49,10 @@ pub mod sweeps;
 pub mod weights;
 
 pub use closed_loop::{ClosedLoop, Performance};
+pub use design_orders::{design_order_sweep, DesignOrderRow, DesignOrderSweep};
 pub use h2::{design_h2, H2Design, H2Spec, Measurements};
 pub use iterate::{TuneSpec, Tuning};
 pub use lqg::{design_lqg, LqgDesign};
-pub use outcome::{evaluate_control, ControlOutcome};
+pub use outcome::{evaluate_control, evaluate_control_exactly, ControlOutcome, ExactPlant};
 pub use spec::{ControlKind, ControlSpec, WeightSource};
 pub use weights::ControlWeights;

@@ -1,18 +1,24 @@
 //! The active suspension of a scenario: designs the controller its `control` field asks for
 //! (tuning the weights first if asked), and collects what `results.json` reports — variants,
 //! passive mean squares, improvements, actuator forces, gains, closed-loop modes, residuals,
-//! and the closed loop's mean squares and PSDs of every response variable.
+//! and the closed loop's mean squares and PSDs of every response variable. Under exact delays
+//! ([`evaluate_control_exactly`]) the controller is designed on a Padé-N model and these are
+//! the values on the truck with exact delays, with the design model's own promise beside them.
 
 use nalgebra::DMatrix;
 use serde::Serialize;
 
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::linalg::delayed::DelayedInputs;
 use crate::linalg::system::LinearSystem;
 use crate::model::frequency::psd_peaks_hz;
+use crate::model::inputs::InputModel;
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
 use super::closed_loop::{ClosedLoop, Performance};
+use super::design_orders::DesignOrderSweep;
+use super::exact::{exact_loop, Controller, ExactLoop, FULL_STATE_UNDER_EXACT_DELAYS};
 use super::h2::{design_h2, H2Spec, Measurements};
 use super::iterate::{improvement_percent, tune_weights, Tuning};
 use super::lqg::design_lqg;
@@ -60,6 +66,16 @@ pub struct ControlOutcome {
     /// The iterative weighting procedure, if asked for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tuning: Option<Tuning>,
+    /// How the closed-loop mean squares were computed: `lyapunov` (the design model's loop)
+    /// or `delayed-lyapunov` (the loop on the truck with exact delays, docs/model.md §14.6).
+    pub mean_square_method: &'static str,
+    /// Under exact delays: what the design model promises, beside the exact evaluation above.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design_model: Option<DesignModelOutcome>,
+    /// Under `design_order_sweep`: the same controller designed on each Padé order and
+    /// evaluated exactly.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design_order_sweep: Option<DesignOrderSweep>,
     /// E\[z²\] of every response variable (24), closed loop.
     #[serde(skip)]
     pub mean_squares: Vec<f64>,
@@ -68,6 +84,23 @@ pub struct ControlOutcome {
     pub psd: Vec<Vec<f64>>,
     #[serde(skip)]
     pub psd_peaks_hz: Vec<Vec<f64>>,
+}
+
+/// The design model's own evaluation of a controller designed on it (its promise).
+#[derive(Debug, Clone, Serialize)]
+pub struct DesignModelOutcome {
+    /// The road model of the design: `{"pade": N}`.
+    pub inputs: InputModel,
+    /// μ_i E\[z_i²\] of the design model's closed loop.
+    pub variants: [f64; PERFORMANCE_COUNT],
+    /// E\[z_i²\] of the passive vehicle on the design model's road.
+    pub passive_mean_square: [f64; PERFORMANCE_COUNT],
+    /// 100 (1 − E\[z_i²\] / E\[z_i²\]_passive) on the design model: the promised improvement.
+    pub improvement_percent: [f64; PERFORMANCE_COUNT],
+    /// E\[u_j²\] on the design model, N².
+    pub actuator_mean_square_force_n2: [f64; AXLES],
+    /// Relative residual of the design model's closed-loop covariance.
+    pub covariance_residual: f64,
 }
 
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
@@ -118,17 +151,14 @@ fn design(ss: &LinearSystem, kind: ControlKind, weights: &ControlWeights) -> Res
     })
 }
 
-/// Designs and evaluates the controller of `spec` for `ss`; `passive_mean_squares` are the
-/// passive vehicle's (at least the 14 performance variables), `frequency_hz` the PSD grid.
-pub fn evaluate_control(
+/// The weights of `spec` (tuned on `ss` if asked) and the controller designed with them.
+fn tuned_design(
     spec: &ControlSpec,
     ss: &LinearSystem,
-    passive_mean_squares: &[f64],
-    frequency_hz: &[f64],
-) -> Result<ControlOutcome> {
+    passive: &[f64],
+) -> Result<(ControlWeights, Option<Tuning>, Designed)> {
     spec.validate()?;
     let mut weights = spec.weights()?;
-    let passive = &passive_mean_squares[..PERFORMANCE_COUNT];
     let tuning = match &spec.tune {
         Some(t) => {
             let tuning = tune_weights(&weights, passive, t, |w| {
@@ -139,8 +169,143 @@ pub fn evaluate_control(
         }
         None => None,
     };
-    let d = design(ss, spec.kind, &weights)?;
+    let designed = design(ss, spec.kind, &weights)?;
+    Ok((weights, tuning, designed))
+}
+
+/// Designs and evaluates the controller of `spec` for `ss`; `passive_mean_squares` are the
+/// passive vehicle's (at least the 14 performance variables), `frequency_hz` the PSD grid.
+pub fn evaluate_control(
+    spec: &ControlSpec,
+    ss: &LinearSystem,
+    passive_mean_squares: &[f64],
+    frequency_hz: &[f64],
+) -> Result<ControlOutcome> {
+    let passive = &passive_mean_squares[..PERFORMANCE_COUNT];
+    let (weights, tuning, d) = tuned_design(spec, ss, passive)?;
     let psd = d.closed_loop.psd(frequency_hz)?;
+    let modes = d.closed_loop.modes()?;
+    Ok(outcome(
+        spec,
+        &weights,
+        &d,
+        (&d.performance, passive),
+        (psd, modes, frequency_hz),
+        tuning,
+    ))
+}
+
+/// The truck with exact delays a controller is evaluated on: the system with one road filter
+/// per wheel, how its noise columns are delayed, and its passive mean squares.
+#[derive(Debug, Clone, Copy)]
+pub struct ExactPlant<'a> {
+    pub system: &'a LinearSystem,
+    pub inputs: &'a DelayedInputs,
+    /// E\[z_i²\] of the passive truck with exact delays (at least the 14 performance variables).
+    pub passive_mean_squares: &'a [f64],
+}
+
+/// A controller designed on a Padé model, with its promise and its exact evaluation.
+pub struct ExactEvaluation {
+    pub weights: ControlWeights,
+    pub tuning: Option<Tuning>,
+    designed: Designed,
+    /// The design model's own closed loop.
+    pub promised: Performance,
+    /// The loop on the truck with exact delays.
+    pub exact_loop: ExactLoop,
+    pub exact: Performance,
+}
+
+/// Designs the H2 controller of `spec` on `design_ss` (passive mean squares `design_passive`,
+/// tuning there if asked) and evaluates it on `plant` (docs/model.md §14.6). An error for a
+/// controller that needs the design model's road states as measurements.
+pub fn design_and_evaluate_exactly(
+    spec: &ControlSpec,
+    design_ss: &LinearSystem,
+    design_passive: &[f64],
+    plant: &ExactPlant,
+) -> Result<ExactEvaluation> {
+    spec.validate_with_inputs(InputModel::Exact)?;
+    let (weights, tuning, designed) =
+        tuned_design(spec, design_ss, &design_passive[..PERFORMANCE_COUNT])?;
+    let ControlKind::H2 {
+        measurements,
+        sensor_noise,
+    } = spec.kind
+    else {
+        return Err(Error::invalid(
+            "control.kind",
+            format!("full-state LQG {FULL_STATE_UNDER_EXACT_DELAYS}"),
+        ));
+    };
+    let filter_gain = designed
+        .filter_gain
+        .as_ref()
+        .expect("an H2 design has a filter gain");
+    let controller = Controller {
+        gain: &designed.gain,
+        filter_gain,
+        measurements,
+        sensor_noise,
+    };
+    let exact_loop = exact_loop(design_ss, &controller, plant.system, plant.inputs)?;
+    let exact = exact_loop.performance(&weights)?;
+    Ok(ExactEvaluation {
+        weights,
+        tuning,
+        promised: designed.performance.clone(),
+        designed,
+        exact_loop,
+        exact,
+    })
+}
+
+/// [`evaluate_control`] under exact delays: the controller of `spec` designed on `design_ss`
+/// (Padé-N, passive mean squares `design_passive`) and evaluated on `plant`; the outcome's
+/// values are the exact ones, with the design model's promise in `design_model`.
+pub fn evaluate_control_exactly(
+    spec: &ControlSpec,
+    design_ss: &LinearSystem,
+    design_passive: &[f64],
+    plant: &ExactPlant,
+    frequency_hz: &[f64],
+) -> Result<ControlOutcome> {
+    let e = design_and_evaluate_exactly(spec, design_ss, design_passive, plant)?;
+    let psd = e.exact_loop.psd(frequency_hz)?;
+    let modes = e.exact_loop.modes()?;
+    let passive = &plant.passive_mean_squares[..PERFORMANCE_COUNT];
+    let design_passive = &design_passive[..PERFORMANCE_COUNT];
+    let mut outcome = outcome(
+        spec,
+        &e.weights,
+        &e.designed,
+        (&e.exact, passive),
+        (psd, modes, frequency_hz),
+        e.tuning.clone(),
+    );
+    outcome.mean_square_method = "delayed-lyapunov";
+    outcome.design_model = Some(DesignModelOutcome {
+        inputs: spec.design_model(),
+        variants: e.promised.variants,
+        passive_mean_square: std::array::from_fn(|i| design_passive[i]),
+        improvement_percent: improvement_percent(&e.promised.mean_squares, design_passive),
+        actuator_mean_square_force_n2: e.promised.actuator_mean_squares,
+        covariance_residual: e.promised.covariance_residual,
+    });
+    Ok(outcome)
+}
+
+/// The outcome of design `d` with `weights`, evaluated as `performance` against `passive`,
+/// with the PSDs and modes of that evaluation on `frequency_hz`.
+fn outcome(
+    spec: &ControlSpec,
+    weights: &ControlWeights,
+    d: &Designed,
+    (p, passive): (&Performance, &[f64]),
+    (psd, modes, frequency_hz): (Vec<Vec<f64>>, Vec<Pole>, &[f64]),
+    tuning: Option<Tuning>,
+) -> ControlOutcome {
     let psd_peaks_hz = psd.iter().map(|s| psd_peaks_hz(frequency_hz, s)).collect();
     let (measurements, sensor_noise) = match spec.kind {
         ControlKind::Lqg => (None, None),
@@ -149,8 +314,7 @@ pub fn evaluate_control(
             sensor_noise,
         } => (Some(measurements), Some(sensor_noise)),
     };
-    let p = &d.performance;
-    Ok(ControlOutcome {
+    ControlOutcome {
         kind: spec.kind_key(),
         measurements,
         sensor_noise,
@@ -163,13 +327,16 @@ pub fn evaluate_control(
         actuator_variants: p.actuator_variants,
         gain: rows(&d.gain),
         filter_gain: d.filter_gain.as_ref().map(rows),
-        closed_loop_modes: d.closed_loop.modes()?,
-        control_riccati: d.control_riccati,
-        filter_riccati: d.filter_riccati,
+        closed_loop_modes: modes,
+        control_riccati: d.control_riccati.clone(),
+        filter_riccati: d.filter_riccati.clone(),
         covariance_residual: p.covariance_residual,
         tuning,
+        mean_square_method: "lyapunov",
+        design_model: None,
+        design_order_sweep: None,
         mean_squares: p.mean_squares.clone(),
         psd,
         psd_peaks_hz,
-    })
+    }
 }

@@ -12,15 +12,22 @@
 //! `lsm1`, `lsm2`; default `full`) and `sensor_noise` (the intensity v of V = v I, default 1e-6,
 //! within [`super::h2::SENSOR_NOISE_RANGE`]). `tune` (`true`, or an object with `max_iterations` and
 //! `factor`, see [`TuneSpec`]) runs the iterative weighting procedure from the given weights.
+//! With `inputs: "exact"` (docs/model.md §14.6), `design_inputs` (`{"pade": N}`, N in 1..10,
+//! default `{"pade": 1}`) is the road model the controller is designed on, and only `h2` with
+//! `lsm1` or `lsm2` is accepted (the others need the Padé road states as measurements).
+//! `design_order_sweep` (a list of 1 to 10 Padé orders, h2 with `lsm1` or `lsm2` only) asks for
+//! the same controller designed on each of those orders and evaluated with exact delays.
 //! Errors name the field, e.g. `control.weights[3]`, `control.rho`, `control.sensor_noise`.
 
 use serde::{Serialize, Serializer};
 use serde_json::{json, Map, Value};
 
 use crate::error::{Error, Result};
+use crate::model::inputs::{InputModel, MAX_PADE_ORDER};
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
+use super::exact::FULL_STATE_UNDER_EXACT_DELAYS;
 use super::h2::{validate_sensor_noise, Measurements};
 use super::iterate::TuneSpec;
 use super::weights::{preset_mu, ControlWeights, WEIGHT_PRESETS};
@@ -55,18 +62,80 @@ pub struct ControlSpec {
     pub rho: [f64; AXLES],
     /// Run the iterative weighting procedure.
     pub tune: Option<TuneSpec>,
+    /// The road model the controller is designed on when the scenario's inputs are exact
+    /// (`{"pade": N}`; None: Padé-1).
+    pub design_inputs: Option<InputModel>,
+    /// Padé orders of design models to evaluate with exact delays (empty: none asked).
+    pub design_order_sweep: Vec<usize>,
 }
 
 const FIELD: &str = "control";
-const LQG_FIELDS: [&str; 4] = ["kind", "weights", "rho", "tune"];
-const H2_FIELDS: [&str; 6] = [
+const LQG_FIELDS: [&str; 6] = [
     "kind",
     "weights",
     "rho",
     "tune",
+    "design_inputs",
+    "design_order_sweep",
+];
+const H2_FIELDS: [&str; 8] = [
+    "kind",
+    "weights",
+    "rho",
+    "tune",
+    "design_inputs",
+    "design_order_sweep",
     "measurements",
     "sensor_noise",
 ];
+/// Most orders in `design_order_sweep`.
+pub const MAX_DESIGN_ORDERS: usize = MAX_PADE_ORDER;
+
+/// `control.design_inputs`: a Padé model.
+fn design_inputs(value: &Value) -> Result<InputModel> {
+    const FIELD: &str = "control.design_inputs";
+    let expected = format!(
+        "must be {{\"pade\": N}} with N from 1 to {MAX_PADE_ORDER} (the road model the controller is designed on)"
+    );
+    match serde_json::from_value::<InputModel>(value.clone()) {
+        Ok(m @ InputModel::Pade(_)) => Ok(m),
+        Ok(other) => Err(Error::invalid(
+            FIELD,
+            format!("{expected}, not \"{}\"", other.label()),
+        )),
+        Err(e) => Err(Error::invalid(FIELD, format!("{expected}: {e}"))),
+    }
+}
+
+/// `control.design_order_sweep`: 1 to [`MAX_DESIGN_ORDERS`] Padé orders.
+fn design_orders(value: &Value) -> Result<Vec<usize>> {
+    const FIELD: &str = "control.design_order_sweep";
+    let list = value.as_array().ok_or_else(|| {
+        Error::invalid(
+            FIELD,
+            format!("must be a list of Padé orders from 1 to {MAX_PADE_ORDER}, not {value}"),
+        )
+    })?;
+    if list.is_empty() || list.len() > MAX_DESIGN_ORDERS {
+        return Err(Error::invalid(
+            FIELD,
+            format!(
+                "has {} orders; it needs 1 to {MAX_DESIGN_ORDERS}",
+                list.len()
+            ),
+        ));
+    }
+    list.iter()
+        .enumerate()
+        .map(|(i, v)| match v.as_u64() {
+            Some(n) if (1..=MAX_PADE_ORDER as u64).contains(&n) => Ok(n as usize),
+            _ => Err(Error::invalid(
+                format!("{FIELD}[{i}]"),
+                format!("{v} is not a Padé order from 1 to {MAX_PADE_ORDER}"),
+            )),
+        })
+        .collect()
+}
 
 fn number(value: &Value, field: &str) -> Result<f64> {
     value
@@ -236,6 +305,12 @@ impl ControlSpec {
             weights,
             rho,
             tune,
+            design_inputs: obj.get("design_inputs").map(design_inputs).transpose()?,
+            design_order_sweep: obj
+                .get("design_order_sweep")
+                .map(design_orders)
+                .transpose()?
+                .unwrap_or_default(),
         };
         spec.validate()?;
         Ok(spec)
@@ -251,6 +326,50 @@ impl ControlSpec {
             t.validate("control.tune")?;
         }
         Ok(())
+    }
+
+    /// Checks that the controller can be evaluated under the scenario's `inputs`: with exact
+    /// delays only H2 measuring LSM1 or LSM2 (the others need the Padé road states as
+    /// measurements), `design_inputs` only with exact delays, `design_order_sweep` only for
+    /// those H2 controllers.
+    pub fn validate_with_inputs(&self, inputs: InputModel) -> Result<()> {
+        let full_state = match self.kind {
+            ControlKind::Lqg => Some(("control.kind", "full-state LQG")),
+            ControlKind::H2 {
+                measurements: Measurements::Full,
+                ..
+            } => Some(("control.measurements", "H2 measuring \"full\"")),
+            ControlKind::H2 { .. } => None,
+        };
+        if let Some((field, what)) = full_state {
+            if inputs == InputModel::Exact {
+                return Err(Error::invalid(
+                    field,
+                    format!("{what} with inputs \"exact\" {FULL_STATE_UNDER_EXACT_DELAYS}"),
+                ));
+            }
+            if !self.design_order_sweep.is_empty() {
+                return Err(Error::invalid(
+                    "control.design_order_sweep",
+                    format!("{what} {FULL_STATE_UNDER_EXACT_DELAYS}"),
+                ));
+            }
+        }
+        if self.design_inputs.is_some() && inputs != InputModel::Exact {
+            return Err(Error::invalid(
+                "control.design_inputs",
+                format!(
+                    "applies to inputs \"exact\" only; with inputs \"{}\" the controller is designed on the scenario's own road model",
+                    inputs.label()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The road model the controller is designed on under exact delays (default Padé-1).
+    pub fn design_model(&self) -> InputModel {
+        self.design_inputs.unwrap_or(InputModel::Pade(1))
     }
 
     /// The resolved, validated weights μ and ρ.
@@ -312,6 +431,12 @@ impl ControlSpec {
                 "tune".into(),
                 json!({"max_iterations": t.max_iterations, "factor": t.factor}),
             );
+        }
+        if let Some(m) = &self.design_inputs {
+            obj.insert("design_inputs".into(), json!(m));
+        }
+        if !self.design_order_sweep.is_empty() {
+            obj.insert("design_order_sweep".into(), json!(self.design_order_sweep));
         }
         Value::Object(obj)
     }

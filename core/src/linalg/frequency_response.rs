@@ -58,15 +58,7 @@ pub fn delayed_psd(
     inputs: &DelayedInputs,
     frequency_hz: &[f64],
 ) -> Result<Vec<Vec<f64>>> {
-    if inputs.columns() != system.b.ncols() || inputs.delays_s.len() != inputs.columns() {
-        return Err(Error::invalid(
-            "delays_s",
-            format!(
-                "needs one source and one delay for each of the {} columns of B",
-                system.b.ncols()
-            ),
-        ));
-    }
+    check_delayed_inputs(system, inputs)?;
     sample(
         system,
         FrequencyResponse::delayed(system, inputs),
@@ -81,30 +73,73 @@ fn sample(
     frequency_hz: &[f64],
 ) -> Result<Vec<Vec<f64>>> {
     let mut psd = vec![Vec::with_capacity(frequency_hz.len()); system.c.nrows()];
-    let Some(mut response) = response else {
-        for s in &mut psd {
-            s.resize(frequency_hz.len(), 0.0);
-        }
-        return Ok(psd);
-    };
+    let mut evaluator = PsdEvaluator { response };
     let mut point = vec![0.0; system.c.nrows()];
     for &f in frequency_hz {
-        if !response.psd_at(std::f64::consts::TAU * f, &mut point) {
-            return Err(Error::Unstable {
-                reason: format!("the system has an eigenvalue at {f} Hz on the imaginary axis"),
-            });
-        }
-        if point.iter().any(|v| !v.is_finite()) {
-            return Err(Error::numerical(
-                "frequency response",
-                format!("the PSD at {f} Hz is not finite"),
-            ));
-        }
+        evaluator.psd_at(f, &mut point)?;
         for (s, &v) in psd.iter_mut().zip(&point) {
             s.push(v);
         }
     }
     Ok(psd)
+}
+
+/// The PSDs of a system one frequency at a time, for callers that choose the frequencies as
+/// they go (adaptive quadrature, [`crate::linalg::quadrature::integrate_spectra`]); the
+/// factorisations of [`psd`] are made once.
+pub struct PsdEvaluator {
+    response: Option<FrequencyResponse>,
+}
+
+impl PsdEvaluator {
+    /// For `system` driven by independent noises, as [`psd`].
+    pub fn new(system: &LinearSystem) -> Self {
+        PsdEvaluator {
+            response: FrequencyResponse::new(system),
+        }
+    }
+
+    /// For `system` driven by delayed noises, as [`delayed_psd`] (an error for a malformed
+    /// `inputs`).
+    pub fn delayed(system: &LinearSystem, inputs: &DelayedInputs) -> Result<Self> {
+        check_delayed_inputs(system, inputs)?;
+        Ok(PsdEvaluator {
+            response: FrequencyResponse::delayed(system, inputs),
+        })
+    }
+
+    /// S_ii(f_hz) of every output into `out`; errors as [`psd`].
+    pub fn psd_at(&mut self, f_hz: f64, out: &mut [f64]) -> Result<()> {
+        let Some(response) = &mut self.response else {
+            out.fill(0.0);
+            return Ok(());
+        };
+        if !response.psd_at(std::f64::consts::TAU * f_hz, out) {
+            return Err(Error::Unstable {
+                reason: format!("the system has an eigenvalue at {f_hz} Hz on the imaginary axis"),
+            });
+        }
+        if out.iter().any(|v| !v.is_finite()) {
+            return Err(Error::numerical(
+                "frequency response",
+                format!("the PSD at {f_hz} Hz is not finite"),
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn check_delayed_inputs(system: &LinearSystem, inputs: &DelayedInputs) -> Result<()> {
+    if inputs.columns() != system.b.ncols() || inputs.delays_s.len() != inputs.columns() {
+        return Err(Error::invalid(
+            "delays_s",
+            format!(
+                "needs one source and one delay for each of the {} columns of B",
+                system.b.ncols()
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// A real upper Hessenberg matrix H and, at one ω, the factors of M = jωI − H by Laub's

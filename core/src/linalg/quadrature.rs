@@ -1,6 +1,7 @@
 //! Mean squares E\[z_i²\] = ∫₀^∞ S_i(f) df by adaptive Gauss–Kronrod quadrature of the PSD of
 //! every variable at once: the cross-check of the covariance methods (exact delays have a closed
-//! form, [`crate::linalg::delayed`]), for any input model.
+//! form, [`crate::linalg::delayed`]), for any input model ([`integrate_psd`]) or any spectra
+//! evaluated pointwise, such as those of a closed loop ([`integrate_spectra`]).
 //!
 //! [0, F_tail] with F_tail = 256 Hz is first cut into panels no wider than 0.25 Hz below 8 Hz and
 //! a doubling sequence above, so that each panel holds well under one period of the
@@ -69,8 +70,8 @@ struct Panel {
     a: f64,
     b: f64,
     tail: bool,
-    value: [f64; VARIABLE_COUNT],
-    error: [f64; VARIABLE_COUNT],
+    value: Vec<f64>,
+    error: Vec<f64>,
     priority: f64,
 }
 
@@ -93,12 +94,28 @@ impl Ord for Panel {
 
 /// ∫₀^∞ PSD df of every variable of `model` to relative accuracy `rel_tol` (e.g. 1e-4).
 pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
+    let mut at = [0.0; VARIABLE_COUNT];
+    integrate_spectra(VARIABLE_COUNT, rel_tol, |f, out| {
+        model.psd_at(f, &mut at)?;
+        out.copy_from_slice(&at);
+        Ok(())
+    })
+}
+
+/// ∫₀^∞ S_v(f) df of `outputs` spectra at once, `psd_at(f, out)` writing S_v(f) (per Hz) of
+/// every output into `out`, by the method of the module doc (the spectra must decay at least
+/// as f⁻²).
+pub fn integrate_spectra(
+    outputs: usize,
+    rel_tol: f64,
+    mut psd_at: impl FnMut(f64, &mut [f64]) -> Result<()>,
+) -> Result<Integral> {
     let mut evaluations = 0usize;
     let mut eval = |a: f64, b: f64, tail: bool| -> Result<Panel> {
         let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-        let mut k15 = [0.0; VARIABLE_COUNT];
-        let mut g7 = [0.0; VARIABLE_COUNT];
-        let mut s = [0.0; VARIABLE_COUNT];
+        let mut k15 = vec![0.0; outputs];
+        let mut g7 = vec![0.0; outputs];
+        let mut s = vec![0.0; outputs];
         for (i, &x) in XGK.iter().enumerate() {
             let signs: &[f64] = if x == 0.0 { &[1.0] } else { &[1.0, -1.0] };
             for &sign in signs {
@@ -108,9 +125,9 @@ pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
                 } else {
                     (t, 1.0)
                 };
-                model.psd_at(f, &mut s)?;
+                psd_at(f, &mut s)?;
                 evaluations += 1;
-                for v in 0..VARIABLE_COUNT {
+                for v in 0..outputs {
                     let y = s[v] * jac;
                     k15[v] += WGK[i] * y;
                     if i % 2 == 1 {
@@ -119,8 +136,10 @@ pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
                 }
             }
         }
-        let value = k15.map(|k| k * half);
-        let error = std::array::from_fn(|v| ((k15[v] - g7[v]) * half).abs());
+        let value = k15.iter().map(|k| k * half).collect();
+        let error = (0..outputs)
+            .map(|v| ((k15[v] - g7[v]) * half).abs())
+            .collect();
         Ok(Panel {
             a,
             b,
@@ -145,16 +164,16 @@ pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
     // t ∈ (0, 1]: the Gauss–Kronrod nodes never touch t = 0.
     panels.push(eval(0.0, 1.0, true)?);
 
-    let mut totals = [0.0; VARIABLE_COUNT];
-    let mut errors = [0.0; VARIABLE_COUNT];
+    let mut totals = vec![0.0; outputs];
+    let mut errors = vec![0.0; outputs];
     for p in &panels {
-        for v in 0..VARIABLE_COUNT {
+        for v in 0..outputs {
             totals[v] += p.value[v];
             errors[v] += p.error[v];
         }
     }
-    let priority = |p: &Panel, totals: &[f64; VARIABLE_COUNT]| {
-        (0..VARIABLE_COUNT)
+    let priority = |p: &Panel, totals: &[f64]| {
+        (0..outputs)
             .map(|v| p.error[v] / totals[v].abs().max(f64::MIN_POSITIVE))
             .fold(0.0, f64::max)
     };
@@ -165,8 +184,8 @@ pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
             p
         })
         .collect();
-    let converged = |totals: &[f64; VARIABLE_COUNT], errors: &[f64; VARIABLE_COUNT]| {
-        (0..VARIABLE_COUNT).all(|v| errors[v] <= rel_tol * totals[v].abs())
+    let converged = |totals: &[f64], errors: &[f64]| {
+        (0..outputs).all(|v| errors[v] <= rel_tol * totals[v].abs())
     };
     while !converged(&totals, &errors) {
         if heap.len() >= MAX_PANELS {
@@ -179,22 +198,22 @@ pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
         let mid = 0.5 * (worst.a + worst.b);
         for (a, b) in [(worst.a, mid), (mid, worst.b)] {
             let mut p = eval(a, b, worst.tail)?;
-            for v in 0..VARIABLE_COUNT {
+            for v in 0..outputs {
                 totals[v] += p.value[v];
                 errors[v] += p.error[v];
             }
             p.priority = priority(&p, &totals);
             heap.push(p);
         }
-        for v in 0..VARIABLE_COUNT {
+        for v in 0..outputs {
             totals[v] -= worst.value[v];
             errors[v] -= worst.error[v];
         }
     }
     // Sum again from the panels to shed the rounding of the running updates.
-    let (mut values, mut error_estimates) = (vec![0.0; VARIABLE_COUNT], vec![0.0; VARIABLE_COUNT]);
+    let (mut values, mut error_estimates) = (vec![0.0; outputs], vec![0.0; outputs]);
     for p in heap.iter() {
-        for v in 0..VARIABLE_COUNT {
+        for v in 0..outputs {
             values[v] += p.value[v];
             error_estimates[v] += p.error[v];
         }

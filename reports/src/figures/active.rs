@@ -50,6 +50,8 @@ fn spec(kind: ControlKind, weights: WeightSource, tune: Option<TuneSpec>) -> Con
         weights,
         rho: [DEFAULT_RHO; AXLES],
         tune,
+        design_inputs: None,
+        design_order_sweep: Vec::new(),
     }
 }
 
