@@ -3,7 +3,8 @@
 //! §4.5.2, and the AS1–AS5 presets) and against H2 with a Kalman filter measuring LSM1 (suspension
 //! deflections and their rates) or LSM2 (the four sprung-mass accelerations): closed-loop PSDs,
 //! improvements 100 (1 − E\[z²\]/E\[z²\]_passive), RMS actuator forces, and the sweeps over sensor
-//! noise V and actuator weight ρ.
+//! noise V and actuator weight ρ; and the H2 controllers designed on Padé-N and evaluated with
+//! exact delays ([`super::design_orders`]).
 
 use plotters::prelude::*;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
@@ -22,7 +23,7 @@ use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
 use truckride::model::vehicle::AXLES;
 
 use crate::error::ReportError;
-use crate::figures::psd_panel;
+use crate::figures::{design_orders, psd_panel};
 use crate::format::{fixed, sci, signed_percent};
 use crate::html::Table;
 use crate::plot::{self, Axis, Figure, Key, PanelSpec};
@@ -290,8 +291,14 @@ fn improvement_table(
     let infos = variable_infos();
     let mut header = vec!["variable".to_string(), "passive mean square".into()];
     header.extend(controllers.iter().map(|c| c.label.clone()));
-    if scenario.is_some() {
-        header.push("scenario's control".into());
+    if let Some(c) = scenario {
+        header.push(match &c.design_model {
+            Some(d) => format!(
+                "scenario's control (designed on {}, evaluated with exact delays)",
+                d.inputs.label()
+            ),
+            None => "scenario's control".into(),
+        });
     }
     let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
     let mut t = Table::new(
@@ -449,6 +456,17 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         "actuator weight ρ",
         &rho,
     )?);
+    let exact_specs: Vec<(String, ControlSpec)> = [Measurements::Lsm1, Measurements::Lsm2]
+        .into_iter()
+        .map(|set| {
+            (
+                sweep_label(Some(set)),
+                spec(h2(set), WeightSource::Values(tuned), None),
+            )
+        })
+        .collect();
+    let order_sweeps = design_orders::sweeps(ctx, &exact_specs)?;
+    figures.push(design_orders::figure(ctx, &order_sweeps)?);
     let mut tables = vec![improvement_table(
         &controllers,
         &passive,
@@ -483,6 +501,8 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         weights_table.row(vec![info.name.clone(), sci(start[v], 4), sci(tuned[v], 4)]);
     }
     tables.push(weights_table);
+    tables.push(design_orders::index_table(&order_sweeps));
+    tables.push(design_orders::variable_table(&order_sweeps));
     Ok(Section {
         id: "active".into(),
         heading: HEADING.into(),
@@ -490,7 +510,10 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
             "An actuator in parallel with each suspension, driven by full-state LQG (docs/model.md \
              §10) or by H2 control with a Kalman filter on limited measurements (§11), designed \
              for the scenario's vehicle, road and speed with {} inputs. Improvements are of the \
-             mean squares against the passive vehicle on the same road.",
+             mean squares against the passive vehicle on the same road. The last figure and \
+             tables take the H2 controllers designed on Padé-1 … Padé-6 road models to the \
+             truck that meets the road with exact delays (docs/model.md §14.6) and show how \
+             much of the promised improvement survives.",
             inputs.label()
         ),
         figures,

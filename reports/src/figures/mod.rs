@@ -3,6 +3,7 @@
 pub mod active;
 pub mod concave;
 pub mod contours;
+pub mod design_orders;
 pub mod modes;
 pub mod pade;
 pub mod responses;

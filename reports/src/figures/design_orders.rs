@@ -1,0 +1,223 @@
+//! Figure 8e and its tables: the H2 controllers of the active-suspension section (LSM1 and LSM2,
+//! the section's tuned Table 4.1 weights) designed on Padé-N road models, N = 1 … 6, and
+//! evaluated on the truck with exact delays (docs/model.md §14.6): the improvement each design
+//! model promises against the improvement that survives, per variable and for the performance
+//! index J.
+
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use truckride::control::{design_order_sweep, ControlSpec, DesignOrderSweep};
+use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
+
+use crate::error::ReportError;
+use crate::format::fixed;
+use crate::html::Table;
+use crate::plot::{self, Axis, Figure, Key, PanelSpec};
+use crate::section::Context;
+
+/// Padé orders of the design models.
+pub const DESIGN_ORDERS: [usize; 6] = [1, 2, 3, 4, 5, 6];
+/// The variables drawn beside the index J.
+const SHOWN: [usize; 6] = [0, 1, 2, 3, 4, 9];
+
+/// The sweeps of `specs` (labelled) over [`DESIGN_ORDERS`] on the scenario's vehicle, road and
+/// speed with exact delays.
+pub fn sweeps(
+    ctx: &Context,
+    specs: &[(String, ControlSpec)],
+) -> Result<Vec<(String, DesignOrderSweep)>, ReportError> {
+    let a = ctx.analysis;
+    specs
+        .iter()
+        .map(|(label, spec)| {
+            let sweep = design_order_sweep(
+                &a.scenario.vehicle,
+                a.input.road,
+                a.input.speed_m_per_s,
+                spec,
+                &DESIGN_ORDERS,
+            )
+            .map_err(ReportError::analysis(&format!(
+                "active suspension designed on Padé-N: {label}"
+            )))?;
+            Ok((label.clone(), sweep))
+        })
+        .collect()
+}
+
+/// A dashed polyline through `points`.
+fn dashed(
+    chart: &mut plot::Chart,
+    points: &[(f64, f64)],
+    style: ShapeStyle,
+) -> Result<(), ReportError> {
+    let y = chart.y_range();
+    let inside: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|p| p.1.is_finite())
+        .map(|&(x, v)| (x, v.clamp(y.start, y.end)))
+        .collect();
+    chart.draw_series(std::iter::once(DashedPathElement::new(inside, 6, 4, style)))?;
+    Ok(())
+}
+
+/// Improvement against N: the index J and the variables of [`SHOWN`], promised (dashed) and
+/// exact (solid) for every sweep.
+pub fn figure(ctx: &Context, sweeps: &[(String, DesignOrderSweep)]) -> Result<Figure, ReportError> {
+    let infos = variable_infos();
+    let kmh = ctx.speed_kmh();
+    let road = ctx.analysis.scenario.road.label();
+    let mut keys = Vec::new();
+    for (i, (label, _)) in sweeps.iter().enumerate() {
+        keys.push((
+            Key::Dashed(plot::color(i).stroke_width(2)),
+            format!("{label}: promised by the Padé-N design model"),
+        ));
+        keys.push((
+            Key::Line(plot::color(i).stroke_width(2)),
+            format!("{label}: evaluated with exact delays"),
+        ));
+    }
+    let orders: Vec<f64> = DESIGN_ORDERS.iter().map(|&n| n as f64).collect();
+    type Pick = fn(&truckride::control::DesignOrderRow, usize) -> (f64, f64);
+    let index: Pick = |r, _| {
+        (
+            r.promised_index_improvement_percent,
+            r.exact_index_improvement_percent,
+        )
+    };
+    let variable: Pick = |r, v| {
+        (
+            r.promised_improvement_percent[v],
+            r.exact_improvement_percent[v],
+        )
+    };
+    let mut panels: Vec<(String, Pick, usize)> =
+        vec![("performance index J = Σ μ_i E[z_i²]".into(), index, 0)];
+    panels.extend(SHOWN.iter().map(|&v| (infos[v].name.clone(), variable, v)));
+    let rows = panels.len().div_ceil(2);
+    plot::render(
+        "fig8e-active-designed-on-pade.svg",
+        &format!(
+            "H2 controllers designed on Padé-N, evaluated with exact delays: {road} road, {kmh} km/h"
+        ),
+        &format!(
+            "Improvement over the passive vehicle, 100 (1 − E[z²]/E[z²]_passive) %, of H2 \
+             controllers with a Kalman filter (sensor noise V = 1e-6, ρ = 1e-8, the tuned Table \
+             4.1 weights of this section) designed on a road model whose wheel delays are Padé-N \
+             approximants, N = 1 … 6. Dashed: what the design model promises (its own closed \
+             loop against the passive vehicle on the same Padé-N road). Solid: the same \
+             controller on the truck that meets the road with exact delays, against the passive \
+             truck with exact delays (closed-form covariance, docs/model.md §14.6). The gap is \
+             the share of the promise that rests on the approximated delays: the filter \
+             predicts the rear wheels' road from the front through the Padé states, and the \
+             real road does not follow that prediction where the approximant's phase is wrong."
+        ),
+        (1100, 40 + plot::key_strip_height(keys.len(), 2) + 300 * rows as u32),
+        |root| {
+            let below = plot::with_key_strip(root, &keys, 2)?;
+            for (area, (title, pick, v)) in plot::grid(&below, panels.len(), 2).iter().zip(&panels)
+            {
+                let values = sweeps.iter().flat_map(|(_, s)| {
+                    s.rows.iter().flat_map(|r| {
+                        let (p, e) = pick(r, *v);
+                        [p, e]
+                    })
+                });
+                let mut chart = plot::panel(
+                    area,
+                    &PanelSpec {
+                        title,
+                        x: Axis::linear(0.5, DESIGN_ORDERS.len() as f64 + 0.5),
+                        y: Axis::linear_covering(values, true),
+                        x_label: "Padé order N of the design model",
+                        y_label: "improvement over passive (%)",
+                    },
+                )?;
+                for (i, (_, sweep)) in sweeps.iter().enumerate() {
+                    let (promised, exact): (Vec<f64>, Vec<f64>) =
+                        sweep.rows.iter().map(|r| pick(r, *v)).unzip();
+                    let style = plot::color(i).stroke_width(2);
+                    dashed(&mut chart, &plot::xy(&orders, &promised), style)?;
+                    let points = plot::xy(&orders, &exact);
+                    plot::line(&mut chart, &points, style, None)?;
+                    plot::markers(&mut chart, &points, plot::color(i).filled(), 3, None)?;
+                }
+            }
+            Ok(())
+        },
+    )
+}
+
+fn percent(x: f64) -> String {
+    format!("{} %", fixed(x, 1))
+}
+
+fn share(x: Option<f64>) -> String {
+    x.map(|f| fixed(f, 2)).unwrap_or_else(|| "—".into())
+}
+
+/// The index J per design order: promised, exact and the surviving fraction, per sweep.
+pub fn index_table(sweeps: &[(String, DesignOrderSweep)]) -> Table {
+    let mut header = vec!["design model".to_string()];
+    for (label, _) in sweeps {
+        header.push(format!("{label}: J promised"));
+        header.push(format!("{label}: J with exact delays"));
+        header.push(format!("{label}: surviving fraction"));
+    }
+    let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Table::new(
+        "Improvement of the performance index J = Σ μ_i E[z_i²] over passive: promised by the Padé-N design model and evaluated with exact delays",
+        &refs,
+    );
+    for (k, n) in DESIGN_ORDERS.iter().enumerate() {
+        let mut row = vec![format!("Padé-{n}")];
+        for (_, s) in sweeps {
+            let r = &s.rows[k];
+            row.push(percent(r.promised_index_improvement_percent));
+            row.push(percent(r.exact_index_improvement_percent));
+            row.push(share(r.surviving_index_fraction));
+        }
+        t.row(row);
+    }
+    t.note =
+        "Surviving fraction: exact / promised improvement (— where the design promises none). \
+              J weighs the 14 performance variables with the controller's μ (thesis Eq. 3.15); \
+              the promise is measured against the passive vehicle on the design model's Padé-N \
+              road, the exact evaluation against the passive truck with exact delays."
+            .into();
+    t
+}
+
+/// Every performance variable: the exact improvement and the promised one, per design order,
+/// for each sweep.
+pub fn variable_table(sweeps: &[(String, DesignOrderSweep)]) -> Table {
+    let infos = variable_infos();
+    let mut header = vec!["variable".to_string()];
+    for (label, _) in sweeps {
+        header.extend(
+            DESIGN_ORDERS
+                .iter()
+                .map(|n| format!("{label}, Padé-{n}: exact (promised) %")),
+        );
+    }
+    let refs: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Table::new(
+        "Improvement over passive of each variable with exact delays, and (in brackets) as promised by the Padé-N design model",
+        &refs,
+    );
+    for (v, info) in infos.iter().enumerate().take(PERFORMANCE_COUNT) {
+        let mut row = vec![info.name.clone()];
+        for (_, s) in sweeps {
+            row.extend(s.rows.iter().map(|r| {
+                format!(
+                    "{} ({})",
+                    fixed(r.exact_improvement_percent[v], 1),
+                    fixed(r.promised_improvement_percent[v], 1)
+                )
+            }));
+        }
+        t.row(row);
+    }
+    t
+}
