@@ -3,6 +3,7 @@
 
 use truckride::analysis::sweep::SweepBase;
 use truckride::analysis::Analysis;
+use truckride::model::inputs::InputModel;
 
 use crate::html::Table;
 use crate::measured::MeasuredCurve;
@@ -37,6 +38,19 @@ impl Context<'_> {
             road: self.analysis.input.road,
             speed_m_per_s: self.analysis.input.speed_m_per_s,
             inputs: self.analysis.scenario.inputs,
+        }
+    }
+
+    /// The scenario's input model as a caption says it, e.g. "exact wheel delays (closed-form
+    /// covariance, docs/model.md §14)".
+    pub fn inputs_phrase(&self) -> String {
+        match self.analysis.scenario.inputs {
+            InputModel::Pade(1) => "Padé-1 wheel delays (the thesis' model)".into(),
+            InputModel::Pade(n) => format!("Padé-{n} wheel delays"),
+            InputModel::Exact => {
+                "exact wheel delays (closed-form covariance, docs/model.md §14)".into()
+            }
+            InputModel::Uncorrelated => "uncorrelated wheel inputs".into(),
         }
     }
 

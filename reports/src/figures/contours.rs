@@ -117,11 +117,12 @@ fn contour_figure(
     let title = format!("Mean square of the {} over k and c", info.name);
     let caption = format!(
         "E[z²] of the {} with all five suspensions set to the stiffness and damping of each \
-         point, on a log colour scale with {LEVELS} contour lines evenly spaced in log between \
-         the grid's extremes ({} to {} {}). The red cross is the grid minimum ({} kN/m, {} kN·s/m); \
-         white dots are the scenario's own suspensions (axle numbers). Read the direction in \
-         which the variable improves and how flat the map is near its minimum.",
+         point, with {}, on a log colour scale with {LEVELS} contour lines evenly spaced in log \
+         between the grid's extremes ({} to {} {}). The red cross is the grid minimum ({} kN/m, \
+         {} kN·s/m); white dots are the scenario's own suspensions (axle numbers). Read the \
+         direction in which the variable improves and how flat the map is near its minimum.",
         info.name,
+        ctx.inputs_phrase(),
         sci(lo, 3),
         sci(hi, 3),
         info.mean_square_unit,
@@ -211,7 +212,6 @@ fn contour_figure(
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let vehicle = &ctx.analysis.scenario.vehicle;
     let ranges = vehicle.ranges();
-    let inputs = ctx.analysis.scenario.inputs;
     let n = GRID_POINTS;
     let k = linspace(ranges.stiffness_n_per_m[0], ranges.stiffness_n_per_m[1], n);
     let c = linspace(ranges.damping_ns_per_m[0], ranges.damping_ns_per_m[1], n);
@@ -223,7 +223,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         .collect::<Result<Vec<_>, _>>()?;
     let mut table = Table::new(
         format!(
-            "Grid minimum of each variable (thesis Table 3.2 style), {n} × {n} grid, all five suspensions together"
+            "Grid minimum of each variable (thesis Table 3.2 style), {n} × {n} grid, all five suspensions together, {}",
+            ctx.inputs_phrase()
         ),
         &[
             "variable",
@@ -258,12 +259,12 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         intro: format!(
             "Stiffness from {} to {} kN/m and damping from {} to {} kN·s/m (the design ranges), \
              {n} × {n} points, all five suspensions set together, on the scenario's road at its \
-             speed with {} inputs.",
+             speed with {}.",
             fixed(ranges.stiffness_n_per_m[0] / 1e3, 0),
             fixed(ranges.stiffness_n_per_m[1] / 1e3, 0),
             fixed(ranges.damping_ns_per_m[0] / 1e3, 0),
             fixed(ranges.damping_ns_per_m[1] / 1e3, 0),
-            inputs.label()
+            ctx.inputs_phrase()
         ),
         figures,
         tables: vec![table],

@@ -33,10 +33,11 @@ fn mean_square_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure,
         &format!("Mean squares over speed, {road} road"),
         &format!(
             "Mean square of each performance variable from 10 to 120 km/h on the {road} road \
-             (dashed: the scenario's {speed} km/h). The road input's intensity 2αvσ² grows with \
+             with {} (dashed: the scenario's {speed} km/h). The road input's intensity 2αvσ² grows with \
              speed while its corner frequency αv/2π moves up, so mean squares rise with speed, \
              fastest for the variables dominated by the axle modes; a bend in a curve marks a \
-             speed where the wheelbase filtering changes which modes are excited."
+             speed where the wheelbase filtering changes which modes are excited.",
+            ctx.inputs_phrase()
         ),
         (1100, 740),
         |root| {
@@ -86,10 +87,11 @@ fn dlc_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure, ReportE
         &format!("Dynamic load coefficients over speed, {road} road"),
         &format!(
             "RMS dynamic tire force over static tire load for each axle, 10 to 120 km/h, on the \
-             {road} road (dashed: the scenario's {speed} km/h). The DLC measures how hard each \
+             {road} road with {} (dashed: the scenario's {speed} km/h). The DLC measures how hard each \
              axle loads the pavement beyond its static load (lower is kinder to the road); \
              compare the axles to see which suspension to improve, and the slopes to see how \
-             fast road damage grows with speed."
+             fast road damage grows with speed.",
+            ctx.inputs_phrase()
         ),
         (900, 500),
         |root| {
@@ -144,7 +146,10 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     header.extend((1..=AXLES).map(|i| format!("DLC axle {i}")));
     let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
     let mut table = Table::new(
-        "RMS cab acceleration, rattle space and DLC over speed",
+        format!(
+            "RMS cab acceleration, rattle space and DLC over speed, {}",
+            ctx.inputs_phrase()
+        ),
         &header_refs,
     );
     for (n, kmh) in sweep.speed_kmh.iter().enumerate() {
@@ -167,9 +172,9 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         id: "speed".into(),
         heading: "6. Speed sweep".into(),
         intro: format!(
-            "The scenario's vehicle on the {} road with {} inputs, from 10 to 120 km/h in steps of 5 km/h.",
+            "The scenario's vehicle on the {} road with {}, from 10 to 120 km/h in steps of 5 km/h.",
             ctx.analysis.scenario.road.label(),
-            ctx.analysis.scenario.inputs.label()
+            ctx.inputs_phrase()
         ),
         figures,
         tables: vec![table],
