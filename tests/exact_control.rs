@@ -14,13 +14,14 @@ use truckride::control::weights::preset_mu;
 use truckride::control::{design_h2, ControlWeights, H2Spec, Measurements};
 use truckride::linalg::delayed::DelayedInputs;
 use truckride::linalg::frequency_response::PsdEvaluator;
-use truckride::linalg::quadrature::integrate_spectra;
+use truckride::linalg::quadrature::integrate_spectrum;
 use truckride::linalg::system::LinearSystem;
 use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::mechanics::Mechanics;
 use truckride::model::road::Road;
 use truckride::model::state_space::{delayed_wheel_inputs, state_space};
-use truckride::model::vehicle::Vehicle;
+use truckride::model::variables::VARIABLE_COUNT;
+use truckride::model::vehicle::{Vehicle, AXLES};
 
 const P: usize = 14;
 
@@ -127,8 +128,14 @@ fn exact_closed_loop_psd_integrates_to_its_covariance() {
         let p = l.performance(&weights()).unwrap();
         let system = &l.closed_loop.system;
         let mut evaluator = PsdEvaluator::delayed(system, &l.inputs).unwrap();
-        let integral =
-            integrate_spectra(system.outputs(), 1e-7, |f, out| evaluator.psd_at(f, out)).unwrap();
+        // Every response variable, then the actuator forces.
+        assert_eq!(system.outputs(), VARIABLE_COUNT + AXLES);
+        let integral = integrate_spectrum::<{ VARIABLE_COUNT + AXLES }>(
+            "closed-loop integration",
+            |f, out| evaluator.psd_at(f, out),
+            1e-7,
+        )
+        .unwrap();
         let want: Vec<f64> = p
             .mean_squares
             .iter()

@@ -1,7 +1,8 @@
-//! Independent work items (sweep points, (k, c) map points, speeds, design orders) computed on
-//! every core natively, with rayon's work-stealing pool, and in order on one thread on wasm32,
-//! where threads need a shared-memory build the dashboard does not use. Results keep the order
-//! of the items either way, so a parallel sweep equals the sequential one bit for bit.
+//! Independent work items (sweep points, (k, c) map points, speeds, design orders, optimiser
+//! starts and Pareto points) computed on every core natively, with rayon's work-stealing pool,
+//! and in order on one thread on wasm32, where threads need a shared-memory build the dashboard
+//! does not use. Results keep the order of the items either way, so a parallel sweep equals the
+//! sequential one bit for bit.
 //!
 //! rayon is the well-kept standard for data parallelism in Rust; it is a native-only
 //! dependency (`core/Cargo.toml`), so core still builds for `wasm32-unknown-unknown`.

@@ -1,8 +1,8 @@
 //! What every part of the report hands to the page: a numbered section with an introduction,
 //! its figures (each with a caption) and its tables, and the shared inputs the sections read.
 
-use truckride::analysis::sweep::SweepBase;
 use truckride::analysis::Analysis;
+use truckride::design::DesignOutcome;
 use truckride::model::inputs::InputModel;
 
 use crate::html::Table;
@@ -28,19 +28,13 @@ pub struct Context<'a> {
     pub analysis: &'a Analysis,
     /// A measured PSD to overlay on the CONCAVE figure, if the user gave one.
     pub measured: Option<&'a MeasuredCurve>,
+    /// The scenario's suspension design, if it has one.
+    pub design: Option<&'a DesignOutcome>,
+    /// The passive analysis of the optimised scenario, with the design.
+    pub optimised: Option<&'a Analysis>,
 }
 
 impl Context<'_> {
-    /// The scenario's vehicle, road, speed and input model, as the base of sweeps.
-    pub fn sweep_base(&self) -> SweepBase {
-        SweepBase {
-            vehicle: self.analysis.scenario.vehicle.clone(),
-            road: self.analysis.input.road,
-            speed_m_per_s: self.analysis.input.speed_m_per_s,
-            inputs: self.analysis.scenario.inputs,
-        }
-    }
-
     /// The scenario's input model as a caption says it, e.g. "exact wheel delays (closed-form
     /// covariance, docs/model.md §14)".
     pub fn inputs_phrase(&self) -> String {

@@ -6,6 +6,7 @@ use serde::Serialize;
 use crate::analysis::scenario::Scenario;
 use crate::analysis::{dynamic_load_coefficients, Analysis, MeanSquareMethod};
 use crate::control::ControlOutcome;
+use crate::design::DesignOutcome;
 use crate::model::modes::Mode;
 use crate::model::variables::variable_infos;
 use crate::model::vehicle::AXLES;
@@ -23,6 +24,8 @@ pub struct VariableResult {
     /// PSD per Hz on `frequency_hz`.
     pub psd: Vec<f64>,
     pub psd_peaks_hz: Vec<f64>,
+    /// PSD at each peak, in `psd_unit`.
+    pub psd_peak_heights: Vec<f64>,
 }
 
 /// The whole `results.json`.
@@ -43,17 +46,26 @@ pub struct Results {
     /// `dynamic_load_coefficient` are then the closed loop's.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub control: Option<ControlOutcome>,
+    /// The passive suspension design, if the scenario asks for one and it was run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design: Option<DesignOutcome>,
 }
 
 impl Results {
     /// The document for `analysis`.
     pub fn new(analysis: &Analysis) -> Self {
-        let (mean_squares, psd, psd_peaks_hz) = match &analysis.control {
-            Some(c) => (&c.mean_squares, &c.psd, &c.psd_peaks_hz),
+        let (mean_squares, psd, psd_peaks_hz, psd_peak_heights) = match &analysis.control {
+            Some(c) => (
+                &c.mean_squares,
+                &c.psd,
+                &c.psd_peaks_hz,
+                &c.psd_peak_heights,
+            ),
             None => (
                 &analysis.mean_squares,
                 &analysis.psd,
                 &analysis.psd_peaks_hz,
+                &analysis.psd_peak_heights,
             ),
         };
         let variables = variable_infos()
@@ -69,6 +81,7 @@ impl Results {
                 rms: mean_squares[i].sqrt(),
                 psd: psd[i].clone(),
                 psd_peaks_hz: psd_peaks_hz[i].clone(),
+                psd_peak_heights: psd_peak_heights[i].clone(),
             })
             .collect();
         Results {
@@ -85,6 +98,13 @@ impl Results {
                 None => analysis.dynamic_load_coefficient,
             },
             control: analysis.control.clone(),
+            design: None,
         }
+    }
+
+    /// The document with the outcome of the scenario's design.
+    pub fn with_design(mut self, design: DesignOutcome) -> Self {
+        self.design = Some(design);
+        self
     }
 }

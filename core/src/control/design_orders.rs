@@ -25,7 +25,7 @@ use crate::parallel::par_map;
 use super::h2::Measurements;
 use super::iterate::improvement_percent;
 use super::outcome::{design_and_evaluate_exactly, ExactPlant};
-use super::spec::{ControlKind, ControlSpec};
+use super::spec::ControlSpec;
 
 /// One design order: the promise of the Padé-N design model and what survives exactly.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -85,11 +85,7 @@ pub fn design_order_sweep(
 ) -> Result<DesignOrderSweep> {
     spec.validate()?;
     spec.validate_with_inputs(InputModel::Exact)?;
-    let ControlKind::H2 {
-        measurements,
-        sensor_noise,
-    } = spec.kind
-    else {
+    let Some((measurements, sensor_noise)) = spec.h2_measurements() else {
         return Err(Error::invalid(
             "control.kind",
             "the design-order sweep evaluates H2 controllers (lsm1 or lsm2)",

@@ -11,7 +11,7 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::linalg::delayed::DelayedInputs;
 use crate::linalg::system::LinearSystem;
-use crate::model::frequency::psd_peaks_hz;
+use crate::model::frequency::psd_peaks;
 use crate::model::inputs::InputModel;
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
@@ -49,6 +49,8 @@ pub struct ControlOutcome {
     pub improvement_percent: [f64; PERFORMANCE_COUNT],
     /// E\[u_j²\], N².
     pub actuator_mean_square_force_n2: [f64; AXLES],
+    /// √E\[u_j²\], the RMS actuator forces, N.
+    pub actuator_rms_force_n: [f64; AXLES],
     /// ρ_j E\[u_j²\].
     pub actuator_variants: [f64; AXLES],
     /// K (5 × states): u = −K x (LQG) or u = −K x̂ (H2).
@@ -84,6 +86,9 @@ pub struct ControlOutcome {
     pub psd: Vec<Vec<f64>>,
     #[serde(skip)]
     pub psd_peaks_hz: Vec<Vec<f64>>,
+    /// Closed-loop PSD at each of those peaks, in the variable's PSD unit.
+    #[serde(skip)]
+    pub psd_peak_heights: Vec<Vec<f64>>,
 }
 
 /// The design model's own evaluation of a controller designed on it (its promise).
@@ -229,11 +234,7 @@ pub fn design_and_evaluate_exactly(
     spec.validate_with_inputs(InputModel::Exact)?;
     let (weights, tuning, designed) =
         tuned_design(spec, design_ss, &design_passive[..PERFORMANCE_COUNT])?;
-    let ControlKind::H2 {
-        measurements,
-        sensor_noise,
-    } = spec.kind
-    else {
+    let Some((measurements, sensor_noise)) = spec.h2_measurements() else {
         return Err(Error::invalid(
             "control.kind",
             format!("full-state LQG {FULL_STATE_UNDER_EXACT_DELAYS}"),
@@ -306,14 +307,14 @@ fn outcome(
     (psd, modes, frequency_hz): (Vec<Vec<f64>>, Vec<Pole>, &[f64]),
     tuning: Option<Tuning>,
 ) -> ControlOutcome {
-    let psd_peaks_hz = psd.iter().map(|s| psd_peaks_hz(frequency_hz, s)).collect();
-    let (measurements, sensor_noise) = match spec.kind {
-        ControlKind::Lqg => (None, None),
-        ControlKind::H2 {
-            measurements,
-            sensor_noise,
-        } => (Some(measurements), Some(sensor_noise)),
-    };
+    let (psd_peaks_hz, psd_peak_heights) = psd
+        .iter()
+        .map(|s| {
+            let p = psd_peaks(frequency_hz, s);
+            (p.frequency_hz, p.height)
+        })
+        .unzip();
+    let (measurements, sensor_noise) = spec.h2_measurements().unzip();
     ControlOutcome {
         kind: spec.kind_key(),
         measurements,
@@ -324,12 +325,13 @@ fn outcome(
         passive_mean_square: std::array::from_fn(|i| passive[i]),
         improvement_percent: improvement_percent(&p.mean_squares, passive),
         actuator_mean_square_force_n2: p.actuator_mean_squares,
+        actuator_rms_force_n: p.actuator_mean_squares.map(f64::sqrt),
         actuator_variants: p.actuator_variants,
         gain: rows(&d.gain),
         filter_gain: d.filter_gain.as_ref().map(rows),
         closed_loop_modes: modes,
-        control_riccati: d.control_riccati.clone(),
-        filter_riccati: d.filter_riccati.clone(),
+        control_riccati: d.control_riccati,
+        filter_riccati: d.filter_riccati,
         covariance_residual: p.covariance_residual,
         tuning,
         mean_square_method: "lyapunov",
@@ -338,5 +340,6 @@ fn outcome(
         mean_squares: p.mean_squares.clone(),
         psd,
         psd_peaks_hz,
+        psd_peak_heights,
     }
 }

@@ -161,6 +161,17 @@ fn numbers<const N: usize>(value: &Value, field: &str, what: &str) -> Result<[f6
 }
 
 impl ControlSpec {
+    /// The measurement set and sensor noise intensity v of an H2 controller; None for LQG.
+    pub fn h2_measurements(&self) -> Option<(Measurements, f64)> {
+        match self.kind {
+            ControlKind::H2 {
+                measurements,
+                sensor_noise,
+            } => Some((measurements, sensor_noise)),
+            ControlKind::Lqg => None,
+        }
+    }
+
     /// Parses and validates the `control` field.
     pub fn from_value(value: &Value) -> Result<ControlSpec> {
         let obj: &Map<String, Value> = value.as_object().ok_or_else(|| {

@@ -85,7 +85,7 @@ fn sample(
 }
 
 /// The PSDs of a system one frequency at a time, for callers that choose the frequencies as
-/// they go (adaptive quadrature, [`crate::linalg::quadrature::integrate_spectra`]); the
+/// they go (adaptive quadrature, [`crate::linalg::quadrature::integrate_spectrum`]); the
 /// factorisations of [`psd`] are made once.
 pub struct PsdEvaluator {
     response: Option<FrequencyResponse>,

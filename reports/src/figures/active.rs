@@ -7,20 +7,17 @@
 //! exact delays ([`super::design_orders`]).
 
 use plotters::prelude::*;
-use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
-use truckride::control::sweeps::{rho_sweep, sensor_noise_sweep, ControlSweep};
-use truckride::control::weights::WEIGHT_PRESETS;
-use truckride::control::{
-    evaluate_control, ControlKind, ControlOutcome, ControlSpec, Measurements, TuneSpec,
-    WeightSource,
+use truckride::analysis::studies::active::{
+    active_study, controller_label, Controller, COMPARED_CONTROLLERS,
 };
-use truckride::linalg::grids::logspace;
-
-use truckride::model::frequency::FrequencyModel;
-use truckride::model::inputs::{InputModel, RoadInput};
-use truckride::model::state_space::state_space;
+use truckride::analysis::studies::design_orders::design_order_study;
+use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
+use truckride::control::sweeps::ControlSweep;
+use truckride::control::ControlOutcome;
 use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
 use truckride::model::vehicle::AXLES;
+
+use truckride_chart::palette;
 
 use crate::error::ReportError;
 use crate::figures::{design_orders, psd_panel};
@@ -29,57 +26,9 @@ use crate::html::Table;
 use crate::plot::{self, Axis, Figure, Key, PanelSpec};
 use crate::section::{Context, Section};
 
-/// Points of the closed-loop PSD grid (log-spaced over the scenario's frequency range).
-const PSD_POINTS: usize = 600;
-/// Sensor-noise intensities of the sweep: 1e-10 to 1e2 (the thesis' range), one per decade.
-const NOISE_RANGE: (f64, f64, usize) = (1e-10, 1e2, 13);
-/// Actuator weights ρ of the sweep: 1e-12 to 1e0, one per decade.
-const RHO_SWEEP: (f64, f64, usize) = (1e-12, 1.0, 13);
 /// The variables shown in the PSD overlay and the sweeps.
 const PSD_VARIABLES: [usize; 6] = [0, 1, 2, 3, 4, 9];
 const SWEEP_VARIABLES: [usize; 4] = [0, 2, 4, 9];
-
-/// A designed controller with its label.
-struct Controller {
-    label: String,
-    outcome: ControlOutcome,
-}
-
-fn spec(kind: ControlKind, weights: WeightSource, tune: Option<TuneSpec>) -> ControlSpec {
-    ControlSpec {
-        kind,
-        weights,
-        rho: [DEFAULT_RHO; AXLES],
-        tune,
-        design_inputs: None,
-        design_order_sweep: Vec::new(),
-    }
-}
-
-fn h2(measurements: Measurements) -> ControlKind {
-    ControlKind::H2 {
-        measurements,
-        sensor_noise: DEFAULT_SENSOR_NOISE,
-    }
-}
-
-/// The state space the controllers are designed on: the scenario's, with Padé-1 delays in place
-/// of exact ones (control needs a finite realization).
-fn control_inputs(ctx: &Context) -> InputModel {
-    match ctx.analysis.scenario.inputs {
-        InputModel::Exact => InputModel::Pade(1),
-        other => other,
-    }
-}
-
-fn sweep_label(m: Option<Measurements>) -> String {
-    match m {
-        None => "full-state LQG".into(),
-        Some(Measurements::Full) => "H2, full measurements".into(),
-        Some(Measurements::Lsm1) => "H2, LSM1".into(),
-        Some(Measurements::Lsm2) => "H2, LSM2".into(),
-    }
-}
 
 fn psd_overlay(
     ctx: &Context,
@@ -91,7 +40,10 @@ fn psd_overlay(
     let rows = PSD_VARIABLES.len().div_ceil(2);
     let kmh = ctx.speed_kmh();
     let road = ctx.analysis.scenario.road.label();
-    let mut keys = vec![(Key::Line(BLACK.stroke_width(2)), "passive".to_string())];
+    let mut keys = vec![(
+        Key::Line(plot::rgb(palette::REFERENCE).stroke_width(2)),
+        "passive".to_string(),
+    )];
     keys.extend(
         shown
             .iter()
@@ -128,7 +80,7 @@ fn psd_overlay(
                 plot::line(
                     &mut chart,
                     &plot::xy(freqs, &passive[v]),
-                    BLACK.stroke_width(2),
+                    plot::rgb(palette::REFERENCE).stroke_width(2),
                     None,
                 )?;
                 for (i, c) in shown.iter().enumerate() {
@@ -150,9 +102,9 @@ fn force_figure(shown: &[&Controller]) -> Result<Figure, ReportError> {
         .iter()
         .map(|c| {
             c.outcome
-                .actuator_mean_square_force_n2
+                .actuator_rms_force_n
                 .iter()
-                .map(|m| m.sqrt() / 1e3)
+                .map(|f| f / 1e3)
                 .collect()
         })
         .collect();
@@ -211,7 +163,7 @@ fn sweep_figure(
         .map(|(i, c)| {
             (
                 Key::Line(plot::color(i).stroke_width(2)),
-                sweep_label(c.measurements),
+                controller_label(c.measurements),
             )
         })
         .collect();
@@ -256,9 +208,9 @@ fn sweep_figure(
                 .curves
                 .iter()
                 .map(|c| {
-                    c.actuator_mean_square_force_n2
+                    c.largest_actuator_rms_force_n()
                         .iter()
-                        .map(|f| f.iter().map(|m| m.sqrt()).fold(0.0, f64::max) / 1e3)
+                        .map(|f| f / 1e3)
                         .collect()
                 })
                 .collect();
@@ -323,10 +275,7 @@ fn improvement_table(
     }
     for j in 0..AXLES {
         let mut row = vec![format!("RMS actuator force {} (N)", j + 1), String::new()];
-        row.extend(
-            all.iter()
-                .map(|o| fixed(o.actuator_mean_square_force_n2[j].sqrt(), 0)),
-        );
+        row.extend(all.iter().map(|o| fixed(o.actuator_rms_force_n[j], 0)));
         t.row(row);
     }
     t
@@ -353,78 +302,14 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
 
 fn designs(ctx: &Context) -> Result<Section, ReportError> {
     let a = ctx.analysis;
-    let fail = ReportError::analysis;
-    let inputs = control_inputs(ctx);
-    let input = RoadInput::new(
-        inputs,
-        a.input.road,
-        a.input.speed_m_per_s,
-        &a.scenario.vehicle.geometry_m,
-    );
-    let ss = state_space(&a.mechanics, &input).map_err(fail("active suspension"))?;
-    let passive = ss
-        .covariance()
-        .map_err(fail("active suspension"))?
-        .mean_squares;
-    let span = plot::frequency_axis(&a.frequency_hz);
-    let freqs = logspace(span.lo(), span.hi(), PSD_POINTS);
-    let passive_psd = FrequencyModel::new(&a.mechanics, &input)
-        .psd(&freqs)
-        .map_err(fail("active suspension"))?;
-    let design = |label: &str, s: ControlSpec| -> Result<Controller, ReportError> {
-        Ok(Controller {
-            label: label.to_string(),
-            outcome: evaluate_control(&s, &ss, &passive, &freqs)
-                .map_err(fail(&format!("active suspension: {label}")))?,
-        })
-    };
-    let lqg = design(
-        "LQG, Table 4.1 tuned",
-        spec(
-            ControlKind::Lqg,
-            WeightSource::Preset("table-4.1".into()),
-            Some(TuneSpec::default()),
-        ),
-    )?;
-    let tuned = lqg.outcome.weights;
-    let mut controllers = vec![lqg];
-    for set in [Measurements::Lsm1, Measurements::Lsm2] {
-        controllers.push(design(
-            &sweep_label(Some(set)),
-            spec(h2(set), WeightSource::Values(tuned), None),
-        )?);
-    }
-    controllers.push(design(
-        "LQG, Table 4.1",
-        spec(
-            ControlKind::Lqg,
-            WeightSource::Preset("table-4.1".into()),
-            None,
-        ),
-    )?);
-    for preset in WEIGHT_PRESETS.iter().filter(|p| p.starts_with("AS")) {
-        controllers.push(design(
-            &format!("LQG, {preset}"),
-            spec(
-                ControlKind::Lqg,
-                WeightSource::Preset(preset.to_string()),
-                None,
-            ),
-        )?);
-    }
-    let shown: Vec<&Controller> = controllers.iter().take(3).collect();
+    let study = active_study(a).map_err(ReportError::analysis("active suspension"))?;
+    let controllers = &study.controllers;
+    let tuned = study.tuned_weights;
+    let shown: Vec<&Controller> = controllers.iter().take(COMPARED_CONTROLLERS).collect();
     let mut figures = vec![
-        psd_overlay(ctx, &freqs, &passive_psd, &shown)?,
+        psd_overlay(ctx, &study.frequency_hz, &study.passive_psd, &shown)?,
         force_figure(&shown)?,
     ];
-    let sets = [Measurements::Full, Measurements::Lsm1, Measurements::Lsm2];
-    let weights = truckride::control::ControlWeights {
-        mu: tuned,
-        rho: [DEFAULT_RHO; AXLES],
-    };
-    let noises = logspace(NOISE_RANGE.0, NOISE_RANGE.1, NOISE_RANGE.2);
-    let noise =
-        sensor_noise_sweep(&ss, &weights, &noises, &sets).map_err(fail("sensor-noise sweep"))?;
     figures.push(sweep_figure(
         "fig8c-active-noise-sweep.svg",
         "Active suspension over sensor noise V (thesis Fig. 5.1–5.12)",
@@ -436,12 +321,9 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
              V grows the filter trusts its sensors less and the performance falls back toward \
              the passive one (0 %). The set whose curve falls first needs the best sensors."
         ),
-        "sensor noise intensity V",
-        &noise,
+        "sensor noise intensity v ((measured unit)²·s)",
+        &study.noise_sweep,
     )?);
-    let rhos = logspace(RHO_SWEEP.0, RHO_SWEEP.1, RHO_SWEEP.2);
-    let rho = rho_sweep(&ss, &tuned, &rhos, DEFAULT_SENSOR_NOISE, &sets)
-        .map_err(fail("actuator-weight sweep"))?;
     figures.push(sweep_figure(
         "fig8d-active-rho-sweep.svg",
         "Active suspension over the actuator weight ρ (thesis Fig. 4.10–4.13)",
@@ -453,23 +335,16 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
              returns to the passive one. Choose ρ where the improvement you need costs the \
              least force."
         ),
-        "actuator weight ρ",
-        &rho,
+        "actuator weight ρ (1/N²)",
+        &study.rho_sweep,
     )?);
-    let exact_specs: Vec<(String, ControlSpec)> = [Measurements::Lsm1, Measurements::Lsm2]
-        .into_iter()
-        .map(|set| {
-            (
-                sweep_label(Some(set)),
-                spec(h2(set), WeightSource::Values(tuned), None),
-            )
-        })
-        .collect();
-    let order_sweeps = design_orders::sweeps(ctx, &exact_specs)?;
+    let order_sweeps = design_order_study(a, tuned).map_err(ReportError::analysis(
+        "active suspension designed on Padé-N",
+    ))?;
     figures.push(design_orders::figure(ctx, &order_sweeps)?);
     let mut tables = vec![improvement_table(
-        &controllers,
-        &passive,
+        controllers,
+        &study.passive_mean_squares,
         a.control.as_ref(),
     )];
     let tuning_note = match &controllers[0].outcome.tuning {
@@ -490,13 +365,7 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         "Weights μ: Table 4.1 and after the iterative procedure",
         &["variable", "Table 4.1", "tuned"],
     );
-    let start = controllers[0]
-        .outcome
-        .tuning
-        .as_ref()
-        .and_then(|t| t.steps.first())
-        .map(|s| s.weights)
-        .unwrap_or(tuned);
+    let start = study.start_weights;
     for (v, info) in variable_infos().iter().enumerate().take(PERFORMANCE_COUNT) {
         weights_table.row(vec![info.name.clone(), sci(start[v], 4), sci(tuned[v], 4)]);
     }
@@ -514,7 +383,7 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
              tables take the H2 controllers designed on Padé-1 … Padé-6 road models to the \
              truck that meets the road with exact delays (docs/model.md §14.6) and show how \
              much of the promised improvement survives.",
-            inputs.label()
+            study.inputs.label()
         ),
         figures,
         tables,

@@ -2,11 +2,13 @@
 //! the section's tuned Table 4.1 weights) designed on Padé-N road models, N = 1 … 6, and
 //! evaluated on the truck with exact delays (docs/model.md §14.6): the improvement each design
 //! model promises against the improvement that survives, per variable and for the performance
-//! index J.
+//! index J. Core computes the sweeps ([`truckride::analysis::studies::design_orders`]); this
+//! module draws them.
 
-use plotters::element::DashedPathElement;
 use plotters::prelude::*;
-use truckride::control::{design_order_sweep, ControlSpec, DesignOrderSweep};
+use truckride::analysis::studies::design_orders::{LabelledDesignOrderSweep, DESIGN_ORDERS};
+use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
+use truckride::control::DesignOrderRow;
 use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
 
 use crate::error::ReportError;
@@ -15,60 +17,17 @@ use crate::html::Table;
 use crate::plot::{self, Axis, Figure, Key, PanelSpec};
 use crate::section::Context;
 
-/// Padé orders of the design models.
-pub const DESIGN_ORDERS: [usize; 6] = [1, 2, 3, 4, 5, 6];
 /// The variables drawn beside the index J.
-const SHOWN: [usize; 6] = [0, 1, 2, 3, 4, 9];
-
-/// The sweeps of `specs` (labelled) over [`DESIGN_ORDERS`] on the scenario's vehicle, road and
-/// speed with exact delays.
-pub fn sweeps(
-    ctx: &Context,
-    specs: &[(String, ControlSpec)],
-) -> Result<Vec<(String, DesignOrderSweep)>, ReportError> {
-    let a = ctx.analysis;
-    specs
-        .iter()
-        .map(|(label, spec)| {
-            let sweep = design_order_sweep(
-                &a.scenario.vehicle,
-                a.input.road,
-                a.input.speed_m_per_s,
-                spec,
-                &DESIGN_ORDERS,
-            )
-            .map_err(ReportError::analysis(&format!(
-                "active suspension designed on Padé-N: {label}"
-            )))?;
-            Ok((label.clone(), sweep))
-        })
-        .collect()
-}
-
-/// A dashed polyline through `points`.
-fn dashed(
-    chart: &mut plot::Chart,
-    points: &[(f64, f64)],
-    style: ShapeStyle,
-) -> Result<(), ReportError> {
-    let y = chart.y_range();
-    let inside: Vec<(f64, f64)> = points
-        .iter()
-        .filter(|p| p.1.is_finite())
-        .map(|&(x, v)| (x, v.clamp(y.start, y.end)))
-        .collect();
-    chart.draw_series(std::iter::once(DashedPathElement::new(inside, 6, 4, style)))?;
-    Ok(())
-}
+pub const SHOWN: [usize; 6] = [0, 1, 2, 3, 4, 9];
 
 /// Improvement against N: the index J and the variables of [`SHOWN`], promised (dashed) and
 /// exact (solid) for every sweep.
-pub fn figure(ctx: &Context, sweeps: &[(String, DesignOrderSweep)]) -> Result<Figure, ReportError> {
+pub fn figure(ctx: &Context, sweeps: &[LabelledDesignOrderSweep]) -> Result<Figure, ReportError> {
     let infos = variable_infos();
     let kmh = ctx.speed_kmh();
     let road = ctx.analysis.scenario.road.label();
     let mut keys = Vec::new();
-    for (i, (label, _)) in sweeps.iter().enumerate() {
+    for (i, LabelledDesignOrderSweep { label, .. }) in sweeps.iter().enumerate() {
         keys.push((
             Key::Dashed(plot::color(i).stroke_width(2)),
             format!("{label}: promised by the Padé-N design model"),
@@ -79,7 +38,7 @@ pub fn figure(ctx: &Context, sweeps: &[(String, DesignOrderSweep)]) -> Result<Fi
         ));
     }
     let orders: Vec<f64> = DESIGN_ORDERS.iter().map(|&n| n as f64).collect();
-    type Pick = fn(&truckride::control::DesignOrderRow, usize) -> (f64, f64);
+    type Pick = fn(&DesignOrderRow, usize) -> (f64, f64);
     let index: Pick = |r, _| {
         (
             r.promised_index_improvement_percent,
@@ -103,9 +62,9 @@ pub fn figure(ctx: &Context, sweeps: &[(String, DesignOrderSweep)]) -> Result<Fi
         ),
         &format!(
             "Improvement over the passive vehicle, 100 (1 − E[z²]/E[z²]_passive) %, of H2 \
-             controllers with a Kalman filter (sensor noise V = 1e-6, ρ = 1e-8, the tuned Table \
-             4.1 weights of this section) designed on a road model whose wheel delays are Padé-N \
-             approximants, N = 1 … 6. Dashed: what the design model promises (its own closed \
+             controllers with a Kalman filter (sensor noise V = {DEFAULT_SENSOR_NOISE:e}, ρ = \
+             {DEFAULT_RHO:e}, the tuned Table 4.1 weights of this section) designed on a road \
+             model whose wheel delays are Padé-N approximants, N = 1 … 6. Dashed: what the design model promises (its own closed \
              loop against the passive vehicle on the same Padé-N road). Solid: the same \
              controller on the truck that meets the road with exact delays, against the passive \
              truck with exact delays (closed-form covariance, docs/model.md §14.6). The gap is \
@@ -118,8 +77,8 @@ pub fn figure(ctx: &Context, sweeps: &[(String, DesignOrderSweep)]) -> Result<Fi
             let below = plot::with_key_strip(root, &keys, 2)?;
             for (area, (title, pick, v)) in plot::grid(&below, panels.len(), 2).iter().zip(&panels)
             {
-                let values = sweeps.iter().flat_map(|(_, s)| {
-                    s.rows.iter().flat_map(|r| {
+                let values = sweeps.iter().flat_map(|s| {
+                    s.sweep.rows.iter().flat_map(|r| {
                         let (p, e) = pick(r, *v);
                         [p, e]
                     })
@@ -130,15 +89,15 @@ pub fn figure(ctx: &Context, sweeps: &[(String, DesignOrderSweep)]) -> Result<Fi
                         title,
                         x: Axis::linear(0.5, DESIGN_ORDERS.len() as f64 + 0.5),
                         y: Axis::linear_covering(values, true),
-                        x_label: "Padé order N of the design model",
+                        x_label: "Padé order N of the design model (–)",
                         y_label: "improvement over passive (%)",
                     },
                 )?;
-                for (i, (_, sweep)) in sweeps.iter().enumerate() {
+                for (i, s) in sweeps.iter().enumerate() {
                     let (promised, exact): (Vec<f64>, Vec<f64>) =
-                        sweep.rows.iter().map(|r| pick(r, *v)).unzip();
+                        s.sweep.rows.iter().map(|r| pick(r, *v)).unzip();
                     let style = plot::color(i).stroke_width(2);
-                    dashed(&mut chart, &plot::xy(&orders, &promised), style)?;
+                    plot::dashed_line(&mut chart, &plot::xy(&orders, &promised), style)?;
                     let points = plot::xy(&orders, &exact);
                     plot::line(&mut chart, &points, style, None)?;
                     plot::markers(&mut chart, &points, plot::color(i).filled(), 3, None)?;
@@ -158,9 +117,9 @@ fn share(x: Option<f64>) -> String {
 }
 
 /// The index J per design order: promised, exact and the surviving fraction, per sweep.
-pub fn index_table(sweeps: &[(String, DesignOrderSweep)]) -> Table {
+pub fn index_table(sweeps: &[LabelledDesignOrderSweep]) -> Table {
     let mut header = vec!["design model".to_string()];
-    for (label, _) in sweeps {
+    for LabelledDesignOrderSweep { label, .. } in sweeps {
         header.push(format!("{label}: J promised"));
         header.push(format!("{label}: J with exact delays"));
         header.push(format!("{label}: surviving fraction"));
@@ -172,8 +131,8 @@ pub fn index_table(sweeps: &[(String, DesignOrderSweep)]) -> Table {
     );
     for (k, n) in DESIGN_ORDERS.iter().enumerate() {
         let mut row = vec![format!("Padé-{n}")];
-        for (_, s) in sweeps {
-            let r = &s.rows[k];
+        for s in sweeps {
+            let r = &s.sweep.rows[k];
             row.push(percent(r.promised_index_improvement_percent));
             row.push(percent(r.exact_index_improvement_percent));
             row.push(share(r.surviving_index_fraction));
@@ -191,10 +150,10 @@ pub fn index_table(sweeps: &[(String, DesignOrderSweep)]) -> Table {
 
 /// Every performance variable: the exact improvement and the promised one, per design order,
 /// for each sweep.
-pub fn variable_table(sweeps: &[(String, DesignOrderSweep)]) -> Table {
+pub fn variable_table(sweeps: &[LabelledDesignOrderSweep]) -> Table {
     let infos = variable_infos();
     let mut header = vec!["variable".to_string()];
-    for (label, _) in sweeps {
+    for LabelledDesignOrderSweep { label, .. } in sweeps {
         header.extend(
             DESIGN_ORDERS
                 .iter()
@@ -208,8 +167,8 @@ pub fn variable_table(sweeps: &[(String, DesignOrderSweep)]) -> Table {
     );
     for (v, info) in infos.iter().enumerate().take(PERFORMANCE_COUNT) {
         let mut row = vec![info.name.clone()];
-        for (_, s) in sweeps {
-            row.extend(s.rows.iter().map(|r| {
+        for s in sweeps {
+            row.extend(s.sweep.rows.iter().map(|r| {
                 format!(
                     "{} ({})",
                     fixed(r.exact_improvement_percent[v], 1),

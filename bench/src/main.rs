@@ -1,28 +1,32 @@
 //! Standard workloads of the benchmark definitions (`analyze`, `sweep41`, `exact_ms`,
-//! `exact_sweep41`, `h2_full`, `h2_lsm2`) and the report's build time (`report`): prints one
-//! JSON object of median seconds. `exact_ms` is the closed-form delayed covariance (the
+//! `exact_sweep41`, `h2_full`, `h2_lsm2`, `design_tandems`) and the report's build time
+//! (`report`): prints one JSON object of median seconds. `exact_ms` is the closed-form delayed covariance (the
 //! library's default for exact delays); `exact_ms_quadrature` the same mean squares by adaptive
 //! quadrature of the PSD (the cross-check method), timed in the same run for the ratio.
 //!
-//! `cargo run --release --bin bench [-- --repeats N]`
+//! `design_tandems`: the tandem-tied design (6 parameters) of the thesis vehicle over three
+//! conditions (60 km/h smooth, 90 km/h medium, 110 km/h smooth) with every constraint (rattle
+//! space, DLC, static deflection, road-friendly check), four starts. Its objective is the
+//! normalised sum of the body-acceleration mean squares until the driver's ISO 2631-1 a_v is
+//! available as an objective.
+//!
+//! `cargo run --release --bin bench [-- --repeats N]`; `bash scripts/bench-compare.sh` runs it
+//! with the Python peers beside it in `bench/`.
 
 use std::time::Instant;
 
 use truckride::analysis::scenario::Scenario;
+use truckride::analysis::studies::suspension_map::SuspensionMapSpec;
 use truckride::analysis::sweep::{sweep_suspensions, SweepBase};
 use truckride::analysis::{
     analyze, mean_squares, mean_squares_by, MeanSquareMethod, EXACT_REL_TOL,
 };
 use truckride::control::h2::{design_h2, H2Spec, Measurements};
 use truckride::control::weights::{preset_mu, ControlWeights};
-use truckride::linalg::grids::linspace;
-use truckride::linalg::quadrature::integrate_psd;
-use truckride::model::frequency::FrequencyModel;
-use truckride::model::inputs::{InputModel, RoadInput};
-use truckride::model::mechanics::Mechanics;
-use truckride::model::road::Road;
+use truckride::design::optimise;
+use truckride::model::frequency::{integrate_psd, FrequencyModel};
+use truckride::model::inputs::InputModel;
 use truckride::model::state_space::state_space;
-use truckride::model::vehicle::Vehicle;
 
 /// Median wall time in seconds of `repeats` runs of `work` after one warm-up.
 fn median_seconds(repeats: usize, mut work: impl FnMut()) -> f64 {
@@ -51,44 +55,44 @@ fn main() {
     let analyze_s = median_seconds(repeats, || {
         std::hint::black_box(analyze(&scenario).expect("default scenario analyses"));
     });
-    let base = SweepBase {
-        vehicle: Vehicle::thesis_optimum(),
-        road: Road::preset("smooth").expect("preset"),
-        speed_m_per_s: 25.0,
-        inputs: InputModel::Pade(1),
-    };
-    let k = linspace(10e3, 510e3, 41);
-    let c = linspace(9e3, 59e3, 41);
+    // The default scenario: thesis optimum, smooth road, 90 km/h, Padé-1.
+    let base = SweepBase::from_scenario(&scenario).expect("the default scenario resolves");
+    // All five suspensions over the design ranges, 10–510 kN/m × 9–59 kN·s/m, 41 × 41 points.
+    let map = SuspensionMapSpec::design_ranges(&scenario.vehicle);
+    let (axles, k, c) = (
+        &map.axles,
+        map.stiffness_grid_n_per_m(),
+        map.damping_grid_ns_per_m(),
+    );
     let sweep_s = median_seconds(repeats.min(5), || {
-        std::hint::black_box(sweep_suspensions(&base, &[0, 1, 2, 3, 4], &k, &c).expect("sweep"));
+        std::hint::black_box(sweep_suspensions(&base, axles, &k, &c).expect("sweep"));
     });
-    let vehicle = Vehicle::thesis_optimum();
-    let mech = Mechanics::new(&vehicle);
-    let exact = RoadInput::new(InputModel::Exact, base.road, 25.0, &vehicle.geometry_m);
+    let analysis = analyze(&scenario).expect("default scenario analyses");
+    let mech = &analysis.mechanics;
+    let exact = analysis.road_input(InputModel::Exact, base.road);
     let exact_s = median_seconds(repeats, || {
-        std::hint::black_box(mean_squares(&mech, &exact).expect("exact mean squares"));
+        std::hint::black_box(mean_squares(mech, &exact).expect("exact mean squares"));
     });
     let exact_quadrature_s = median_seconds(repeats, || {
         std::hint::black_box(
-            mean_squares_by(&mech, &exact, MeanSquareMethod::Quadrature)
+            mean_squares_by(mech, &exact, MeanSquareMethod::Quadrature)
                 .expect("exact mean squares by quadrature"),
         );
     });
-    let exact_base = SweepBase {
+    let exact_base = SweepBase::from_scenario(&Scenario {
         inputs: InputModel::Exact,
-        ..base.clone()
-    };
+        ..scenario.clone()
+    })
+    .expect("the default scenario resolves");
     let exact_sweep_s = median_seconds(repeats.min(5), || {
-        std::hint::black_box(
-            sweep_suspensions(&exact_base, &[0, 1, 2, 3, 4], &k, &c).expect("exact sweep"),
-        );
+        std::hint::black_box(sweep_suspensions(&exact_base, axles, &k, &c).expect("exact sweep"));
     });
-    let evaluations = integrate_psd(&FrequencyModel::new(&mech, &exact), EXACT_REL_TOL)
+    let evaluations = integrate_psd(&FrequencyModel::new(mech, &exact), EXACT_REL_TOL)
         .expect("exact mean squares")
         .evaluations;
     // The model is built once outside the timing, as the peer does.
-    let pade1 = RoadInput::new(InputModel::Pade(1), base.road, 25.0, &vehicle.geometry_m);
-    let ss = state_space(&mech, &pade1).expect("state space");
+    let pade1 = analysis.road_input(InputModel::Pade(1), base.road);
+    let ss = state_space(mech, &pade1).expect("state space");
     let weights = ControlWeights {
         mu: preset_mu("table-4.1", "weights").expect("preset"),
         rho: [1e-8; 5],
@@ -107,9 +111,25 @@ fn main() {
     // The whole report of the default scenario, in memory (figures, page, results; no I/O).
     let report_s = median_seconds(repeats.min(5), || {
         let analysis = analyze(&scenario).expect("default scenario analyses");
-        std::hint::black_box(truckride_reports::report::build(&analysis, None).expect("report"));
+        std::hint::black_box(
+            truckride_reports::report::build(&analysis, None, None).expect("report"),
+        );
     });
     let h2_lsm2_s = h2(Measurements::Lsm2);
+    let design = Scenario::from_value(&serde_json::json!({
+        "vehicle": "thesis-optimum",
+        "design": {
+            "suspensions": "tandems",
+            "conditions": [{"speed_kmh": 60, "road": "smooth"}, {"speed_kmh": 90, "road": "medium"},
+                           {"speed_kmh": 110, "road": "smooth"}],
+            "constraints": {"rms_suspension_deflection_m": 0.004, "dlc": 0.15,
+                            "static_deflection_m": 0.15, "road_friendly": true}
+        }
+    }))
+    .expect("the design workload parses");
+    let design_s = median_seconds(repeats.min(5), || {
+        std::hint::black_box(optimise(&design).expect("design"));
+    });
     println!(
         "{}",
         serde_json::json!({
@@ -118,6 +138,7 @@ fn main() {
             "h2_full": h2_full_s,
             "h2_lsm2": h2_lsm2_s,
             "report": report_s,
+            "design_tandems": design_s,
             "exact_ms": exact_s,
             "exact_ms_quadrature": exact_quadrature_s,
             "exact_ms_quadrature_psd_evaluations": evaluations,

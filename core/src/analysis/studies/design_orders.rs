@@ -1,0 +1,105 @@
+//! The H2 controllers of the active-suspension study (LSM1 and LSM2 with its tuned Table 4.1
+//! weights, ρ = 1e-8, v = 1e-6) designed on Padé-N road models, N = 1 … 6, and evaluated on the
+//! truck with exact delays (docs/model.md §14.6): for each measurement set, the improvement each
+//! design model promises and the improvement that survives, per variable and for the
+//! performance index J = Σ μ_i E\[z_i²\] ([`crate::control::design_order_sweep`]). The sets run
+//! in parallel ([`crate::parallel::par_map`]), and within each the orders.
+
+use super::active::controller_label;
+use crate::analysis::Analysis;
+use crate::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
+use crate::control::{
+    design_order_sweep, ControlKind, ControlSpec, DesignOrderSweep, Measurements, WeightSource,
+};
+use crate::error::Result;
+use crate::model::variables::PERFORMANCE_COUNT;
+use crate::model::vehicle::AXLES;
+use crate::parallel::par_map;
+
+/// Padé orders of the design models.
+pub const DESIGN_ORDERS: [usize; 6] = [1, 2, 3, 4, 5, 6];
+/// The measurement sets of the controllers (full measurements need the Padé road states, which
+/// do not exist with exact delays).
+pub const DESIGN_ORDER_SETS: [Measurements; 2] = [Measurements::Lsm1, Measurements::Lsm2];
+
+/// One controller's sweep over the design orders, with its label.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LabelledDesignOrderSweep {
+    /// e.g. `H2, LSM1`.
+    pub label: String,
+    pub sweep: DesignOrderSweep,
+}
+
+/// The H2 controller measuring `measurements` with weights `mu`, ρ = 1e-8 and v = 1e-6.
+pub fn h2_spec(measurements: Measurements, mu: [f64; PERFORMANCE_COUNT]) -> ControlSpec {
+    ControlSpec {
+        kind: ControlKind::H2 {
+            measurements,
+            sensor_noise: DEFAULT_SENSOR_NOISE,
+        },
+        weights: WeightSource::Values(mu),
+        rho: [DEFAULT_RHO; AXLES],
+        tune: None,
+        design_inputs: None,
+        design_order_sweep: Vec::new(),
+    }
+}
+
+/// The H2 controllers of [`DESIGN_ORDER_SETS`] with weights `mu` (the active study's tuned
+/// weights), each designed on every Padé order of [`DESIGN_ORDERS`] and evaluated on the
+/// vehicle of `analysis` at its speed on its road with exact delays.
+pub fn design_order_study(
+    analysis: &Analysis,
+    mu: [f64; PERFORMANCE_COUNT],
+) -> Result<Vec<LabelledDesignOrderSweep>> {
+    par_map(&DESIGN_ORDER_SETS, |&measurements| {
+        Ok(LabelledDesignOrderSweep {
+            label: controller_label(Some(measurements)),
+            sweep: design_order_sweep(
+                &analysis.scenario.vehicle,
+                analysis.input.road,
+                analysis.input.speed_m_per_s,
+                &h2_spec(measurements, mu),
+                &DESIGN_ORDERS,
+            )?,
+        })
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::analyze;
+    use crate::analysis::scenario::Scenario;
+    use crate::control::weights::preset_mu;
+    use crate::model::inputs::InputModel;
+
+    /// Every set and order is there, with the weights given, and each sweep is the one
+    /// `design_order_sweep` computes for that controller alone.
+    #[test]
+    fn study_sweeps_each_set_over_every_order() {
+        let a = analyze(&Scenario::default()).unwrap();
+        let mu = preset_mu("table-4.1", "weights").unwrap();
+        let study = design_order_study(&a, mu).unwrap();
+        let labels: Vec<&str> = study.iter().map(|s| s.label.as_str()).collect();
+        assert_eq!(labels, ["H2, LSM1", "H2, LSM2"]);
+        for (s, set) in study.iter().zip(DESIGN_ORDER_SETS) {
+            assert_eq!(s.sweep.measurements, set);
+            assert_eq!(s.sweep.sensor_noise, DEFAULT_SENSOR_NOISE);
+            let orders: Vec<InputModel> = s.sweep.rows.iter().map(|r| r.design_inputs).collect();
+            let want: Vec<InputModel> =
+                DESIGN_ORDERS.iter().map(|&n| InputModel::Pade(n)).collect();
+            assert_eq!(orders, want);
+            assert!(s.sweep.rows.iter().all(|r| r.weights == mu));
+        }
+        let alone = design_order_sweep(
+            &a.scenario.vehicle,
+            a.input.road,
+            a.input.speed_m_per_s,
+            &h2_spec(Measurements::Lsm2, mu),
+            &DESIGN_ORDERS,
+        )
+        .unwrap();
+        assert_eq!(study[1].sweep, alone);
+    }
+}
