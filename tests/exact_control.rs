@@ -285,7 +285,13 @@ fn results_show_the_design_model_and_the_exact_evaluation() {
         assert!((100.0 * (1.0 - ms / passive) / exact - 1.0).abs() < 1e-9);
         let sweep_row = &c["design_order_sweep"]["rows"][0];
         let row_exact = sweep_row["exact_improvement_percent"][i].as_f64().unwrap();
-        assert!((row_exact - exact).abs() < 1e-9, "z{}", i + 1);
+        // The analysis' passive mean squares come from the covariance with the seat's
+        // weighting filters appended, the sweep's without: equal to rounding.
+        assert!(
+            (row_exact - exact).abs() < 1e-9 * exact.abs().max(1.0),
+            "z{}: {row_exact} {exact}",
+            i + 1
+        );
     }
     assert_eq!(c["design_order_sweep"]["rows"].as_array().unwrap().len(), 2);
     assert_eq!(c["design_order_sweep"]["measurements"], "lsm2");

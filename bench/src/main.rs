@@ -26,6 +26,7 @@ use truckride::control::weights::{preset_mu, ControlWeights};
 use truckride::design::optimise;
 use truckride::model::frequency::{integrate_psd, FrequencyModel};
 use truckride::model::inputs::InputModel;
+use truckride::model::mechanics::Mechanics;
 use truckride::model::state_space::state_space;
 
 /// Median wall time in seconds of `repeats` runs of `work` after one warm-up.
@@ -68,7 +69,8 @@ fn main() {
         std::hint::black_box(sweep_suspensions(&base, axles, &k, &c).expect("sweep"));
     });
     let analysis = analyze(&scenario).expect("default scenario analyses");
-    let mech = &analysis.mechanics;
+    // The vehicle without the seat's outputs: the peers' model.
+    let mech = &Mechanics::new(&scenario.vehicle);
     let exact = analysis.road_input(InputModel::Exact, base.road);
     let exact_s = median_seconds(repeats, || {
         std::hint::black_box(mean_squares(mech, &exact).expect("exact mean squares"));

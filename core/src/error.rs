@@ -1,7 +1,70 @@
 //! The one error type of the library: every failure names what is wrong and, for input, the
 //! field and its allowed range, so that a caller can show it to a user as it is.
+//!
+//! A message is one line of bounded length: text from the input is echoed through [`echo`] (at
+//! most [`ECHO_CHARS`] characters, control characters escaped), and [`Error::invalid`] caps the
+//! field path and the reason as a last resort, so that a megabyte-long key or value can never
+//! make a megabyte-long error.
 
 use std::fmt;
+
+use serde_json::Value;
+
+/// Most characters of the input that an error message echoes.
+pub const ECHO_CHARS: usize = 80;
+/// Longest field path of an error, characters.
+const MAX_FIELD_CHARS: usize = 200;
+/// Longest reason of an error, characters.
+const MAX_REASON_CHARS: usize = 1200;
+
+/// `text` cut to `max` characters (with `…` when cut) and with control characters escaped, so
+/// that it stays on one line.
+fn bounded(text: &str, max: usize) -> String {
+    let mut out = String::new();
+    let mut shown = 0;
+    for c in text.chars() {
+        let piece: Vec<char> = if c.is_control() {
+            c.escape_default().collect()
+        } else {
+            vec![c]
+        };
+        if shown + piece.len() > max {
+            out.push('…');
+            break;
+        }
+        shown += piece.len();
+        out.extend(piece);
+    }
+    out
+}
+
+/// A text of the input as an error shows it: quoted, at most [`ECHO_CHARS`] characters.
+pub fn echo(text: &str) -> String {
+    format!("\"{}\"", bounded(text, ECHO_CHARS))
+}
+
+/// `path` extended by the object key `key`: `.key`, or `."…"` for a key that is not a plain
+/// name (quoted and cut as errors echo input).
+pub fn join_key(path: &str, key: &str) -> String {
+    let plain = !key.is_empty()
+        && key.chars().count() <= ECHO_CHARS
+        && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    let key = if plain { key.to_string() } else { echo(key) };
+    if path.is_empty() {
+        key
+    } else {
+        format!("{path}.{key}")
+    }
+}
+
+/// A JSON value of the input as an error shows it: compact JSON, at most [`ECHO_CHARS`]
+/// characters.
+pub fn echo_value(value: &Value) -> String {
+    match value {
+        Value::String(s) => echo(s),
+        other => bounded(&other.to_string(), ECHO_CHARS),
+    }
+}
 
 /// What went wrong.
 #[derive(Debug, Clone, PartialEq)]
@@ -18,10 +81,11 @@ pub enum Error {
 
 impl Error {
     /// An invalid-input error for `field`.
+    /// Both are cut to a bounded length (module doc).
     pub fn invalid(field: impl Into<String>, reason: impl Into<String>) -> Self {
         Error::Invalid {
-            field: field.into(),
-            reason: reason.into(),
+            field: bounded(&field.into(), MAX_FIELD_CHARS),
+            reason: bounded(&reason.into(), MAX_REASON_CHARS),
         }
     }
 
@@ -38,7 +102,7 @@ impl Error {
     pub fn within(self, parent: &str) -> Self {
         match self {
             Error::Invalid { field, reason } => Error::Invalid {
-                field: format!("{parent}.{field}"),
+                field: bounded(&format!("{parent}.{field}"), MAX_FIELD_CHARS),
                 reason,
             },
             other => other,
@@ -61,6 +125,26 @@ impl std::error::Error for Error {}
 /// Result with the library's error.
 pub type Result<T> = std::result::Result<T, Error>;
 
+/// `x` as errors show numbers: as written for integers and ordinary magnitudes, in exponent
+/// form below 1e-4 and from 1e16 on (`1e-300`, not three hundred digits).
+pub fn number(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-4..1e16).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+/// `x` as [`number`] shows it, followed by `unit` unless the quantity has none (`""`).
+fn quantity(x: f64, unit: &str) -> String {
+    if unit.is_empty() {
+        number(x)
+    } else {
+        format!("{} {unit}", number(x))
+    }
+}
+
 /// Checks that `value` is finite and within `[min, max]`; `unit` is shown in the message.
 pub fn check_range(field: &str, value: f64, min: f64, max: f64, unit: &str) -> Result<()> {
     if value.is_finite() && value >= min && value <= max {
@@ -68,7 +152,12 @@ pub fn check_range(field: &str, value: f64, min: f64, max: f64, unit: &str) -> R
     } else {
         Err(Error::invalid(
             field,
-            format!("{value} {unit} is outside the allowed range {min} to {max} {unit}"),
+            format!(
+                "{} is outside the allowed range {} to {}",
+                quantity(value, unit),
+                number(min),
+                quantity(max, unit)
+            ),
         ))
     }
 }
@@ -80,7 +169,12 @@ pub fn check_above(field: &str, value: f64, min: f64, max: f64, unit: &str) -> R
     } else {
         Err(Error::invalid(
             field,
-            format!("{value} {unit} must be greater than {min} and at most {max} {unit}"),
+            format!(
+                "{} must be greater than {} and at most {}",
+                quantity(value, unit),
+                number(min),
+                quantity(max, unit)
+            ),
         ))
     }
 }
@@ -96,5 +190,36 @@ pub fn check_text(field: &str, value: &str, max_chars: usize) -> Result<()> {
             field,
             format!("is {n} characters long; at most {max_chars} are allowed"),
         ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn echoes_are_short_and_on_one_line() {
+        assert_eq!(echo("smooth"), "\"smooth\"");
+        let long = "x".repeat(10_000);
+        let shown = echo(&long);
+        assert_eq!(shown.chars().count(), ECHO_CHARS + 3);
+        assert!(shown.ends_with("…\""));
+        assert_eq!(echo("a\nb"), "\"a\\nb\"");
+        assert_eq!(echo_value(&serde_json::json!([1, 2])), "[1,2]");
+        assert_eq!(number(1e-300), "1e-300");
+        assert_eq!(number(-2.5e20), "-2.5e20");
+        assert_eq!(number(2000.0), "2000");
+        assert_eq!(number(0.05), "0.05");
+        assert_eq!(number(0.0), "0");
+        assert_eq!(
+            check_range("n", 1.0, 2.0, 50.0, "")
+                .unwrap_err()
+                .to_string(),
+            "invalid n: 1 is outside the allowed range 2 to 50"
+        );
+        assert_eq!(number(f64::NAN), "NaN");
+        let e = Error::invalid("k".repeat(1000), "r\n".repeat(1000)).to_string();
+        let bound = "invalid : ".len() + MAX_FIELD_CHARS + MAX_REASON_CHARS + 2;
+        assert!(e.chars().count() <= bound && !e.contains('\n'), "{e}");
     }
 }

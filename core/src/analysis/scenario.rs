@@ -1,5 +1,6 @@
 //! The scenario file: which vehicle, at what speed, on which road, with which input model and
-//! frequency grid. Parsing names the offending field of any error; unknown fields are errors.
+//! frequency grid. Parsing names the JSON path of the offending value in every error; unknown
+//! fields and duplicate keys are errors (see [`crate::analysis::json_input`]).
 //!
 //! ```json
 //! { "vehicle": "thesis-optimum", "speed_kmh": 90, "road": "smooth", "inputs": "pade1",
@@ -7,19 +8,30 @@
 //!   "gravity_m_per_s2": 9.81 }
 //! ```
 
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value};
 
+use crate::analysis::comfort::{validate_exposure, DEFAULT_EXPOSURE_HOURS};
+use crate::analysis::json_input::{parse_strict, typed};
 use crate::control::ControlSpec;
 use crate::design::DesignSpec;
-use crate::error::{check_above, Error, Result};
+use crate::error::{check_above, check_range, echo, echo_value, join_key, Error, Result};
 use crate::model::frequency::FrequencyGrid;
 use crate::model::inputs::InputModel;
+use crate::model::iso8608::{RoadClass, DEFAULT_ALPHA_PER_M};
 use crate::model::road::{Road, ROAD_PRESETS};
+use crate::model::seat::{DriverSeat, DriverSeatSpec};
 use crate::model::vehicle::Vehicle;
 
-/// Largest scenario file, bytes (a full vehicle object takes about 2 KB).
-pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
+pub use crate::analysis::json_input::MAX_SCENARIO_BYTES;
+
+/// Lowest accepted speed, km/h. The model's tire touches the road at a point; a truck tire's
+/// contact patch (about 0.25 m long) averages out road wavelengths shorter than itself. At
+/// 10 km/h the axle-hop resonances (9–12 Hz) are excited by wavelengths of 0.23–0.31 m, the
+/// patch length: below it the point-contact model no longer describes the wheel input (and the
+/// wheel delays, over 6 s, outgrow every time scale of the vehicle).
+pub const MIN_SPEED_KMH: f64 = 10.0;
 /// Highest accepted speed, km/h.
 pub const MAX_SPEED_KMH: f64 = 300.0;
 /// Default speed, km/h.
@@ -27,12 +39,65 @@ pub const DEFAULT_SPEED_KMH: f64 = 90.0;
 /// Default gravity, m/s².
 pub const DEFAULT_GRAVITY: f64 = 9.81;
 
-/// A road given by preset name or by its coefficients.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// Checks a speed against [`MIN_SPEED_KMH`] and [`MAX_SPEED_KMH`], saying why the lower bound.
+pub fn check_speed(field: &str, speed_kmh: f64) -> Result<()> {
+    check_range(field, speed_kmh, MIN_SPEED_KMH, MAX_SPEED_KMH, "km/h").map_err(|e| match e {
+        Error::Invalid { field, reason } => Error::invalid(
+            field,
+            format!(
+                "{reason} (below {MIN_SPEED_KMH} km/h the road wavelengths that excite the axle hop are shorter than a tire's contact patch, which the point-contact tire model does not describe)"
+            ),
+        ),
+        other => other,
+    })
+}
+
+/// The accepted forms of `road`, for errors.
+const ROAD_FORMS: &str = "a preset name (\"smooth\", \"medium\", \"rough\"), {\"alpha_per_m\": α, \"sigma_m\": σ} or {\"iso8608\": \"A\" … \"H\"}";
+
+/// A road given by preset name, by its coefficients, or by its ISO 8608 class.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum RoadSpec {
     Preset(String),
     Custom(Road),
+    Iso8608(IsoRoad),
+}
+
+/// `{"iso8608": "C", "alpha_per_m": α}`: an ISO 8608 class as a first-order road
+/// ([`crate::model::iso8608`]). The resolved scenario fills in α (default
+/// [`DEFAULT_ALPHA_PER_M`]) and the σ they stand for; a σ given on input must be that one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IsoRoad {
+    pub iso8608: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha_per_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sigma_m: Option<f64>,
+}
+
+impl IsoRoad {
+    /// The class, its cut-on α and the first-order road they stand for.
+    pub fn resolve(&self) -> Result<(RoadClass, Road)> {
+        let class = RoadClass::parse(&self.iso8608, "road.iso8608")?;
+        let alpha = self.alpha_per_m.unwrap_or(DEFAULT_ALPHA_PER_M);
+        check_above("road.alpha_per_m", alpha, 0.0, 10.0, "1/m")?;
+        let road = class.road(alpha);
+        if let Some(sigma) = self.sigma_m {
+            if !(sigma.is_finite() && (sigma / road.sigma_m - 1.0).abs() <= 1e-9) {
+                return Err(Error::invalid(
+                    "road.sigma_m",
+                    format!(
+                        "{sigma} m is not the σ of ISO 8608 class {} with α = {alpha} 1/m ({} m); leave it out or give that value",
+                        class.letter(),
+                        road.sigma_m
+                    ),
+                ));
+            }
+        }
+        Ok((class, road))
+    }
 }
 
 impl RoadSpec {
@@ -44,7 +109,8 @@ impl RoadSpec {
                 Error::invalid(
                     "road",
                     format!(
-                        "unknown road \"{name}\"; the roads are {}",
+                        "unknown road {}; the roads are {}, {{\"alpha_per_m\": α, \"sigma_m\": σ}} or {{\"iso8608\": \"A\" … \"H\"}}",
+                        echo(name),
                         names.join(", ")
                     ),
                 )
@@ -53,14 +119,76 @@ impl RoadSpec {
                 road.validate("road")?;
                 Ok(*road)
             }
+            RoadSpec::Iso8608(iso) => Ok(iso.resolve()?.1),
         }
     }
 
-    /// A short label: the preset name, or `α=…, σ=…`.
+    /// Reads the `road` field: a preset name, an object of the two coefficients or an ISO 8608
+    /// class; other forms are refused with the accepted ones listed.
+    pub fn from_value(value: &Value) -> Result<RoadSpec> {
+        match value {
+            Value::String(name) => Ok(RoadSpec::Preset(name.clone())),
+            Value::Object(obj) if obj.contains_key("iso8608") => {
+                for key in obj.keys() {
+                    if !["iso8608", "alpha_per_m", "sigma_m"].contains(&key.as_str()) {
+                        return Err(Error::invalid(
+                            join_key("road", key),
+                            format!("unknown field; the road is {ROAD_FORMS}"),
+                        ));
+                    }
+                }
+                typed(value, "road").map(RoadSpec::Iso8608)
+            }
+            Value::Object(obj) => {
+                for key in obj.keys() {
+                    if !["alpha_per_m", "sigma_m"].contains(&key.as_str()) {
+                        return Err(Error::invalid(
+                            join_key("road", key),
+                            format!("unknown field; the road is {ROAD_FORMS}"),
+                        ));
+                    }
+                }
+                for key in ["alpha_per_m", "sigma_m"] {
+                    if !obj.contains_key(key) {
+                        return Err(Error::invalid(
+                            format!("road.{key}"),
+                            format!("is required; the road is {ROAD_FORMS}"),
+                        ));
+                    }
+                }
+                typed(value, "road").map(RoadSpec::Custom)
+            }
+            other => Err(Error::invalid(
+                "road",
+                format!("must be {ROAD_FORMS}, not {}", echo_value(other)),
+            )),
+        }
+    }
+
+    /// The same road with every default filled in: an ISO road gets its α and σ.
+    pub fn resolved_form(&self) -> Result<RoadSpec> {
+        Ok(match self {
+            RoadSpec::Iso8608(iso) => {
+                let (class, road) = iso.resolve()?;
+                RoadSpec::Iso8608(IsoRoad {
+                    iso8608: class.letter().into(),
+                    alpha_per_m: Some(road.alpha_per_m),
+                    sigma_m: Some(road.sigma_m),
+                })
+            }
+            other => {
+                other.resolve()?;
+                other.clone()
+            }
+        })
+    }
+
+    /// A short label: the preset name, `ISO 8608 class C`, or `α=…, σ=…`.
     pub fn label(&self) -> String {
         match self {
             RoadSpec::Preset(name) => name.clone(),
             RoadSpec::Custom(r) => format!("α = {} 1/m, σ = {} m", r.alpha_per_m, r.sigma_m),
+            RoadSpec::Iso8608(iso) => format!("ISO 8608 class {}", iso.iso8608),
         }
     }
 }
@@ -74,6 +202,10 @@ pub struct Scenario {
     pub inputs: InputModel,
     pub frequency: FrequencyGrid,
     pub gravity_m_per_s2: f64,
+    /// Where the driver sits ([`crate::model::seat`]); by default over the steer axle.
+    pub driver: DriverSeat,
+    /// Daily exposure of the driver for VDV and A(8), h.
+    pub exposure_hours: f64,
     /// Active suspension to design and evaluate (see [`crate::control::spec`]); none by default.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub control: Option<ControlSpec>,
@@ -83,10 +215,14 @@ pub struct Scenario {
 }
 
 impl Default for Scenario {
-    /// Thesis-optimum, 90 km/h, smooth road, Padé-1, 0.1–30 Hz at 2000 log points, g = 9.81.
+    /// Thesis-optimum, 90 km/h, smooth road, Padé-1, 0.1–30 Hz at 2000 log points, g = 9.81,
+    /// the driver over the steer axle for 8 h.
     fn default() -> Self {
+        let vehicle = Vehicle::thesis_optimum();
         Scenario {
-            vehicle: Vehicle::thesis_optimum(),
+            driver: DriverSeat::default_for(&vehicle),
+            exposure_hours: DEFAULT_EXPOSURE_HOURS,
+            vehicle,
             speed_kmh: DEFAULT_SPEED_KMH,
             road: RoadSpec::Preset("smooth".into()),
             inputs: InputModel::default(),
@@ -98,48 +234,44 @@ impl Default for Scenario {
     }
 }
 
-const FIELDS: [&str; 8] = [
+const FIELDS: [&str; 10] = [
     "vehicle",
     "speed_kmh",
     "road",
     "inputs",
     "frequency",
     "gravity_m_per_s2",
+    "driver",
+    "exposure_hours",
     "control",
     "design",
 ];
 
-fn field<T: for<'de> Deserialize<'de>>(obj: &Map<String, Value>, name: &str) -> Result<Option<T>> {
-    obj.get(name)
-        .map(|v| serde_json::from_value(v.clone()).map_err(|e| Error::invalid(name, e.to_string())))
-        .transpose()
+fn field<T: DeserializeOwned>(obj: &Map<String, Value>, name: &str) -> Result<Option<T>> {
+    obj.get(name).map(|v| typed(v, name)).transpose()
 }
 
 impl Scenario {
-    /// Parses and validates a scenario from JSON text.
+    /// Parses and validates a scenario from JSON text (at most [`MAX_SCENARIO_BYTES`]; a UTF-8
+    /// byte-order mark is skipped; duplicate keys are refused).
     pub fn from_json(text: &str) -> Result<Scenario> {
-        if text.len() > MAX_SCENARIO_BYTES {
-            return Err(Error::invalid(
-                "scenario",
-                format!(
-                    "is {} bytes; at most {MAX_SCENARIO_BYTES} bytes (1 MiB) are allowed",
-                    text.len()
-                ),
-            ));
-        }
-        let value: Value = serde_json::from_str(text)
-            .map_err(|e| Error::invalid("scenario", format!("malformed JSON: {e}")))?;
-        Scenario::from_value(&value)
+        Scenario::from_value(&parse_strict(text)?)
     }
 
     /// Parses and validates a scenario from a JSON value.
     pub fn from_value(value: &Value) -> Result<Scenario> {
-        let obj = value
-            .as_object()
-            .ok_or_else(|| Error::invalid("scenario", "must be a JSON object"))?;
+        let obj = value.as_object().ok_or_else(|| {
+            Error::invalid(
+                "scenario",
+                format!(
+                    "must be a JSON object such as {{\"vehicle\": \"thesis-optimum\"}}, not {}",
+                    echo_value(value)
+                ),
+            )
+        })?;
         if let Some(unknown) = obj.keys().find(|k| !FIELDS.contains(&k.as_str())) {
             return Err(Error::invalid(
-                unknown.as_str(),
+                join_key("", unknown),
                 format!("unknown field; the fields are {}", FIELDS.join(", ")),
             ));
         }
@@ -151,44 +283,60 @@ impl Scenario {
                 ))
             }
             Some(Value::String(name)) => Vehicle::preset(name)?,
-            Some(v @ Value::Object(_)) => serde_json::from_value::<Vehicle>(v.clone())
-                .map_err(|e| Error::invalid("vehicle", e.to_string()))?,
-            Some(_) => {
+            Some(v @ Value::Object(_)) => typed::<Vehicle>(v, "vehicle")?,
+            Some(other) => {
                 return Err(Error::invalid(
                     "vehicle",
-                    "must be a preset name or a vehicle object",
+                    format!(
+                        "must be a preset name or a vehicle object, not {}",
+                        echo_value(other)
+                    ),
                 ))
             }
         };
         vehicle.validate().map_err(|e| e.within("vehicle"))?;
         let defaults = Scenario::default();
-        let speed_kmh = field(obj, "speed_kmh")?.unwrap_or(defaults.speed_kmh);
-        let road: RoadSpec = field(obj, "road")?.unwrap_or(defaults.road);
-        let design = match obj.get("design") {
-            None | Some(Value::Null) => None,
-            Some(v) => Some(DesignSpec::from_value(v, &vehicle, speed_kmh, &road)?),
-        };
-        let scenario = Scenario {
-            vehicle,
-            speed_kmh,
-            road,
+        let mut scenario = Scenario {
+            speed_kmh: field(obj, "speed_kmh")?.unwrap_or(defaults.speed_kmh),
+            road: obj
+                .get("road")
+                .map(RoadSpec::from_value)
+                .transpose()?
+                .unwrap_or(defaults.road)
+                .resolved_form()?,
             inputs: field(obj, "inputs")?.unwrap_or(defaults.inputs),
             frequency: field(obj, "frequency")?.unwrap_or(defaults.frequency),
             gravity_m_per_s2: field(obj, "gravity_m_per_s2")?.unwrap_or(defaults.gravity_m_per_s2),
+            driver: DriverSeat::from_spec(
+                &field::<DriverSeatSpec>(obj, "driver")?.unwrap_or_default(),
+                &vehicle,
+            )?,
+            exposure_hours: field(obj, "exposure_hours")?.unwrap_or(defaults.exposure_hours),
             control: match obj.get("control") {
                 None | Some(Value::Null) => None,
                 Some(v) => Some(ControlSpec::from_value(v)?),
             },
-            design,
+            design: None,
+            vehicle,
         };
         scenario.validate()?;
+        // The design's defaults are the scenario's own vehicle, speed and road, checked above.
+        scenario.design = match obj.get("design") {
+            None | Some(Value::Null) => None,
+            Some(v) => Some(DesignSpec::from_value(
+                v,
+                &scenario.vehicle,
+                scenario.speed_kmh,
+                &scenario.road,
+            )?),
+        };
         Ok(scenario)
     }
 
     /// Checks every field (the vehicle too).
     pub fn validate(&self) -> Result<()> {
         self.vehicle.validate().map_err(|e| e.within("vehicle"))?;
-        check_above("speed_kmh", self.speed_kmh, 0.0, MAX_SPEED_KMH, "km/h")?;
+        check_speed("speed_kmh", self.speed_kmh)?;
         self.road.resolve()?;
         self.inputs.validate("inputs")?;
         self.frequency.validate("frequency")?;
@@ -199,6 +347,14 @@ impl Scenario {
             100.0,
             "m/s²",
         )?;
+        if let Some(design) = &self.design {
+            // The parser is the design's validator: the resolved design, written out, must parse.
+            let value = serde_json::to_value(design)
+                .map_err(|e| Error::invalid("design", e.to_string()))?;
+            DesignSpec::from_value(&value, &self.vehicle, self.speed_kmh, &self.road)?;
+        }
+        self.driver.validate(&self.vehicle)?;
+        validate_exposure(self.exposure_hours)?;
         if let Some(control) = &self.control {
             control.validate()?;
             control.validate_with_inputs(self.inputs)?;
@@ -259,5 +415,63 @@ mod tests {
             "{}",
             err(&text)
         );
+    }
+
+    #[test]
+    fn iso_roads_resolve_and_rerun() {
+        let s = Scenario::from_json(r#"{"vehicle": "thesis-optimum", "road": {"iso8608": "C"}}"#)
+            .unwrap();
+        let RoadSpec::Iso8608(iso) = &s.road else {
+            panic!("{:?}", s.road)
+        };
+        assert_eq!(iso.alpha_per_m, Some(DEFAULT_ALPHA_PER_M));
+        let road = s.road.resolve().unwrap();
+        assert_eq!(Some(road.sigma_m), iso.sigma_m);
+        assert!((road.sigma_m - 0.022_479).abs() < 1e-5);
+        // The resolved scenario re-runs as itself.
+        let again = Scenario::from_value(&serde_json::to_value(&s).unwrap()).unwrap();
+        assert_eq!(again, s);
+        assert_eq!(s.road.label(), "ISO 8608 class C");
+        let with_alpha = Scenario::from_json(
+            r#"{"vehicle": "thesis-optimum", "road": {"iso8608": "A", "alpha_per_m": 0.1}}"#,
+        )
+        .unwrap();
+        assert_eq!(with_alpha.road.resolve().unwrap().alpha_per_m, 0.1);
+        for (road, field) in [
+            (r#"{"iso8608": "Q"}"#, "road.iso8608"),
+            (r#"{"iso8608": "C", "alpha_per_m": 0}"#, "road.alpha_per_m"),
+            (r#"{"iso8608": "C", "alpha_per_m": 11}"#, "road.alpha_per_m"),
+            (r#"{"iso8608": "C", "sigma_m": 0.01}"#, "road.sigma_m"),
+        ] {
+            let e = err(&format!(
+                r#"{{"vehicle": "thesis-optimum", "road": {road}}}"#
+            ));
+            assert!(e.contains(field), "{road}: {e}");
+        }
+    }
+
+    #[test]
+    fn driver_and_exposure_fields() {
+        let s = Scenario::from_json(
+            r#"{"vehicle": "thesis-optimum", "driver": {"x_m": 1.0}, "exposure_hours": 4}"#,
+        )
+        .unwrap();
+        assert_eq!(s.driver.x_m, 1.0);
+        assert_eq!(s.driver.height_m, 1.0);
+        assert_eq!(s.exposure_hours, 4.0);
+        let concave = Scenario::from_json(r#"{"vehicle": "concave-test-vehicle"}"#).unwrap();
+        assert_eq!(concave.driver.x_m, concave.vehicle.geometry_m.A1);
+        for (text, field) in [
+            (r#""driver": {"x_m": -5}"#, "driver.x_m"),
+            (r#""driver": {"x_m": 3.6}"#, "driver.x_m"),
+            (r#""driver": {"height_m": 0}"#, "driver.height_m"),
+            (r#""driver": {"height_m": 6}"#, "driver.height_m"),
+            (r#""driver": {"seat": 1}"#, "driver"),
+            (r#""exposure_hours": 0"#, "exposure_hours"),
+            (r#""exposure_hours": 25"#, "exposure_hours"),
+        ] {
+            let e = err(&format!(r#"{{"vehicle": "thesis-optimum", {text}}}"#));
+            assert!(e.contains(field), "{text}: {e}");
+        }
     }
 }

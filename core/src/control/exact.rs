@@ -40,6 +40,7 @@ use crate::error::{Error, Result};
 use crate::linalg::delayed::{delayed_covariance_of, DelayedInputs};
 use crate::linalg::eigen::Pole;
 use crate::linalg::system::LinearSystem;
+use crate::model::seat::{seat_filters, SeatMeanSquares};
 
 use super::closed_loop::{ClosedLoop, Performance};
 use super::h2::{measurement_matrix, Measurements};
@@ -205,6 +206,22 @@ impl ExactLoop {
     /// Poles of A_c sorted by natural frequency; an error if any has Re λ ≥ 0.
     pub fn modes(&self) -> Result<Vec<Pole>> {
         self.closed_loop.modes()
+    }
+
+    /// a_wz², a_wx² and pitch a_w² at the driver's seat under exact delays: the loop with the
+    /// ISO 2631-1 weighting filters appended to its seat outputs ([`seat_filters`]; the
+    /// filters add states, not inputs, so the delayed columns stay as they are).
+    pub fn seat_mean_squares(&self) -> Result<SeatMeanSquares> {
+        let system = &self.closed_loop.system;
+        let weighted = system.with_output_filters(&seat_filters());
+        let cov = delayed_covariance_of(
+            &weighted.a,
+            &weighted.b,
+            &self.inputs,
+            &weighted.noise_intensity,
+        )?;
+        let values = weighted.output_mean_squares(&cov.x);
+        Ok(SeatMeanSquares::from_slice(&values[system.outputs()..]))
     }
 }
 

@@ -13,6 +13,7 @@ use crate::linalg::delayed::DelayedInputs;
 use crate::linalg::system::LinearSystem;
 use crate::model::frequency::psd_peaks;
 use crate::model::inputs::InputModel;
+use crate::model::seat::SeatMeanSquares;
 use crate::model::variables::PERFORMANCE_COUNT;
 use crate::model::vehicle::AXLES;
 
@@ -78,14 +79,17 @@ pub struct ControlOutcome {
     /// evaluated exactly.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub design_order_sweep: Option<DesignOrderSweep>,
-    /// E\[z²\] of every response variable (24), closed loop.
+    /// E\[z²\] of every response variable, closed loop.
     #[serde(skip)]
     pub mean_squares: Vec<f64>,
-    /// Closed-loop PSD per Hz of every variable on the scenario's grid: `psd[variable][point]`.
+    /// Closed-loop PSD per Hz of every variable on the scenario's grid: `psd\[variable\][point]`.
     #[serde(skip)]
     pub psd: Vec<Vec<f64>>,
     #[serde(skip)]
     pub psd_peaks_hz: Vec<Vec<f64>>,
+    /// a_wz², a_wx², pitch a_w² at the driver's seat, closed loop.
+    #[serde(skip)]
+    pub seat_mean_squares: SeatMeanSquares,
     /// Closed-loop PSD at each of those peaks, in the variable's PSD unit.
     #[serde(skip)]
     pub psd_peak_heights: Vec<Vec<f64>>,
@@ -190,11 +194,12 @@ pub fn evaluate_control(
     let (weights, tuning, d) = tuned_design(spec, ss, passive)?;
     let psd = d.closed_loop.psd(frequency_hz)?;
     let modes = d.closed_loop.modes()?;
+    let seat = d.closed_loop.seat_mean_squares()?;
     Ok(outcome(
         spec,
         &weights,
         &d,
-        (&d.performance, passive),
+        (&d.performance, passive, seat),
         (psd, modes, frequency_hz),
         tuning,
     ))
@@ -275,13 +280,14 @@ pub fn evaluate_control_exactly(
     let e = design_and_evaluate_exactly(spec, design_ss, design_passive, plant)?;
     let psd = e.exact_loop.psd(frequency_hz)?;
     let modes = e.exact_loop.modes()?;
+    let seat = e.exact_loop.seat_mean_squares()?;
     let passive = &plant.passive_mean_squares[..PERFORMANCE_COUNT];
     let design_passive = &design_passive[..PERFORMANCE_COUNT];
     let mut outcome = outcome(
         spec,
         &e.weights,
         &e.designed,
-        (&e.exact, passive),
+        (&e.exact, passive, seat),
         (psd, modes, frequency_hz),
         e.tuning.clone(),
     );
@@ -297,13 +303,14 @@ pub fn evaluate_control_exactly(
     Ok(outcome)
 }
 
-/// The outcome of design `d` with `weights`, evaluated as `performance` against `passive`,
-/// with the PSDs and modes of that evaluation on `frequency_hz`.
+/// The outcome of design `d` with `weights`, evaluated as `performance` against `passive`
+/// (with the driver's seat values `seat`), with the PSDs and modes of that evaluation on
+/// `frequency_hz`.
 fn outcome(
     spec: &ControlSpec,
     weights: &ControlWeights,
     d: &Designed,
-    (p, passive): (&Performance, &[f64]),
+    (p, passive, seat): (&Performance, &[f64], SeatMeanSquares),
     (psd, modes, frequency_hz): (Vec<Vec<f64>>, Vec<Pole>, &[f64]),
     tuning: Option<Tuning>,
 ) -> ControlOutcome {
@@ -340,6 +347,7 @@ fn outcome(
         mean_squares: p.mean_squares.clone(),
         psd,
         psd_peaks_hz,
+        seat_mean_squares: seat,
         psd_peak_heights,
     }
 }

@@ -28,7 +28,7 @@ pub struct ResponsesOnRoads {
 
 /// The responses of the vehicle of `analysis` on every road of the comparison.
 pub fn responses_on_roads(analysis: &Analysis) -> Result<ResponsesOnRoads> {
-    let roads = road_cases(&analysis.scenario);
+    let roads = road_cases(&analysis.scenario, analysis.input.road);
     let psd = roads
         .iter()
         .map(|case| analysis.psd_under(analysis.scenario.inputs, case.road))

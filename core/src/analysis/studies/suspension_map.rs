@@ -6,8 +6,9 @@
 use serde::Serialize;
 
 use crate::analysis::sweep::{check_axles, sweep_suspensions, SuspensionGrid, SweepBase};
-use crate::error::{Error, Result};
+use crate::error::{number, Error, Result};
 use crate::linalg::grids::linspace;
+use crate::model::parameter_ranges::{SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M};
 use crate::model::vehicle::{SuspensionRanges, Vehicle, AXLES};
 
 /// Largest number of points per axis of a map.
@@ -42,28 +43,44 @@ impl SuspensionMapSpec {
         }
     }
 
-    /// Checks the axles, finite ranges with 0 < min < max and 2..=201 points per axis; `field`
-    /// prefixes the names in the message.
+    /// Checks the axles, finite ranges with 0 < min < max inside the suspension parameter
+    /// ranges ([`SUSPENSION_STIFFNESS_N_PER_M`], [`SUSPENSION_DAMPING_NS_PER_M`]) and 2..=201
+    /// points per axis; `field` prefixes the names in the message.
     pub fn validate(&self, field: &str) -> Result<()> {
         check_axles(&format!("{field}.axles"), &self.axles)?;
-        for (name, [lo, hi], n) in [
-            ("stiffness", self.stiffness_n_per_m, self.stiffness_points),
-            ("damping", self.damping_ns_per_m, self.damping_points),
+        for (name, [lo, hi], n, (min, max), unit) in [
+            (
+                "stiffness_n_per_m",
+                self.stiffness_n_per_m,
+                self.stiffness_points,
+                SUSPENSION_STIFFNESS_N_PER_M,
+                "N/m",
+            ),
+            (
+                "damping_ns_per_m",
+                self.damping_ns_per_m,
+                self.damping_points,
+                SUSPENSION_DAMPING_NS_PER_M,
+                "N·s/m",
+            ),
         ] {
-            let unit = if name == "stiffness" {
-                "n_per_m"
-            } else {
-                "ns_per_m"
-            };
-            if !(lo.is_finite() && hi.is_finite() && 0.0 < lo && lo < hi) {
+            if !(lo.is_finite() && hi.is_finite() && 0.0 < lo && min <= lo && lo < hi && hi <= max)
+            {
                 return Err(Error::invalid(
-                    format!("{field}.{name}_{unit}"),
-                    format!("[{lo}, {hi}] must be finite with 0 < min < max"),
+                    format!("{field}.{name}"),
+                    format!(
+                        "[{}, {}] {unit} must satisfy 0 < min < max within {} to {} {unit}",
+                        number(lo),
+                        number(hi),
+                        number(min),
+                        number(max)
+                    ),
                 ));
             }
+            let points = name.split('_').next().unwrap_or(name);
             if !(2..=MAX_MAP_POINTS).contains(&n) {
                 return Err(Error::invalid(
-                    format!("{field}.{name}_points"),
+                    format!("{field}.{points}_points"),
                     format!("{n} is outside the allowed range 2 to {MAX_MAP_POINTS}"),
                 ));
             }
