@@ -18,6 +18,7 @@ pub mod design;
 pub mod error;
 pub mod linalg;
 pub mod model;
+pub mod parallel;
 
 pub use analysis::results::Results;
 pub use analysis::scenario::Scenario;

@@ -274,6 +274,16 @@ pub fn point_labels(
     Ok(())
 }
 
+/// The finite `points` within the chart's x range, their y values clamped to its y range.
+fn within_x_range(chart: &Chart, points: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let (x, y) = (chart.x_range(), chart.y_range());
+    points
+        .iter()
+        .filter(|(px, py)| px.is_finite() && py.is_finite() && *px >= x.start && *px <= x.end)
+        .map(|&(px, py)| (px, py.clamp(y.start, y.end)))
+        .collect()
+}
+
 /// A polyline through the `points` within the x range (y values clamped to the axis), with a legend entry if `label` is given.
 pub fn line(
     chart: &mut Chart,
@@ -281,17 +291,25 @@ pub fn line(
     style: ShapeStyle,
     label: Option<&str>,
 ) -> Result<(), ReportError> {
-    let (x, y) = (chart.x_range(), chart.y_range());
-    let inside: Vec<(f64, f64)> = points
-        .iter()
-        .filter(|(px, py)| px.is_finite() && py.is_finite() && *px >= x.start && *px <= x.end)
-        .map(|&(px, py)| (px, py.clamp(y.start, y.end)))
-        .collect();
+    let inside = within_x_range(chart, points);
     let anno = chart.draw_series(std::iter::once(PathElement::new(inside, style)))?;
     if let Some(label) = label {
         anno.label(label)
             .legend(move |(lx, ly)| PathElement::new(vec![(lx, ly), (lx + 22, ly)], style));
     }
+    Ok(())
+}
+
+/// A dashed polyline through the `points` within the x range (y values clamped to the axis).
+pub fn dashed_line(
+    chart: &mut Chart,
+    points: &[(f64, f64)],
+    style: ShapeStyle,
+) -> Result<(), ReportError> {
+    let inside = within_x_range(chart, points);
+    chart.draw_series(std::iter::once(DashedPathElement::new(
+        inside, DASH.0, DASH.1, style,
+    )))?;
     Ok(())
 }
 

@@ -3,6 +3,7 @@
 
 use truckride::analysis::Analysis;
 use truckride::design::DesignOutcome;
+use truckride::model::inputs::InputModel;
 
 use crate::html::Table;
 use crate::measured::MeasuredCurve;
@@ -34,6 +35,19 @@ pub struct Context<'a> {
 }
 
 impl Context<'_> {
+    /// The scenario's input model as a caption says it, e.g. "exact wheel delays (closed-form
+    /// covariance, docs/model.md §14)".
+    pub fn inputs_phrase(&self) -> String {
+        match self.analysis.scenario.inputs {
+            InputModel::Pade(1) => "Padé-1 wheel delays (the thesis' model)".into(),
+            InputModel::Pade(n) => format!("Padé-{n} wheel delays"),
+            InputModel::Exact => {
+                "exact wheel delays (closed-form covariance, docs/model.md §14)".into()
+            }
+            InputModel::Uncorrelated => "uncorrelated wheel inputs".into(),
+        }
+    }
+
     /// Speed of the scenario, km/h.
     pub fn speed_kmh(&self) -> f64 {
         self.analysis.scenario.speed_kmh

@@ -357,12 +357,7 @@ impl Scenario {
         validate_exposure(self.exposure_hours)?;
         if let Some(control) = &self.control {
             control.validate()?;
-            if self.inputs == InputModel::Exact {
-                return Err(Error::invalid(
-                    "control",
-                    "needs a finite state-space model, which inputs \"exact\" has not; use \"pade1\" or {\"pade\": N}",
-                ));
-            }
+            control.validate_with_inputs(self.inputs)?;
         }
         Ok(())
     }

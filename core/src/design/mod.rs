@@ -10,10 +10,11 @@
 //!
 //! The programme is solved by SQP ([`crate::linalg::sqp`]) from several starts (the scenario's
 //! own suspensions, the centre of the bounds, then Halton points), in parallel natively and
-//! one after the other on wasm32, and the best feasible end point is the optimum (the least
-//! violating one if no start found a feasible point). A Pareto front re-solves the problem with
-//! the front's limit at each value, from the optimum. [`DesignRun`] advances all this one SQP
-//! iteration per call, for a caller that shows progress or may stop (the dashboard).
+//! one after the other on wasm32 ([`crate::parallel::par_map`]), and the best feasible end
+//! point is the optimum (the least violating one if no start found a feasible point). A Pareto
+//! front re-solves the problem with the front's limit at each value, from the optimum.
+//! [`DesignRun`] advances all this one SQP iteration per call, for a caller that shows
+//! progress or may stop (the dashboard).
 
 pub mod map;
 pub mod outcome;
@@ -27,6 +28,7 @@ use crate::analysis::scenario::Scenario;
 use crate::error::{Error, Result};
 use crate::linalg::sqp::{Sqp, SqpOptions, SqpStatus};
 use crate::model::inputs::InputModel;
+use crate::parallel::par_map;
 
 pub use outcome::DesignOutcome;
 use outcome::{
@@ -66,18 +68,6 @@ fn starting_points(baseline: Vec<f64>, count: usize) -> Vec<Vec<f64>> {
     }
     starts.truncate(count);
     starts
-}
-
-/// `f` over `items`: in parallel natively, in order on wasm32.
-#[cfg(not(target_arch = "wasm32"))]
-fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {
-    use rayon::prelude::*;
-    items.par_iter().map(f).collect()
-}
-
-#[cfg(target_arch = "wasm32")]
-fn parallel_map<T, R>(items: &[T], f: impl Fn(&T) -> R) -> Vec<R> {
-    items.iter().map(f).collect()
 }
 
 /// How far a [`DesignRun`] has come.
@@ -186,7 +176,7 @@ impl DesignRun {
         }
         let problem = &self.problem;
         let options = self.options;
-        self.finished = parallel_map(&self.starts, |y0| {
+        self.finished = par_map(&self.starts, |y0| {
             let mut sqp = Sqp::start(
                 problem,
                 y0,
@@ -196,20 +186,16 @@ impl DesignRun {
             )?;
             sqp.run(problem)?;
             Ok(sqp)
-        })
-        .into_iter()
-        .collect::<Result<_>>()?;
+        })?;
         let best = self.best().y().to_vec();
         let indices: Vec<usize> = (0..self.pareto_total()).collect();
         let this = &*self;
-        let points = parallel_map(&indices, |&i| {
+        let points = par_map(&indices, |&i| {
             let p = this.pareto_problem(i);
             let mut sqp = this.begin(&p, &best)?;
             sqp.run(&p)?;
             Ok(this.pareto_point(&p, &sqp, this.pareto_limit(i)))
-        })
-        .into_iter()
-        .collect::<Result<Vec<_>>>()?;
+        })?;
         self.pareto_finished = points;
         Ok(())
     }

@@ -20,6 +20,11 @@
 //!   changes no such norm. The split, if any, is the one with the fewest estimated
 //!   multiply–adds.
 //!
+//! - Delayed inputs ([`delayed_psd`]): when columns of B are copies of one white noise at
+//!   different delays (a truck whose wheels meet the road one after the other, in a closed
+//!   loop or not), the columns of one noise are summed with their phases e^{−jωτ_j} into one
+//!   complex right-hand side per frequency before the solve.
+//!
 //! For the 46-state H2 loop of a five-axle truck this is, per frequency, the factorisations of
 //! the diagonal blocks (orders 18, 5 and 23) and 2r + 1 = 11 solves, instead of a 46-state solve
 //! for every noise column. The results agree with a dense complex LU per frequency to a few
@@ -30,34 +35,51 @@
 
 use nalgebra::DMatrix;
 
-use super::hessenberg::hessenberg;
-use super::system::{triangular_splits, LinearSystem};
+use super::delayed::DelayedInputs;
+use super::system::LinearSystem;
 use crate::error::{Error, Result};
+
+mod shifted;
+
+use shifted::{add_real_times_complex, column_major, ShiftedBlocks, ROW_BLOCK};
 
 /// Single-sided PSD per Hz of every output of `system` on `frequency_hz`:
 /// `psd[output][point]`, by the method of the module doc. An error if jωI − A is singular at a
 /// grid frequency.
 pub fn psd(system: &LinearSystem, frequency_hz: &[f64]) -> Result<Vec<Vec<f64>>> {
+    sample(system, FrequencyResponse::new(system), frequency_hz)
+}
+
+/// The PSDs of `system` when column j of B is the white noise `inputs.source[j]` delayed by
+/// `inputs.delays_s[j]`: for each noise w_g, S_ii(f) += 2 W_g |Σ_{j∈g} H_ij(jω) e^{−jωτ_j}|²,
+/// ω = 2πf. At each ω the right-hand side of noise g is the complex column
+/// Σ_{j∈g} Qᵀ b_j √(2W_g) e^{−jωτ_j}, solved in the Hessenberg blocks of A (the low-rank
+/// split of the module doc assumes independent columns and is not used). Errors as [`psd`];
+/// `inputs` must have one entry per column of B.
+pub fn delayed_psd(
+    system: &LinearSystem,
+    inputs: &DelayedInputs,
+    frequency_hz: &[f64],
+) -> Result<Vec<Vec<f64>>> {
+    check_delayed_inputs(system, inputs)?;
+    sample(
+        system,
+        FrequencyResponse::delayed(system, inputs),
+        frequency_hz,
+    )
+}
+
+/// The PSDs of `response` (None: zero) on `frequency_hz`.
+fn sample(
+    system: &LinearSystem,
+    response: Option<FrequencyResponse>,
+    frequency_hz: &[f64],
+) -> Result<Vec<Vec<f64>>> {
     let mut psd = vec![Vec::with_capacity(frequency_hz.len()); system.c.nrows()];
-    let Some(mut response) = FrequencyResponse::new(system) else {
-        for s in &mut psd {
-            s.resize(frequency_hz.len(), 0.0);
-        }
-        return Ok(psd);
-    };
+    let mut evaluator = PsdEvaluator { response };
     let mut point = vec![0.0; system.c.nrows()];
     for &f in frequency_hz {
-        if !response.psd_at(std::f64::consts::TAU * f, &mut point) {
-            return Err(Error::Unstable {
-                reason: format!("the system has an eigenvalue at {f} Hz on the imaginary axis"),
-            });
-        }
-        if point.iter().any(|v| !v.is_finite()) {
-            return Err(Error::numerical(
-                "frequency response",
-                format!("the PSD at {f} Hz is not finite"),
-            ));
-        }
+        evaluator.psd_at(f, &mut point)?;
         for (s, &v) in psd.iter_mut().zip(&point) {
             s.push(v);
         }
@@ -65,317 +87,62 @@ pub fn psd(system: &LinearSystem, frequency_hz: &[f64]) -> Result<Vec<Vec<f64>>>
     Ok(psd)
 }
 
-/// A real upper Hessenberg matrix H and, at one ω, the factors of M = jωI − H by Laub's
-/// elimination of the subdiagonal with partial pivoting between neighbours, done here between
-/// adjacent columns from the last one (his row elimination applied to Mᵀ) so that every loop
-/// runs over contiguous column-major memory: step k = n − 2, …, 0 clears M_{k+1,k} by
-/// pivoting on the larger of the entries in row k + 1 of columns k and k + 1,
-/// M F_{n−2} ⋯ F₀ = U with F_k = Π_k (I − l_k e_{k+1} e_kᵀ) and Π_k swapping columns k and
-/// k + 1 or not. Then M⁻¹ = F_{n−2} ⋯ F₀ U⁻¹. When Π_k swaps, column k + 1 of U is column k
-/// of M itself (real but for jω in row k) and is read from H. O(n²) per frequency, in place,
-/// no allocation; complex arrays hold separate real and imaginary parts.
-struct ShiftedHessenberg {
-    n: usize,
-    /// H, column-major.
-    h: Vec<f64>,
-    /// U, column-major: U_ik at k n + i (i ≤ k); the columns taken from M are not stored.
-    u_re: Vec<f64>,
-    u_im: Vec<f64>,
-    /// 1 / U_kk.
-    pivot_re: Vec<f64>,
-    pivot_im: Vec<f64>,
-    /// l_k.
-    l_re: Vec<f64>,
-    l_im: Vec<f64>,
-    /// Π_k swaps columns k and k + 1 (and column k + 1 of U is column k of M).
-    swap: Vec<bool>,
-    /// The column being eliminated.
-    w_re: Vec<f64>,
-    w_im: Vec<f64>,
-    omega: f64,
+/// The PSDs of a system one frequency at a time, for callers that choose the frequencies as
+/// they go (adaptive quadrature, [`crate::linalg::quadrature::integrate_spectrum`]); the
+/// factorisations of [`psd`] are made once.
+pub struct PsdEvaluator {
+    response: Option<FrequencyResponse>,
 }
 
-impl ShiftedHessenberg {
-    /// `h` must be upper Hessenberg with at least one row.
-    fn new(h: &DMatrix<f64>) -> Self {
-        let n = h.nrows();
-        ShiftedHessenberg {
-            n,
-            h: column_major(h),
-            u_re: vec![0.0; n * n],
-            u_im: vec![0.0; n * n],
-            pivot_re: vec![0.0; n],
-            pivot_im: vec![0.0; n],
-            l_re: vec![0.0; n - 1],
-            l_im: vec![0.0; n - 1],
-            swap: vec![false; n - 1],
-            w_re: vec![0.0; n],
-            w_im: vec![0.0; n],
-            omega: 0.0,
+impl PsdEvaluator {
+    /// For `system` driven by independent noises, as [`psd`].
+    pub fn new(system: &LinearSystem) -> Self {
+        PsdEvaluator {
+            response: FrequencyResponse::new(system),
         }
     }
 
-    /// Factors jωI − H; false if it is singular.
-    fn factor(&mut self, omega: f64) -> bool {
-        let n = self.n;
-        self.omega = omega;
-        let (w_re, w_im) = (&mut self.w_re[..], &mut self.w_im[..]);
-        // The working column starts as the last column of jωI − H.
-        for ((wr, wi), &h) in w_re
-            .iter_mut()
-            .zip(w_im.iter_mut())
-            .zip(&self.h[(n - 1) * n..])
-        {
-            *wr = -h;
-            *wi = 0.0;
-        }
-        w_im[n - 1] = omega;
-        for k in (0..n - 1).rev() {
-            // Rows 0..=k+1 of column k of jωI − H: −h, plus jω in row k.
-            let column = &self.h[k * n..k * n + k + 2];
-            let (ar, ai) = (w_re[k + 1], w_im[k + 1]);
-            let b = -column[k + 1];
-            let (wr, wi) = (&mut w_re[..k + 2], &mut w_im[..k + 2]);
-            let (lr, li);
-            if b * b > ar * ar + ai * ai {
-                // Column k is the pivot; the working column is eliminated against it.
-                self.swap[k] = true;
-                (lr, li) = (ar / b, ai / b);
-                for i in 0..k + 2 {
-                    wr[i] += lr * column[i];
-                    wi[i] += li * column[i];
-                }
-                wr[k] += li * omega;
-                wi[k] -= lr * omega;
-                self.pivot_re[k + 1] = 1.0 / b;
-                self.pivot_im[k + 1] = 0.0;
-            } else {
-                if ar == 0.0 && ai == 0.0 {
-                    return false;
-                }
-                self.swap[k] = false;
-                let a2 = ar * ar + ai * ai;
-                (lr, li) = (b * ar / a2, -b * ai / a2);
-                self.u_re[(k + 1) * n..(k + 1) * n + k + 2].copy_from_slice(wr);
-                self.u_im[(k + 1) * n..(k + 1) * n + k + 2].copy_from_slice(wi);
-                for i in 0..k + 2 {
-                    let (xr, xi) = (wr[i], wi[i]);
-                    wr[i] = -column[i] - (lr * xr - li * xi);
-                    wi[i] = -(lr * xi + li * xr);
-                }
-                wi[k] += omega;
-                (self.pivot_re[k + 1], self.pivot_im[k + 1]) = (ar / a2, -ai / a2);
-            }
-            self.l_re[k] = lr;
-            self.l_im[k] = li;
-        }
-        let (ar, ai) = (w_re[0], w_im[0]);
-        let a2 = ar * ar + ai * ai;
-        self.u_re[0] = ar;
-        self.u_im[0] = ai;
-        (self.pivot_re[0], self.pivot_im[0]) = (ar / a2, -ai / a2);
-        a2 != 0.0
-            && self
-                .pivot_re
-                .iter()
-                .chain(&self.pivot_im)
-                .all(|v| v.is_finite())
+    /// For `system` driven by delayed noises, as [`delayed_psd`] (an error for a malformed
+    /// `inputs`).
+    pub fn delayed(system: &LinearSystem, inputs: &DelayedInputs) -> Result<Self> {
+        check_delayed_inputs(system, inputs)?;
+        Ok(PsdEvaluator {
+            response: FrequencyResponse::delayed(system, inputs),
+        })
     }
 
-    /// x ← (jωI − H)⁻¹ x for one complex column x of length n, with the factors of the
-    /// last [`Self::factor`]: y = U⁻¹ x by columns of U, then x = F_{n−2} ⋯ F₀ y.
-    fn solve(&self, x_re: &mut [f64], x_im: &mut [f64]) {
-        let n = self.n;
-        let (x_re, x_im) = (&mut x_re[..n], &mut x_im[..n]);
-        for k in (0..n).rev() {
-            let (xr, xi) = (x_re[k], x_im[k]);
-            let (pr, pi) = (self.pivot_re[k], self.pivot_im[k]);
-            let (yr, yi) = (xr * pr - xi * pi, xr * pi + xi * pr);
-            x_re[k] = yr;
-            x_im[k] = yi;
-            let (cr, ci) = (&mut x_re[..k], &mut x_im[..k]);
-            if k > 0 && self.swap[k - 1] {
-                // Column k of U is column k − 1 of jωI − H: −h, plus jω in row k − 1.
-                let h = &self.h[(k - 1) * n..(k - 1) * n + k];
-                for i in 0..k {
-                    cr[i] += h[i] * yr;
-                    ci[i] += h[i] * yi;
-                }
-                cr[k - 1] += self.omega * yi;
-                ci[k - 1] -= self.omega * yr;
-            } else {
-                let (ur, ui) = (&self.u_re[k * n..k * n + k], &self.u_im[k * n..k * n + k]);
-                for i in 0..k {
-                    cr[i] -= ur[i] * yr - ui[i] * yi;
-                    ci[i] -= ur[i] * yi + ui[i] * yr;
-                }
-            }
-        }
-        // F_k: x_{k+1} −= l_k x_k, then swap x_k and x_{k+1} if Π_k does; the entry moving on
-        // to step k + 1 is kept in (cr, ci).
-        let (mut cr, mut ci) = (x_re[0], x_im[0]);
-        for k in 0..n - 1 {
-            let (lr, li) = (self.l_re[k], self.l_im[k]);
-            let next_re = x_re[k + 1] - (lr * cr - li * ci);
-            let next_im = x_im[k + 1] - (lr * ci + li * cr);
-            if self.swap[k] {
-                x_re[k] = next_re;
-                x_im[k] = next_im;
-            } else {
-                x_re[k] = cr;
-                x_im[k] = ci;
-                (cr, ci) = (next_re, next_im);
-            }
-        }
-        x_re[n - 1] = cr;
-        x_im[n - 1] = ci;
-    }
-}
-
-/// jωI − A for a block upper triangular A = Q Ã Qᵀ: Q = diag(Q_i) orthogonal, the diagonal
-/// blocks Ã_ii = H_i upper Hessenberg (the finest blocks of [`block_splits`], e.g. the
-/// mechanical and the road-input states), solved by block back-substitution
-/// x̃_i = (jωI − H_i)⁻¹ (b̃_i + Σ_{j>i} Ã_ij x̃_j), starting at the last block in which b̃ is
-/// nonzero.
-struct ShiftedBlocks {
-    /// First row of each diagonal block, then n.
-    starts: Vec<usize>,
-    blocks: Vec<ShiftedHessenberg>,
-    /// (i, j, Ã_ij column-major) for the nonzero couplings, i < j.
-    couplings: Vec<(usize, usize, Vec<f64>)>,
-}
-
-impl ShiftedBlocks {
-    /// The blocks of the square, nonempty `a`, and Q.
-    fn new(a: &DMatrix<f64>) -> (Self, DMatrix<f64>) {
-        let n = a.nrows();
-        let mut starts = vec![0];
-        starts.extend(triangular_splits(a));
-        starts.push(n);
-        let mut q = DMatrix::zeros(n, n);
-        let mut blocks = Vec::new();
-        for w in starts.windows(2) {
-            let size = w[1] - w[0];
-            let (qi, hi) = hessenberg(&a.view((w[0], w[0]), (size, size)).into_owned());
-            q.view_mut((w[0], w[0]), (size, size)).copy_from(&qi);
-            blocks.push(ShiftedHessenberg::new(&hi));
-        }
-        let mut couplings = Vec::new();
-        for (i, wi) in starts.windows(2).enumerate() {
-            for (j, wj) in starts.windows(2).enumerate().skip(i + 1) {
-                let (ni, nj) = (wi[1] - wi[0], wj[1] - wj[0]);
-                let aij = a.view((wi[0], wj[0]), (ni, nj));
-                if aij.iter().any(|&v| v != 0.0) {
-                    let qi = q.view((wi[0], wi[0]), (ni, ni));
-                    let qj = q.view((wj[0], wj[0]), (nj, nj));
-                    couplings.push((i, j, column_major(&(qi.transpose() * aij * qj))));
-                }
-            }
-        }
-        (
-            ShiftedBlocks {
-                starts,
-                blocks,
-                couplings,
-            },
-            q,
-        )
-    }
-
-    fn n(&self) -> usize {
-        self.starts[self.starts.len() - 1]
-    }
-
-    /// Factors every diagonal block at ω; false if one is singular.
-    fn factor(&mut self, omega: f64) -> bool {
-        self.blocks.iter_mut().all(|b| b.factor(omega))
-    }
-
-    /// x ← (jωI − Ã)⁻¹ x for one complex column of length n; returns the number of leading
-    /// rows of the result that can be nonzero (the rest are zero).
-    fn solve(&self, x_re: &mut [f64], x_im: &mut [f64]) -> usize {
-        let Some(last) = (0..self.n())
-            .rev()
-            .find(|&i| x_re[i] != 0.0 || x_im[i] != 0.0)
-        else {
-            return 0;
+    /// S_ii(f_hz) of every output into `out`; errors as [`psd`].
+    pub fn psd_at(&mut self, f_hz: f64, out: &mut [f64]) -> Result<()> {
+        let Some(response) = &mut self.response else {
+            out.fill(0.0);
+            return Ok(());
         };
-        let top = self.starts.partition_point(|&s| s <= last) - 1;
-        for i in (0..=top).rev() {
-            let (start, end) = (self.starts[i], self.starts[i + 1]);
-            let (head_re, tail_re) = x_re.split_at_mut(end);
-            let (head_im, tail_im) = x_im.split_at_mut(end);
-            let (xr, xi) = (&mut head_re[start..], &mut head_im[start..]);
-            for (_, j, aij) in self.couplings.iter().filter(|c| c.0 == i && c.1 <= top) {
-                let (s, e) = (self.starts[*j] - end, self.starts[j + 1] - end);
-                add_real_times_complex(aij, &tail_re[s..e], &tail_im[s..e], xr, xi);
-            }
-            self.blocks[i].solve(xr, xi);
+        if !response.psd_at(std::f64::consts::TAU * f_hz, out) {
+            return Err(Error::Unstable {
+                reason: format!("the system has an eigenvalue at {f_hz} Hz on the imaginary axis"),
+            });
         }
-        self.starts[top + 1]
-    }
-
-    /// [`Self::solve`] for every column of the column-major X with n rows; the leading rows
-    /// that can be nonzero into `active`.
-    fn solve_columns(&self, x_re: &mut [f64], x_im: &mut [f64], active: &mut [usize]) {
-        let n = self.n();
-        for ((cr, ci), a) in x_re
-            .chunks_exact_mut(n)
-            .zip(x_im.chunks_exact_mut(n))
-            .zip(active.iter_mut())
-        {
-            *a = self.solve(cr, ci);
+        if out.iter().any(|v| !v.is_finite()) {
+            return Err(Error::numerical(
+                "frequency response",
+                format!("the PSD at {f_hz} Hz is not finite"),
+            ));
         }
+        Ok(())
     }
 }
 
-/// The entries of `m` column by column.
-fn column_major(m: &DMatrix<f64>) -> Vec<f64> {
-    m.iter().copied().collect()
-}
-
-/// Rows of [`add_real_times_complex`] whose sums are held in registers together.
-const ROW_BLOCK: usize = 8;
-
-/// z += M x for a real column-major M with `z.len()` rows and a complex x, [`ROW_BLOCK`]
-/// rows at a time.
-fn add_real_times_complex(
-    m: &[f64],
-    x_re: &[f64],
-    x_im: &[f64],
-    z_re: &mut [f64],
-    z_im: &mut [f64],
-) {
-    const BLOCK: usize = ROW_BLOCK;
-    let rows = z_re.len();
-    if rows == 0 {
-        return;
+fn check_delayed_inputs(system: &LinearSystem, inputs: &DelayedInputs) -> Result<()> {
+    if inputs.columns() != system.b.ncols() || inputs.delays_s.len() != inputs.columns() {
+        return Err(Error::invalid(
+            "delays_s",
+            format!(
+                "needs one source and one delay for each of the {} columns of B",
+                system.b.ncols()
+            ),
+        ));
     }
-    let columns = || m.chunks_exact(rows).zip(x_re.iter().zip(x_im));
-    let blocked = rows - rows % BLOCK;
-    for i0 in (0..blocked).step_by(BLOCK) {
-        let (mut sr, mut si) = ([0.0; BLOCK], [0.0; BLOCK]);
-        sr.copy_from_slice(&z_re[i0..i0 + BLOCK]);
-        si.copy_from_slice(&z_im[i0..i0 + BLOCK]);
-        for (column, (&xr, &xi)) in columns() {
-            let c = &column[i0..i0 + BLOCK];
-            for t in 0..BLOCK {
-                sr[t] += c[t] * xr;
-                si[t] += c[t] * xi;
-            }
-        }
-        z_re[i0..i0 + BLOCK].copy_from_slice(&sr);
-        z_im[i0..i0 + BLOCK].copy_from_slice(&si);
-    }
-    for i in blocked..rows {
-        let (mut sr, mut si) = (z_re[i], z_im[i]);
-        for (column, (&xr, &xi)) in columns() {
-            sr += column[i] * xr;
-            si += column[i] * xi;
-        }
-        z_re[i] = sr;
-        z_im[i] = si;
-    }
+    Ok(())
 }
 
 /// out_i += |z_i|².
@@ -499,6 +266,9 @@ struct FrequencyResponse {
     /// C₁ Q₁ times x: C₁ R₁ B₁ S^½ of the direct columns, then C₁ R₁ U₁ (+ U₂ once coupled).
     z_re: Vec<f64>,
     z_im: Vec<f64>,
+    /// For delayed inputs ([`delayed_psd`]): `first_rhs` holds Qᵀ b_j √(2W_j) of every column
+    /// of B, and solve column g is Σ_{(j, τ) in phased[g]} (that column) e^{−jωτ}.
+    phased: Option<Vec<Vec<(usize, f64)>>>,
 }
 
 /// The trailing block of a split, in the form [`ShiftedBlocks`] of A₂₂ᵀ = Q₂ Ã₂ Q₂ᵀ, so that
@@ -602,6 +372,62 @@ impl FrequencyResponse {
             active: vec![0; columns],
             z_re: vec![0.0; outputs * columns],
             z_im: vec![0.0; outputs * columns],
+            phased: None,
+        }
+    }
+
+    /// The form of [`delayed_psd`]: A whole (its Hessenberg blocks), one solve column per noise.
+    fn delayed(cl: &LinearSystem, inputs: &DelayedInputs) -> Option<Self> {
+        let (n, m, p) = (cl.a.nrows(), cl.b.ncols(), cl.c.nrows());
+        if n == 0 || m == 0 || p == 0 {
+            return None;
+        }
+        let b = DMatrix::from_fn(n, m, |r, c| {
+            cl.b[(r, c)] * (2.0 * cl.noise_intensity[c]).sqrt()
+        });
+        let phased: Vec<Vec<(usize, f64)>> = inputs
+            .groups()
+            .into_iter()
+            .map(|g| g.into_iter().map(|j| (j, inputs.delays_s[j])).collect())
+            .collect();
+        let solves = phased.len();
+        let mut response = Self::assemble(cl.a.clone(), &b, solves, &cl.c, None);
+        response.x_re.truncate(n * solves);
+        response.x_im.truncate(n * solves);
+        response.active.truncate(solves);
+        response.z_re.truncate(p * solves);
+        response.z_im.truncate(p * solves);
+        response.phased = Some(phased);
+        Some(response)
+    }
+
+    /// The right-hand sides at ω into x: `first_rhs`, or for delayed inputs each noise's
+    /// phased sum of its columns.
+    fn load_rhs(&mut self, omega: f64) {
+        let Some(phased) = &self.phased else {
+            self.x_re.copy_from_slice(&self.first_rhs);
+            self.x_im.fill(0.0);
+            return;
+        };
+        let n = self.first.n();
+        self.x_re.fill(0.0);
+        self.x_im.fill(0.0);
+        for (g, members) in phased.iter().enumerate() {
+            let (xr, xi) = (
+                &mut self.x_re[g * n..(g + 1) * n],
+                &mut self.x_im[g * n..(g + 1) * n],
+            );
+            for &(j, delay) in members {
+                let (sin, cos) = (-omega * delay).sin_cos();
+                for ((r, i), &v) in xr
+                    .iter_mut()
+                    .zip(xi.iter_mut())
+                    .zip(&self.first_rhs[j * n..(j + 1) * n])
+                {
+                    *r += cos * v;
+                    *i += sin * v;
+                }
+            }
         }
     }
 
@@ -611,8 +437,7 @@ impl FrequencyResponse {
         if !self.first.factor(omega) {
             return false;
         }
-        self.x_re.copy_from_slice(&self.first_rhs);
-        self.x_im.fill(0.0);
+        self.load_rhs(omega);
         self.first
             .solve_columns(&mut self.x_re, &mut self.x_im, &mut self.active);
         self.z_re.fill(0.0);
@@ -895,8 +720,9 @@ mod tests {
     use nalgebra::DMatrix;
     use num_complex::Complex64;
 
-    use super::psd;
+    use super::{delayed_psd, psd};
     use crate::error::Error;
+    use crate::linalg::delayed::DelayedInputs;
     use crate::linalg::system::LinearSystem;
 
     /// An undamped mode on a grid frequency is named as an error, not returned as infinity.
@@ -966,5 +792,59 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Delayed copies of one noise on three columns and an independent noise on a fourth: the
+    /// PSD equals 2W |Σ_j H_ij e^{−jωτ_j}|² from a dense complex solve, plus the independent
+    /// noise's share; with zero delays and independent noises it equals [`psd`].
+    #[test]
+    fn delayed_psd_matches_a_dense_solve() {
+        let n = 8;
+        let mut a = DMatrix::from_fn(n, n, |i, j| ((i * 5 + j * 3) as f64 * 0.9).sin());
+        for r in 6..n {
+            for c in 0..6 {
+                a[(r, c)] = 0.0;
+            }
+        }
+        for i in 0..n {
+            a[(i, i)] -= 3.5;
+        }
+        let b = DMatrix::from_fn(n, 4, |r, c| ((r + 2 * c) as f64).cos());
+        let c = DMatrix::from_fn(3, n, |r, c| ((r * n + c) as f64 * 0.37).sin());
+        let system = LinearSystem::new(a.clone(), b.clone(), vec![0.7, 0.7, 0.7, 0.2], c.clone());
+        let delays = [0.0, 0.35, 1.2];
+        let inputs = DelayedInputs::one_noise(&delays).with_independent(1);
+        let f = [0.02, 0.4, 1.3, 6.0];
+        let fast = delayed_psd(&system, &inputs, &f).unwrap();
+        for (k, &fk) in f.iter().enumerate() {
+            let w = std::f64::consts::TAU * fk;
+            let m = DMatrix::<Complex64>::identity(n, n) * Complex64::new(0.0, w)
+                - a.map(Complex64::from);
+            let h = c.map(Complex64::from) * m.lu().solve(&b.map(Complex64::from)).unwrap();
+            for i in 0..3 {
+                let road: Complex64 = (0..3)
+                    .map(|j| h[(i, j)] * Complex64::from_polar(1.0, -w * delays[j]))
+                    .sum();
+                let want = 2.0 * 0.7 * road.norm_sqr() + 2.0 * 0.2 * h[(i, 3)].norm_sqr();
+                assert!(
+                    (fast[i][k] / want - 1.0).abs() < 1e-10,
+                    "output {i} at {fk} Hz: {} vs {want}",
+                    fast[i][k]
+                );
+            }
+        }
+        let independent = DelayedInputs {
+            source: vec![0, 1, 2, 3],
+            delays_s: vec![0.0; 4],
+        };
+        let plain = psd(&system, &f).unwrap();
+        let same = delayed_psd(&system, &independent, &f).unwrap();
+        for (x, y) in plain.iter().flatten().zip(same.iter().flatten()) {
+            assert!((x / y - 1.0).abs() < 1e-12, "{x} vs {y}");
+        }
+        assert!(matches!(
+            delayed_psd(&system, &DelayedInputs::one_noise(&delays), &f),
+            Err(Error::Invalid { .. })
+        ));
     }
 }

@@ -124,12 +124,13 @@ fn contour_figure(
     let title = format!("{} over k and c", capitalised(&drawn.what));
     let caption = format!(
         "The {} with all five suspensions set to the stiffness and damping of each \
-         point, on a log colour scale with {CONTOUR_LEVELS} contour lines evenly spaced in log between \
-         the grid's extremes ({} to {} {}). Grey hatching covers the points outside the design \
-         limits; the red cross is the smallest value within them ({}); white dots are the \
-         scenario's own suspensions (axle numbers). Read the direction in which the quantity \
-         improves, where the limits stop it, and how flat the map is there.",
+         point, with {}, on a log colour scale with {CONTOUR_LEVELS} contour lines evenly spaced \
+         in log between the grid's extremes ({} to {} {}). Grey hatching covers the points \
+         outside the design limits; the red cross is the smallest value within them ({}); white \
+         dots are the scenario's own suspensions (axle numbers). Read the direction in which the \
+         quantity improves, where the limits stop it, and how flat the map is there.",
         drawn.what,
+        ctx.inputs_phrase(),
         sci(lo, 3),
         sci(hi, 3),
         drawn.unit,
@@ -244,7 +245,6 @@ fn contour_figure(
 /// Section 5.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let vehicle = &ctx.analysis.scenario.vehicle;
-    let inputs = ctx.analysis.scenario.inputs;
     let spec = SuspensionMapSpec::design_ranges(vehicle);
     let grid = spec
         .sweep(&ctx.analysis.sweep_base())
@@ -285,7 +285,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         .collect::<Result<Vec<_>, _>>()?;
     let mut table = Table::new(
         format!(
-            "Grid minimum of each variable (thesis Table 3.2 style), {n} × {n} grid, all five suspensions together"
+            "Grid minimum of each variable (thesis Table 3.2 style), {n} × {n} grid, all five suspensions together, {}",
+            ctx.inputs_phrase()
         ),
         &[
             "variable",
@@ -348,12 +349,12 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         intro: format!(
             "Stiffness from {} to {} kN/m and damping from {} to {} kN·s/m (the design ranges), \
              {n} × {n} points, all five suspensions set together, on the scenario's road at its \
-             speed with {} inputs.",
+             speed with {}.",
             fixed(k_lo / 1e3, 0),
             fixed(k_hi / 1e3, 0),
             fixed(c_lo / 1e3, 0),
             fixed(c_hi / 1e3, 0),
-            inputs.label()
+            ctx.inputs_phrase()
         ),
         figures,
         tables: vec![table],

@@ -10,9 +10,12 @@
 //! - [`concave`]: the CONCAVE validation run and the comparison with the road test.
 //! - [`active`]: the set of active suspensions compared with the passive vehicle, and the
 //!   sweeps over sensor noise and actuator weight.
+//! - [`design_orders`]: the H2 controllers of [`active`] designed on Padé-N road models and
+//!   evaluated with exact delays.
 
 pub mod active;
 pub mod concave;
+pub mod design_orders;
 pub mod inputs;
 pub mod responses;
 pub mod roads;
