@@ -239,7 +239,7 @@ test('what core refuses to combine is disabled and explained in its words', asyn
   const lqg = await p.$eval('#control option[value="lqg"]', (o) => ({ disabled: o.disabled, title: o.title }));
   assert.equal(lqg.disabled, !coreAccepts, 'the page follows core');
   if (!coreAccepts) {
-    assert.match(lqg.title, /state-space/);
+    assert.match(lqg.title, /exact/);
     assert.match(await p.textContent('#combo-hint'), /LQG/);
   }
   await andSettle(p, () => p.selectOption('#inputs', 'pade1'));
@@ -253,7 +253,7 @@ test('legends sit outside the axes and inside the plot; readouts by hover and ke
   const p = page;
   await p.waitForSelector('#contour-plot[data-state="done"]', { timeout: 120_000 });
   await p.waitForSelector('#pade-plot[data-state="done"]', { timeout: 60_000 });
-  for (const id of ['psd-plot', 'pade-plot']) {
+  for (const id of ['psd-plot', 'comfort-plot', 'pade-plot']) {
     const bad = await p.evaluate((plot) => {
       const svg = document.getElementById(plot);
       const outer = svg.getBoundingClientRect();
@@ -270,7 +270,7 @@ test('legends sit outside the axes and inside the plot; readouts by hover and ke
     }, id);
     assert.deepEqual(bad, [], id);
   }
-  for (const id of ['psd-plot', 'pole-map', 'contour-plot', 'pade-plot']) {
+  for (const id of ['psd-plot', 'comfort-plot', 'pole-map', 'contour-plot', 'pade-plot']) {
     const el = p.locator(`#${id}`);
     await el.scrollIntoViewIfNeeded();
     const box = await el.boundingBox();
