@@ -141,8 +141,17 @@ test('the driver\'s seat and exposure change the comfort as in the native report
   assert.match(await page.textContent('#driver-x-error'), /driver\.x_m.*rearmost tractor axle/);
   assert.equal(await page.getAttribute('#driver-x', 'aria-invalid'), 'true');
   await type('driver-x', '1.5');
-  await type('exposure-hours', '8');
   assert.equal(await page.locator('#driver-x-error').count(), 0);
+  // The height and the exposure are refused by name next to their fields too.
+  for (const [id, text, field, good] of [['driver-height', '6', /driver\.height_m/, '1'], ['exposure-hours', '25', /exposure_hours/, '8']]) {
+    const n = await page.evaluate(() => Number(document.body.dataset.failed ?? 0));
+    await page.fill(`#${id}`, text);
+    await page.press(`#${id}`, 'Enter');
+    await page.waitForFunction((k) => Number(document.body.dataset.failed ?? 0) > k, n);
+    assert.match(await page.textContent(`#${id}-error`), field);
+    await type(id, good);
+  }
+  assert.equal(await page.locator('.field-error').count(), 0);
 });
 
 test('the (k, c) map shows the driver\'s a_v', async () => {
