@@ -29,8 +29,13 @@
 //!
 //! Written here rather than taken from a crate: nalgebra's generic `Schur` (no exceptional
 //! shifts, complex 2×2 blocks not standardised, every reflector applied to all of H and U at
-//! once) is the only well-kept pure-Rust alternative that builds for wasm32 here; faer was
-//! not measured (a large dependency for one routine). On the hot sizes of this crate (18 for
+//! once) builds for wasm32 with the crate's other dependencies. faer 0.24.4 was measured
+//! against this module and nalgebra on the crate's 18-, 23- and 46-state matrices and on random
+//! stable ones: as accurate (‖A − U T Uᵀ‖/‖A‖ ≤ 6e-15), but it has no public real Schur form and
+//! is 2.0–3.2× slower for U and T and 2.9–4.0× slower for the eigenvalues alone (its per-call
+//! SIMD dispatch dominates at these sizes), slower even than nalgebra; for wasm32 it builds only
+//! without its default features, and one `Mat::eigenvalues` call adds about 317 KB (100 KB
+//! gzipped) to a release .wasm. On the hot sizes of this crate (18 for
 //! the modes, 23 for the Lyapunov covariance, 46 for the LQG loop) this module executes about
 //! 28–30 % fewer instructions than nalgebra's Schur for U and T, and 52–60 % fewer for the
 //! eigenvalues alone (callgrind, x86-64 release build). Storage is a flat column-major
