@@ -66,8 +66,10 @@ pub fn echo_value(value: &Value) -> String {
     }
 }
 
-/// What went wrong.
+/// What went wrong. Non-exhaustive: a later kind of failure is not a breaking change, so a
+/// `match` outside this crate keeps a catch-all arm.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum Error {
     /// An input value is outside its allowed range or malformed. `field` is a dotted path such as
     /// `vehicle.axles[2].tire_stiffness_n_per_m`.
