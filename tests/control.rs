@@ -30,7 +30,7 @@ fn system_of(vehicle: &Vehicle) -> LinearSystem {
         InputModel::Pade(1),
         Road::preset("smooth").unwrap(),
         25.0,
-        &vehicle.geometry_m,
+        vehicle,
     );
     state_space(&Mechanics::new(vehicle), &input).unwrap()
 }
@@ -42,7 +42,7 @@ fn thesis() -> LinearSystem {
 fn weights(rho: f64) -> ControlWeights {
     ControlWeights {
         mu: preset_mu("table-4.1", "weights").unwrap(),
-        rho: [rho; 5],
+        rho: vec![rho; 5],
     }
 }
 
@@ -276,8 +276,8 @@ fn iterative_weighting_improves_all_fourteen() {
     let check = design_lqg(
         &ss,
         &ControlWeights {
-            mu: c.weights,
-            rho: [1e-8; 5],
+            mu: c.weights.clone(),
+            rho: vec![1e-8; 5],
         },
     )
     .unwrap()
@@ -324,7 +324,7 @@ fn closed_loop_psd_integrates_to_the_mean_squares() {
         InputModel::Pade(1),
         Road::preset("smooth").unwrap(),
         25.0,
-        &v.geometry_m,
+        &v,
     );
     let grid = logspace(0.1, 30.0, 200);
     let open = FrequencyModel::new(&Mechanics::new(&v), &input)

@@ -22,7 +22,7 @@ fn scratch(name: &str) -> PathBuf {
 /// vehicle at 90 km/h on the smooth road (Padé-1), 2.283 mm on suspension 3.
 fn thesis_rattle_level() -> f64 {
     let a = analyze(&Scenario::default()).unwrap();
-    let first = variable_index("suspension_1_deflection").unwrap();
+    let first = variable_index(5, "suspension_1_deflection").unwrap();
     (0..5)
         .map(|i| a.mean_squares[first + i].sqrt())
         .fold(0.0, f64::max)
@@ -102,7 +102,7 @@ fn written_optimum_satisfies_every_limit() {
             .unwrap();
     assert!(written.design.is_none());
     let a = analyze(&written).unwrap();
-    let first = variable_index("suspension_1_deflection").unwrap();
+    let first = variable_index(5, "suspension_1_deflection").unwrap();
     for i in 0..5 {
         let k = written.vehicle.axles[i].suspension_stiffness_n_per_m;
         assert!((k - design["stiffness_n_per_m"][i].as_f64().unwrap()).abs() < 1e-9 * k);

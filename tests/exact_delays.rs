@@ -18,12 +18,7 @@ use truckride::model::vehicle::Vehicle;
 use truckride::{Error, Results, Scenario};
 
 fn input(vehicle: &Vehicle, model: InputModel, road: &str, kmh: f64) -> RoadInput {
-    RoadInput::new(
-        model,
-        Road::preset(road).unwrap(),
-        kmh / 3.6,
-        &vehicle.geometry_m,
-    )
+    RoadInput::new(model, Road::preset(road).unwrap(), kmh / 3.6, vehicle)
 }
 
 /// Thesis vehicles with pseudo-random suspensions in the design ranges (thesis Table 2.2).
@@ -57,7 +52,7 @@ fn check_against_quadrature(vehicle: &Vehicle, road: &str, kmh: f64) {
     assert_eq!(method, MeanSquareMethod::DelayedLyapunov);
     assert!(residual < 1e-14, "residual {residual:e}");
     let (quadrature, _, _) = mean_squares_by(&mech, &exact, MeanSquareMethod::Quadrature).unwrap();
-    for (info, (c, q)) in variable_infos().iter().zip(closed.iter().zip(&quadrature)) {
+    for (info, (c, q)) in variable_infos(5).iter().zip(closed.iter().zip(&quadrature)) {
         assert!(
             (q / c - 1.0).abs() <= EXACT_REL_TOL,
             "{} at {kmh} km/h, {}: closed form {c:e}, quadrature {q:e}",
@@ -92,7 +87,7 @@ fn pade_n_approaches_the_closed_form() {
         "suspension_5_deflection",
         "tire_1_deflection",
     ];
-    let infos = variable_infos();
+    let infos = variable_infos(5);
     for (vehicle, road) in [
         (Vehicle::thesis_optimum(), "smooth"),
         (Vehicle::concave(), "medium"),
@@ -141,7 +136,7 @@ fn vanishing_delays_give_the_fully_correlated_truck() {
         .unwrap()
         .x;
     let at = |eps: f64| {
-        let delays = road.delays_s.map(|d| d * eps);
+        let delays: Vec<f64> = road.delays_s.iter().map(|d| d * eps).collect();
         let x = delayed_covariance(&ss.a, &ss.b, &delays, w).unwrap().x;
         (&x - &correlated).norm() / correlated.norm()
     };
@@ -319,7 +314,7 @@ fn agrees_with_the_independent_scipy_closed_form() {
         };
         let exact = input(&vehicle, InputModel::Exact, road, kmh);
         let (got, _, _) = mean_squares(&Mechanics::new(&vehicle), &exact).unwrap();
-        for (info, (g, w)) in variable_infos().iter().zip(got.iter().zip(&want)) {
+        for (info, (g, w)) in variable_infos(5).iter().zip(got.iter().zip(&want)) {
             assert!(
                 (g / w - 1.0).abs() < 1e-8,
                 "{name} {kmh} km/h {}: {g:e} vs SciPy {w:e}",

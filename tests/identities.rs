@@ -21,10 +21,10 @@ fn smooth() -> Road {
 /// ∫PSD df (adaptive quadrature) against the Lyapunov mean square of every variable.
 fn check_psd_integral(vehicle: &Vehicle, model: InputModel, speed: f64, tol: f64) {
     let mech = Mechanics::new(vehicle);
-    let input = RoadInput::new(model, smooth(), speed, &vehicle.geometry_m);
+    let input = RoadInput::new(model, smooth(), speed, vehicle);
     let lyapunov = state_space(&mech, &input).unwrap().covariance().unwrap();
     let integral = integrate_psd(&FrequencyModel::new(&mech, &input), 1e-4).unwrap();
-    for (info, (l, i)) in variable_infos()
+    for (info, (l, i)) in variable_infos(vehicle.axle_count())
         .iter()
         .zip(lyapunov.mean_squares.iter().zip(&integral.values))
     {
@@ -52,7 +52,7 @@ fn psd_integrates_to_lyapunov_for_the_thesis_vehicle() {
 #[test]
 fn covariance_is_symmetric_positive_semidefinite() {
     let v = Vehicle::thesis_optimum();
-    let input = RoadInput::new(InputModel::Pade(1), smooth(), 25.0, &v.geometry_m);
+    let input = RoadInput::new(InputModel::Pade(1), smooth(), 25.0, &v);
     let cov = state_space(&Mechanics::new(&v), &input)
         .unwrap()
         .covariance()
@@ -98,7 +98,7 @@ proptest! {
             check_psd_integral(&v, model, speed, 5e-3);
         }
         let mech = Mechanics::new(&v);
-        let input = RoadInput::new(InputModel::Exact, smooth(), speed, &v.geometry_m);
+        let input = RoadInput::new(InputModel::Exact, smooth(), speed, &v);
         let psd = FrequencyModel::new(&mech, &input).psd(&[0.1, 1.0, 1.8, 9.6, 30.0]).unwrap();
         prop_assert!(psd.iter().flatten().all(|p| p.is_finite() && *p >= 0.0));
         let (ms, _, _) = mean_squares(&mech, &input).unwrap();

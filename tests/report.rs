@@ -140,6 +140,74 @@ fn default_report_is_complete_and_well_formed() {
     fs::remove_dir_all(&dir).unwrap();
 }
 
+/// The example layouts of `examples/` (2 + 3 and 3 + 3) run through the whole report: every
+/// figure well formed, `results.json` with 4 + 4N variables and N-long per-axle arrays, and the
+/// active-suspension section designed (not replaced by an error) with one actuator per axle.
+#[test]
+fn example_layouts_run_through_the_report() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
+    for (file, axles) in [
+        ("tractor-2-semitrailer-3.json", 5),
+        ("tractor-3-semitrailer-3.json", 6),
+    ] {
+        let dir = scratch(file);
+        let out = dir.join("out");
+        let path = examples.join(file);
+        report(&[
+            "--scenario",
+            path.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .unwrap_or_else(|e| panic!("{file}: {e}"));
+        let files = files(&out);
+        for (name, bytes) in files.iter().filter(|(n, _)| n.ends_with(".svg")) {
+            check_svg(name, std::str::from_utf8(bytes).unwrap());
+        }
+        let results: serde_json::Value = serde_json::from_slice(&files["results.json"]).unwrap();
+        assert_eq!(
+            results["variables"].as_array().unwrap().len(),
+            4 + 4 * axles
+        );
+        for field in [
+            "static_deflection_m",
+            "static_tire_load_n",
+            "dynamic_load_coefficient",
+        ] {
+            assert_eq!(
+                results[field].as_array().unwrap().len(),
+                axles,
+                "{file} {field}"
+            );
+        }
+        assert_eq!(
+            results["modes"][0]["participation"]
+                .as_array()
+                .unwrap()
+                .len(),
+            4 + axles
+        );
+        let html = String::from_utf8(files["index.html"].clone()).unwrap();
+        assert!(
+            !html.contains("could not be computed"),
+            "{file}: the active suspension failed"
+        );
+        assert!(files.contains_key("fig8b-active-forces.svg"), "{file}");
+        let scenario: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+        for (i, a) in scenario["vehicle"]["axles"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .enumerate()
+        {
+            let row = format!("{} ({})", i + 1, a["name"].as_str().unwrap());
+            assert!(html.contains(&row), "{file}: the page lacks axle {row}");
+        }
+        fs::remove_dir_all(&dir).unwrap();
+    }
+}
+
 #[test]
 fn two_runs_give_identical_files() {
     let dir = scratch("deterministic");
@@ -187,7 +255,15 @@ fn expect_clean_failure(dir: &Path, args: &[&str], needles: &[&str]) -> ReportEr
 #[test]
 fn bad_scenarios_fail_cleanly() {
     let dir = scratch("bad-scenario");
-    let cases: [(&str, &[&str]); 5] = [
+    let mut bad_layout =
+        serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
+    bad_layout["axles"][4]["group"] = serde_json::json!("second");
+    let bad_layout = serde_json::json!({ "vehicle": bad_layout }).to_string();
+    let cases: [(&str, &[&str]); 6] = [
+        (
+            &bad_layout,
+            &["vehicle.axles", "semitrailer: 2 load-sharing groups"],
+        ),
         (
             r#"{"vehicle": "thesis-optimum", "speed_kmh": -5}"#,
             &["speed_kmh", "greater than 0"],

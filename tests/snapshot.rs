@@ -136,7 +136,7 @@ fn body_bounce_and_axle_hop() {
         "{hop:?}"
     );
     let in_band = |key: &str, lo: f64, hi: f64| {
-        let i = truckride::model::variables::variable_index(key).unwrap();
+        let i = truckride::model::variables::variable_index(a.axles(), key).unwrap();
         a.psd_peaks_hz[i].iter().any(|f| (lo..hi).contains(f))
     };
     assert!(in_band("tractor_bounce_acc", 1.0, 2.0));

@@ -1,4 +1,5 @@
-//! truckride: frequency-domain ride dynamics of a 9-DOF in-plane tractor-semitrailer.
+//! truckride: frequency-domain ride dynamics of an in-plane tractor-semitrailer (the thesis' 9-DOF
+//! 3 + 2 vehicle by default, any layout of 1 to 4 axles per body).
 //!
 //! The model, its equations and reference numbers are documented in `docs/model.md` (after F. Oueslati's 1995
 //! thesis, chapters 2 to 5). Everything here is pure computation: no I/O, no printing.

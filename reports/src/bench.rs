@@ -1,5 +1,6 @@
 //! Standard workloads of the benchmark definitions (`analyze`, `sweep41`, `exact_ms`,
-//! `exact_sweep41`, `h2_full`, `h2_lsm2`, `design_tandems`) and the report's build time (`report`): prints one
+//! `exact_sweep41`, `h2_full`, `h2_lsm2`, `design_tandems`, `analyze_6_axles` on the 3 + 3
+//! example `examples/tractor-3-semitrailer-3.json`) and the report's build time (`report`): prints one
 //! JSON object of median seconds. `exact_ms` is the closed-form delayed covariance (the
 //! library's default for exact delays); `exact_ms_quadrature` the same mean squares by adaptive
 //! quadrature of the PSD (the cross-check method), timed in the same run for the ratio.
@@ -31,6 +32,9 @@ use truckride::model::road::Road;
 use truckride::model::state_space::state_space;
 use truckride::model::vehicle::Vehicle;
 
+/// The 3 + 3 example scenario of `analyze_6_axles`.
+const SIX_AXLES: &str = include_str!("../../examples/tractor-3-semitrailer-3.json");
+
 /// Median wall time in seconds of `repeats` runs of `work` after one warm-up.
 fn median_seconds(repeats: usize, mut work: impl FnMut()) -> f64 {
     work();
@@ -58,6 +62,10 @@ fn main() {
     let analyze_s = median_seconds(repeats, || {
         std::hint::black_box(analyze(&scenario).expect("default scenario analyses"));
     });
+    let six_axles = Scenario::from_json(SIX_AXLES).expect("the 3 + 3 example parses");
+    let analyze_6_axles_s = median_seconds(repeats, || {
+        std::hint::black_box(analyze(&six_axles).expect("the 3 + 3 example analyses"));
+    });
     let base = SweepBase {
         vehicle: Vehicle::thesis_optimum(),
         road: Road::preset("smooth").expect("preset"),
@@ -71,7 +79,7 @@ fn main() {
     });
     let vehicle = Vehicle::thesis_optimum();
     let mech = Mechanics::new(&vehicle);
-    let exact = RoadInput::new(InputModel::Exact, base.road, 25.0, &vehicle.geometry_m);
+    let exact = RoadInput::new(InputModel::Exact, base.road, 25.0, &vehicle);
     let exact_s = median_seconds(repeats, || {
         std::hint::black_box(mean_squares(&mech, &exact).expect("exact mean squares"));
     });
@@ -94,15 +102,15 @@ fn main() {
         .expect("exact mean squares")
         .evaluations;
     // The model is built once outside the timing, as the peer does.
-    let pade1 = RoadInput::new(InputModel::Pade(1), base.road, 25.0, &vehicle.geometry_m);
+    let pade1 = RoadInput::new(InputModel::Pade(1), base.road, 25.0, &vehicle);
     let ss = state_space(&mech, &pade1).expect("state space");
     let weights = ControlWeights {
         mu: preset_mu("table-4.1", "weights").expect("preset"),
-        rho: [1e-8; 5],
+        rho: vec![1e-8; 5],
     };
     let h2 = |measurements| {
         let spec = H2Spec {
-            weights,
+            weights: weights.clone(),
             measurements,
             sensor_noise: 1e-6,
         };
@@ -137,6 +145,7 @@ fn main() {
         "{}",
         serde_json::json!({
             "analyze": analyze_s,
+            "analyze_6_axles": analyze_6_axles_s,
             "sweep41": sweep_s,
             "h2_full": h2_full_s,
             "h2_lsm2": h2_lsm2_s,

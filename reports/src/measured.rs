@@ -10,6 +10,7 @@ use std::path::Path;
 
 use truckride::model::frequency::MAX_GRID_POINTS;
 use truckride::model::variables::variable_infos;
+use truckride::model::vehicle::Vehicle;
 
 use crate::error::ReportError;
 
@@ -57,7 +58,8 @@ fn parse_variable(column: &str) -> Result<(usize, String, String), CsvError> {
         .find(|c: char| c.is_whitespace() || c == '(' || c == '[')
         .unwrap_or(column.len());
     let (key, rest) = column.split_at(split);
-    let infos = variable_infos();
+    // The curve is overlaid on the CONCAVE vehicle's figure: its variables.
+    let infos = variable_infos(Vehicle::concave().axle_count());
     let Some(index) = infos.iter().position(|v| v.key == key) else {
         let keys: Vec<&str> = infos.iter().map(|v| v.key.as_str()).collect();
         return Err(at(

@@ -4,8 +4,7 @@
 
 use truckride::analysis::{dynamic_load_coefficients, Analysis, MeanSquareMethod};
 use truckride::model::frequency::Spacing;
-use truckride::model::variables::{variable_index, variable_infos};
-use truckride::model::vehicle::AXLES;
+use truckride::model::variables::variable_index;
 
 use crate::format::{fixed, sci};
 use crate::html::{escape, Table};
@@ -38,24 +37,25 @@ fn largest(values: impl IntoIterator<Item = f64>) -> (usize, f64) {
 
 impl Summary {
     /// The summary of the mean squares of all variables and the dynamic load coefficients.
-    pub fn of(mean_squares: &[f64], dynamic_load_coefficient: [f64; AXLES]) -> Summary {
+    pub fn of(mean_squares: &[f64], dynamic_load_coefficient: &[f64]) -> Summary {
+        let axles = dynamic_load_coefficient.len();
         let rms = |key: &str| {
-            variable_index(key)
+            variable_index(axles, key)
                 .map(|i| mean_squares[i].sqrt())
                 .unwrap_or(f64::NAN)
         };
         Summary {
             rms_cab_acceleration: rms("tractor_bounce_acc"),
             worst_rattle_space: largest(
-                (1..=AXLES).map(|i| rms(&format!("suspension_{i}_deflection"))),
+                (1..=axles).map(|i| rms(&format!("suspension_{i}_deflection"))),
             ),
-            worst_dynamic_load: largest(dynamic_load_coefficient),
+            worst_dynamic_load: largest(dynamic_load_coefficient.iter().copied()),
         }
     }
 
     /// The summary of the passive vehicle of `a`.
     pub fn passive(a: &Analysis) -> Summary {
-        Summary::of(&a.mean_squares, a.dynamic_load_coefficient)
+        Summary::of(&a.mean_squares, &a.dynamic_load_coefficient)
     }
 
     /// The summary of the scenario's active suspension, if it has one.
@@ -63,7 +63,7 @@ impl Summary {
         a.control.as_ref().map(|c| {
             Summary::of(
                 &c.mean_squares,
-                dynamic_load_coefficients(&c.mean_squares, &a.statics),
+                &dynamic_load_coefficients(&c.mean_squares, &a.statics),
             )
         })
     }
@@ -181,21 +181,26 @@ fn scenario_tables(a: &Analysis) -> Vec<Table> {
         fixed(v.fifth_wheel.stiffness_n_per_m, 0),
         fixed(v.fifth_wheel.damping_ns_per_m, 0),
     ]);
-    let g = &v.geometry_m;
     bodies.note = format!(
-        "Geometry (m): A1 = {}, B1 = {}, B2 = {}, B5 = {}, A2 = {}, B3 = {}, B4 = {} (docs/model.md §1).",
-        g.A1, g.B1, g.B2, g.B5, g.A2, g.B3, g.B4
+        "Fifth wheel {} m ahead of the tractor's CG and {} m ahead of the semitrailer's \
+         (negative: behind; docs/model.md §1).",
+        v.fifth_wheel.x_on_tractor_m, v.fifth_wheel.x_on_semitrailer_m
     );
     let mut axles = Table::new(
-        "Vehicle: axles",
+        "Vehicle: axles, front to back",
         &[
             "axle",
+            "body",
+            "load-sharing group",
+            "x ahead of the body's CG (m)",
+            "distance behind axle 1 (m)",
             "unsprung mass (kg)",
             "tire stiffness (N/m)",
             "suspension stiffness (N/m)",
             "suspension damping (N·s/m)",
         ],
     );
+    let distances = v.wheel_distances_m();
     for (i, x) in v.axles.iter().enumerate() {
         let name = if x.name.is_empty() {
             format!("{}", i + 1)
@@ -204,6 +209,10 @@ fn scenario_tables(a: &Analysis) -> Vec<Table> {
         };
         axles.row(vec![
             name,
+            x.body.key().to_string(),
+            x.group.clone(),
+            fixed(x.x_m, 3),
+            fixed(distances[i], 3),
             fixed(x.unsprung_mass_kg, 0),
             fixed(x.tire_stiffness_n_per_m, 0),
             fixed(x.suspension_stiffness_n_per_m, 0),
@@ -220,7 +229,7 @@ fn summary_html(a: &Analysis) -> String {
         (Some(x), Some(c)) => format!("; with the scenario's {} control: {}", c.kind_key(), f(x)),
         _ => String::new(),
     };
-    let infos = variable_infos();
+    let infos = a.variable_infos();
     let cab = &infos[0];
     let cab_rms = |x: &Summary| format!("{} {}", fixed(x.rms_cab_acceleration, 3), cab.unit);
     let rattle = |x: &Summary| {

@@ -9,7 +9,6 @@ use truckride::analysis::{analyze, MeanSquareMethod};
 use truckride::control::ControlOutcome;
 use truckride::model::modes::Mode;
 use truckride::model::side_view::side_view;
-use truckride::model::vehicle::AXLES;
 use wasm_bindgen::prelude::*;
 
 use crate::{csv, js_error, parse_scenario, scenario_json};
@@ -30,9 +29,9 @@ struct Summary<'a> {
     mean_square_method: MeanSquareMethod,
     mean_square_accuracy: f64,
     variables: Vec<VariableSummary<'a>>,
-    static_deflection_m: [f64; AXLES],
-    static_tire_load_n: [f64; AXLES],
-    dynamic_load_coefficient: [f64; AXLES],
+    static_deflection_m: &'a [f64],
+    static_tire_load_n: &'a [f64],
+    dynamic_load_coefficient: &'a [f64],
     control: Option<&'a ControlOutcome>,
 }
 
@@ -68,9 +67,9 @@ impl AnalysisView {
                     psd_peaks_hz: &v.psd_peaks_hz,
                 })
                 .collect(),
-            static_deflection_m: r.static_deflection_m,
-            static_tire_load_n: r.static_tire_load_n,
-            dynamic_load_coefficient: r.dynamic_load_coefficient,
+            static_deflection_m: &r.static_deflection_m,
+            static_tire_load_n: &r.static_tire_load_n,
+            dynamic_load_coefficient: &r.dynamic_load_coefficient,
             control: r.control.as_ref(),
         };
         serde_json::to_string(&summary).expect("the summary serializes")
@@ -126,13 +125,17 @@ impl AnalysisView {
 
     /// The PSDs of every variable as CSV: one row per frequency, units in the header.
     pub fn psd_csv(&self) -> String {
-        let psd: Vec<&[f64]> = self
+        let columns: Vec<csv::Column> = self
             .results
             .variables
             .iter()
-            .map(|v| v.psd.as_slice())
+            .map(|v| csv::Column {
+                key: &v.key,
+                unit: &v.psd_unit,
+                values: &v.psd,
+            })
             .collect();
-        csv::psd_csv(&self.results.frequency_hz, &psd)
+        csv::psd_csv(&self.results.frequency_hz, &columns)
     }
 }
 

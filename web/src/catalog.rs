@@ -5,13 +5,13 @@ use serde::Serialize;
 use truckride::analysis::scenario::{Scenario, MAX_SCENARIO_BYTES, MAX_SPEED_KMH};
 use truckride::control::h2::SENSOR_NOISE_RANGE;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
-use truckride::control::weights::{RHO_RANGE, WEIGHT_PRESETS};
+use truckride::control::weights::{FIVE_AXLE_PRESETS, RHO_RANGE, WEIGHT_PRESETS};
 use truckride::control::Measurements;
 use truckride::model::concave::{VALIDATION_ROAD, VALIDATION_SPEED_KMH};
 use truckride::model::inputs::{InputModel, MAX_PADE_ORDER};
-use truckride::model::mechanics::{COORDINATE_NAMES, DOF};
+use truckride::model::mechanics::coordinate_names;
 use truckride::model::road::ROAD_PRESETS;
-use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
+use truckride::model::variables::{performance_count, variable_infos, VariableInfo};
 use truckride::model::vehicle::{SuspensionRanges, Vehicle, PRESETS};
 use wasm_bindgen::prelude::*;
 
@@ -34,7 +34,10 @@ struct TestConditions {
 #[derive(Serialize)]
 struct ControlOptions {
     measurements: Vec<&'static str>,
-    weight_presets: [&'static str; 6],
+    /// Every weight preset; the thesis' sets (`five_axle_weight_presets`) fit five-axle
+    /// vehicles only, `equal` any layout.
+    weight_presets: Vec<&'static str>,
+    five_axle_weight_presets: Vec<&'static str>,
     default_rho: f64,
     rho_range: (f64, f64),
     default_sensor_noise: f64,
@@ -46,12 +49,15 @@ struct Catalog {
     /// Built-in vehicles by preset name, as full vehicle objects.
     vehicles: Vec<Vehicle>,
     roads: Vec<RoadPreset>,
+    /// The variables of the default (five-axle) vehicle; [`crate::vehicle_info`] gives those of
+    /// any vehicle.
     variables: Vec<VariableInfo>,
     performance_count: usize,
     /// Input model labels offered by the input select.
     inputs: Vec<String>,
     max_pade_order: usize,
-    coordinates: [&'static str; DOF],
+    /// The coordinates of the default vehicle.
+    coordinates: Vec<String>,
     max_speed_kmh: f64,
     /// The design ranges of a vehicle that gives none (thesis Table 2.2).
     default_suspension_ranges: SuspensionRanges,
@@ -63,6 +69,7 @@ struct Catalog {
 }
 
 fn build() -> Catalog {
+    let default_axles = Scenario::default().vehicle.axle_count();
     Catalog {
         vehicles: PRESETS
             .iter()
@@ -77,8 +84,8 @@ fn build() -> Catalog {
                 sigma_m: road.sigma_m,
             })
             .collect(),
-        variables: variable_infos(),
-        performance_count: PERFORMANCE_COUNT,
+        variables: variable_infos(default_axles),
+        performance_count: performance_count(default_axles),
         inputs: [
             InputModel::Pade(1),
             InputModel::Exact,
@@ -88,7 +95,7 @@ fn build() -> Catalog {
         .map(InputModel::label)
         .collect(),
         max_pade_order: MAX_PADE_ORDER,
-        coordinates: COORDINATE_NAMES,
+        coordinates: coordinate_names(default_axles),
         max_speed_kmh: MAX_SPEED_KMH,
         default_suspension_ranges: SuspensionRanges::default(),
         concave_test: TestConditions {
@@ -97,7 +104,8 @@ fn build() -> Catalog {
         },
         control: ControlOptions {
             measurements: Measurements::ALL.iter().map(Measurements::key).collect(),
-            weight_presets: WEIGHT_PRESETS,
+            weight_presets: WEIGHT_PRESETS.to_vec(),
+            five_axle_weight_presets: FIVE_AXLE_PRESETS.to_vec(),
             default_rho: DEFAULT_RHO,
             rho_range: RHO_RANGE,
             default_sensor_noise: DEFAULT_SENSOR_NOISE,

@@ -5,7 +5,7 @@
 use truckride::analysis::scenario::Scenario;
 use truckride::analysis::sweep::{grid_minima, sweep_suspensions, SweepBase};
 use truckride::linalg::grids::linspace;
-use truckride::model::variables::VARIABLE_COUNT;
+use truckride::model::variables::variable_count;
 use wasm_bindgen::prelude::*;
 
 use crate::{js_error, parse_scenario};
@@ -61,7 +61,10 @@ impl ContourJob {
             axles: axles.to_vec(),
             stiffness_n_per_m: linspace(k_range[0], k_range[1], nk),
             damping_ns_per_m: linspace(c_range[0], c_range[1], nc),
-            mean_squares: vec![vec![Vec::with_capacity(nc); nk]; VARIABLE_COUNT],
+            mean_squares: vec![
+                vec![Vec::with_capacity(nc); nk];
+                variable_count(scenario.vehicle.axle_count())
+            ],
             columns_done: 0,
         })
     }

@@ -2,21 +2,25 @@
 
 use std::fmt::Write;
 
-use truckride::model::variables::variable_infos;
+/// One column of the CSV: a variable's key, its PSD unit and its values on the grid.
+pub struct Column<'a> {
+    pub key: &'a str,
+    pub unit: &'a str,
+    pub values: &'a [f64],
+}
 
-/// The CSV text of `psd[variable][point]` on `frequency_hz`; each value is written with the
-/// shortest digits that read back as the same f64.
-pub fn psd_csv(frequency_hz: &[f64], psd: &[&[f64]]) -> String {
-    let infos = variable_infos();
+/// The CSV text of `columns` on `frequency_hz`; each value is written with the shortest digits
+/// that read back as the same f64.
+pub fn psd_csv(frequency_hz: &[f64], columns: &[Column]) -> String {
     let mut out = String::from("frequency_hz");
-    for info in infos.iter().take(psd.len()) {
-        write!(out, ",{} [{}]", info.key, info.psd_unit).expect("writing to a String");
+    for c in columns {
+        write!(out, ",{} [{}]", c.key, c.unit).expect("writing to a String");
     }
     out.push('\n');
     for (i, f) in frequency_hz.iter().enumerate() {
         write!(out, "{f:e}").expect("writing to a String");
-        for series in psd {
-            write!(out, ",{:e}", series[i]).expect("writing to a String");
+        for c in columns {
+            write!(out, ",{:e}", c.values[i]).expect("writing to a String");
         }
         out.push('\n');
     }
@@ -29,7 +33,21 @@ mod tests {
 
     #[test]
     fn header_and_rows() {
-        let text = psd_csv(&[0.5, 1.0], &[&[1.0, 2.0], &[3.0, 4.0]]);
+        let text = psd_csv(
+            &[0.5, 1.0],
+            &[
+                Column {
+                    key: "tractor_bounce_acc",
+                    unit: "(m/s²)²/Hz",
+                    values: &[1.0, 2.0],
+                },
+                Column {
+                    key: "tractor_pitch_acc",
+                    unit: "(rad/s²)²/Hz",
+                    values: &[3.0, 4.0],
+                },
+            ],
+        );
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(
             lines[0],

@@ -11,6 +11,8 @@
 //! - [`scenario_problems`]: which of several scenarios core refuses, and why (the page asks it
 //!   which controls combine instead of knowing the rules).
 //! - [`DesignJob`]: the suspension design optimisation, a few SQP iterations per call.
+//! - [`vehicle_info`]: the axles, variables, sweep selections and weight presets of one
+//!   vehicle's layout.
 
 mod analysis_view;
 mod catalog;
@@ -19,6 +21,7 @@ mod csv;
 mod design;
 mod pade;
 mod ride;
+mod vehicle_info;
 
 pub use analysis_view::AnalysisView;
 pub use catalog::catalog;
@@ -26,6 +29,7 @@ pub use contour::ContourJob;
 pub use design::DesignJob;
 pub use pade::PadeComparison;
 pub use ride::RideView;
+pub use vehicle_info::vehicle_info;
 
 use truckride::analysis::scenario::Scenario;
 use wasm_bindgen::prelude::*;

@@ -1,5 +1,6 @@
 //! One simulated ride (core's `ride` module) for the ride view: the samples as flat
-//! `Float64Array`s (coordinate j of sample k at `k * 9 + j`, wheel n at `k * 5 + n`).
+//! `Float64Array`s (for N axles, coordinate j of sample k at `k * (4 + N) + j`, wheel n at
+//! `k * N + n`; 9 and 5 for the thesis vehicle, see `coordinate_count` and `wheel_count`).
 
 use truckride::model::ride::{ride, Ride, RideSettings};
 use wasm_bindgen::prelude::*;
@@ -50,19 +51,24 @@ impl RideView {
         self.ride.time_s.clone()
     }
 
-    /// Coordinates r (m, rad), 9 per sample, thesis order.
+    /// Coordinates r (m, rad), `coordinate_count` per sample, in the order of r.
     pub fn coordinates(&self) -> Vec<f64> {
-        self.ride.coordinates.iter().flatten().copied().collect()
+        self.ride.coordinates.clone()
     }
 
-    /// Road elevation under each wheel, m, 5 per sample.
+    /// Number of coordinates per sample, 4 + N.
+    pub fn coordinate_count(&self) -> usize {
+        self.ride.dof()
+    }
+
+    /// Road elevation under each wheel, m, `wheel_count` per sample.
     pub fn wheel_elevation_m(&self) -> Vec<f64> {
-        self.ride
-            .wheel_elevation_m
-            .iter()
-            .flatten()
-            .copied()
-            .collect()
+        self.ride.wheel_elevation_m.clone()
+    }
+
+    /// Number of wheels N.
+    pub fn wheel_count(&self) -> usize {
+        self.ride.wheel_distance_m.len()
     }
 
     /// The profile wheel 1 rides: elevations, m, from `profile_start_m` every `profile_spacing_m`.
@@ -99,7 +105,11 @@ mod tests {
         assert_eq!(n, 51);
         assert_eq!(view.coordinates().len(), 9 * n);
         assert_eq!(view.wheel_elevation_m().len(), 5 * n);
-        assert_eq!(view.coordinates()[9 * 7 + 2], view.ride.coordinates[7][2]);
+        assert_eq!(
+            view.coordinates()[9 * 7 + 2],
+            view.ride.coordinates_at(7)[2]
+        );
+        assert_eq!((view.coordinate_count(), view.wheel_count()), (9, 5));
         let e = RideView::create(r#"{"vehicle": "thesis-optimum"}"#, -1.0, 50.0, 4)
             .err()
             .unwrap();

@@ -12,8 +12,7 @@ use crate::model::mechanics::Mechanics;
 use crate::model::modes::{modes, Mode};
 use crate::model::state_space::{delayed_wheel_inputs, mechanical_block, state_space};
 use crate::model::statics::{static_state, StaticState};
-use crate::model::variables::{variable_index, PERFORMANCE_COUNT};
-use crate::model::vehicle::AXLES;
+use crate::model::variables::{performance_count, variable_index, variable_infos, VariableInfo};
 
 /// Relative accuracy asked of the PSD quadrature (the analysis promises 0.1 %).
 pub const EXACT_REL_TOL: f64 = 1e-4;
@@ -50,7 +49,7 @@ pub struct Analysis {
     pub mean_square_accuracy: f64,
     pub statics: StaticState,
     /// RMS dynamic tire force over static tire load, per axle.
-    pub dynamic_load_coefficient: [f64; AXLES],
+    pub dynamic_load_coefficient: Vec<f64>,
     /// With a `control` in the scenario: the active suspension and its closed loop (the fields
     /// above stay those of the passive vehicle).
     pub control: Option<ControlOutcome>,
@@ -109,9 +108,15 @@ pub fn mean_squares_by(
 }
 
 /// RMS dynamic tire force / static tire load per axle, from the mean squares of all variables.
-pub fn dynamic_load_coefficients(mean_squares: &[f64], statics: &StaticState) -> [f64; AXLES] {
-    let first = variable_index("tire_1_force").expect("tire force variables exist");
-    std::array::from_fn(|i| mean_squares[first + i].sqrt() / statics.tire_load_n[i])
+pub fn dynamic_load_coefficients(mean_squares: &[f64], statics: &StaticState) -> Vec<f64> {
+    let axles = statics.tire_load_n.len();
+    let first = variable_index(axles, "tire_1_force").expect("tire force variables exist");
+    statics
+        .tire_load_n
+        .iter()
+        .enumerate()
+        .map(|(i, load)| mean_squares[first + i].sqrt() / load)
+        .collect()
 }
 
 /// Runs the passive analysis of `scenario` (validated again here).
@@ -123,14 +128,14 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
         scenario.inputs,
         scenario.road.resolve()?,
         scenario.speed_m_per_s(),
-        &vehicle.geometry_m,
+        vehicle,
     );
     // Modes come from the mechanical block, which does not depend on the road model.
     let mech_input = RoadInput::new(
         InputModel::Pade(1),
         input.road,
         input.speed_m_per_s,
-        &vehicle.geometry_m,
+        vehicle,
     );
     let modes = modes(
         &mechanics,
@@ -170,8 +175,23 @@ pub fn analyze(scenario: &Scenario) -> Result<Analysis> {
 }
 
 impl Analysis {
-    /// The 14 performance mean squares (thesis Table 3.4 order).
+    /// Number of axles N of the scenario's vehicle.
+    pub fn axles(&self) -> usize {
+        self.mechanics.axles()
+    }
+
+    /// Number of performance variables, 4 + 2N.
+    pub fn performance_count(&self) -> usize {
+        performance_count(self.axles())
+    }
+
+    /// Names and units of the vehicle's response variables.
+    pub fn variable_infos(&self) -> Vec<VariableInfo> {
+        variable_infos(self.axles())
+    }
+
+    /// The 4 + 2N performance mean squares (thesis Table 3.4 order; 14 for five axles).
     pub fn performance_mean_squares(&self) -> &[f64] {
-        &self.mean_squares[..PERFORMANCE_COUNT]
+        &self.mean_squares[..self.performance_count()]
     }
 }

@@ -9,7 +9,6 @@ use crate::control::ControlOutcome;
 use crate::design::DesignOutcome;
 use crate::model::modes::Mode;
 use crate::model::variables::variable_infos;
-use crate::model::vehicle::AXLES;
 
 /// One response variable in `results.json`.
 #[derive(Debug, Clone, Serialize)]
@@ -37,9 +36,10 @@ pub struct Results {
     /// of the PSD quadrature.
     pub mean_square_accuracy: f64,
     pub variables: Vec<VariableResult>,
-    pub static_deflection_m: [f64; AXLES],
-    pub static_tire_load_n: [f64; AXLES],
-    pub dynamic_load_coefficient: [f64; AXLES],
+    /// One per axle, front to back.
+    pub static_deflection_m: Vec<f64>,
+    pub static_tire_load_n: Vec<f64>,
+    pub dynamic_load_coefficient: Vec<f64>,
     /// The active suspension, if the scenario has one; `variables` and
     /// `dynamic_load_coefficient` are then the closed loop's.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -60,7 +60,7 @@ impl Results {
                 &analysis.psd_peaks_hz,
             ),
         };
-        let variables = variable_infos()
+        let variables = variable_infos(analysis.mechanics.axles())
             .into_iter()
             .enumerate()
             .map(|(i, info)| VariableResult {
@@ -82,11 +82,11 @@ impl Results {
             mean_square_method: analysis.mean_square_method,
             mean_square_accuracy: analysis.mean_square_accuracy,
             variables,
-            static_deflection_m: analysis.statics.suspension_deflection_m,
-            static_tire_load_n: analysis.statics.tire_load_n,
+            static_deflection_m: analysis.statics.suspension_deflection_m.clone(),
+            static_tire_load_n: analysis.statics.tire_load_n.clone(),
             dynamic_load_coefficient: match &analysis.control {
                 Some(c) => dynamic_load_coefficients(&c.mean_squares, &analysis.statics),
-                None => analysis.dynamic_load_coefficient,
+                None => analysis.dynamic_load_coefficient.clone(),
             },
             control: analysis.control.clone(),
             design: None,

@@ -17,6 +17,7 @@ use crate::model::frequency::FrequencyGrid;
 use crate::model::inputs::InputModel;
 use crate::model::road::{Road, ROAD_PRESETS};
 use crate::model::vehicle::Vehicle;
+use crate::model::vehicle_form::VehicleForm;
 
 /// Largest scenario file, bytes (a full vehicle object takes about 2 KB).
 pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
@@ -151,8 +152,11 @@ impl Scenario {
                 ))
             }
             Some(Value::String(name)) => Vehicle::preset(name)?,
-            Some(v @ Value::Object(_)) => serde_json::from_value::<Vehicle>(v.clone())
-                .map_err(|e| Error::invalid("vehicle", e.to_string()))?,
+            Some(v @ Value::Object(_)) => {
+                let form = serde_json::from_value::<VehicleForm>(v.clone())
+                    .map_err(|e| Error::invalid("vehicle", e.to_string()))?;
+                Vehicle::try_from(form).map_err(|e| e.within("vehicle"))?
+            }
             Some(_) => {
                 return Err(Error::invalid(
                     "vehicle",
@@ -162,6 +166,7 @@ impl Scenario {
         };
         vehicle.validate().map_err(|e| e.within("vehicle"))?;
         let defaults = Scenario::default();
+        let axles = vehicle.axle_count();
         let speed_kmh = field(obj, "speed_kmh")?.unwrap_or(defaults.speed_kmh);
         let road: RoadSpec = field(obj, "road")?.unwrap_or(defaults.road);
         let design = match obj.get("design") {
@@ -177,7 +182,7 @@ impl Scenario {
             gravity_m_per_s2: field(obj, "gravity_m_per_s2")?.unwrap_or(defaults.gravity_m_per_s2),
             control: match obj.get("control") {
                 None | Some(Value::Null) => None,
-                Some(v) => Some(ControlSpec::from_value(v)?),
+                Some(v) => Some(ControlSpec::from_value(v, axles)?),
             },
             design,
         };
@@ -200,7 +205,7 @@ impl Scenario {
             "m/s²",
         )?;
         if let Some(control) = &self.control {
-            control.validate()?;
+            control.validate(self.vehicle.axle_count())?;
             if self.inputs == InputModel::Exact {
                 return Err(Error::invalid(
                     "control",

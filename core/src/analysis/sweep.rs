@@ -1,17 +1,20 @@
 //! Parameter sweeps: mean squares over a (stiffness, damping) grid of chosen suspensions with the
 //! grid minimum of each variable (thesis Table 3.2, Fig. 3.3–3.7), over speed (with dynamic load
-//! coefficients), over roads, and the error of Padé-N delays against exact delays.
+//! coefficients), over roads, and the error of Padé-N delays against exact delays. A "suspension"
+//! is any axle's; [`axle_selections`] lists the usual choices of a vehicle: all axles, each
+//! load-sharing group of two or more, each axle.
 
 use serde::Serialize;
 
 use crate::analysis::{dynamic_load_coefficients, mean_squares};
 use crate::error::{Error, Result};
 use crate::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
+use crate::model::layout::groups;
 use crate::model::mechanics::Mechanics;
 use crate::model::road::Road;
 use crate::model::statics::static_state;
-use crate::model::variables::{variable_infos, VARIABLE_COUNT};
-use crate::model::vehicle::{Vehicle, AXLES};
+use crate::model::variables::{variable_count, variable_infos};
+use crate::model::vehicle::Vehicle;
 
 /// Where a variable's mean square is smallest on a grid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -47,12 +50,7 @@ pub struct SweepBase {
 impl SweepBase {
     /// Mean squares of all variables of `vehicle` (a variant of the base vehicle).
     pub fn mean_squares_of(&self, vehicle: &Vehicle) -> Result<Vec<f64>> {
-        let input = RoadInput::new(
-            self.inputs,
-            self.road,
-            self.speed_m_per_s,
-            &vehicle.geometry_m,
-        );
+        let input = RoadInput::new(self.inputs, self.road, self.speed_m_per_s, vehicle);
         Ok(mean_squares(&Mechanics::new(vehicle), &input)?.0)
     }
 
@@ -64,17 +62,96 @@ impl SweepBase {
     }
 }
 
-fn check_axles(axles: &[usize]) -> Result<()> {
-    if axles.is_empty() || axles.iter().any(|&i| i >= AXLES) {
+fn check_axles(axles: &[usize], vehicle: &Vehicle) -> Result<()> {
+    let n = vehicle.axle_count();
+    if axles.is_empty() || axles.iter().any(|&i| i >= n) {
         return Err(Error::invalid(
             "axles",
             format!(
-                "choose one or more suspensions among 0 to {} (0-based)",
-                AXLES - 1
+                "choose one or more suspensions among 0 to {} (0-based; the vehicle has {n} axles)",
+                n.saturating_sub(1)
             ),
         ));
     }
     Ok(())
+}
+
+/// A choice of suspensions swept together.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AxleSelection {
+    /// `all`, `group:NAME` or `axle:I` (I 1-based).
+    pub key: String,
+    /// What it is, e.g. `all 5 axles`, `group drive (axles 2, 3)`, `axle 1 (steer)`.
+    pub label: String,
+    /// The axles, 0-based.
+    pub axles: Vec<usize>,
+}
+
+/// The selections of `vehicle`: all axles, each load-sharing group of two or more axles, each
+/// axle.
+pub fn axle_selections(vehicle: &Vehicle) -> Vec<AxleSelection> {
+    let numbers = |axles: &[usize]| {
+        axles
+            .iter()
+            .map(|i| (i + 1).to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut out = vec![AxleSelection {
+        key: "all".into(),
+        label: format!("all {} axles", vehicle.axle_count()),
+        axles: vehicle.all_axles(),
+    }];
+    out.extend(
+        groups(vehicle)
+            .into_iter()
+            .filter(|g| g.axles.len() > 1)
+            .map(|g| AxleSelection {
+                key: format!("group:{}", g.name),
+                label: format!(
+                    "group {} on the {} (axles {})",
+                    g.name,
+                    g.body.key(),
+                    numbers(&g.axles)
+                ),
+                axles: g.axles,
+            }),
+    );
+    out.extend(
+        vehicle
+            .axles
+            .iter()
+            .enumerate()
+            .map(|(i, a)| AxleSelection {
+                key: format!("axle:{}", i + 1),
+                label: if a.name.is_empty() {
+                    format!("axle {}", i + 1)
+                } else {
+                    format!("axle {} ({})", i + 1, a.name)
+                },
+                axles: vec![i],
+            }),
+    );
+    out
+}
+
+/// The axles of the selection `key` of `vehicle` (one of [`axle_selections`]); `field` names
+/// the input in the error.
+pub fn resolve_selection(vehicle: &Vehicle, key: &str, field: &str) -> Result<Vec<usize>> {
+    let all = axle_selections(vehicle);
+    all.iter()
+        .find(|s| s.key == key)
+        .map(|s| s.axles.clone())
+        .ok_or_else(|| {
+            let keys: Vec<&str> = all.iter().map(|s| s.key.as_str()).collect();
+            Error::invalid(
+                field,
+                format!(
+                    "unknown selection \"{key}\"; this vehicle has {}",
+                    keys.join(", ")
+                ),
+            )
+        })
 }
 
 /// Mean squares of every variable on the grid `k × c` for suspensions `axles`.
@@ -84,9 +161,11 @@ pub fn sweep_suspensions(
     stiffness_n_per_m: &[f64],
     damping_ns_per_m: &[f64],
 ) -> Result<SuspensionGrid> {
-    check_axles(axles)?;
-    let mut ms =
-        vec![vec![vec![0.0; damping_ns_per_m.len()]; stiffness_n_per_m.len()]; VARIABLE_COUNT];
+    check_axles(axles, &base.vehicle)?;
+    let mut ms = vec![
+        vec![vec![0.0; damping_ns_per_m.len()]; stiffness_n_per_m.len()];
+        variable_count(base.vehicle.axle_count())
+    ];
     for (ik, &k) in stiffness_n_per_m.iter().enumerate() {
         for (ic, &c) in damping_ns_per_m.iter().enumerate() {
             let point = base.mean_squares_at(axles, k, c)?;
@@ -105,9 +184,10 @@ pub fn sweep_suspensions(
     })
 }
 
-/// The smallest value of each variable's grid and where it lies.
+/// The smallest value of each variable's grid and where it lies (`ms` holds every variable of
+/// a vehicle, 4 + 4N grids).
 pub fn grid_minima(ms: &[Vec<Vec<f64>>], k: &[f64], c: &[f64]) -> Vec<GridMinimum> {
-    variable_infos()
+    variable_infos((ms.len().saturating_sub(4)) / 4)
         .into_iter()
         .zip(ms)
         .map(|(info, grid)| {
@@ -146,8 +226,8 @@ pub fn sweep_speed(
     gravity_m_per_s2: f64,
 ) -> Result<SpeedSweep> {
     let statics = static_state(&base.vehicle, gravity_m_per_s2)?;
-    let mut ms = vec![Vec::new(); VARIABLE_COUNT];
-    let mut dlc = vec![Vec::new(); AXLES];
+    let mut ms = vec![Vec::new(); variable_count(base.vehicle.axle_count())];
+    let mut dlc = vec![Vec::new(); base.vehicle.axle_count()];
     for &kmh in speeds_kmh {
         if !(kmh.is_finite() && kmh > 0.0) {
             return Err(Error::invalid(

@@ -1,8 +1,8 @@
 //! A closed loop of an active suspension, ẋ_c = A_c x_c + B_c w with outputs every response
 //! variable z = C_z,c x_c and the actuator forces u = K_c x_c, driven by independent white noises
-//! w_j of intensity s_j: the full-state LQG loop (23 states for five axles, A − B_u K, thesis
-//! Eq. 4.23, 4.35, 4.36, 4.49) and the H2 loop with its Kalman filter (46 states,
-//! Eq. 5.39–5.47). It is a [`LinearSystem`] whose last outputs are the actuator forces, so that
+//! w_j of intensity s_j: the full-state LQG loop (the plant's n states, 23 for the thesis
+//! vehicle with Padé-1 inputs; A − B_u K, thesis Eq. 4.23, 4.35, 4.36, 4.49) and the H2 loop with
+//! its Kalman filter (2n states, Eq. 5.39–5.47). It is a [`LinearSystem`] whose last outputs are the actuator forces, so that
 //! covariance (4.23, 5.43), mean squares, PSDs (4.49, 5.47, by the structured method of
 //! [`crate::linalg::frequency_response`]) and poles are computed as for any system; this module
 //! adds the variants μ_i E\[z_i²\] (4.35) and ρ_j E\[u_j²\] (4.36).
@@ -15,8 +15,6 @@ use crate::linalg::lyapunov::LyapunovSolution;
 use crate::linalg::system::LinearSystem;
 
 use super::weights::ControlWeights;
-use crate::model::variables::PERFORMANCE_COUNT;
-use crate::model::vehicle::AXLES;
 
 /// The closed-loop system: outputs every response variable, then the actuator forces.
 #[derive(Debug, Clone)]
@@ -33,12 +31,12 @@ pub struct ClosedLoop {
 pub struct Performance {
     /// E\[z_i²\] of every response variable, closed loop.
     pub mean_squares: Vec<f64>,
-    /// μ_i E\[z_i²\] of the 14 performance variables (4.35).
-    pub variants: [f64; PERFORMANCE_COUNT],
-    /// E\[u_j²\] of the five actuator forces, N².
-    pub actuator_mean_squares: [f64; AXLES],
+    /// μ_i E\[z_i²\] of the 4 + 2N performance variables (4.35).
+    pub variants: Vec<f64>,
+    /// E\[u_j²\] of the N actuator forces, N².
+    pub actuator_mean_squares: Vec<f64>,
     /// ρ_j E\[u_j²\] (4.36).
-    pub actuator_variants: [f64; AXLES],
+    pub actuator_variants: Vec<f64>,
     /// Relative residual of the covariance Lyapunov solution.
     pub covariance_residual: f64,
 }
@@ -61,11 +59,20 @@ impl ClosedLoop {
         weights: &ControlWeights,
     ) -> Result<Performance> {
         let mut mean_squares = self.system.output_mean_squares(&cov.x);
-        let forces = mean_squares.split_off(self.variables());
-        let actuator_mean_squares: [f64; AXLES] = std::array::from_fn(|j| forces[j]);
+        let actuator_mean_squares = mean_squares.split_off(self.variables());
         Ok(Performance {
-            variants: std::array::from_fn(|i| weights.mu[i] * mean_squares[i]),
-            actuator_variants: std::array::from_fn(|j| weights.rho[j] * actuator_mean_squares[j]),
+            variants: weights
+                .mu
+                .iter()
+                .zip(&mean_squares)
+                .map(|(m, z)| m * z)
+                .collect(),
+            actuator_variants: weights
+                .rho
+                .iter()
+                .zip(&actuator_mean_squares)
+                .map(|(r, u)| r * u)
+                .collect(),
             actuator_mean_squares,
             mean_squares,
             covariance_residual: cov.relative_residual,
@@ -110,18 +117,18 @@ mod tests {
             InputModel::Pade(1),
             Road::preset("smooth").unwrap(),
             25.0,
-            &v.geometry_m,
+            &v,
         );
         let ss = state_space(&Mechanics::new(&v), &input).unwrap();
         let weights = ControlWeights {
             mu: preset_mu("table-4.1", "weights").unwrap(),
-            rho: [1e-8; 5],
+            rho: vec![1e-8; 5],
         };
         let lqg = design_lqg(&ss, &weights).unwrap();
         let mut loops = vec![("lqg", lqg.closed_loop, lqg.performance)];
         for measurements in Measurements::ALL {
             let spec = H2Spec {
-                weights,
+                weights: weights.clone(),
                 measurements,
                 sensor_noise: 1e-6,
             };

@@ -9,7 +9,7 @@
 //!
 //! Measurement sets, built from the state space alone:
 //! - `full`: C_y = I.
-//! - `lsm1`: ḋ_i and d_i across the five suspensions (10 signals): d_i is row 5 + i of C_z
+//! - `lsm1`: ḋ_i and d_i across the N suspensions (2N signals): d_i is row 5 + i of C_z
 //!   (its g_i in the displacement block of x), ḋ_i the same g_i in the velocity block.
 //! - `lsm2`: the four body accelerations, rows 1..4 of A (with D_y = rows 1..4 of B_u).
 //!
@@ -26,12 +26,12 @@
 //! z = (C − D K) x + D K e,     u = −K x + K e.
 //! ```
 //!
-//! Its covariance X solves the 46-state Lyapunov equation (5.43). L being the optimal (Kalman)
-//! gain, the error has covariance E[e eᵀ] = P_o and is uncorrelated with the estimate, so
-//! E[x eᵀ] = P_o and E[x xᵀ] = X̂ + P_o, where the estimate's covariance X̂ solves the 23-state
+//! Its covariance X solves the 2n-state Lyapunov equation (5.43) (n plant states; 46 for the
+//! thesis vehicle with Padé-1 inputs). L being the optimal (Kalman) gain, the error has covariance E[e eᵀ] = P_o and is uncorrelated with the estimate, so
+//! E[x eᵀ] = P_o and E[x xᵀ] = X̂ + P_o, where the estimate's covariance X̂ solves the n-state
 //! equation (A − B_u K) X̂ + X̂ (A − B_u K)ᵀ + L V Lᵀ = 0 (the innovation is white of
-//! intensity V). The design assembles X that way, checks its residual in the 46-state equation
-//! (the bound of [`crate::linalg::lyapunov`]) and solves the 46-state equation densely if the check
+//! intensity V). The design assembles X that way, checks its residual in the 2n-state equation
+//! (the bound of [`crate::linalg::lyapunov`]) and solves the 2n-state equation densely if the check
 //! fails. Variants (5.44) and PSDs (5.47), which include the sensor noise's share, follow
 //! from [`ClosedLoop`].
 
@@ -43,8 +43,8 @@ use crate::linalg::lyapunov::{
     solve_lyapunov, LyapunovSolution, MAX_RELATIVE_RESIDUAL as MAX_LYAPUNOV_RESIDUAL,
 };
 use crate::linalg::system::LinearSystem;
-use crate::model::mechanics::DOF;
-use crate::model::vehicle::AXLES;
+use crate::model::mechanics::BODY_DOF;
+use crate::model::state_space::{axles, dof};
 
 use super::closed_loop::{ClosedLoop, Performance};
 use super::lqg::lqg_gain;
@@ -91,33 +91,34 @@ pub fn measurement_matrix(ss: &LinearSystem, set: Measurements) -> DMatrix<f64> 
     match set {
         Measurements::Full => DMatrix::identity(n, n),
         Measurements::Lsm1 => {
-            let mut c = DMatrix::zeros(2 * AXLES, n);
-            for i in 0..AXLES {
-                let deflection = ss.c.row(4 + i);
-                for j in 0..DOF {
-                    c[(i, j)] = deflection[DOF + j];
+            let (axles, dof) = (axles(ss), dof(ss));
+            let mut c = DMatrix::zeros(2 * axles, n);
+            for i in 0..axles {
+                let deflection = ss.c.row(BODY_DOF + i);
+                for j in 0..dof {
+                    c[(i, j)] = deflection[dof + j];
                 }
-                c.set_row(AXLES + i, &deflection);
+                c.set_row(axles + i, &deflection);
             }
             c
         }
-        Measurements::Lsm2 => ss.a.rows(0, 4).into_owned(),
+        Measurements::Lsm2 => ss.a.rows(0, BODY_DOF).into_owned(),
     }
 }
 
 /// An H2 problem: the LQG weights, the measurement set and the sensor noise intensity v.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct H2Spec {
     pub weights: ControlWeights,
     pub measurements: Measurements,
     pub sensor_noise: f64,
 }
 
-/// An H2 design and its 46-state closed loop.
+/// An H2 design and its 2n-state closed loop.
 #[derive(Debug, Clone)]
 pub struct H2Design {
     pub spec: H2Spec,
-    /// K (5 × states): u = −K x̂.
+    /// K (N × states): u = −K x̂.
     pub gain: DMatrix<f64>,
     /// L (states × measurements).
     pub filter_gain: DMatrix<f64>,
@@ -150,7 +151,7 @@ pub fn kalman_filter(ss: &LinearSystem, set: Measurements, v: f64) -> Result<Ric
     solve_filter_riccati(&ss.a, &c_y, &ss.noise_covariance(), &noise)
 }
 
-/// The 46-state loop of gain `gain`, measurements `c_y`, filter gain `filter_gain` and sensor
+/// The 2n-state loop of gain `gain`, measurements `c_y`, filter gain `filter_gain` and sensor
 /// noise `v` (module doc).
 pub fn h2_closed_loop(
     ss: &LinearSystem,
@@ -187,8 +188,8 @@ pub fn h2_closed_loop(
     }
 }
 
-/// Covariance of the 46-state loop (module doc): assembled from the filter solution and the
-/// estimate's 23-state equation, checked against the 46-state equation, and solved densely if
+/// Covariance of the 2n-state loop (module doc): assembled from the filter solution and the
+/// estimate's n-state equation, checked against the 2n-state equation, and solved densely if
 /// the check fails.
 fn h2_covariance(
     closed_loop: &ClosedLoop,
@@ -227,14 +228,14 @@ pub fn design_h2_with_gain(
     gain: &DMatrix<f64>,
     control_riccati: RiccatiReport,
 ) -> Result<H2Design> {
-    spec.weights.validate("control")?;
+    spec.weights.validate("control", axles(ss))?;
     let filter = kalman_filter(ss, spec.measurements, spec.sensor_noise)?;
     let c_y = measurement_matrix(ss, spec.measurements);
     let closed_loop = h2_closed_loop(ss, gain, &c_y, &filter.gain, spec.sensor_noise);
     let cov = h2_covariance(&closed_loop, &filter, spec.sensor_noise)?;
     let performance = closed_loop.performance_with(&cov, &spec.weights)?;
     Ok(H2Design {
-        spec: *spec,
+        spec: spec.clone(),
         gain: gain.clone(),
         filter_riccati: filter.report(),
         filter_gain: filter.gain,
@@ -244,7 +245,7 @@ pub fn design_h2_with_gain(
     })
 }
 
-/// The whole H2 design: both Riccati equations, the 46-state closed loop, its covariance and
+/// The whole H2 design: both Riccati equations, the 2n-state closed loop, its covariance and
 /// the variants (the `h2_full` / `h2_lsm2` benchmark workloads).
 pub fn design_h2(ss: &LinearSystem, spec: &H2Spec) -> Result<H2Design> {
     let control = lqg_gain(ss, &spec.weights)?;

@@ -1,6 +1,6 @@
 //! The thesis' iterative weighting procedure (§4.5.2), automated: starting from given weights,
-//! raise μ_i of every variant that is not better than passive and re-solve, until all 14
-//! improve or an iteration bound is reached.
+//! raise μ_i of every variant that is not better than passive and re-solve, until all 4 + 2N
+//! (14 for five axles) improve or an iteration bound is reached.
 //!
 //! One step: μ_i ← f μ_i for every i with E\[z_i²\] ≥ E\[z_i²\]_passive (f = `factor`, default
 //! 1.5), then every μ is scaled by one number so that the passive weighted cost
@@ -14,7 +14,6 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::model::variables::PERFORMANCE_COUNT;
 
 use super::weights::ControlWeights;
 
@@ -62,9 +61,9 @@ impl TuneSpec {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TuningStep {
     /// μ used in this step.
-    pub weights: [f64; PERFORMANCE_COUNT],
+    pub weights: Vec<f64>,
     /// 100 (1 − E\[z_i²\] / E\[z_i²\]_passive).
-    pub improvement_percent: [f64; PERFORMANCE_COUNT],
+    pub improvement_percent: Vec<f64>,
 }
 
 /// The procedure's record.
@@ -72,7 +71,7 @@ pub struct TuningStep {
 pub struct Tuning {
     /// Every design, the starting weights first.
     pub steps: Vec<TuningStep>,
-    /// True if the last step improves all 14 variants.
+    /// True if the last step improves every variant.
     pub all_improved: bool,
     /// Why the procedure stopped.
     pub message: String,
@@ -80,19 +79,26 @@ pub struct Tuning {
 
 impl Tuning {
     /// The weights of the last step.
-    pub fn final_weights(&self) -> [f64; PERFORMANCE_COUNT] {
-        self.steps.last().map(|s| s.weights).unwrap_or_default()
+    pub fn final_weights(&self) -> Vec<f64> {
+        self.steps
+            .last()
+            .map(|s| s.weights.clone())
+            .unwrap_or_default()
     }
 }
 
-/// 100 (1 − closed / passive) for each of the 14 performance variables.
-pub fn improvement_percent(closed: &[f64], passive: &[f64]) -> [f64; PERFORMANCE_COUNT] {
-    std::array::from_fn(|i| 100.0 * (1.0 - closed[i] / passive[i]))
+/// 100 (1 − closed / passive) for each of the performance variables (as many as `passive`).
+pub fn improvement_percent(closed: &[f64], passive: &[f64]) -> Vec<f64> {
+    passive
+        .iter()
+        .zip(closed)
+        .map(|(p, c)| 100.0 * (1.0 - c / p))
+        .collect()
 }
 
 /// Runs the procedure from `start`; `closed_loop_mean_squares` designs and evaluates the
-/// controller of given weights (its first 14 values are used), `passive` holds the passive
-/// mean squares.
+/// controller of given weights (its first 4 + 2N values are used), `passive` holds the passive
+/// mean squares of the 4 + 2N performance variables.
 pub fn tune_weights(
     start: &ControlWeights,
     passive: &[f64],
@@ -100,24 +106,22 @@ pub fn tune_weights(
     mut closed_loop_mean_squares: impl FnMut(&ControlWeights) -> Result<Vec<f64>>,
 ) -> Result<Tuning> {
     spec.validate("control.tune")?;
-    let passive_cost =
-        |mu: &[f64; PERFORMANCE_COUNT]| -> f64 { mu.iter().zip(passive).map(|(m, p)| m * p).sum() };
+    let passive_cost = |mu: &[f64]| -> f64 { mu.iter().zip(passive).map(|(m, p)| m * p).sum() };
     let target = passive_cost(&start.mu);
-    let mut weights = *start;
+    let count = start.mu.len();
+    let mut weights = start.clone();
     let mut steps = Vec::new();
     loop {
         let closed = closed_loop_mean_squares(&weights)?;
         let improvement = improvement_percent(&closed, passive);
+        let worse: Vec<usize> = (0..count).filter(|&i| improvement[i] <= 0.0).collect();
         steps.push(TuningStep {
-            weights: weights.mu,
+            weights: weights.mu.clone(),
             improvement_percent: improvement,
         });
-        let worse: Vec<usize> = (0..PERFORMANCE_COUNT)
-            .filter(|&i| improvement[i] <= 0.0)
-            .collect();
         if worse.is_empty() {
             let message = format!(
-                "all 14 variants improve after {} re-solves",
+                "all {count} variants improve after {} re-solves",
                 steps.len() - 1
             );
             return Ok(Tuning {

@@ -1,5 +1,5 @@
 //! Full-state LQG (docs/model.md §10, thesis chapter 4): actuator forces u in parallel with the
-//! five suspensions, ẋ = A x + B ξ + B_u u, z = C_z x + D u (4.10), cost
+//! N suspensions (one per axle), ẋ = A x + B ξ + B_u u, z = C_z x + D u (4.10), cost
 //! J = E[zᵀ Q z + uᵀ R u]. With Q̃ = C_zᵀ Q C_z, N = C_zᵀ Q D, R̃ = R + Dᵀ Q D (4.16) the
 //! optimal u = −K x, K = R̃⁻¹ (Nᵀ + B_uᵀ P), P the stabilizing solution of the Riccati
 //! equation with cross term (4.20), solved by [`crate::linalg::riccati::solve_control_riccati`].
@@ -10,7 +10,8 @@ use nalgebra::DMatrix;
 
 use crate::error::Result;
 use crate::linalg::system::LinearSystem;
-use crate::model::variables::PERFORMANCE_COUNT;
+use crate::model::state_space::axles;
+use crate::model::variables::performance_count;
 
 use super::closed_loop::{ClosedLoop, Performance};
 use super::weights::ControlWeights;
@@ -20,7 +21,7 @@ use crate::linalg::riccati::{solve_control_riccati, RiccatiReport, RiccatiSoluti
 #[derive(Debug, Clone)]
 pub struct LqgDesign {
     pub weights: ControlWeights,
-    /// K (5 × states): u = −K x.
+    /// K (N × states): u = −K x.
     pub gain: DMatrix<f64>,
     pub riccati: RiccatiReport,
     pub closed_loop: ClosedLoop,
@@ -30,9 +31,10 @@ pub struct LqgDesign {
 /// The optimal full-state gain K of `weights` for `ss` (Eq. 4.16–4.20).
 /// Errors name `control.weights[i]` / `control.rho[j]` for weights out of range.
 pub fn lqg_gain(ss: &LinearSystem, weights: &ControlWeights) -> Result<RiccatiSolution> {
-    weights.validate("control")?;
-    let cz = ss.c.rows(0, PERFORMANCE_COUNT);
-    let d = ss.d_u.rows(0, PERFORMANCE_COUNT);
+    weights.validate("control", axles(ss))?;
+    let performance = performance_count(axles(ss));
+    let cz = ss.c.rows(0, performance);
+    let d = ss.d_u.rows(0, performance);
     let q = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&weights.mu));
     let qc = &q * cz;
     let q_tilde = cz.transpose() * &qc;
@@ -65,7 +67,7 @@ pub fn design_lqg(ss: &LinearSystem, weights: &ControlWeights) -> Result<LqgDesi
     let closed_loop = lqg_closed_loop(ss, &solution.gain);
     let performance = closed_loop.performance(weights)?;
     Ok(LqgDesign {
-        weights: *weights,
+        weights: weights.clone(),
         riccati: solution.report(),
         gain: solution.gain,
         closed_loop,

@@ -1,13 +1,14 @@
-//! Active suspension (docs/model.md §10–§11, thesis chapters 4 and 5): an actuator force in parallel
-//! with each of the five suspensions, designed by full-state LQG or by limited-state H2 with a
-//! Kalman filter, and evaluated against the passive vehicle.
+//! Active suspension (docs/model.md §10–§11, thesis chapters 4 and 5): an actuator force in
+//! parallel with each of the N suspensions (one per axle), designed by full-state LQG or by
+//! limited-state H2 with a Kalman filter, and evaluated against the passive vehicle.
 //!
 //! - [`crate::linalg::riccati`]: the control Riccati equation with cross term and the filter equation
 //!   (structure-preserving doubling polished by Newton–Kleinman with exact line search, with
 //!   Newton–Kleinman from K = 0 as the fallback; method, accuracy and limits there).
-//! - [`weights`]: μ, ρ and the presets `table-4.1`, `AS1` … `AS5`.
+//! - [`weights`]: μ, ρ and the presets `table-4.1`, `AS1` … `AS5` (five-axle vehicles) and
+//!   `equal` (any layout).
 //! - [`lqg`]: the full-state design (4.10–4.20) and its closed loop A − B_u K.
-//! - [`h2`]: measurement sets `full`, `lsm1`, `lsm2`, the Kalman filter and the 46-state loop.
+//! - [`h2`]: measurement sets `full`, `lsm1`, `lsm2`, the Kalman filter and the 2n-state loop.
 //! - [`closed_loop`]: covariance, mean squares, variants, actuator forces, PSDs and modes of a
 //!   closed loop.
 //! - [`iterate`]: the thesis' iterative weighting procedure (§4.5.2), automated.
@@ -23,9 +24,9 @@
 //! use truckride::model::inputs::{InputModel, RoadInput};
 //! use truckride::model::{mechanics::Mechanics, road::Road, state_space::state_space, vehicle::Vehicle};
 //! let v = Vehicle::thesis_optimum();
-//! let input = RoadInput::new(InputModel::Pade(1), Road::preset("smooth").unwrap(), 25.0, &v.geometry_m);
+//! let input = RoadInput::new(InputModel::Pade(1), Road::preset("smooth").unwrap(), 25.0, &v);
 //! let ss = state_space(&Mechanics::new(&v), &input).unwrap();
-//! let weights = ControlWeights { mu: preset_mu("table-4.1", "weights").unwrap(), rho: [1e-8; 5] };
+//! let weights = ControlWeights { mu: preset_mu("table-4.1", "weights").unwrap(), rho: vec![1e-8; 5] };
 //! let spec = H2Spec { weights, measurements: Measurements::Lsm2, sensor_noise: 1e-6 };
 //! let design = design_h2(&ss, &spec).unwrap();
 //! assert!(design.filter_riccati.relative_residual < 1e-10);

@@ -9,8 +9,8 @@ use serde::Serialize;
 use crate::error::Result;
 use crate::linalg::system::LinearSystem;
 use crate::model::frequency::psd_peaks_hz;
-use crate::model::variables::PERFORMANCE_COUNT;
-use crate::model::vehicle::AXLES;
+use crate::model::state_space::axles;
+use crate::model::variables::performance_count;
 
 use super::closed_loop::{ClosedLoop, Performance};
 use super::h2::{design_h2, H2Spec, Measurements};
@@ -31,26 +31,26 @@ pub struct ControlOutcome {
     pub measurements: Option<Measurements>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sensor_noise: Option<f64>,
-    /// μ used (after tuning, the weights it found).
-    pub weights: [f64; PERFORMANCE_COUNT],
-    /// ρ used.
-    pub rho: [f64; AXLES],
+    /// μ used (after tuning, the weights it found), one per performance variable (4 + 2N).
+    pub weights: Vec<f64>,
+    /// ρ used, one per actuator (N).
+    pub rho: Vec<f64>,
     /// μ_i E\[z_i²\], closed loop.
-    pub variants: [f64; PERFORMANCE_COUNT],
+    pub variants: Vec<f64>,
     /// E\[z_i²\] of the passive vehicle.
-    pub passive_mean_square: [f64; PERFORMANCE_COUNT],
+    pub passive_mean_square: Vec<f64>,
     /// 100 (1 − E\[z_i²\] / E\[z_i²\]_passive): positive is better than passive.
-    pub improvement_percent: [f64; PERFORMANCE_COUNT],
+    pub improvement_percent: Vec<f64>,
     /// E\[u_j²\], N².
-    pub actuator_mean_square_force_n2: [f64; AXLES],
+    pub actuator_mean_square_force_n2: Vec<f64>,
     /// ρ_j E\[u_j²\].
-    pub actuator_variants: [f64; AXLES],
-    /// K (5 × states): u = −K x (LQG) or u = −K x̂ (H2).
+    pub actuator_variants: Vec<f64>,
+    /// K (N × states): u = −K x (LQG) or u = −K x̂ (H2).
     pub gain: Vec<Vec<f64>>,
     /// Kalman gain L (states × measurements), H2 only.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub filter_gain: Option<Vec<Vec<f64>>>,
-    /// Eigenvalues of the closed loop (23 or 46 states).
+    /// Eigenvalues of the closed loop (n or 2n states; 23 or 46 for the thesis vehicle).
     pub closed_loop_modes: Vec<Pole>,
     pub control_riccati: RiccatiReport,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -60,7 +60,7 @@ pub struct ControlOutcome {
     /// The iterative weighting procedure, if asked for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tuning: Option<Tuning>,
-    /// E\[z²\] of every response variable (24), closed loop.
+    /// E\[z²\] of every response variable (4 + 4N), closed loop.
     #[serde(skip)]
     pub mean_squares: Vec<f64>,
     /// Closed-loop PSD per Hz of every variable on the scenario's grid: `psd[variable][point]`.
@@ -101,7 +101,7 @@ fn design(ss: &LinearSystem, kind: ControlKind, weights: &ControlWeights) -> Res
             sensor_noise,
         } => {
             let spec = H2Spec {
-                weights: *weights,
+                weights: weights.clone(),
                 measurements,
                 sensor_noise,
             };
@@ -119,16 +119,17 @@ fn design(ss: &LinearSystem, kind: ControlKind, weights: &ControlWeights) -> Res
 }
 
 /// Designs and evaluates the controller of `spec` for `ss`; `passive_mean_squares` are the
-/// passive vehicle's (at least the 14 performance variables), `frequency_hz` the PSD grid.
+/// passive vehicle's (at least the 4 + 2N performance variables), `frequency_hz` the PSD grid.
 pub fn evaluate_control(
     spec: &ControlSpec,
     ss: &LinearSystem,
     passive_mean_squares: &[f64],
     frequency_hz: &[f64],
 ) -> Result<ControlOutcome> {
-    spec.validate()?;
-    let mut weights = spec.weights()?;
-    let passive = &passive_mean_squares[..PERFORMANCE_COUNT];
+    let axles = axles(ss);
+    spec.validate(axles)?;
+    let passive = &passive_mean_squares[..performance_count(axles)];
+    let mut weights = spec.weights(axles, passive)?;
     let tuning = match &spec.tune {
         Some(t) => {
             let tuning = tune_weights(&weights, passive, t, |w| {
@@ -156,11 +157,11 @@ pub fn evaluate_control(
         sensor_noise,
         weights: weights.mu,
         rho: weights.rho,
-        variants: p.variants,
-        passive_mean_square: std::array::from_fn(|i| passive[i]),
+        variants: p.variants.clone(),
+        passive_mean_square: passive.to_vec(),
         improvement_percent: improvement_percent(&p.mean_squares, passive),
-        actuator_mean_square_force_n2: p.actuator_mean_squares,
-        actuator_variants: p.actuator_variants,
+        actuator_mean_square_force_n2: p.actuator_mean_squares.clone(),
+        actuator_variants: p.actuator_variants.clone(),
         gain: rows(&d.gain),
         filter_gain: d.filter_gain.as_ref().map(rows),
         closed_loop_modes: d.closed_loop.modes()?,

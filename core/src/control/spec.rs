@@ -6,9 +6,10 @@
 //! {"kind": "lqg", "weights": [14 numbers], "rho": 1e-8, "tune": {"max_iterations": 30, "factor": 1.5}}
 //! ```
 //!
-//! `kind` is required. `weights` (default `"table-4.1"`) is a preset name of
-//! [`WEIGHT_PRESETS`] or 14 positive numbers μ_i; `rho` (default 1e-8) one number for all five
-//! actuators or five numbers, each within [`super::weights::RHO_RANGE`]. For `h2`, `measurements` (`full`,
+//! `kind` is required. `weights` is a preset name of [`WEIGHT_PRESETS`] (default `"table-4.1"`
+//! for five-axle vehicles, `"equal"` for the others; the thesis' sets are for five axles only) or
+//! 4 + 2N positive numbers μ_i for a vehicle with N axles; `rho` (default 1e-8) one number for
+//! all N actuators or N numbers, each within [`super::weights::RHO_RANGE`]. For `h2`, `measurements` (`full`,
 //! `lsm1`, `lsm2`; default `full`) and `sensor_noise` (the intensity v of V = v I, default 1e-6,
 //! within [`super::h2::SENSOR_NOISE_RANGE`]). `tune` (`true`, or an object with `max_iterations` and
 //! `factor`, see [`TuneSpec`]) runs the iterative weighting procedure from the given weights.
@@ -18,12 +19,13 @@ use serde::{Serialize, Serializer};
 use serde_json::{json, Map, Value};
 
 use crate::error::{Error, Result};
-use crate::model::variables::PERFORMANCE_COUNT;
-use crate::model::vehicle::AXLES;
+use crate::model::variables::performance_count;
 
 use super::h2::{validate_sensor_noise, Measurements};
 use super::iterate::TuneSpec;
-use super::weights::{preset_mu, ControlWeights, WEIGHT_PRESETS};
+use super::weights::{
+    check_count, check_preset, default_preset, resolve_preset, ControlWeights, WEIGHT_PRESETS,
+};
 
 /// Default actuator weight ρ.
 pub const DEFAULT_RHO: f64 = 1e-8;
@@ -44,7 +46,7 @@ pub enum ControlKind {
 #[derive(Debug, Clone, PartialEq)]
 pub enum WeightSource {
     Preset(String),
-    Values([f64; PERFORMANCE_COUNT]),
+    Values(Vec<f64>),
 }
 
 /// A validated `control` field.
@@ -52,7 +54,8 @@ pub enum WeightSource {
 pub struct ControlSpec {
     pub kind: ControlKind,
     pub weights: WeightSource,
-    pub rho: [f64; AXLES],
+    /// One ρ per actuator (axle).
+    pub rho: Vec<f64>,
     /// Run the iterative weighting procedure.
     pub tune: Option<TuneSpec>,
 }
@@ -74,26 +77,25 @@ fn number(value: &Value, field: &str) -> Result<f64> {
         .ok_or_else(|| Error::invalid(field, format!("must be a number, not {value}")))
 }
 
-fn numbers<const N: usize>(value: &Value, field: &str, what: &str) -> Result<[f64; N]> {
+fn numbers(value: &Value, field: &str, n: usize, what: &str) -> Result<Vec<f64>> {
     let list = value
         .as_array()
         .ok_or_else(|| Error::invalid(field, format!("must be {what}")))?;
-    if list.len() != N {
+    if list.len() != n {
         return Err(Error::invalid(
             field,
-            format!("has {} numbers; it needs {N} ({what})", list.len()),
+            format!("has {} numbers; it needs {n} ({what})", list.len()),
         ));
     }
-    let mut out = [0.0; N];
-    for (i, v) in list.iter().enumerate() {
-        out[i] = number(v, &format!("{field}[{i}]"))?;
-    }
-    Ok(out)
+    list.iter()
+        .enumerate()
+        .map(|(i, v)| number(v, &format!("{field}[{i}]")))
+        .collect()
 }
 
 impl ControlSpec {
-    /// Parses and validates the `control` field.
-    pub fn from_value(value: &Value) -> Result<ControlSpec> {
+    /// Parses and validates the `control` field for a vehicle with `axles` axles.
+    pub fn from_value(value: &Value, axles: usize) -> Result<ControlSpec> {
         let obj: &Map<String, Value> = value.as_object().ok_or_else(|| {
             Error::invalid(FIELD, "must be an object such as {\"kind\": \"lqg\", \"weights\": \"table-4.1\", \"rho\": 1e-8}")
         })?;
@@ -159,35 +161,43 @@ impl ControlSpec {
         } else {
             ControlKind::Lqg
         };
+        let performance = performance_count(axles);
         let weights = match obj.get("weights") {
-            None => WeightSource::Preset("table-4.1".into()),
+            None => WeightSource::Preset(default_preset(axles).into()),
             Some(Value::String(name)) => WeightSource::Preset(name.clone()),
             Some(v @ Value::Array(_)) => WeightSource::Values(numbers(
                 v,
                 "control.weights",
-                "one weight μ_i per performance variable",
+                performance,
+                "one weight μ_i per performance variable, 4 + 2N for N axles",
             )?),
             Some(other) => {
                 return Err(Error::invalid(
                     "control.weights",
                     format!(
-                        "must be a preset name ({}) or 14 numbers, not {other}",
+                        "must be a preset name ({}) or {performance} numbers, not {other}",
                         WEIGHT_PRESETS.join(", ")
                     ),
                 ))
             }
         };
         let rho = match obj.get("rho") {
-            None => [DEFAULT_RHO; AXLES],
-            Some(Value::Array(_)) => numbers(&obj["rho"], "control.rho", "one ρ per actuator")?,
-            Some(v) => {
-                [number(v, "control.rho").map_err(|_| {
+            None => vec![DEFAULT_RHO; axles],
+            Some(Value::Array(_)) => numbers(
+                &obj["rho"],
+                "control.rho",
+                axles,
+                "one ρ per actuator, one actuator per axle",
+            )?,
+            Some(v) => vec![
+                number(v, "control.rho").map_err(|_| {
                     Error::invalid(
                         "control.rho",
-                        format!("must be a number or 5 numbers, not {v}"),
+                        format!("must be a number or {axles} numbers, not {v}"),
                     )
-                })?; AXLES]
-            }
+                })?;
+                axles
+            ],
         };
         let tune = match obj.get("tune") {
             None | Some(Value::Bool(false)) => None,
@@ -237,13 +247,25 @@ impl ControlSpec {
             rho,
             tune,
         };
-        spec.validate()?;
+        spec.validate(axles)?;
         Ok(spec)
     }
 
-    /// Checks every value (weights, ρ, sensor noise, tuning bounds).
-    pub fn validate(&self) -> Result<()> {
-        self.weights()?;
+    /// Checks every value (weights, ρ, sensor noise, tuning bounds) for a vehicle with `axles`
+    /// axles; the values of the `equal` preset are checked when they are resolved.
+    pub fn validate(&self, axles: usize) -> Result<()> {
+        let mu = match &self.weights {
+            WeightSource::Preset(name) => {
+                check_preset(name, "control.weights", axles)?;
+                // Stand-in values with the preset's length, so that ρ is checked below.
+                vec![1.0; performance_count(axles)]
+            }
+            WeightSource::Values(v) => {
+                check_count("control.weights", v.len(), axles)?;
+                v.clone()
+            }
+        };
+        self.checked(mu, axles)?;
         if let ControlKind::H2 { sensor_noise, .. } = self.kind {
             validate_sensor_noise("control.sensor_noise", sensor_noise)?;
         }
@@ -253,15 +275,24 @@ impl ControlSpec {
         Ok(())
     }
 
-    /// The resolved, validated weights μ and ρ.
-    pub fn weights(&self) -> Result<ControlWeights> {
+    /// The resolved, validated weights μ and ρ for a vehicle with `axles` axles whose passive
+    /// mean squares (at least those of the 4 + 2N performance variables) are `passive`.
+    pub fn weights(&self, axles: usize, passive: &[f64]) -> Result<ControlWeights> {
         let mu = match &self.weights {
-            WeightSource::Preset(name) => preset_mu(name, "control.weights")?,
-            WeightSource::Values(v) => *v,
+            WeightSource::Preset(name) => resolve_preset(name, "control.weights", axles, passive)?,
+            WeightSource::Values(v) => v.clone(),
         };
-        let w = ControlWeights { mu, rho: self.rho };
-        let single_rho = self.rho.iter().all(|&r| r == self.rho[0]);
-        match w.validate(FIELD) {
+        self.checked(mu, axles)
+    }
+
+    /// `mu` with this spec's ρ, validated.
+    fn checked(&self, mu: Vec<f64>, axles: usize) -> Result<ControlWeights> {
+        let w = ControlWeights {
+            mu,
+            rho: self.rho.clone(),
+        };
+        let single_rho = self.rho.windows(2).all(|w| w[0] == w[1]);
+        match w.validate(FIELD, axles) {
             // A single ρ is reported as `control.rho`, not `control.rho[0]`.
             Err(Error::Invalid { field, reason })
                 if single_rho && field.starts_with("control.rho") =>
@@ -301,8 +332,9 @@ impl ControlSpec {
         );
         obj.insert(
             "rho".into(),
-            if self.rho.iter().all(|&r| r == self.rho[0]) {
-                json!(self.rho[0])
+            if let (true, Some(rho)) = (self.rho.windows(2).all(|w| w[0] == w[1]), self.rho.first())
+            {
+                json!(rho)
             } else {
                 json!(self.rho)
             },

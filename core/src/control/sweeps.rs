@@ -1,7 +1,7 @@
 //! Sweeps of the active suspension over the sensor noise intensity v and the actuator weight ρ
 //! for each measurement set, with the full-state LQG alongside (the data of the thesis'
-//! Figures 5.1–5.12): at each value, the improvement over passive of the 14 variables and the
-//! actuator mean-square forces. At each point the control Riccati equation is solved once
+//! Figures 5.1–5.12): at each value, the improvement over passive of the 4 + 2N performance
+//! variables and the actuator mean-square forces. At each point the control Riccati equation is solved once
 //! (K does not depend on the sensors) and one filter equation per set.
 
 use serde::Serialize;
@@ -9,8 +9,8 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 
 use crate::linalg::system::LinearSystem;
-use crate::model::variables::PERFORMANCE_COUNT;
-use crate::model::vehicle::AXLES;
+use crate::model::state_space::axles;
+use crate::model::variables::performance_count;
 
 use super::closed_loop::Performance;
 use super::h2::{design_h2_with_gain, H2Spec, Measurements};
@@ -24,9 +24,9 @@ pub struct SweepCurve {
     /// `None` for the full-state LQG, else the H2 measurement set.
     pub measurements: Option<Measurements>,
     /// `improvement_percent[point][variable]`.
-    pub improvement_percent: Vec<[f64; PERFORMANCE_COUNT]>,
+    pub improvement_percent: Vec<Vec<f64>>,
     /// `actuator_mean_square_force_n2[point][actuator]`.
-    pub actuator_mean_square_force_n2: Vec<[f64; AXLES]>,
+    pub actuator_mean_square_force_n2: Vec<Vec<f64>>,
 }
 
 /// A sweep of one parameter.
@@ -59,7 +59,7 @@ impl SweepCurve {
         self.improvement_percent
             .push(improvement_percent(&p.mean_squares, passive));
         self.actuator_mean_square_force_n2
-            .push(p.actuator_mean_squares);
+            .push(p.actuator_mean_squares.clone());
     }
 }
 
@@ -78,7 +78,7 @@ fn sweep_point(
     curves[0].push(&lqg, passive);
     for (curve, &set) in curves[1..].iter_mut().zip(sets) {
         let spec = H2Spec {
-            weights: *weights,
+            weights: weights.clone(),
             measurements: set,
             sensor_noise: v,
         };
@@ -86,6 +86,13 @@ fn sweep_point(
         curve.push(&p, passive);
     }
     Ok(())
+}
+
+/// The passive mean squares of the performance variables of `ss`.
+fn passive_performance(ss: &LinearSystem) -> Result<Vec<f64>> {
+    let mut ms = ss.covariance()?.mean_squares;
+    ms.truncate(performance_count(axles(ss)));
+    Ok(ms)
 }
 
 fn curves(sets: &[Measurements]) -> Vec<SweepCurve> {
@@ -103,7 +110,7 @@ pub fn sensor_noise_sweep(
     sets: &[Measurements],
 ) -> Result<ControlSweep> {
     check_values("sensor_noise", noises)?;
-    let passive = ss.covariance()?.mean_squares;
+    let passive = passive_performance(ss)?;
     let mut curves = curves(sets);
     for &v in noises {
         sweep_point(ss, weights, v, sets, &passive, &mut curves)?;
@@ -115,22 +122,22 @@ pub fn sensor_noise_sweep(
     })
 }
 
-/// LQG and H2 results for every ρ in `rhos` (the same for all five actuators), weights `mu`,
+/// LQG and H2 results for every ρ in `rhos` (the same for all N actuators), weights `mu`,
 /// sensor noise `sensor_noise`, sets `sets`.
 pub fn rho_sweep(
     ss: &LinearSystem,
-    mu: &[f64; PERFORMANCE_COUNT],
+    mu: &[f64],
     rhos: &[f64],
     sensor_noise: f64,
     sets: &[Measurements],
 ) -> Result<ControlSweep> {
     check_values("rho", rhos)?;
-    let passive = ss.covariance()?.mean_squares;
+    let passive = passive_performance(ss)?;
     let mut curves = curves(sets);
     for &rho in rhos {
         let weights = ControlWeights {
-            mu: *mu,
-            rho: [rho; AXLES],
+            mu: mu.to_vec(),
+            rho: vec![rho; axles(ss)],
         };
         sweep_point(ss, &weights, sensor_noise, sets, &passive, &mut curves)?;
     }

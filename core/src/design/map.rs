@@ -31,9 +31,9 @@ pub fn constrained_map(
     gravity_m_per_s2: f64,
     limits: &Limits,
 ) -> Result<ConstrainedMap> {
-    let deflection = variable_index("suspension_1_deflection").expect("variable");
-    let force = variable_index("tire_1_force").expect("variable");
     let axles = vehicle.axles.len();
+    let deflection = variable_index(axles, "suspension_1_deflection").expect("variable");
+    let force = variable_index(axles, "tire_1_force").expect("variable");
     let mut feasible = vec![vec![true; grid.damping_ns_per_m.len()]; grid.stiffness_n_per_m.len()];
     for (ik, &k) in grid.stiffness_n_per_m.iter().enumerate() {
         for (ic, &c) in grid.damping_ns_per_m.iter().enumerate() {
@@ -69,7 +69,7 @@ pub fn constrained_map(
             feasible[ik][ic] = ok;
         }
     }
-    let minima = variable_infos()
+    let minima = variable_infos(axles)
         .into_iter()
         .zip(&grid.mean_squares)
         .map(|(info, values)| {

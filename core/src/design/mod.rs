@@ -316,7 +316,7 @@ impl DesignRun {
         let mut outcome = DesignOutcome {
             objective: ObjectiveResult {
                 name: spec.name(),
-                unit: spec.unit(),
+                unit: spec.unit(problem.vehicle.axle_count()),
                 value: at_optimum.objective,
                 baseline_value: baseline.objective,
             },

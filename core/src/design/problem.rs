@@ -30,9 +30,10 @@ use crate::error::Result;
 use crate::linalg::sensitivity::{MeanSquareSensitivity, SystemDerivative};
 use crate::linalg::sqp::{Nlp, NlpPoint};
 use crate::model::inputs::{InputModel, RoadInput};
+use crate::model::layout::groups as load_sharing_groups;
 use crate::model::mechanics::Mechanics;
 use crate::model::state_space::{state_space, suspension_derivatives};
-use crate::model::statics::{static_state, StaticState, LOAD_SHARING_GROUPS};
+use crate::model::statics::{static_state, StaticState};
 use crate::model::variables::variable_index;
 use crate::model::vehicle::Vehicle;
 
@@ -145,8 +146,8 @@ pub struct DesignProblem {
     pub baseline_objective: f64,
 }
 
-fn row(key: &str) -> usize {
-    variable_index(key).expect("a validated variable key")
+fn row(axles: usize, key: &str) -> usize {
+    variable_index(axles, key).expect("a validated variable key")
 }
 
 impl DesignProblem {
@@ -154,7 +155,10 @@ impl DesignProblem {
     pub fn new(scenario: &Scenario, spec: &DesignSpec) -> Result<DesignProblem> {
         let vehicle = scenario.vehicle.clone();
         let groups: Vec<Vec<usize>> = match &spec.suspensions {
-            Suspensions::Tandems => LOAD_SHARING_GROUPS.iter().map(|g| g.to_vec()).collect(),
+            Suspensions::Tandems => load_sharing_groups(&vehicle)
+                .into_iter()
+                .map(|g| g.axles)
+                .collect(),
             Suspensions::All => (0..vehicle.axles.len()).map(|i| vec![i]).collect(),
             Suspensions::Axles(list) => list.iter().map(|n| vec![n - 1]).collect(),
         };
@@ -174,13 +178,16 @@ impl DesignProblem {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
+        let axles = vehicle.axle_count();
         let (objective_rows, root) = match &spec.objective {
-            ObjectiveSpec::MeanSquare(k) => (vec![(row(k), 1.0)], false),
-            ObjectiveSpec::Rms(k) => (vec![(row(k), 1.0)], true),
-            ObjectiveSpec::Weights(w) => (w.iter().map(|(k, x)| (row(k), *x)).collect(), false),
+            ObjectiveSpec::MeanSquare(k) => (vec![(row(axles, k), 1.0)], false),
+            ObjectiveSpec::Rms(k) => (vec![(row(axles, k), 1.0)], true),
+            ObjectiveSpec::Weights(w) => {
+                (w.iter().map(|(k, x)| (row(axles, k), *x)).collect(), false)
+            }
         };
         let mech = Mechanics::new(&vehicle);
-        let probe = RoadInput::new(inputs, conditions[0].road, 1.0, &vehicle.geometry_m);
+        let probe = RoadInput::new(inputs, conditions[0].road, 1.0, &vehicle);
         let states = state_space(&mech, &probe)?.states();
         let per_axle = suspension_derivatives(&mech, states);
         let derivatives = groups
@@ -304,7 +311,7 @@ impl DesignProblem {
         self.conditions
             .iter()
             .map(|c| {
-                let input = RoadInput::new(inputs, c.road, c.speed_m_per_s, &vehicle.geometry_m);
+                let input = RoadInput::new(inputs, c.road, c.speed_m_per_s, vehicle);
                 Ok(mean_squares(&mech, &input)?.0)
             })
             .collect()
@@ -324,8 +331,7 @@ impl DesignProblem {
             .conditions
             .iter()
             .map(|c| {
-                let input =
-                    RoadInput::new(self.inputs, c.road, c.speed_m_per_s, &vehicle.geometry_m);
+                let input = RoadInput::new(self.inputs, c.road, c.speed_m_per_s, &vehicle);
                 state_space(&mech, &input)
             })
             .collect::<Result<Vec<_>>>()?;
@@ -387,8 +393,8 @@ impl DesignProblem {
             })
             .unwrap_or_default();
         let axles = vehicle.axles.len();
-        let deflection = row("suspension_1_deflection");
-        let force = row("tire_1_force");
+        let deflection = row(axles, "suspension_1_deflection");
+        let force = row(axles, "tire_1_force");
         for (c, cond) in self.conditions.iter().enumerate() {
             let rows: Vec<(usize, f64)> = self
                 .objective_rows

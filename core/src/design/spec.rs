@@ -55,7 +55,8 @@ pub enum ObjectiveSpec {
 impl ObjectiveSpec {
     /// The default: the four body accelerations, each relative to the scenario's vehicle.
     pub fn body_accelerations() -> ObjectiveSpec {
-        let mut weights: Vec<(String, f64)> = variable_infos()
+        // The variables of a vehicle without axles are the four body accelerations.
+        let mut weights: Vec<(String, f64)> = variable_infos(0)
             .into_iter()
             .take(4)
             .map(|v| (v.key, 1.0))
@@ -76,9 +77,9 @@ impl ObjectiveSpec {
         }
     }
 
-    /// The unit of the objective's value.
-    pub fn unit(&self) -> String {
-        let infos = variable_infos();
+    /// The unit of the objective's value for a vehicle with `axles` axles.
+    pub fn unit(&self, axles: usize) -> String {
+        let infos = variable_infos(axles);
         let info = |k: &str| infos.iter().find(|v| v.key == k).expect("validated key");
         match self {
             ObjectiveSpec::MeanSquare(k) => info(k).mean_square_unit.into(),
@@ -113,7 +114,8 @@ impl Serialize for ObjectiveSpec {
 /// Which suspensions the optimiser may change.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Suspensions {
-    /// One k and one c per load-sharing group (steer; drive tandem; trailer tandem).
+    /// One k and one c per load-sharing group ([`crate::model::layout::groups`]; for the
+    /// thesis vehicle: steer, drive tandem, trailer tandem).
     Tandems,
     /// Every axle its own k and c.
     All,
@@ -252,12 +254,12 @@ fn number(value: &Value, field: &str) -> Result<f64> {
         .ok_or_else(|| Error::invalid(field, "must be a number"))
 }
 
-fn known_key(value: &Value, field: &str) -> Result<String> {
+fn known_key(value: &Value, field: &str, axles: usize) -> Result<String> {
     let key = value
         .as_str()
         .ok_or_else(|| Error::invalid(field, "must be a response variable key"))?;
-    if variable_index(key).is_none() {
-        let keys: Vec<String> = variable_infos().into_iter().map(|v| v.key).collect();
+    if variable_index(axles, key).is_none() {
+        let keys: Vec<String> = variable_infos(axles).into_iter().map(|v| v.key).collect();
         return Err(Error::invalid(
             field,
             format!(
@@ -269,7 +271,7 @@ fn known_key(value: &Value, field: &str) -> Result<String> {
     Ok(key.into())
 }
 
-fn objective(value: &Value) -> Result<ObjectiveSpec> {
+fn objective(value: &Value, axles: usize) -> Result<ObjectiveSpec> {
     const FIELD: &str = "design.objective";
     if let Some(key) = value.as_str() {
         if key == "driver_a_v" {
@@ -279,12 +281,16 @@ fn objective(value: &Value) -> Result<ObjectiveSpec> {
                  have yet; use a response variable key, {\"rms\": key} or {\"weights\": {…}}",
             ));
         }
-        return Ok(ObjectiveSpec::MeanSquare(known_key(value, FIELD)?));
+        return Ok(ObjectiveSpec::MeanSquare(known_key(value, FIELD, axles)?));
     }
     let obj = object(value, FIELD)?;
     if let Some(key) = obj.get("rms") {
         unknown_fields(obj, FIELD, &["rms"])?;
-        return Ok(ObjectiveSpec::Rms(known_key(key, &format!("{FIELD}.rms"))?));
+        return Ok(ObjectiveSpec::Rms(known_key(
+            key,
+            &format!("{FIELD}.rms"),
+            axles,
+        )?));
     }
     unknown_fields(obj, FIELD, &["weights"])?;
     let field = format!("{FIELD}.weights");
@@ -299,7 +305,7 @@ fn objective(value: &Value) -> Result<ObjectiveSpec> {
         .iter()
         .map(|(k, w)| {
             let f = format!("{field}.{k}");
-            known_key(&Value::String(k.clone()), &f)?;
+            known_key(&Value::String(k.clone()), &f, axles)?;
             let w = number(w, &f)?;
             check_above(&f, w, 0.0, 1e6, "")?;
             Ok((k.clone(), w))
@@ -573,7 +579,7 @@ impl DesignSpec {
         };
         Ok(DesignSpec {
             objective: match obj.get("objective") {
-                Some(v) => objective(v)?,
+                Some(v) => objective(v, vehicle.axle_count())?,
                 None => ObjectiveSpec::body_accelerations(),
             },
             suspensions: match obj.get("suspensions") {

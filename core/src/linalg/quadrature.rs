@@ -18,7 +18,7 @@ use std::collections::BinaryHeap;
 
 use crate::error::{Error, Result};
 use crate::model::frequency::FrequencyModel;
-use crate::model::variables::VARIABLE_COUNT;
+use crate::model::variables::MAX_VARIABLES;
 
 const XGK: [f64; 8] = [
     0.991_455_371_120_812_6,
@@ -69,8 +69,9 @@ struct Panel {
     a: f64,
     b: f64,
     tail: bool,
-    value: [f64; VARIABLE_COUNT],
-    error: [f64; VARIABLE_COUNT],
+    /// Per variable (the first `count` entries are used).
+    value: [f64; MAX_VARIABLES],
+    error: [f64; MAX_VARIABLES],
     priority: f64,
 }
 
@@ -93,12 +94,13 @@ impl Ord for Panel {
 
 /// ∫₀^∞ PSD df of every variable of `model` to relative accuracy `rel_tol` (e.g. 1e-4).
 pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
+    let count = model.variable_count();
     let mut evaluations = 0usize;
     let mut eval = |a: f64, b: f64, tail: bool| -> Result<Panel> {
         let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
-        let mut k15 = [0.0; VARIABLE_COUNT];
-        let mut g7 = [0.0; VARIABLE_COUNT];
-        let mut s = [0.0; VARIABLE_COUNT];
+        let mut k15 = [0.0; MAX_VARIABLES];
+        let mut g7 = [0.0; MAX_VARIABLES];
+        let mut s = [0.0; MAX_VARIABLES];
         for (i, &x) in XGK.iter().enumerate() {
             let signs: &[f64] = if x == 0.0 { &[1.0] } else { &[1.0, -1.0] };
             for &sign in signs {
@@ -110,7 +112,7 @@ pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
                 };
                 model.psd_at(f, &mut s)?;
                 evaluations += 1;
-                for v in 0..VARIABLE_COUNT {
+                for v in 0..count {
                     let y = s[v] * jac;
                     k15[v] += WGK[i] * y;
                     if i % 2 == 1 {
@@ -145,16 +147,16 @@ pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
     // t ∈ (0, 1]: the Gauss–Kronrod nodes never touch t = 0.
     panels.push(eval(0.0, 1.0, true)?);
 
-    let mut totals = [0.0; VARIABLE_COUNT];
-    let mut errors = [0.0; VARIABLE_COUNT];
+    let mut totals = [0.0; MAX_VARIABLES];
+    let mut errors = [0.0; MAX_VARIABLES];
     for p in &panels {
-        for v in 0..VARIABLE_COUNT {
+        for v in 0..count {
             totals[v] += p.value[v];
             errors[v] += p.error[v];
         }
     }
-    let priority = |p: &Panel, totals: &[f64; VARIABLE_COUNT]| {
-        (0..VARIABLE_COUNT)
+    let priority = |p: &Panel, totals: &[f64; MAX_VARIABLES]| {
+        (0..count)
             .map(|v| p.error[v] / totals[v].abs().max(f64::MIN_POSITIVE))
             .fold(0.0, f64::max)
     };
@@ -165,8 +167,8 @@ pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
             p
         })
         .collect();
-    let converged = |totals: &[f64; VARIABLE_COUNT], errors: &[f64; VARIABLE_COUNT]| {
-        (0..VARIABLE_COUNT).all(|v| errors[v] <= rel_tol * totals[v].abs())
+    let converged = |totals: &[f64; MAX_VARIABLES], errors: &[f64; MAX_VARIABLES]| {
+        (0..count).all(|v| errors[v] <= rel_tol * totals[v].abs())
     };
     while !converged(&totals, &errors) {
         if heap.len() >= MAX_PANELS {
@@ -179,22 +181,22 @@ pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
         let mid = 0.5 * (worst.a + worst.b);
         for (a, b) in [(worst.a, mid), (mid, worst.b)] {
             let mut p = eval(a, b, worst.tail)?;
-            for v in 0..VARIABLE_COUNT {
+            for v in 0..count {
                 totals[v] += p.value[v];
                 errors[v] += p.error[v];
             }
             p.priority = priority(&p, &totals);
             heap.push(p);
         }
-        for v in 0..VARIABLE_COUNT {
+        for v in 0..count {
             totals[v] -= worst.value[v];
             errors[v] -= worst.error[v];
         }
     }
     // Sum again from the panels to shed the rounding of the running updates.
-    let (mut values, mut error_estimates) = (vec![0.0; VARIABLE_COUNT], vec![0.0; VARIABLE_COUNT]);
+    let (mut values, mut error_estimates) = (vec![0.0; count], vec![0.0; count]);
     for p in heap.iter() {
-        for v in 0..VARIABLE_COUNT {
+        for v in 0..count {
             values[v] += p.value[v];
             error_estimates[v] += p.error[v];
         }

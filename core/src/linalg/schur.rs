@@ -765,7 +765,7 @@ mod tests {
             InputModel::Pade(1),
             Road::preset("smooth").unwrap(),
             25.0,
-            &vehicle.geometry_m,
+            &vehicle,
         );
         state_space(&Mechanics::new(&vehicle), &input).unwrap().a
     }

@@ -1,11 +1,13 @@
 //! Frequency response (docs/model.md §6, thesis Eq. 3.19–3.21): the transfer matrices from the
 //! wheel displacements and from the road white noise, and single-sided response PSDs per Hz.
 //!
-//! Instead of (jωI − A)⁻¹ on the 23-state system, each frequency solves the 9-DOF dynamic
-//! stiffness D(ω) r = K_q q with D = K − ω²M + jωC. The five axles couple only to their bodies,
-//! so the axle block of D is diagonal: eliminating it leaves a 4 × 4 complex system for the
-//! bodies (Schur complement), about twenty times cheaper than a dense solve. Where an axle
-//! pivot vanishes (an undamped axle exactly at its hop frequency) a dense pivoted LU is used.
+//! Instead of (jωI − A)⁻¹ on the whole state-space system, each frequency solves the (4 + N)-DOF
+//! dynamic stiffness D(ω) r = K_q q with D = K − ω²M + jωC. Every axle couples only to its own
+//! body, so the N × N axle block of D is diagonal whatever the layout: eliminating it leaves a
+//! 4 × 4 complex system for the bodies (Schur complement), about twenty times cheaper than a
+//! dense solve. Where an axle pivot vanishes (an undamped axle exactly at its hop frequency) a
+//! dense pivoted LU is used. The per-frequency work uses fixed-capacity arrays
+//! ([`MAX_AXLES`], [`MAX_DOF`], [`MAX_VARIABLES`]) and allocates nothing.
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
@@ -14,9 +16,9 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 use crate::linalg::grids::{linspace, logspace};
 use crate::model::inputs::RoadInput;
-use crate::model::mechanics::{Mechanics, BODY_DOF, DOF};
-use crate::model::variables::{output_maps, VARIABLE_COUNT};
-use crate::model::vehicle::AXLES;
+use crate::model::mechanics::{Mechanics, BODY_DOF, MAX_DOF};
+use crate::model::variables::{output_maps, MAX_VARIABLES};
+use crate::model::vehicle::MAX_AXLES;
 
 type C64 = Complex64;
 const ZERO: C64 = C64 { re: 0.0, im: 0.0 };
@@ -140,6 +142,7 @@ struct RoadTerm {
 pub struct FrequencyModel {
     mech: Mechanics,
     input: RoadInput,
+    variables: usize,
     coordinate_terms: Vec<CoordinateTerm>,
     road_terms: Vec<RoadTerm>,
     blocks: Blocks,
@@ -148,13 +151,15 @@ pub struct FrequencyModel {
 /// K, C, M split into the body block, the body–axle coupling and the (diagonal) axle block.
 #[derive(Debug, Clone)]
 struct Blocks {
+    axles: usize,
     body_k: [[f64; BODY_DOF]; BODY_DOF],
     body_c: [[f64; BODY_DOF]; BODY_DOF],
     body_m: [[f64; BODY_DOF]; BODY_DOF],
-    links: [AxleLinks; AXLES],
-    axle_k: [f64; AXLES],
-    axle_c: [f64; AXLES],
-    axle_m: [f64; AXLES],
+    links: [AxleLinks; MAX_AXLES],
+    axle_k: [f64; MAX_AXLES],
+    axle_c: [f64; MAX_AXLES],
+    axle_m: [f64; MAX_AXLES],
+    tire_k: [f64; MAX_AXLES],
 }
 
 /// The non-zero body–axle couplings of one axle (its body's bounce and pitch): body rows with
@@ -187,20 +192,33 @@ impl AxleLinks {
 
 impl Blocks {
     fn new(m: &Mechanics) -> Self {
-        let body = |x: &crate::model::mechanics::Mat9| {
-            std::array::from_fn(|r| std::array::from_fn(|c| x[(r, c)]))
-        };
-        let axle = |x: &crate::model::mechanics::Mat9| {
-            std::array::from_fn(|i| x[(BODY_DOF + i, BODY_DOF + i)])
+        let axles = m.axles();
+        let body = |x: &DMatrix<f64>| std::array::from_fn(|r| std::array::from_fn(|c| x[(r, c)]));
+        let axle = |x: &DMatrix<f64>| {
+            std::array::from_fn(|i| {
+                if i < axles {
+                    x[(BODY_DOF + i, BODY_DOF + i)]
+                } else {
+                    0.0
+                }
+            })
         };
         Blocks {
+            axles,
             body_k: body(&m.stiffness),
             body_c: body(&m.damping),
             body_m: body(&m.mass),
-            links: std::array::from_fn(|i| AxleLinks::new(m, i)),
+            links: std::array::from_fn(|i| {
+                if i < axles {
+                    AxleLinks::new(m, i)
+                } else {
+                    AxleLinks::default()
+                }
+            }),
             axle_k: axle(&m.stiffness),
             axle_c: axle(&m.damping),
             axle_m: axle(&m.mass),
+            tire_k: std::array::from_fn(|i| m.tire_stiffness.get(i).copied().unwrap_or(0.0)),
         }
     }
 }
@@ -213,8 +231,8 @@ enum Factored {
     /// order of its [`AxleLinks`]), LU of the body Schur complement S = D_bb − D_ba D_aa⁻¹ D_ab
     /// with its row permutation.
     Structured {
-        inv_axle: [C64; AXLES],
-        coupling: [[C64; BODY_DOF]; AXLES],
+        inv_axle: [C64; MAX_AXLES],
+        coupling: [[C64; BODY_DOF]; MAX_AXLES],
         lu: [[C64; BODY_DOF]; BODY_DOF],
         perm: [usize; BODY_DOF],
     },
@@ -226,8 +244,9 @@ impl FrequencyModel {
     pub fn new(mech: &Mechanics, input: &RoadInput) -> Self {
         let mut coordinate_terms = Vec::new();
         let mut road_terms = Vec::new();
-        for (var, map) in output_maps(mech).iter().enumerate() {
-            for coord in 0..DOF {
+        let maps = output_maps(mech);
+        for (var, map) in maps.iter().enumerate() {
+            for coord in 0..mech.dof() {
                 let (displacement, acceleration) =
                     (map.displacement[coord], map.acceleration[coord]);
                 if displacement != 0.0 || acceleration != 0.0 {
@@ -248,6 +267,7 @@ impl FrequencyModel {
         FrequencyModel {
             mech: mech.clone(),
             input: input.clone(),
+            variables: maps.len(),
             coordinate_terms,
             road_terms,
             blocks: Blocks::new(mech),
@@ -257,6 +277,16 @@ impl FrequencyModel {
     /// The road input.
     pub fn input(&self) -> &RoadInput {
         &self.input
+    }
+
+    /// Number of response variables (4 + 4N).
+    pub fn variable_count(&self) -> usize {
+        self.variables
+    }
+
+    /// Number of axles N.
+    pub fn axles(&self) -> usize {
+        self.blocks.axles
     }
 
     /// D(ω)[r][c] = K − ω²M + jωC.
@@ -270,17 +300,19 @@ impl FrequencyModel {
 
     fn factor(&self, omega: f64) -> Result<Factored> {
         let b = &self.blocks;
+        let axles = b.axles;
         let w2 = omega * omega;
-        let mut inv_axle = [ZERO; AXLES];
+        let mut inv_axle = [ZERO; MAX_AXLES];
         let mut singular = false;
-        for (i, inv) in inv_axle.iter_mut().enumerate() {
+        for (i, inv) in inv_axle.iter_mut().enumerate().take(axles) {
             let d = C64::new(b.axle_k[i] - w2 * b.axle_m[i], omega * b.axle_c[i]);
             let tiny = 1e-12 * b.axle_k[i];
             singular |= d.norm_sqr() <= tiny * tiny;
             *inv = d.inv();
         }
         if singular {
-            let dense = DMatrix::from_fn(DOF, DOF, |r, c| self.entry(omega, r, c));
+            let dof = self.mech.dof();
+            let dense = DMatrix::from_fn(dof, dof, |r, c| self.entry(omega, r, c));
             return Ok(Factored::Dense(dense.lu()));
         }
         let mut s: [[C64; BODY_DOF]; BODY_DOF] = std::array::from_fn(|r| {
@@ -288,8 +320,8 @@ impl FrequencyModel {
                 C64::new(b.body_k[r][c] - w2 * b.body_m[r][c], omega * b.body_c[r][c])
             })
         });
-        let mut coupling = [[ZERO; BODY_DOF]; AXLES];
-        for (i, links) in b.links.iter().enumerate() {
+        let mut coupling = [[ZERO; BODY_DOF]; MAX_AXLES];
+        for (i, links) in b.links.iter().enumerate().take(axles) {
             let n = links.count;
             for j in 0..n {
                 coupling[i][j] = C64::new(links.k[j], omega * links.c[j]);
@@ -334,20 +366,27 @@ impl FrequencyModel {
         })
     }
 
-    /// Solves D(ω) r = K_q q (the tire forces kt∘q act on the axles only).
-    fn solve(&self, factored: &Factored, q: &[C64; AXLES]) -> Result<[C64; DOF]> {
-        let axle_force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
-        let mut r = [ZERO; DOF];
+    /// Solves D(ω) r = K_q q (the tire forces kt∘q act on the axles only); q has one entry per
+    /// wheel, r (first 4 + N entries) one per coordinate.
+    fn solve(&self, factored: &Factored, q: &[C64]) -> Result<[C64; MAX_DOF]> {
+        let b = &self.blocks;
+        let axles = b.axles;
+        let mut axle_force = [ZERO; MAX_AXLES];
+        for i in 0..axles {
+            axle_force[i] = q[i] * b.tire_k[i];
+        }
+        let mut r = [ZERO; MAX_DOF];
         match factored {
             Factored::Dense(lu) => {
-                let mut rhs = nalgebra::DVector::from_element(DOF, ZERO);
-                for i in 0..AXLES {
+                let dof = BODY_DOF + axles;
+                let mut rhs = nalgebra::DVector::from_element(dof, ZERO);
+                for i in 0..axles {
                     rhs[BODY_DOF + i] = axle_force[i];
                 }
                 let x = lu.solve(&rhs).ok_or_else(|| Error::Unstable {
                     reason: "the dynamic stiffness is singular".into(),
                 })?;
-                r.copy_from_slice(x.as_slice());
+                r[..dof].copy_from_slice(x.as_slice());
             }
             Factored::Structured {
                 inv_axle,
@@ -356,17 +395,17 @@ impl FrequencyModel {
                 perm,
             } => {
                 // Body right-hand side: −D_ba D_aa⁻¹ f_a.
-                let links = &self.blocks.links;
-                let mut b = [ZERO; BODY_DOF];
-                for i in 0..AXLES {
+                let links = &b.links;
+                let mut rhs = [ZERO; BODY_DOF];
+                for i in 0..axles {
                     let scaled = axle_force[i] * inv_axle[i];
                     for j in 0..links[i].count {
-                        b[links[i].rows[j]] -= coupling[i][j] * scaled;
+                        rhs[links[i].rows[j]] -= coupling[i][j] * scaled;
                     }
                 }
                 let mut y = [ZERO; BODY_DOF];
                 for i in 0..BODY_DOF {
-                    let mut v = b[perm[i]];
+                    let mut v = rhs[perm[i]];
                     for k in 0..i {
                         v -= lu[i][k] * y[k];
                     }
@@ -379,7 +418,7 @@ impl FrequencyModel {
                     }
                     r[i] = v / lu[i][i];
                 }
-                for i in 0..AXLES {
+                for i in 0..axles {
                     let mut v = axle_force[i];
                     for j in 0..links[i].count {
                         v -= coupling[i][j] * r[links[i].rows[j]];
@@ -391,10 +430,11 @@ impl FrequencyModel {
         Ok(r)
     }
 
-    /// All variables for coordinates `r` and wheel elevations `q` at ω: z = −ω² a·r + d·r + e·q.
-    fn outputs(&self, omega: f64, r: &[C64; DOF], q: &[C64; AXLES]) -> [C64; VARIABLE_COUNT] {
+    /// All variables (first 4 + 4N entries) for coordinates `r` and wheel elevations `q` at ω:
+    /// z = −ω² a·r + d·r + e·q.
+    fn outputs(&self, omega: f64, r: &[C64; MAX_DOF], q: &[C64]) -> [C64; MAX_VARIABLES] {
         let w2 = omega * omega;
-        let mut z = [ZERO; VARIABLE_COUNT];
+        let mut z = [ZERO; MAX_VARIABLES];
         for t in &self.coordinate_terms {
             z[t.var] += r[t.coord] * (t.displacement - w2 * t.acceleration);
         }
@@ -404,26 +444,44 @@ impl FrequencyModel {
         z
     }
 
-    /// Responses of every variable to a given set of wheel displacements q at ω.
-    pub fn response_to_wheels(
-        &self,
-        omega: f64,
-        q: &[C64; AXLES],
-    ) -> Result<[C64; VARIABLE_COUNT]> {
-        let f = self.factor(omega)?;
-        Ok(self.outputs(omega, &self.solve(&f, q)?, q))
+    /// Checks that `q` has one entry per wheel.
+    fn check_wheels(&self, q: &[C64]) -> Result<()> {
+        if q.len() == self.blocks.axles {
+            Ok(())
+        } else {
+            Err(Error::invalid(
+                "wheel displacements",
+                format!(
+                    "{} given for a vehicle with {} axles",
+                    q.len(),
+                    self.blocks.axles
+                ),
+            ))
+        }
     }
 
-    /// Transfer matrix from the five wheel displacements to every variable at ω
-    /// (variables × 5): accelerations −ω² R, deflections g·R, tire deflections R_u − I, …
+    /// Responses of every variable to a given set of wheel displacements q (one per wheel) at ω.
+    pub fn response_to_wheels(&self, omega: f64, q: &[C64]) -> Result<Vec<C64>> {
+        self.check_wheels(q)?;
+        let f = self.factor(omega)?;
+        let z = self.outputs(omega, &self.solve(&f, q)?, q);
+        Ok(z[..self.variables].to_vec())
+    }
+
+    /// Transfer matrix from the N wheel displacements to every variable at ω
+    /// (variables × N): accelerations −ω² R, deflections g·R, tire deflections R_u − I, …
     pub fn wheel_transfer_matrix(&self, omega: f64) -> Result<DMatrix<C64>> {
         let f = self.factor(omega)?;
-        let mut h = DMatrix::from_element(VARIABLE_COUNT, AXLES, ZERO);
-        for n in 0..AXLES {
-            let mut q = [ZERO; AXLES];
+        let axles = self.blocks.axles;
+        let mut h = DMatrix::from_element(self.variables, axles, ZERO);
+        for n in 0..axles {
+            let mut q = [ZERO; MAX_AXLES];
             q[n] = C64::new(1.0, 0.0);
             let z = self.outputs(omega, &self.solve(&f, &q)?, &q);
-            h.set_column(n, &nalgebra::DVector::from_column_slice(&z));
+            h.set_column(
+                n,
+                &nalgebra::DVector::from_column_slice(&z[..self.variables]),
+            );
         }
         Ok(h)
     }
@@ -433,22 +491,26 @@ impl FrequencyModel {
     pub fn noise_transfer_matrix(&self, omega: f64) -> Result<DMatrix<C64>> {
         let f = self.factor(omega)?;
         let roads = self.input.road_vectors(omega);
-        let mut h = DMatrix::from_element(VARIABLE_COUNT, roads.as_slice().len(), ZERO);
-        for (j, q) in roads.as_slice().iter().enumerate() {
+        let mut h = DMatrix::from_element(self.variables, roads.len(), ZERO);
+        for (j, q) in roads.columns().enumerate() {
             let z = self.outputs(omega, &self.solve(&f, q)?, q);
-            h.set_column(j, &nalgebra::DVector::from_column_slice(&z));
+            h.set_column(
+                j,
+                &nalgebra::DVector::from_column_slice(&z[..self.variables]),
+            );
         }
         Ok(h)
     }
 
-    /// Single-sided PSD per Hz of every variable at `f_hz`:
-    /// S(f) = 2π · (W/π) Σ_j |H_j(j2πf)|² = 2 W Σ_j |H_j|².
-    pub fn psd_at(&self, f_hz: f64, out: &mut [f64; VARIABLE_COUNT]) -> Result<()> {
+    /// Single-sided PSD per Hz of every variable at `f_hz` into the first 4 + 4N entries of
+    /// `out`: S(f) = 2π · (W/π) Σ_j |H_j(j2πf)|² = 2 W Σ_j |H_j|².
+    pub fn psd_at(&self, f_hz: f64, out: &mut [f64]) -> Result<()> {
         let omega = std::f64::consts::TAU * f_hz;
         let f = self.factor(omega)?;
         let scale = 2.0 * self.input.noise_intensity();
+        let out = &mut out[..self.variables];
         out.fill(0.0);
-        for q in self.input.road_vectors(omega).as_slice() {
+        for q in self.input.road_vectors(omega).columns() {
             let z = self.outputs(omega, &self.solve(&f, q)?, q);
             for (o, h) in out.iter_mut().zip(&z) {
                 *o += scale * h.norm_sqr();
@@ -459,10 +521,10 @@ impl FrequencyModel {
 
     /// PSDs per Hz of every variable on `frequencies_hz`: `psd[variable][point]`.
     pub fn psd(&self, frequencies_hz: &[f64]) -> Result<Vec<Vec<f64>>> {
-        let mut psd: Vec<Vec<f64>> = (0..VARIABLE_COUNT)
+        let mut psd: Vec<Vec<f64>> = (0..self.variables)
             .map(|_| Vec::with_capacity(frequencies_hz.len()))
             .collect();
-        let mut at = [0.0; VARIABLE_COUNT];
+        let mut at = [0.0; MAX_VARIABLES];
         for &f in frequencies_hz {
             self.psd_at(f, &mut at)?;
             for (series, v) in psd.iter_mut().zip(at) {

@@ -1,5 +1,5 @@
-//! How the road reaches the five wheels (docs/model.md §3): the wheel-to-wheel delays Δn = Ln / v and
-//! the four input models — Padé-N approximants of the delays (N = 1 is the thesis, Eq. 2.6–2.8),
+//! How the road reaches the N wheels (docs/model.md §3): the wheel-to-wheel delays Δn = Ln / v
+//! (L_n from the axle positions, [`Vehicle::wheel_distances_m`]) and the four input models — Padé-N approximants of the delays (N = 1 is the thesis, Eq. 2.6–2.8),
 //! exact delays (frequency domain only) and uncorrelated wheel inputs (Eq. 2.10–2.11).
 //!
 //! Each model gives the road vector q(jω) per unit white noise (for the frequency domain) and,
@@ -12,7 +12,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::error::{Error, Result};
 use crate::model::road::Road;
-use crate::model::vehicle::{Geometry, AXLES};
+use crate::model::vehicle::{Vehicle, MAX_AXLES};
 
 /// Highest Padé order offered.
 pub const MAX_PADE_ORDER: usize = 10;
@@ -25,7 +25,7 @@ pub enum InputModel {
     Pade(usize),
     /// Correlated inputs with exact delays e^{−jωΔ}: frequency domain only.
     Exact,
-    /// Five independent white-noise inputs of the same spectrum, no delays.
+    /// Independent white-noise inputs of the same spectrum, one per wheel, no delays.
     Uncorrelated,
 }
 
@@ -56,10 +56,11 @@ impl InputModel {
         }
     }
 
-    /// Number of independent white noises driving the road: 5 uncorrelated, else 1.
-    pub fn noise_count(&self) -> usize {
+    /// Number of independent white noises driving the road of `axles` wheels: one per wheel
+    /// uncorrelated, else 1.
+    pub fn noise_count(&self, axles: usize) -> usize {
         match self {
-            InputModel::Uncorrelated => AXLES,
+            InputModel::Uncorrelated => axles,
             _ => 1,
         }
     }
@@ -116,9 +117,13 @@ impl<'de> Deserialize<'de> for InputModel {
     }
 }
 
-/// Delays Δn = Ln / v (s) of each wheel behind wheel 1; Δ1 = 0.
-pub fn wheel_delays_s(geometry: &Geometry, speed_m_per_s: f64) -> [f64; AXLES] {
-    geometry.wheel_distances_m().map(|l| l / speed_m_per_s)
+/// Delays Δn = Ln / v (s) of each wheel of `vehicle` behind wheel 1; Δ1 = 0.
+pub fn wheel_delays_s(vehicle: &Vehicle, speed_m_per_s: f64) -> Vec<f64> {
+    vehicle
+        .wheel_distances_m()
+        .iter()
+        .map(|l| l / speed_m_per_s)
+        .collect()
 }
 
 /// Coefficients c_k (k = 0..=N) of the Padé approximant of e^{−x}:
@@ -143,28 +148,45 @@ pub fn pade_delay(coef: &[f64], delay_s: f64, omega: f64) -> Complex64 {
     num / den
 }
 
-/// The wheel elevations per unit white noise at one frequency: one column per noise.
+/// The wheel elevations per unit white noise at one frequency: one column per noise, each
+/// with one entry per wheel (fixed capacity, so that no frequency allocates).
 #[derive(Debug, Clone, Copy)]
 pub struct RoadVectors {
-    columns: [[Complex64; AXLES]; AXLES],
+    columns: [[Complex64; MAX_AXLES]; MAX_AXLES],
     count: usize,
+    wheels: usize,
 }
 
 impl RoadVectors {
-    /// Column j holds q(jω) for noise j.
-    pub fn as_slice(&self) -> &[[Complex64; AXLES]] {
-        &self.columns[..self.count]
+    /// Number of noises.
+    pub fn len(&self) -> usize {
+        self.count
+    }
+
+    /// True if there is no noise.
+    pub fn is_empty(&self) -> bool {
+        self.count == 0
+    }
+
+    /// q(jω) for noise j: one entry per wheel.
+    pub fn column(&self, j: usize) -> &[Complex64] {
+        &self.columns[j][..self.wheels]
+    }
+
+    /// Every column, in noise order.
+    pub fn columns(&self) -> impl Iterator<Item = &[Complex64]> {
+        (0..self.count).map(|j| self.column(j))
     }
 }
 
-/// A state-space model of the road seen by the five wheels.
+/// A state-space model of the road seen by the N wheels.
 #[derive(Debug, Clone)]
 pub struct RoadDynamics {
     /// A_q (nq × nq).
     pub a: DMatrix<f64>,
     /// B_q (nq × noises).
     pub b: DMatrix<f64>,
-    /// C_q (5 × nq): the wheel elevations q = C_q x_q.
+    /// C_q (N × nq): the wheel elevations q = C_q x_q.
     pub c: DMatrix<f64>,
 }
 
@@ -174,14 +196,15 @@ pub struct RoadInput {
     pub model: InputModel,
     pub road: Road,
     pub speed_m_per_s: f64,
-    pub delays_s: [f64; AXLES],
+    /// Δ_n of each wheel, s.
+    pub delays_s: Vec<f64>,
     /// Padé coefficients of the model's order (empty for other models).
     pade: Vec<f64>,
 }
 
 impl RoadInput {
-    /// The road input of `road` at `speed_m_per_s` for a vehicle of geometry `geometry`.
-    pub fn new(model: InputModel, road: Road, speed_m_per_s: f64, geometry: &Geometry) -> Self {
+    /// The road input of `road` at `speed_m_per_s` for the wheels of `vehicle`.
+    pub fn new(model: InputModel, road: Road, speed_m_per_s: f64, vehicle: &Vehicle) -> Self {
         let pade = match model {
             InputModel::Pade(n) => pade_coefficients(n),
             _ => Vec::new(),
@@ -190,9 +213,14 @@ impl RoadInput {
             model,
             road,
             speed_m_per_s,
-            delays_s: wheel_delays_s(geometry, speed_m_per_s),
+            delays_s: wheel_delays_s(vehicle, speed_m_per_s),
             pade,
         }
+    }
+
+    /// Number of wheels N.
+    pub fn wheels(&self) -> usize {
+        self.delays_s.len()
     }
 
     /// Intensity W = 2 α v σ² of each white noise (m²/s).
@@ -206,44 +234,50 @@ impl RoadInput {
     pub fn road_vectors(&self, omega: f64) -> RoadVectors {
         let filter = Complex64::new(self.road.pole_rad_per_s(self.speed_m_per_s), omega).inv();
         let zero = Complex64::new(0.0, 0.0);
-        let mut columns = [[zero; AXLES]; AXLES];
+        let wheels = self.wheels();
+        let mut columns = [[zero; MAX_AXLES]; MAX_AXLES];
         let count = match self.model {
             InputModel::Uncorrelated => {
-                for (j, column) in columns.iter_mut().enumerate() {
+                for (j, column) in columns.iter_mut().enumerate().take(wheels) {
                     column[j] = filter;
                 }
-                AXLES
+                wheels
             }
             InputModel::Exact => {
-                columns[0] = self
-                    .delays_s
-                    .map(|d| Complex64::from_polar(1.0, -omega * d) * filter);
+                for (q, &d) in columns[0].iter_mut().zip(&self.delays_s) {
+                    *q = Complex64::from_polar(1.0, -omega * d) * filter;
+                }
                 1
             }
             InputModel::Pade(_) => {
-                columns[0] = self.delays_s.map(|d| {
-                    if d == 0.0 {
+                for (q, &d) in columns[0].iter_mut().zip(&self.delays_s) {
+                    *q = if d == 0.0 {
                         filter
                     } else {
                         pade_delay(&self.pade, d, omega) * filter
-                    }
-                });
+                    };
+                }
                 1
             }
         };
-        RoadVectors { columns, count }
+        RoadVectors {
+            columns,
+            count,
+            wheels,
+        }
     }
 
-    /// One first-order road filter per wheel, q̇_n = −αv q_n + ξ_n: A_q = −αv I₅, B_q = I₅,
-    /// C_q = I₅. Column n of B_q is wheel n's own white noise for uncorrelated inputs, and the
+    /// One first-order road filter per wheel, q̇_n = −αv q_n + ξ_n: A_q = −αv I_N, B_q = I_N,
+    /// C_q = I_N for N wheels. Column n of B_q is wheel n's own white noise for uncorrelated inputs, and the
     /// one road noise delayed by Δn for exact delays (docs/model.md §14), where the delays stay
     /// outside the state.
     pub fn wheel_filters(&self) -> RoadDynamics {
         let av = self.road.pole_rad_per_s(self.speed_m_per_s);
+        let wheels = self.wheels();
         RoadDynamics {
-            a: DMatrix::from_diagonal_element(AXLES, AXLES, -av),
-            b: DMatrix::identity(AXLES, AXLES),
-            c: DMatrix::identity(AXLES, AXLES),
+            a: DMatrix::from_diagonal_element(wheels, wheels, -av),
+            b: DMatrix::identity(wheels, wheels),
+            c: DMatrix::identity(wheels, wheels),
         }
     }
 
@@ -251,11 +285,12 @@ impl RoadInput {
     /// [`RoadInput::wheel_filters`] for the realization with delayed inputs).
     ///
     /// Padé-1 uses the thesis' states x_q = q (Eq. 2.8): q̇1 = −αv q1 + ξ,
-    /// q̇n = (αv + 2/Δn) q1 − (2/Δn) qn − ξ. Padé-N ≥ 2 uses x_q = [q1; w2; …; w5], each w_n
+    /// q̇n = (αv + 2/Δn) q1 − (2/Δn) qn − ξ. Padé-N ≥ 2 uses x_q = [q1; w2; …; w_N], each w_n
     /// (N states) the controllable canonical form of the approximant in the scaled variable
     /// s″ = sΔ/ρ, ρ = (c_0/c_N)^{1/N}, which keeps the companion coefficients near one.
     pub fn dynamics(&self) -> Result<RoadDynamics> {
         let av = self.road.pole_rad_per_s(self.speed_m_per_s);
+        let wheels = self.wheels();
         match self.model {
             InputModel::Exact => Err(Error::invalid(
                 "inputs",
@@ -263,11 +298,11 @@ impl RoadInput {
             )),
             InputModel::Uncorrelated => Ok(self.wheel_filters()),
             InputModel::Pade(1) => {
-                let mut a = DMatrix::zeros(AXLES, AXLES);
-                let mut b = DMatrix::zeros(AXLES, 1);
+                let mut a = DMatrix::zeros(wheels, wheels);
+                let mut b = DMatrix::zeros(wheels, 1);
                 a[(0, 0)] = -av;
                 b[(0, 0)] = 1.0;
-                for n in 1..AXLES {
+                for n in 1..wheels {
                     let p = 2.0 / self.delays_s[n];
                     a[(n, 0)] = av + p;
                     a[(n, n)] = -p;
@@ -276,7 +311,7 @@ impl RoadInput {
                 Ok(RoadDynamics {
                     a,
                     b,
-                    c: DMatrix::identity(AXLES, AXLES),
+                    c: DMatrix::identity(wheels, wheels),
                 })
             }
             InputModel::Pade(order) => {
@@ -286,14 +321,14 @@ impl RoadInput {
                 let scaled: Vec<f64> = (0..=order).map(|k| coef[k] * rho.powi(k as i32)).collect();
                 let lead = scaled[order];
                 let feedthrough = if order % 2 == 0 { 1.0 } else { -1.0 };
-                let nq = 1 + (AXLES - 1) * order;
+                let nq = 1 + (wheels - 1) * order;
                 let mut a = DMatrix::zeros(nq, nq);
                 let mut b = DMatrix::zeros(nq, 1);
-                let mut c = DMatrix::zeros(AXLES, nq);
+                let mut c = DMatrix::zeros(wheels, nq);
                 a[(0, 0)] = -av;
                 b[(0, 0)] = 1.0;
                 c[(0, 0)] = 1.0;
-                for n in 1..AXLES {
+                for n in 1..wheels {
                     let speed = rho / self.delays_s[n];
                     let o = 1 + (n - 1) * order;
                     for i in 0..order - 1 {
@@ -323,13 +358,13 @@ mod tests {
     /// C_q (jωI − A_q)⁻¹ B_q must equal the frequency-domain road vector, for every Padé order.
     #[test]
     fn realizations_match_frequency_response() {
-        let geometry = Vehicle::thesis_optimum().geometry_m;
+        let vehicle = Vehicle::thesis_optimum();
         let road = Road::preset("smooth").unwrap();
         for model in (1..=MAX_PADE_ORDER)
             .map(InputModel::Pade)
             .chain([InputModel::Uncorrelated])
         {
-            let input = RoadInput::new(model, road, 25.0, &geometry);
+            let input = RoadInput::new(model, road, 25.0, &vehicle);
             let dynamics = input.dynamics().unwrap();
             for omega in [0.3, 5.0, 40.0] {
                 let nq = dynamics.a.nrows();
@@ -337,8 +372,8 @@ mod tests {
                     - dynamics.a.map(Complex64::from);
                 let x = m.lu().solve(&dynamics.b.map(Complex64::from)).unwrap();
                 let q = dynamics.c.map(Complex64::from) * x;
-                for (j, column) in input.road_vectors(omega).as_slice().iter().enumerate() {
-                    for n in 0..AXLES {
+                for (j, column) in input.road_vectors(omega).columns().enumerate() {
+                    for n in 0..5 {
                         let err = (q[(n, j)] - column[n]).norm() / column[n].norm().max(1e-300);
                         assert!(err < 1e-9, "{model:?} ω {omega} wheel {n}: {err}");
                     }

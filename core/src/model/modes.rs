@@ -1,9 +1,9 @@
-//! Modes (docs/model.md §7): eigenvalues of the 18 × 18 mechanical block of A, natural frequencies,
-//! damping ratios and mode shapes.
+//! Modes (docs/model.md §7): eigenvalues of the 2(4 + N) × 2(4 + N) mechanical block of A
+//! (18 × 18 for five axles), natural frequencies, damping ratios and mode shapes.
 //!
 //! For λ = −σ ± jω_d: ω_n = |λ|, f_n = ω_n/2π, ζ = σ/|λ|. The shape φ solves
-//! (λ²M + λC + K) φ = 0 (two steps of inverse iteration on the 9 × 9 quadratic pencil, as
-//! nalgebra offers no non-symmetric eigenvectors). Participation of coordinate j is its share of
+//! (λ²M + λC + K) φ = 0 (inverse iteration on the (4 + N)-square quadratic pencil, as nalgebra
+//! offers no non-symmetric eigenvectors; [`mode_shape`]). Participation of coordinate j is its share of
 //! the mode's kinetic energy, p_j = M_jj |φ_j|² / Σ_k M_kk |φ_k|², which makes metres and
 //! radians comparable. The label names the coordinates holding at least half the largest share;
 //! a real (overdamped) mode in which the fifth wheel dissipates most of the energy is labelled
@@ -15,7 +15,7 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::linalg::eigen::{check_stable, damp, distinct_poles, eigenvalues, Damping};
-use crate::model::mechanics::{Mechanics, COORDINATE_NAMES, DOF};
+use crate::model::mechanics::Mechanics;
 
 /// One mode: a complex pair (reported once, with Im λ > 0) or a real eigenvalue.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -30,8 +30,9 @@ pub struct Mode {
     pub overdamped: bool,
     /// Dominant coordinates, e.g. `tractor bounce`.
     pub label: String,
-    /// Kinetic-energy share of each coordinate (sums to 1), thesis order.
-    pub participation: [f64; DOF],
+    /// Kinetic-energy share of each coordinate (sums to 1), in the order of r
+    /// ([`Mechanics::coordinate_names`]).
+    pub participation: Vec<f64>,
     /// Complex displacement shape φ of each coordinate as [re, im] (m for bounce, rad for
     /// pitch), normalised by [`mode_shape`]: the coordinate of largest kinetic energy is 1 + 0j.
     /// The motion of the mode is r(t) = Re(φ e^{λt}).
@@ -54,29 +55,31 @@ fn describe(mech: &Mechanics, lambda: Complex64) -> Mode {
         damping_ratio,
         overdamped,
     } = damp(lambda);
+    let dof = mech.dof();
+    let names_of = mech.coordinate_names();
     let shape = mode_shape(mech, lambda);
-    let energy: Vec<f64> = (0..DOF)
+    let energy: Vec<f64> = (0..dof)
         .map(|j| mech.mass[(j, j)] * shape[j].norm_sqr())
         .collect();
     let total: f64 = energy.iter().sum();
-    let participation: [f64; DOF] = std::array::from_fn(|j| energy[j] / total);
+    let participation: Vec<f64> = energy.iter().map(|e| e / total).collect();
     let largest = participation.iter().cloned().fold(0.0, f64::max);
-    let mut names: Vec<&str> = (0..DOF)
+    let mut names: Vec<&str> = (0..dof)
         .filter(|&j| participation[j] >= 0.5 * largest)
-        .map(|j| COORDINATE_NAMES[j])
+        .map(|j| names_of[j].as_str())
         .collect();
     let mut label = names.join(" + ");
     if overdamped {
-        let dissipation = |g: &nalgebra::SVector<f64, DOF>| {
-            let d: Complex64 = (0..DOF).map(|j| shape[j] * g[j]).sum();
+        let dissipation = |g: &DVector<f64>| {
+            let d: Complex64 = (0..dof).map(|j| shape[j] * g[j]).sum();
             d.norm_sqr()
         };
-        let fifth = mech.fifth_wheel_row;
-        let total_dissipation: f64 = (0..DOF)
-            .flat_map(|r| (0..DOF).map(move |c| (r, c)))
+        let fifth = &mech.fifth_wheel_row;
+        let total_dissipation: f64 = (0..dof)
+            .flat_map(|r| (0..dof).map(move |c| (r, c)))
             .map(|(r, c)| (shape[r].conj() * shape[c] * mech.damping[(r, c)]).re)
             .sum();
-        let fifth_share = dissipation(&fifth) * mech.fifth_wheel_damping / total_dissipation;
+        let fifth_share = dissipation(fifth) * mech.fifth_wheel_damping / total_dissipation;
         if fifth_share > 0.5 {
             names.clear();
             label = "fifth wheel (overdamped)".into();
@@ -95,24 +98,72 @@ fn describe(mech: &Mechanics, lambda: Complex64) -> Mode {
     }
 }
 
+/// Largest relative residual ‖(λ²M + λC + K) φ‖ / Σ‖terms‖ accepted from inverse iteration
+/// before it is restarted from another vector.
+const SHAPE_RESIDUAL: f64 = 1e-9;
+
 /// Displacement shape φ of eigenvalue λ, normalised to unit largest kinetic-energy component.
+///
+/// Two inverse iterations from the all-ones vector, shifted slightly off λ. A start vector with
+/// no component along the mode (as the all-ones vector is for the middle mode of three equal,
+/// equally spaced axles, whose shape sums to zero) converges to a neighbouring mode instead; the
+/// residual of the pencil shows it, and the iteration is then repeated from vectors of unequal
+/// entries, keeping the shape of smallest residual.
 pub fn mode_shape(mech: &Mechanics, lambda: Complex64) -> DVector<Complex64> {
-    // Shift λ slightly so that the pencil is invertible; two inverse iterations converge.
     let shift = lambda * (1.0 + 1e-10) + Complex64::new(0.0, 1e-12 * lambda.norm());
-    let pencil = DMatrix::from_fn(DOF, DOF, |r, c| {
-        shift * shift * mech.mass[(r, c)] + shift * mech.damping[(r, c)] + mech.stiffness[(r, c)]
-    });
-    let lu = pencil.lu();
-    let mut v = DVector::from_element(DOF, Complex64::new(1.0, 0.0));
-    for _ in 0..2 {
-        if let Some(x) = lu.solve(&v) {
-            let norm = x.norm();
-            if norm.is_finite() && norm > 0.0 {
-                v = x / Complex64::new(norm, 0.0);
+    let dof = mech.dof();
+    let pencil = |s: Complex64| {
+        DMatrix::from_fn(dof, dof, |r, c| {
+            s * s * mech.mass[(r, c)] + s * mech.damping[(r, c)] + mech.stiffness[(r, c)]
+        })
+    };
+    let lu = pencil(shift).lu();
+    let at_lambda = pencil(lambda);
+    let residual = |v: &DVector<Complex64>| {
+        let (mut worst, mut scale) = (0.0f64, 0.0f64);
+        for r in 0..dof {
+            let row: Complex64 = (0..dof).map(|c| at_lambda[(r, c)] * v[c]).sum();
+            let size: f64 = (0..dof).map(|c| (at_lambda[(r, c)] * v[c]).norm()).sum();
+            worst = worst.max(row.norm());
+            scale = scale.max(size);
+        }
+        if scale > 0.0 {
+            worst / scale
+        } else {
+            f64::INFINITY
+        }
+    };
+    let iterate = |mut v: DVector<Complex64>| {
+        for _ in 0..2 {
+            if let Some(x) = lu.solve(&v) {
+                let norm = x.norm();
+                if norm.is_finite() && norm > 0.0 {
+                    v = x / Complex64::new(norm, 0.0);
+                }
             }
         }
+        v
+    };
+    let mut best = iterate(DVector::from_element(dof, Complex64::new(1.0, 0.0)));
+    let mut best_residual = residual(&best);
+    for seed in 1..=3 {
+        if best_residual <= SHAPE_RESIDUAL {
+            break;
+        }
+        // Entries spread by the golden ratio: no eigenvector of a vehicle is orthogonal to
+        // them by construction.
+        let start = DVector::from_fn(dof, |j, _| {
+            let t = ((j + seed) as f64 * 0.618_033_988_749_894_9).fract();
+            Complex64::new(0.5 + t, 0.25 * t)
+        });
+        let v = iterate(start);
+        let r = residual(&v);
+        if r < best_residual {
+            (best, best_residual) = (v, r);
+        }
     }
-    let k = (0..DOF)
+    let v = best;
+    let k = (0..dof)
         .max_by(|&a, &b| {
             (mech.mass[(a, a)] * v[a].norm_sqr()).total_cmp(&(mech.mass[(b, b)] * v[b].norm_sqr()))
         })
@@ -129,26 +180,42 @@ mod tests {
     use crate::model::state_space::{mechanical_block, state_space};
     use crate::model::vehicle::Vehicle;
 
+    /// For the thesis vehicle and a 3 + 3 layout.
     #[test]
     fn shapes_solve_the_quadratic_pencil() {
-        let vehicle = Vehicle::thesis_optimum();
-        let mech = Mechanics::new(&vehicle);
+        let thesis = Vehicle::thesis_optimum();
+        let mut six = thesis.clone();
+        let mut third = six.axles[4].clone();
+        third.x_m = -8.0;
+        six.axles.push(third);
+        six.validate().unwrap();
+        for vehicle in [thesis, six] {
+            shapes_of(&vehicle);
+        }
+    }
+
+    fn shapes_of(vehicle: &Vehicle) {
+        let mech = Mechanics::new(vehicle);
+        let dof = mech.dof();
         let road = Road::preset("smooth").unwrap();
-        let input = RoadInput::new(InputModel::Pade(1), road, 25.0, &vehicle.geometry_m);
+        let input = RoadInput::new(InputModel::Pade(1), road, 25.0, vehicle);
         let block = mechanical_block(&state_space(&mech, &input).unwrap());
         for m in modes(&mech, &block).unwrap() {
-            assert_eq!(m.shape.len(), DOF);
+            assert_eq!(m.shape.len(), dof);
+            assert_eq!(m.participation.len(), dof);
             let l = Complex64::new(m.eigenvalue[0], m.eigenvalue[1]);
             let phi: Vec<Complex64> = m
                 .shape
                 .iter()
                 .map(|&[re, im]| Complex64::new(re, im))
                 .collect();
-            // (λ²M + λC + K) φ = 0, relative to the size of the terms.
-            let mut worst: f64 = 0.0;
-            for r in 0..DOF {
+            // (λ²M + λC + K) φ = 0, relative to the size of the terms: each row's residual
+            // against the largest row's terms (a row whose terms all vanish, as the body rows
+            // of a mode the bodies do not take part in, holds only rounding).
+            let (mut worst, mut scale): (f64, f64) = (0.0, 0.0);
+            for r in 0..dof {
                 let (mut sum, mut size) = (Complex64::new(0.0, 0.0), 0.0);
-                for c in 0..DOF {
+                for c in 0..dof {
                     let term = (l * l * mech.mass[(r, c)]
                         + l * mech.damping[(r, c)]
                         + mech.stiffness[(r, c)])
@@ -156,13 +223,13 @@ mod tests {
                     sum += term;
                     size += term.norm();
                 }
-                if size > 0.0 {
-                    worst = worst.max(sum.norm() / size);
-                }
+                worst = worst.max(sum.norm());
+                scale = scale.max(size);
             }
+            let worst = worst / scale;
             assert!(worst < 1e-6, "{}: residual {worst}", m.label);
             // The coordinate of largest kinetic energy is 1 + 0j.
-            let k = (0..DOF)
+            let k = (0..dof)
                 .max_by(|&a, &b| m.participation[a].total_cmp(&m.participation[b]))
                 .unwrap();
             assert!(

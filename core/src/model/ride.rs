@@ -22,16 +22,16 @@
 //! same for a seed on every platform and in every version, and core builds for wasm32 without
 //! `getrandom`.
 
-use nalgebra::{DMatrix, SMatrix, SVector};
+use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use crate::analysis::scenario::Scenario;
 use crate::error::{check_above, check_range, Error, Result};
 use crate::linalg::eigen::{check_stable, eigenvalues};
 use crate::model::inputs::InputModel;
-use crate::model::mechanics::{Mechanics, DOF};
+use crate::model::mechanics::{Mechanics, BODY_DOF, MAX_DOF};
 use crate::model::road::Road;
-use crate::model::vehicle::AXLES;
+use crate::model::vehicle::MAX_AXLES;
 
 /// Most time steps of one ride.
 pub const MAX_RIDE_STEPS: usize = 2_000_000;
@@ -40,10 +40,8 @@ pub const MAX_RIDE_DURATION_S: f64 = 3600.0;
 /// Accepted sample rates, Hz.
 pub const RIDE_SAMPLE_RATE_RANGE_HZ: (f64, f64) = (10.0, 10_000.0);
 
-const STATES: usize = 2 * DOF;
-type StateMatrix = SMatrix<f64, STATES, STATES>;
-type InputMatrix = SMatrix<f64, STATES, AXLES>;
-type State = SVector<f64, STATES>;
+/// Wheel elevations at one instant: the first N entries (fixed capacity, no allocation per step).
+pub type WheelElevations = [f64; MAX_AXLES];
 
 /// A deterministic generator of uniform and normal numbers (xoshiro256++, seeded by SplitMix64).
 #[derive(Debug, Clone)]
@@ -207,45 +205,55 @@ impl RideSettings {
     }
 }
 
-/// The exact first-order-hold stepper of the mechanics (see the module doc).
+/// The exact first-order-hold stepper of the mechanics (see the module doc), for 4 + N
+/// coordinates and N wheels. The step works in preallocated vectors: nothing allocates per step.
 #[derive(Debug, Clone)]
 pub struct Simulator {
-    phi: StateMatrix,
-    gamma_a: InputMatrix,
-    gamma_b: InputMatrix,
+    phi: DMatrix<f64>,
+    gamma_a: DMatrix<f64>,
+    gamma_b: DMatrix<f64>,
     mech: Mechanics,
     /// y = [ṙ; r].
-    state: State,
+    state: DVector<f64>,
+    /// Φ y, Γa q0 and Γb (q1 − q0) of the step being taken.
+    free: DVector<f64>,
+    held: DVector<f64>,
+    ramp: DVector<f64>,
+    /// q0 and q1 − q0 of the step being taken.
+    q0: DVector<f64>,
+    dq: DVector<f64>,
 }
 
 impl Simulator {
     /// The stepper of `mech` for time step `step_s`; an error for an unstable vehicle.
     pub fn new(mech: &Mechanics, step_s: f64) -> Result<Simulator> {
-        let mut a = DMatrix::zeros(STATES, STATES);
-        let mut b = DMatrix::zeros(STATES, AXLES);
-        for i in 0..DOF {
+        let (dof, wheels) = (mech.dof(), mech.axles());
+        let states = 2 * dof;
+        let mut a = DMatrix::zeros(states, states);
+        let mut b = DMatrix::zeros(states, wheels);
+        for i in 0..dof {
             let inv_mass = 1.0 / mech.mass[(i, i)];
-            for j in 0..DOF {
+            for j in 0..dof {
                 a[(i, j)] = -inv_mass * mech.damping[(i, j)];
-                a[(i, DOF + j)] = -inv_mass * mech.stiffness[(i, j)];
+                a[(i, dof + j)] = -inv_mass * mech.stiffness[(i, j)];
             }
-            a[(DOF + i, i)] = 1.0;
+            a[(dof + i, i)] = 1.0;
         }
         for (w, kt) in mech.tire_stiffness.iter().enumerate() {
-            let row = DOF - AXLES + w;
+            let row = BODY_DOF + w;
             b[(row, w)] = kt / mech.mass[(row, row)];
         }
         check_stable(&eigenvalues(&a)?)?;
-        let n = STATES + 2 * AXLES;
+        let n = states + 2 * wheels;
         let mut augmented = DMatrix::zeros(n, n);
         augmented
-            .view_mut((0, 0), (STATES, STATES))
+            .view_mut((0, 0), (states, states))
             .copy_from(&(&a * step_s));
         augmented
-            .view_mut((0, STATES), (STATES, AXLES))
+            .view_mut((0, states), (states, wheels))
             .copy_from(&(&b * step_s));
-        for w in 0..AXLES {
-            augmented[(STATES + w, STATES + AXLES + w)] = 1.0;
+        for w in 0..wheels {
+            augmented[(states + w, states + wheels + w)] = 1.0;
         }
         let e = augmented.exp();
         if e.iter().any(|v| !v.is_finite()) {
@@ -255,69 +263,99 @@ impl Simulator {
             ));
         }
         Ok(Simulator {
-            phi: StateMatrix::from_fn(|r, c| e[(r, c)]),
-            gamma_a: InputMatrix::from_fn(|r, c| e[(r, STATES + c)]),
-            gamma_b: InputMatrix::from_fn(|r, c| e[(r, STATES + AXLES + c)]),
+            phi: e.view((0, 0), (states, states)).into_owned(),
+            gamma_a: e.view((0, states), (states, wheels)).into_owned(),
+            gamma_b: e.view((0, states + wheels), (states, wheels)).into_owned(),
             mech: mech.clone(),
-            state: State::zeros(),
+            state: DVector::zeros(states),
+            free: DVector::zeros(states),
+            held: DVector::zeros(states),
+            ramp: DVector::zeros(states),
+            q0: DVector::zeros(wheels),
+            dq: DVector::zeros(wheels),
         })
     }
 
-    /// Puts the vehicle at rest in static equilibrium on wheel elevations `q`: K r = K_q q.
-    pub fn rest_on(&mut self, q: &[f64; AXLES]) -> Result<()> {
-        let mut force = SVector::<f64, DOF>::zeros();
+    /// Number of coordinates 4 + N.
+    pub fn dof(&self) -> usize {
+        self.mech.dof()
+    }
+
+    /// Puts the vehicle at rest in static equilibrium on wheel elevations `q` (one per wheel):
+    /// K r = K_q q.
+    pub fn rest_on(&mut self, q: &[f64]) -> Result<()> {
+        let dof = self.dof();
+        let mut force = DVector::zeros(dof);
         for (w, kt) in self.mech.tire_stiffness.iter().enumerate() {
-            force[DOF - AXLES + w] = kt * q[w];
+            force[BODY_DOF + w] = kt * q[w];
         }
         let r = self
             .mech
             .stiffness
+            .clone()
             .cholesky()
             .ok_or_else(|| Error::Unstable {
                 reason: "the stiffness matrix is singular: the vehicle has no static equilibrium"
                     .into(),
             })?
             .solve(&force);
-        self.state = State::zeros();
-        self.state.fixed_rows_mut::<DOF>(DOF).copy_from(&r);
+        self.state.fill(0.0);
+        self.state.rows_mut(dof, dof).copy_from(&r);
         Ok(())
     }
 
-    /// Sets the state y = [ṙ; r] directly.
-    pub fn set_state(&mut self, velocities: &[f64; DOF], coordinates: &[f64; DOF]) {
-        for i in 0..DOF {
+    /// Sets the state y = [ṙ; r] directly (4 + N velocities and coordinates).
+    pub fn set_state(&mut self, velocities: &[f64], coordinates: &[f64]) {
+        let dof = self.dof();
+        for i in 0..dof {
             self.state[i] = velocities[i];
-            self.state[DOF + i] = coordinates[i];
+            self.state[dof + i] = coordinates[i];
         }
     }
 
-    /// Advances one time step with wheel elevations `q0` at its start and `q1` at its end.
-    pub fn step(&mut self, q0: &[f64; AXLES], q1: &[f64; AXLES]) {
-        let q0 = SVector::<f64, AXLES>::from_column_slice(q0);
-        let dq = SVector::<f64, AXLES>::from_column_slice(q1) - q0;
-        self.state = self.phi * self.state + self.gamma_a * q0 + self.gamma_b * dq;
+    /// Advances one time step with wheel elevations `q0` at its start and `q1` at its end:
+    /// y ← (Φ y + Γa q0) + Γb (q1 − q0).
+    pub fn step(&mut self, q0: &[f64], q1: &[f64]) {
+        for w in 0..self.q0.len() {
+            self.q0[w] = q0[w];
+            self.dq[w] = q1[w] - q0[w];
+        }
+        self.free.gemv(1.0, &self.phi, &self.state, 0.0);
+        self.held.gemv(1.0, &self.gamma_a, &self.q0, 0.0);
+        self.ramp.gemv(1.0, &self.gamma_b, &self.dq, 0.0);
+        for i in 0..self.state.len() {
+            self.state[i] = self.free[i] + self.held[i] + self.ramp[i];
+        }
     }
 
-    /// The coordinates r = [z_t, θ_t, z_s, θ_s, u_1..u_5].
-    pub fn coordinates(&self) -> [f64; DOF] {
-        std::array::from_fn(|i| self.state[DOF + i])
+    /// The coordinates r = [z_t, θ_t, z_s, θ_s, u_1..u_N].
+    pub fn coordinates(&self) -> &[f64] {
+        &self.state.as_slice()[self.dof()..]
     }
 
     /// The velocities ṙ.
-    pub fn velocities(&self) -> [f64; DOF] {
-        std::array::from_fn(|i| self.state[i])
+    pub fn velocities(&self) -> &[f64] {
+        &self.state.as_slice()[..self.dof()]
     }
 
-    /// The accelerations r̈ = M⁻¹ (K_q q − C ṙ − K r) on wheel elevations `q`.
-    pub fn accelerations(&self, q: &[f64; AXLES]) -> [f64; DOF] {
+    /// The accelerations r̈ = M⁻¹ (K_q q − C ṙ − K r) on wheel elevations `q`, in the first
+    /// 4 + N entries.
+    pub fn accelerations(&self, q: &[f64]) -> [f64; MAX_DOF] {
         let m = &self.mech;
-        let v = self.state.fixed_rows::<DOF>(0);
-        let r = self.state.fixed_rows::<DOF>(DOF);
-        let mut f = -(m.damping * v + m.stiffness * r);
-        for (w, kt) in m.tire_stiffness.iter().enumerate() {
-            f[DOF - AXLES + w] += kt * q[w];
+        let dof = self.dof();
+        let (v, r) = (self.velocities(), self.coordinates());
+        let mut out = [0.0; MAX_DOF];
+        for i in 0..dof {
+            let mut f = 0.0;
+            for j in 0..dof {
+                f -= m.damping[(i, j)] * v[j] + m.stiffness[(i, j)] * r[j];
+            }
+            if i >= BODY_DOF {
+                f += m.tire_stiffness[i - BODY_DOF] * q[i - BODY_DOF];
+            }
+            out[i] = f / m.mass[(i, i)];
         }
-        std::array::from_fn(|i| f[i] / m.mass[(i, i)])
+        out
     }
 }
 
@@ -327,40 +365,55 @@ pub enum WheelRoads {
     /// One profile; wheel n is `lag_samples[n]` samples behind the front of the vehicle.
     Correlated {
         profile: RoadProfile,
-        lag_samples: [f64; AXLES],
+        lag_samples: Vec<f64>,
     },
     /// A profile per wheel, sampled once per time step.
     Uncorrelated { profiles: Vec<RoadProfile> },
 }
 
 impl WheelRoads {
-    /// The wheel elevations at time step `k`.
-    pub fn at_step(&self, k: usize) -> [f64; AXLES] {
+    /// Number of wheels.
+    pub fn wheels(&self) -> usize {
+        match self {
+            WheelRoads::Correlated { lag_samples, .. } => lag_samples.len(),
+            WheelRoads::Uncorrelated { profiles } => profiles.len(),
+        }
+    }
+
+    /// The wheel elevations at time step `k`, in the first N entries.
+    pub fn at_step(&self, k: usize) -> WheelElevations {
+        let mut q = [0.0; MAX_AXLES];
         match self {
             WheelRoads::Correlated {
                 profile,
                 lag_samples,
-            } => std::array::from_fn(|n| {
-                profile.at(profile.start_m + (k as f64 + lag_samples[n]) * profile.spacing_m)
-            }),
+            } => {
+                for (q, lag) in q.iter_mut().zip(lag_samples) {
+                    *q = profile.at(profile.start_m + (k as f64 + lag) * profile.spacing_m);
+                }
+            }
             WheelRoads::Uncorrelated { profiles } => {
-                std::array::from_fn(|n| profiles[n].elevation_m.get(k).copied().unwrap_or(0.0))
+                for (q, p) in q.iter_mut().zip(profiles) {
+                    *q = p.elevation_m.get(k).copied().unwrap_or(0.0);
+                }
             }
         }
+        q
     }
 }
 
-/// A simulated ride.
+/// A simulated ride of a vehicle with N axles.
 #[derive(Debug, Clone, Serialize)]
 pub struct Ride {
     /// Time of each sample, s (0, h, 2h, …).
     pub time_s: Vec<f64>,
-    /// Coordinates r at each sample (m, rad), thesis order.
-    pub coordinates: Vec<[f64; DOF]>,
-    /// Road elevation under each wheel at each sample, m.
-    pub wheel_elevation_m: Vec<[f64; AXLES]>,
+    /// Coordinates r at each sample (m, rad), in the order of r: 4 + N per sample, sample after
+    /// sample ([`Ride::coordinates_at`]).
+    pub coordinates: Vec<f64>,
+    /// Road elevation under each wheel at each sample, m: N per sample ([`Ride::wheels_at`]).
+    pub wheel_elevation_m: Vec<f64>,
     /// Distance of each wheel behind wheel 1, m.
-    pub wheel_distance_m: [f64; AXLES],
+    pub wheel_distance_m: Vec<f64>,
     pub speed_m_per_s: f64,
     /// True when every wheel rides the same profile (the correlated input models).
     pub correlated: bool,
@@ -369,11 +422,31 @@ pub struct Ride {
     pub profile: RoadProfile,
 }
 
-/// The wheel roads of a ride at `speed_m_per_s` over `steps` steps of `step_s`.
+impl Ride {
+    /// Number of coordinates per sample, 4 + N.
+    pub fn dof(&self) -> usize {
+        BODY_DOF + self.wheel_distance_m.len()
+    }
+
+    /// The coordinates of sample `k`.
+    pub fn coordinates_at(&self, k: usize) -> &[f64] {
+        let dof = self.dof();
+        &self.coordinates[k * dof..(k + 1) * dof]
+    }
+
+    /// The wheel elevations of sample `k`.
+    pub fn wheels_at(&self, k: usize) -> &[f64] {
+        let n = self.wheel_distance_m.len();
+        &self.wheel_elevation_m[k * n..(k + 1) * n]
+    }
+}
+
+/// The wheel roads of a ride at `speed_m_per_s` over `steps` steps of `step_s`, for wheels
+/// `wheel_distance_m` behind wheel 1.
 pub fn wheel_roads(
     road: &Road,
     model: InputModel,
-    wheel_distance_m: &[f64; AXLES],
+    wheel_distance_m: &[f64],
     speed_m_per_s: f64,
     step_s: f64,
     steps: usize,
@@ -382,7 +455,8 @@ pub fn wheel_roads(
     let mut rng = Rng::new(seed);
     let spacing = speed_m_per_s * step_s;
     if model == InputModel::Uncorrelated {
-        let profiles = (0..AXLES)
+        let profiles = wheel_distance_m
+            .iter()
             .map(|_| RoadProfile::sample(road, 0.0, spacing, steps + 1, &mut rng))
             .collect();
         return WheelRoads::Uncorrelated { profiles };
@@ -391,7 +465,10 @@ pub fn wheel_roads(
     let behind = (longest / spacing).ceil() as usize;
     let start = -(behind as f64) * spacing;
     let profile = RoadProfile::sample(road, start, spacing, behind + steps + 2, &mut rng);
-    let lag_samples = wheel_distance_m.map(|l| (behind as f64) - l / spacing);
+    let lag_samples = wheel_distance_m
+        .iter()
+        .map(|l| (behind as f64) - l / spacing)
+        .collect();
     WheelRoads::Correlated {
         profile,
         lag_samples,
@@ -405,17 +482,18 @@ pub fn integrate(
     roads: &WheelRoads,
     step_s: f64,
     steps: usize,
-    mut visit: impl FnMut(usize, &Simulator, &[f64; AXLES]),
+    mut visit: impl FnMut(usize, &Simulator, &[f64]),
 ) -> Result<()> {
     let mut sim = Simulator::new(mech, step_s)?;
+    let wheels = roads.wheels();
     let mut q = roads.at_step(0);
-    sim.rest_on(&q)?;
-    visit(0, &sim, &q);
+    sim.rest_on(&q[..wheels])?;
+    visit(0, &sim, &q[..wheels]);
     for k in 1..=steps {
         let next = roads.at_step(k);
-        sim.step(&q, &next);
+        sim.step(&q[..wheels], &next[..wheels]);
         q = next;
-        visit(k, &sim, &q);
+        visit(k, &sim, &q[..wheels]);
     }
     Ok(())
 }
@@ -428,7 +506,7 @@ pub fn ride(scenario: &Scenario, settings: &RideSettings) -> Result<Ride> {
     let road = scenario.road.resolve()?;
     let mech = Mechanics::new(&scenario.vehicle);
     let speed = scenario.speed_m_per_s();
-    let wheel_distance_m = scenario.vehicle.geometry_m.wheel_distances_m();
+    let wheel_distance_m = scenario.vehicle.wheel_distances_m();
     let (steps, step_s) = (settings.steps(), settings.step_s());
     let roads = wheel_roads(
         &road,
@@ -440,12 +518,12 @@ pub fn ride(scenario: &Scenario, settings: &RideSettings) -> Result<Ride> {
         settings.seed,
     );
     let mut time_s = Vec::with_capacity(steps + 1);
-    let mut coordinates = Vec::with_capacity(steps + 1);
-    let mut wheel_elevation_m = Vec::with_capacity(steps + 1);
+    let mut coordinates = Vec::with_capacity((steps + 1) * mech.dof());
+    let mut wheel_elevation_m = Vec::with_capacity((steps + 1) * mech.axles());
     integrate(&mech, &roads, step_s, steps, |k, sim, q| {
         time_s.push(k as f64 * step_s);
-        coordinates.push(sim.coordinates());
-        wheel_elevation_m.push(*q);
+        coordinates.extend_from_slice(sim.coordinates());
+        wheel_elevation_m.extend_from_slice(q);
     })?;
     let (correlated, profile) = match roads {
         WheelRoads::Correlated { profile, .. } => (true, profile),

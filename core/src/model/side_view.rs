@@ -1,6 +1,6 @@
 //! Where the parts of a vehicle sit along it, for drawing its side view to scale (docs/model.md
-//! §1): every distance is measured rearward from axle 1, in metres, from the vehicle's geometry
-//! (`A1, B1, B2, B5, A2, B3, B4`). Each drawn part also names the coordinates that move it, so
+//! §1): every distance is measured rearward from axle 1, in metres, from the positions of the
+//! axles and the fifth wheel on their bodies (any layout, §1.6). Each drawn part also names the coordinates that move it, so
 //! that a drawing of a mode shape or of a simulated ride needs no knowledge of the model: a
 //! point of body b at distance x moves z_b + (x_cg − x) θ_b (a point ahead of the CG by a moves
 //! z + a θ), and an axle moves u_i.
@@ -8,7 +8,7 @@
 use serde::Serialize;
 
 use crate::model::mechanics::BODY_DOF;
-use crate::model::vehicle::Vehicle;
+use crate::model::vehicle::{BodyKind, Vehicle};
 
 /// A sprung body: its centre of gravity and its bounce and pitch coordinates.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -27,6 +27,10 @@ pub struct BodyView {
 pub struct AxleView {
     /// Distance behind axle 1, m (the wheel-to-wheel distance L_n of docs/model.md §3).
     pub x_m: f64,
+    /// The axle's name in the vehicle file.
+    pub name: String,
+    /// Its load-sharing group.
+    pub group: String,
     /// Index into [`SideView::bodies`].
     pub body: usize,
     /// Index of the axle's bounce coordinate.
@@ -44,10 +48,11 @@ pub struct SideView {
 
 /// The side view of `vehicle` (which should be validated).
 pub fn side_view(vehicle: &Vehicle) -> SideView {
-    let g = &vehicle.geometry_m;
-    let tractor_cg = g.A1;
-    let fifth_wheel = g.A1 + g.B5;
-    let semitrailer_cg = fifth_wheel + g.A2;
+    let first = vehicle.axles.first().map_or(0.0, |a| a.x_m);
+    let fw = &vehicle.fifth_wheel;
+    let tractor_cg = first;
+    let fifth_wheel = first - fw.x_on_tractor_m;
+    let semitrailer_cg = fifth_wheel + fw.x_on_semitrailer_m;
     let bodies = vec![
         BodyView {
             name: "tractor",
@@ -62,14 +67,16 @@ pub fn side_view(vehicle: &Vehicle) -> SideView {
             pitch_coordinate: 3,
         },
     ];
-    // Axles 1–3 carry the tractor, axles 4 and 5 the semitrailer (docs/model.md §1).
-    let axles = g
+    let axles = vehicle
         .wheel_distances_m()
         .iter()
+        .zip(&vehicle.axles)
         .enumerate()
-        .map(|(i, &x_m)| AxleView {
+        .map(|(i, (&x_m, a))| AxleView {
             x_m,
-            body: usize::from(i >= 3),
+            name: a.name.clone(),
+            group: a.group.clone(),
+            body: usize::from(a.body == BodyKind::Semitrailer),
             coordinate: BODY_DOF + i,
         })
         .collect();
@@ -100,22 +107,35 @@ mod tests {
         );
     }
 
+    /// The thesis vehicle and the 3 + 3 layout with a third trailer axle.
     #[test]
     fn drawn_points_move_as_the_deflection_rows_say() {
+        let thesis = Vehicle::thesis_optimum();
+        let mut six = thesis.clone();
+        let mut third = six.axles[4].clone();
+        third.x_m = -8.0;
+        six.axles.push(third);
+        six.validate().unwrap();
+        for v in [thesis, six] {
+            drawn_points_of(&v);
+        }
+    }
+
+    fn drawn_points_of(v: &Vehicle) {
         // The body point above each axle, moved by the drawing rule z + (x_cg − x) θ, minus the
         // axle's u, is the suspension deflection g_i·r of the mechanics.
-        let v = Vehicle::thesis_optimum();
-        let mech = Mechanics::new(&v);
-        let view = side_view(&v);
-        let r = [
-            0.01, 0.002, -0.02, 0.003, 0.004, -0.001, 0.002, 0.005, -0.003,
-        ];
+        let mech = Mechanics::new(v);
+        let dof = mech.dof();
+        let view = side_view(v);
+        let r: Vec<f64> = (0..dof)
+            .map(|j| 0.01 * ((j * 7 % 5) as f64 - 2.0) + 0.001 * j as f64)
+            .collect();
         for (i, axle) in view.axles.iter().enumerate() {
             let body = &view.bodies[axle.body];
             let point =
                 r[body.bounce_coordinate] + (body.cg_x_m - axle.x_m) * r[body.pitch_coordinate];
             let drawn = point - r[axle.coordinate];
-            let model: f64 = (0..9).map(|j| mech.suspension_rows[i][j] * r[j]).sum();
+            let model: f64 = (0..dof).map(|j| mech.suspension_rows[i][j] * r[j]).sum();
             assert!(
                 (drawn - model).abs() < 1e-15,
                 "axle {}: {drawn} vs {model}",
@@ -127,7 +147,7 @@ mod tests {
             r[b.bounce_coordinate] + (b.cg_x_m - view.fifth_wheel_x_m) * r[b.pitch_coordinate]
         };
         let drawn = at(&view.bodies[0]) - at(&view.bodies[1]);
-        let model: f64 = (0..9).map(|j| mech.fifth_wheel_row[j] * r[j]).sum();
+        let model: f64 = (0..dof).map(|j| mech.fifth_wheel_row[j] * r[j]).sum();
         assert!((drawn - model).abs() < 1e-15);
     }
 }

@@ -1,5 +1,6 @@
 //! The state-space model (docs/model.md §4, thesis Eq. 3.8): x = [ṙ; r; x_q],
-//! ẋ = A x + B ξ + B_u u, z = C_z x + D u, as a [`LinearSystem`].
+//! ẋ = A x + B ξ + B_u u, z = C_z x + D u, as a [`LinearSystem`], for a vehicle with N axles:
+//! 2 (4 + N) mechanical states, then the road states; one actuator per axle.
 
 use nalgebra::DMatrix;
 
@@ -7,16 +8,13 @@ use crate::error::Result;
 use crate::linalg::sensitivity::SystemDerivative;
 use crate::linalg::system::LinearSystem;
 use crate::model::inputs::{RoadDynamics, RoadInput};
-use crate::model::mechanics::{Mechanics, DOF};
+use crate::model::mechanics::{Mechanics, BODY_DOF};
 use crate::model::variables::output_maps;
-
-/// Number of mechanical states [ṙ; r].
-pub const MECHANICAL_STATES: usize = 2 * DOF;
 
 /// The state-space model of `mech` driven by `input` (not `Exact`, which has no realization):
 /// noise inputs B from the road white noise(s), outputs C_z of every variable of
 /// [`crate::model::variables::variable_infos`], control inputs B_u from actuator forces in
-/// parallel with the suspensions (Eq. 4.10) with their feed-through D into the accelerations.
+/// parallel with the N suspensions (Eq. 4.10) with their feed-through D into the accelerations.
 pub fn state_space(mech: &Mechanics, input: &RoadInput) -> Result<LinearSystem> {
     Ok(assemble(mech, &input.dynamics()?, input.noise_intensity()))
 }
@@ -31,34 +29,36 @@ pub fn delayed_wheel_inputs(mech: &Mechanics, input: &RoadInput) -> LinearSystem
 /// The system of `mech` driven through the road realization `road` by white noise(s) of
 /// intensity `noise_intensity` each.
 fn assemble(mech: &Mechanics, road: &RoadDynamics, noise_intensity: f64) -> LinearSystem {
+    let dof = mech.dof();
+    let mechanical = 2 * dof;
     let nq = road.a.nrows();
-    let n = MECHANICAL_STATES + nq;
-    let inv_mass: [f64; DOF] = std::array::from_fn(|i| 1.0 / mech.mass[(i, i)]);
+    let n = mechanical + nq;
+    let inv_mass: Vec<f64> = (0..dof).map(|i| 1.0 / mech.mass[(i, i)]).collect();
     let actuators = mech.actuator_matrix();
     let kq = mech.road_stiffness();
 
     // Top block rows: r̈ = −M⁻¹C ṙ − M⁻¹K r + M⁻¹K_q C_q x_q (+ −M⁻¹F u).
     let mut a = DMatrix::zeros(n, n);
     let mut b_u = DMatrix::zeros(n, actuators.ncols());
-    for i in 0..DOF {
-        for j in 0..DOF {
+    for i in 0..dof {
+        for j in 0..dof {
             a[(i, j)] = -inv_mass[i] * mech.damping[(i, j)];
-            a[(i, DOF + j)] = -inv_mass[i] * mech.stiffness[(i, j)];
+            a[(i, dof + j)] = -inv_mass[i] * mech.stiffness[(i, j)];
         }
         for j in 0..nq {
             let force: f64 = (0..kq.ncols()).map(|w| kq[(i, w)] * road.c[(w, j)]).sum();
-            a[(i, MECHANICAL_STATES + j)] = inv_mass[i] * force;
+            a[(i, mechanical + j)] = inv_mass[i] * force;
         }
         for j in 0..actuators.ncols() {
             b_u[(i, j)] = -inv_mass[i] * actuators[(i, j)];
         }
-        a[(DOF + i, i)] = 1.0;
+        a[(dof + i, i)] = 1.0;
     }
-    a.view_mut((MECHANICAL_STATES, MECHANICAL_STATES), (nq, nq))
+    a.view_mut((mechanical, mechanical), (nq, nq))
         .copy_from(&road.a);
     let noises = road.b.ncols();
     let mut b = DMatrix::zeros(n, noises);
-    b.view_mut((MECHANICAL_STATES, 0), road.b.shape())
+    b.view_mut((mechanical, 0), road.b.shape())
         .copy_from(&road.b);
 
     // Output rows: z = a·(top rows of A) + d·r + e·C_q x_q, D = a·(top rows of B_u).
@@ -66,7 +66,7 @@ fn assemble(mech: &Mechanics, road: &RoadDynamics, noise_intensity: f64) -> Line
     let mut c = DMatrix::zeros(maps.len(), n);
     let mut d = DMatrix::zeros(maps.len(), b_u.ncols());
     for (row, map) in maps.iter().enumerate() {
-        for k in (0..DOF).filter(|&k| map.acceleration[k] != 0.0) {
+        for k in (0..dof).filter(|&k| map.acceleration[k] != 0.0) {
             let w = map.acceleration[k];
             for j in 0..n {
                 c[(row, j)] += w * a[(k, j)];
@@ -75,12 +75,12 @@ fn assemble(mech: &Mechanics, road: &RoadDynamics, noise_intensity: f64) -> Line
                 d[(row, j)] += w * b_u[(k, j)];
             }
         }
-        for j in 0..DOF {
-            c[(row, DOF + j)] += map.displacement[j];
+        for j in 0..dof {
+            c[(row, dof + j)] += map.displacement[j];
         }
         for (w, &e) in map.road.iter().enumerate().filter(|(_, e)| **e != 0.0) {
             for j in 0..nq {
-                c[(row, MECHANICAL_STATES + j)] += e * road.c[(w, j)];
+                c[(row, mechanical + j)] += e * road.c[(w, j)];
             }
         }
     }
@@ -94,17 +94,18 @@ fn assemble(mech: &Mechanics, road: &RoadDynamics, noise_intensity: f64) -> Line
 /// ∂A_top/∂k_i = [0, −M⁻¹ g_i g_iᵀ, 0], ∂A_top/∂c_i = [−M⁻¹ g_i g_iᵀ, 0, 0] and
 /// ∂C_z row = aᵀ ∂A_top; B does not depend on either. Independent of the values of k and c.
 pub fn suspension_derivatives(mech: &Mechanics, states: usize) -> Vec<[SystemDerivative; 2]> {
+    let dof = mech.dof();
     let maps = output_maps(mech);
-    let derivative = |g: &crate::model::mechanics::Row9, offset: usize| {
+    let derivative = |g: &nalgebra::DVector<f64>, offset: usize| {
         let mut a = DMatrix::zeros(states, states);
-        for r in (0..DOF).filter(|&r| g[r] != 0.0) {
-            for j in (0..DOF).filter(|&j| g[j] != 0.0) {
+        for r in (0..dof).filter(|&r| g[r] != 0.0) {
+            for j in (0..dof).filter(|&j| g[j] != 0.0) {
                 a[(r, offset + j)] = -g[r] * g[j] / mech.mass[(r, r)];
             }
         }
         let mut c = DMatrix::zeros(maps.len(), states);
         for (row, map) in maps.iter().enumerate() {
-            for k in (0..DOF).filter(|&k| map.acceleration[k] != 0.0) {
+            for k in (0..dof).filter(|&k| map.acceleration[k] != 0.0) {
                 for j in 0..states {
                     c[(row, j)] += map.acceleration[k] * a[(k, j)];
                 }
@@ -118,17 +119,30 @@ pub fn suspension_derivatives(mech: &Mechanics, states: usize) -> Vec<[SystemDer
     };
     mech.suspension_rows
         .iter()
-        .map(|g| [derivative(g, DOF), derivative(g, 0)])
+        .map(|g| [derivative(g, dof), derivative(g, 0)])
         .collect()
 }
 
-/// The mechanical block of A ([ṙ; r], 2 × DOF states), whose eigenvalues are the vehicle's
-/// modes.
+/// Number of axles N of a vehicle's state space: its number of actuators, one per axle.
+pub fn axles(system: &LinearSystem) -> usize {
+    system.b_u.ncols()
+}
+
+/// Number of generalized coordinates 4 + N of a vehicle's state space.
+pub fn dof(system: &LinearSystem) -> usize {
+    BODY_DOF + axles(system)
+}
+
+/// Number of mechanical states [ṙ; r] of a vehicle's state space, 2 (4 + N): the leading block.
+pub fn mechanical_states(system: &LinearSystem) -> usize {
+    2 * dof(system)
+}
+
+/// The mechanical block of A ([ṙ; r], 2 (4 + N) states; 18 for five axles), whose eigenvalues
+/// are the vehicle's modes.
 pub fn mechanical_block(system: &LinearSystem) -> DMatrix<f64> {
-    system
-        .a
-        .view((0, 0), (MECHANICAL_STATES, MECHANICAL_STATES))
-        .into_owned()
+    let m = mechanical_states(system);
+    system.a.view((0, 0), (m, m)).into_owned()
 }
 
 #[cfg(test)]
@@ -141,15 +155,26 @@ mod tests {
     /// derivatives to rounding, for every axle.
     #[test]
     fn suspension_derivatives_are_the_difference_quotients() {
-        let vehicle = Vehicle::thesis_optimum();
+        let thesis = Vehicle::thesis_optimum();
+        let mut six = thesis.clone();
+        let mut third = six.axles[4].clone();
+        third.x_m = -8.0;
+        six.axles.push(third);
+        six.validate().unwrap();
+        for vehicle in [thesis, six] {
+            difference_quotients(&vehicle);
+        }
+    }
+
+    fn difference_quotients(vehicle: &Vehicle) {
         let input = RoadInput::new(
             crate::model::inputs::InputModel::Pade(2),
             Road::preset("smooth").unwrap(),
             25.0,
-            &vehicle.geometry_m,
+            vehicle,
         );
-        let base = state_space(&Mechanics::new(&vehicle), &input).unwrap();
-        let derivatives = suspension_derivatives(&Mechanics::new(&vehicle), base.states());
+        let base = state_space(&Mechanics::new(vehicle), &input).unwrap();
+        let derivatives = suspension_derivatives(&Mechanics::new(vehicle), base.states());
         assert_eq!(derivatives.len(), vehicle.axles.len());
         for (i, pair) in derivatives.iter().enumerate() {
             for (which, d) in pair.iter().enumerate() {

@@ -1,54 +1,84 @@
-//! Static deflections (docs/model.md §8, thesis Table 3.5) with equal loads on the two axles of each
-//! tandem.
+//! Static loads and deflections (docs/model.md §8, thesis Table 3.5) with equal loads on the
+//! axles of each load-sharing group.
 //!
-//! Semitrailer (weight W_s at its CG, fifth wheel A2 ahead, tandem at B3, B4 behind):
-//! T = W_s A2 / (A2 + (B3 + B4)/2), fifth-wheel load P = W_s − T.
-//! Tractor (W_t at its CG, P at B5 behind, axle 1 at A1 ahead, drive tandem at B1, B2 behind):
-//! D = ((W_t + P) A1 + P B5) / (A1 + (B1 + B2)/2), F1 = W_t + P − D. Each tandem axle carries
-//! half its tandem's load; deflection_i = load_i / k_i.
+//! Each group acts on its body as one support at its axles' mean position x̄ (see
+//! [`crate::model::layout`] for why this makes the statics determinate exactly when the tractor
+//! has two groups and the semitrailer one). Positions are ahead of each body's CG.
+//!
+//! Semitrailer (weight W_s at its CG, fifth wheel at x_f,s, axle group T at x̄_T):
+//! T = W_s x_f,s / (x_f,s − x̄_T), fifth-wheel load P = W_s − T.
+//! Tractor (W_t at its CG, P at x_f,t, front group F at x̄_F, rear group R at x̄_R):
+//! R = ((W_t + P) x̄_F − P x_f,t) / (x̄_F − x̄_R), F = W_t + P − R.
+//! Each axle of a group of n carries 1/n of its load; deflection_i = load_i / k_i, tire load =
+//! suspension load + m_u,i g. For the thesis' layout (x̄_F = A1, x_f,t = −B5, x̄_R = −(B1+B2)/2,
+//! x_f,s = A2, x̄_T = −(B3+B4)/2) these are its equations, term by term.
 
 use serde::Serialize;
 
 use crate::error::{Error, Result};
-use crate::model::vehicle::{Vehicle, AXLES};
-
-/// The load-sharing groups of axles (0-based) that the statics assumes: the steer axle alone,
-/// the drive tandem and the trailer tandem, each tandem's axles carrying equal loads. The
-/// design optimiser ties the suspensions of a group together (`"suspensions": "tandems"`).
-pub const LOAD_SHARING_GROUPS: [&[usize]; 3] = [&[0], &[1, 2], &[3, 4]];
+use crate::model::layout::body_groups;
+use crate::model::vehicle::{BodyKind, Vehicle};
 
 /// Static loads and deflections.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StaticState {
     /// Load carried by each suspension, N.
-    pub suspension_load_n: [f64; AXLES],
+    pub suspension_load_n: Vec<f64>,
     /// Load of each tire on the road (suspension load + axle weight), N.
-    pub tire_load_n: [f64; AXLES],
+    pub tire_load_n: Vec<f64>,
     /// Fifth-wheel load, N.
     pub fifth_wheel_load_n: f64,
     /// Static deflection of each suspension, m.
-    pub suspension_deflection_m: [f64; AXLES],
+    pub suspension_deflection_m: Vec<f64>,
+}
+
+/// The suspension load of every axle and the fifth-wheel load of `v` under gravity `g`, N
+/// (module doc); an error naming the first axle whose load is not positive. The layout's groups
+/// must be valid ([`crate::model::layout::validate_layout`] checks them before calling this).
+pub fn support_loads(v: &Vehicle, gravity_m_per_s2: f64) -> Result<(Vec<f64>, f64)> {
+    let ws = v.semitrailer.mass_kg * gravity_m_per_s2;
+    let wt = v.tractor.mass_kg * gravity_m_per_s2;
+    let fw = &v.fifth_wheel;
+    let trailer = &body_groups(v, BodyKind::Semitrailer)[0];
+    let trailer_load = ws * fw.x_on_semitrailer_m / (fw.x_on_semitrailer_m - trailer.centre_m);
+    let fifth = ws - trailer_load;
+    let tractor = body_groups(v, BodyKind::Tractor);
+    let (front, rear) = (&tractor[0], &tractor[1]);
+    let rear_load = ((wt + fifth) * front.centre_m - fifth * fw.x_on_tractor_m)
+        / (front.centre_m - rear.centre_m);
+    let front_load = wt + fifth - rear_load;
+    let mut loads = vec![0.0; v.axles.len()];
+    for (group, load) in [
+        (front, front_load),
+        (rear, rear_load),
+        (trailer, trailer_load),
+    ] {
+        let share = load / group.axles.len() as f64;
+        for &i in &group.axles {
+            loads[i] = share;
+        }
+    }
+    if let Some(i) = loads.iter().position(|l| l.is_nan() || *l <= 0.0) {
+        let a = &v.axles[i];
+        return Err(Error::invalid(
+            format!("axles[{i}]"),
+            format!(
+                "the static load on axle {} ({}) is {:.4} of the vehicle's weight, not positive: the {}'s CG and the loads on it must lie between its axle groups' centres; move the axles, the fifth wheel or the CG",
+                i + 1,
+                if a.name.is_empty() { &a.group } else { &a.name },
+                loads[i] / (ws + wt),
+                a.body.key()
+            ),
+        ));
+    }
+    Ok((loads, fifth))
 }
 
 /// Static state of `v` under gravity `g` (m/s²); an error if a suspension has no stiffness.
 pub fn static_state(v: &Vehicle, gravity_m_per_s2: f64) -> Result<StaticState> {
-    let geo = &v.geometry_m;
-    let ws = v.semitrailer.mass_kg * gravity_m_per_s2;
-    let wt = v.tractor.mass_kg * gravity_m_per_s2;
-    let trailer_tandem = ws * geo.A2 / (geo.A2 + 0.5 * (geo.B3 + geo.B4));
-    let fifth = ws - trailer_tandem;
-    let drive_tandem =
-        ((wt + fifth) * geo.A1 + fifth * geo.B5) / (geo.A1 + 0.5 * (geo.B1 + geo.B2));
-    let steer = wt + fifth - drive_tandem;
-    let suspension_load_n = [
-        steer,
-        0.5 * drive_tandem,
-        0.5 * drive_tandem,
-        0.5 * trailer_tandem,
-        0.5 * trailer_tandem,
-    ];
-    let mut suspension_deflection_m = [0.0; AXLES];
-    let mut tire_load_n = [0.0; AXLES];
+    let (suspension_load_n, fifth) = support_loads(v, gravity_m_per_s2)?;
+    let mut suspension_deflection_m = Vec::with_capacity(v.axles.len());
+    let mut tire_load_n = Vec::with_capacity(v.axles.len());
     for (i, axle) in v.axles.iter().enumerate() {
         let k = axle.suspension_stiffness_n_per_m;
         if k <= 0.0 {
@@ -57,8 +87,8 @@ pub fn static_state(v: &Vehicle, gravity_m_per_s2: f64) -> Result<StaticState> {
                 "a static deflection needs a positive stiffness",
             ));
         }
-        suspension_deflection_m[i] = suspension_load_n[i] / k;
-        tire_load_n[i] = suspension_load_n[i] + axle.unsprung_mass_kg * gravity_m_per_s2;
+        suspension_deflection_m.push(suspension_load_n[i] / k);
+        tire_load_n.push(suspension_load_n[i] + axle.unsprung_mass_kg * gravity_m_per_s2);
     }
     Ok(StaticState {
         suspension_load_n,
@@ -84,5 +114,44 @@ mod tests {
         assert!(
             (g981.suspension_deflection_m[0] / s.suspension_deflection_m[0] - 0.981).abs() < 1e-12
         );
+    }
+
+    /// The thesis' own expressions (the formulas this module replaced), to the last bit.
+    #[test]
+    fn thesis_expressions_bit_for_bit() {
+        let v = Vehicle::thesis_optimum();
+        let (a1, b1, b2, b5, a2, b3, b4) = (1.5, 2.8, 4.5, 3.0, 6.0, 5.6, 6.8);
+        let g = 9.81;
+        let ws = v.semitrailer.mass_kg * g;
+        let wt = v.tractor.mass_kg * g;
+        let trailer = ws * a2 / (a2 + 0.5 * (b3 + b4));
+        let fifth = ws - trailer;
+        let drive = ((wt + fifth) * a1 + fifth * b5) / (a1 + 0.5 * (b1 + b2));
+        let steer = wt + fifth - drive;
+        let (loads, p) = support_loads(&v, g).unwrap();
+        assert_eq!(p, fifth);
+        assert_eq!(
+            loads,
+            [
+                steer,
+                0.5 * drive,
+                0.5 * drive,
+                0.5 * trailer,
+                0.5 * trailer
+            ]
+        );
+    }
+
+    /// A tractor CG far ahead of the steer axle unloads the drive axles: refused by axle.
+    #[test]
+    fn a_load_that_is_not_positive_names_the_axle() {
+        let mut v = Vehicle::thesis_optimum();
+        v.tractor.mass_kg = 60_000.0;
+        for a in v.axles.iter_mut().filter(|a| a.body == BodyKind::Tractor) {
+            a.x_m -= 3.0;
+        }
+        v.fifth_wheel.x_on_tractor_m -= 3.0;
+        let e = support_loads(&v, 1.0).unwrap_err().to_string();
+        assert!(e.contains("axles[1]") && e.contains("not positive"), "{e}");
     }
 }

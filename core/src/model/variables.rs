@@ -1,17 +1,37 @@
-//! The response variables: the 14 performance variables of thesis Eq. 3.8 (in its order) and
-//! the extras (axle accelerations, dynamic tire forces). Each is one linear map
-//! z = a·r̈ + d·r + e·q, used both for the state-space output matrix and for the frequency
-//! response, so that the two can never disagree.
+//! The response variables of a vehicle with N axles: the 4 + 2N performance variables of thesis
+//! Eq. 3.8 (in its order: the four body accelerations, the N suspension deflections, the N tire
+//! deflections; 14 for the thesis' five axles) and the extras (the N axle accelerations and
+//! dynamic tire forces). Each is one linear map z = a·r̈ + d·r + e·q, used both for the
+//! state-space output matrix and for the frequency response, so that the two can never disagree.
 
+use nalgebra::DVector;
 use serde::Serialize;
 
-use crate::model::mechanics::{Mechanics, Row9, BODY_DOF};
-use crate::model::vehicle::AXLES;
+use crate::model::mechanics::{Mechanics, BODY_DOF};
+use crate::model::vehicle::MAX_AXLES;
 
-/// Number of performance variables (thesis Eq. 3.8a–n).
-pub const PERFORMANCE_COUNT: usize = 14;
-/// Number of all response variables.
-pub const VARIABLE_COUNT: usize = PERFORMANCE_COUNT + 2 * AXLES;
+/// Number of performance variables of a vehicle with `axles` axles (thesis Eq. 3.8a–n): 4 + 2N.
+pub const fn performance_count(axles: usize) -> usize {
+    BODY_DOF + 2 * axles
+}
+
+/// Number of all response variables of a vehicle with `axles` axles: 4 + 4N.
+pub const fn variable_count(axles: usize) -> usize {
+    BODY_DOF + 4 * axles
+}
+
+/// Indices of the N suspension deflections among the variables.
+pub fn suspension_deflections(axles: usize) -> std::ops::Range<usize> {
+    BODY_DOF..BODY_DOF + axles
+}
+
+/// Indices of the N tire deflections among the variables.
+pub fn tire_deflections(axles: usize) -> std::ops::Range<usize> {
+    BODY_DOF + axles..BODY_DOF + 2 * axles
+}
+
+/// Largest number of response variables (of a vehicle with [`MAX_AXLES`] axles).
+pub const MAX_VARIABLES: usize = variable_count(MAX_AXLES);
 
 /// What a variable is called and measured in.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -31,9 +51,9 @@ pub struct VariableInfo {
 /// z = a·r̈ + d·r + e·q.
 #[derive(Debug, Clone)]
 pub struct OutputMap {
-    pub acceleration: Row9,
-    pub displacement: Row9,
-    pub road: [f64; AXLES],
+    pub acceleration: DVector<f64>,
+    pub displacement: DVector<f64>,
+    pub road: Vec<f64>,
 }
 
 fn info(key: String, name: String, unit: &'static str) -> VariableInfo {
@@ -52,8 +72,9 @@ fn info(key: String, name: String, unit: &'static str) -> VariableInfo {
     }
 }
 
-/// Names and units of all variables, performance variables first.
-pub fn variable_infos() -> Vec<VariableInfo> {
+/// Names and units of all variables of a vehicle with `axles` axles, performance variables
+/// first.
+pub fn variable_infos(axles: usize) -> Vec<VariableInfo> {
     let mut v = vec![
         info(
             "tractor_bounce_acc".into(),
@@ -76,28 +97,28 @@ pub fn variable_infos() -> Vec<VariableInfo> {
             "rad/s²",
         ),
     ];
-    for i in 1..=AXLES {
+    for i in 1..=axles {
         v.push(info(
             format!("suspension_{i}_deflection"),
             format!("suspension {i} deflection (rattle space)"),
             "m",
         ));
     }
-    for i in 1..=AXLES {
+    for i in 1..=axles {
         v.push(info(
             format!("tire_{i}_deflection"),
             format!("tire {i} deflection"),
             "m",
         ));
     }
-    for i in 1..=AXLES {
+    for i in 1..=axles {
         v.push(info(
             format!("axle_{i}_acc"),
             format!("axle {i} acceleration"),
             "m/s²",
         ));
     }
-    for i in 1..=AXLES {
+    for i in 1..=axles {
         v.push(info(
             format!("tire_{i}_force"),
             format!("tire {i} dynamic force"),
@@ -107,51 +128,53 @@ pub fn variable_infos() -> Vec<VariableInfo> {
     v
 }
 
-/// Index of the variable with `key`, if any.
-pub fn variable_index(key: &str) -> Option<usize> {
-    variable_infos().iter().position(|v| v.key == key)
+/// Index of the variable with `key` of a vehicle with `axles` axles, if any.
+pub fn variable_index(axles: usize, key: &str) -> Option<usize> {
+    variable_infos(axles).iter().position(|v| v.key == key)
 }
 
 /// The output maps of all variables for `mech`, in the order of [`variable_infos`].
 pub fn output_maps(mech: &Mechanics) -> Vec<OutputMap> {
+    let (dof, axles) = (mech.dof(), mech.axles());
     let unit = |i: usize| {
-        let mut r = Row9::zeros();
+        let mut r = DVector::zeros(dof);
         r[i] = 1.0;
         r
     };
-    let none = Row9::zeros();
-    let mut maps = Vec::with_capacity(VARIABLE_COUNT);
+    let none = DVector::zeros(dof);
+    let no_road = vec![0.0; axles];
+    let mut maps = Vec::with_capacity(variable_count(axles));
     for i in 0..BODY_DOF {
         maps.push(OutputMap {
             acceleration: unit(i),
-            displacement: none,
-            road: [0.0; AXLES],
+            displacement: none.clone(),
+            road: no_road.clone(),
         });
     }
     for g in &mech.suspension_rows {
         maps.push(OutputMap {
-            acceleration: none,
-            displacement: *g,
-            road: [0.0; AXLES],
+            acceleration: none.clone(),
+            displacement: g.clone(),
+            road: no_road.clone(),
         });
     }
     // Tire deflection e_i = u_i − q_i, scaled by `s` (1 for the deflection, kt_i for the force).
     let tire = |i: usize, s: f64| {
-        let mut road = [0.0; AXLES];
+        let mut road = no_road.clone();
         road[i] = -s;
         OutputMap {
-            acceleration: none,
+            acceleration: none.clone(),
             displacement: unit(BODY_DOF + i) * s,
             road,
         }
     };
-    maps.extend((0..AXLES).map(|i| tire(i, 1.0)));
-    maps.extend((0..AXLES).map(|i| OutputMap {
+    maps.extend((0..axles).map(|i| tire(i, 1.0)));
+    maps.extend((0..axles).map(|i| OutputMap {
         acceleration: unit(BODY_DOF + i),
-        displacement: none,
-        road: [0.0; AXLES],
+        displacement: none.clone(),
+        road: no_road.clone(),
     }));
-    maps.extend((0..AXLES).map(|i| tire(i, mech.tire_stiffness[i])));
+    maps.extend((0..axles).map(|i| tire(i, mech.tire_stiffness[i])));
     maps
 }
 
@@ -162,16 +185,21 @@ mod tests {
 
     #[test]
     fn infos_and_maps_line_up() {
-        let infos = variable_infos();
+        let infos = variable_infos(5);
         let maps = output_maps(&Mechanics::new(&Vehicle::thesis_optimum()));
-        assert_eq!(infos.len(), VARIABLE_COUNT);
-        assert_eq!(maps.len(), VARIABLE_COUNT);
+        assert_eq!(infos.len(), variable_count(5));
+        assert_eq!(maps.len(), 24);
+        assert_eq!(performance_count(5), 14);
         assert_eq!(infos[13].key, "tire_5_deflection");
         assert_eq!(maps[13].road[4], -1.0);
         assert_eq!(infos[14].key, "axle_1_acc");
         assert_eq!(maps[14].acceleration[4], 1.0);
         assert_eq!(infos[23].key, "tire_5_force");
         assert_eq!(maps[23].road[4], -1_576_000.0);
-        assert_eq!(variable_index("suspension_3_deflection"), Some(6));
+        assert_eq!(variable_index(5, "suspension_3_deflection"), Some(6));
+        let six = variable_infos(6);
+        assert_eq!(six[15].key, "tire_6_deflection");
+        assert_eq!(six[16].key, "axle_1_acc");
+        assert_eq!(variable_index(6, "tire_6_force"), Some(27));
     }
 }

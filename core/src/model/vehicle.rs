@@ -1,13 +1,22 @@
-//! Vehicle parameters: the serde form of `data/*-vehicle.json`, the two built-in presets and
-//! their validation (docs/model.md §2).
+//! Vehicle parameters (docs/model.md §1–§2): the two rigid bodies, the fifth wheel, and the axles,
+//! each on one body at a position ahead of that body's CG, in a load-sharing group; the two
+//! built-in presets and the checks of every parameter.
+//!
+//! A vehicle file gives its axles either one by one (`body`, `x_m`, `group` per axle, the fifth
+//! wheel's `x_on_tractor_m` and `x_on_semitrailer_m`), or in the thesis form (`geometry_m` with
+//! A1…B4 and exactly five axles), which [`crate::model::vehicle_form`] converts. The layout rules
+//! (axle counts, order, spacing, groups, the fifth wheel's place) are in
+//! [`crate::model::layout`]; a vehicle always serialises in the per-axle form.
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{check_above, check_range, check_text, Error, Result};
 use crate::model::concave::MeasuredResponse;
+use crate::model::layout;
+use crate::model::vehicle_form::VehicleForm;
 
-/// Number of axles (and axle suspensions) of the model.
-pub const AXLES: usize = 5;
+/// Largest number of axles of a vehicle (four per body).
+pub const MAX_AXLES: usize = 2 * layout::MAX_AXLES_PER_BODY;
 
 /// A rigid body of the model: sprung mass and pitch inertia about its centre of gravity.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -17,54 +26,57 @@ pub struct Body {
     pub pitch_inertia_kgm2: f64,
 }
 
-/// One axle: its unsprung mass, tire, and the suspension joining it to its body.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// Which body an axle is joined to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BodyKind {
+    Tractor,
+    Semitrailer,
+}
+
+impl BodyKind {
+    /// `tractor` or `semitrailer`.
+    pub fn key(self) -> &'static str {
+        match self {
+            BodyKind::Tractor => "tractor",
+            BodyKind::Semitrailer => "semitrailer",
+        }
+    }
+
+    /// Index of the body's bounce coordinate in r (its pitch is the next one).
+    pub fn coordinate(self) -> usize {
+        match self {
+            BodyKind::Tractor => 0,
+            BodyKind::Semitrailer => 2,
+        }
+    }
+}
+
+/// One axle: where it is, which load-sharing group it belongs to, its unsprung mass, tire, and
+/// the suspension joining it to its body.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Axle {
-    #[serde(default)]
     pub name: String,
+    pub body: BodyKind,
+    /// Position ahead of the body's CG, m (negative behind).
+    pub x_m: f64,
+    /// Axles of one group share their body's static load equally (a load-equalising tandem).
+    pub group: String,
     pub unsprung_mass_kg: f64,
     pub tire_stiffness_n_per_m: f64,
     pub suspension_stiffness_n_per_m: f64,
     pub suspension_damping_ns_per_m: f64,
 }
 
-/// The fifth-wheel coupling, a stiff vertical spring-damper.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The fifth-wheel coupling, a stiff vertical spring-damper between the two bodies.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FifthWheel {
+    /// Position ahead of the tractor's CG, m (negative: behind it).
+    pub x_on_tractor_m: f64,
+    /// Position ahead of the semitrailer's CG, m.
+    pub x_on_semitrailer_m: f64,
     pub stiffness_n_per_m: f64,
     pub damping_ns_per_m: f64,
-}
-
-/// Longitudinal distances in metres (docs/model.md §1): axle 1 is `A1` ahead of the tractor CG, axles
-/// 2, 3 are `B1`, `B2` behind it, the fifth wheel is `B5` behind the tractor CG and `A2` ahead of
-/// the semitrailer CG, axles 4, 5 are `B3`, `B4` behind the semitrailer CG.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-#[allow(non_snake_case)]
-pub struct Geometry {
-    pub A1: f64,
-    pub B1: f64,
-    pub B2: f64,
-    pub B5: f64,
-    pub A2: f64,
-    pub B3: f64,
-    pub B4: f64,
-}
-
-impl Geometry {
-    /// Distance of each axle behind axle 1, `L_n` (docs/model.md §3), in metres; `L_1 = 0`.
-    pub fn wheel_distances_m(&self) -> [f64; AXLES] {
-        let tractor_to_trailer = self.A1 + self.B5 + self.A2;
-        [
-            0.0,
-            self.A1 + self.B1,
-            self.A1 + self.B2,
-            tractor_to_trailer + self.B3,
-            tractor_to_trailer + self.B4,
-        ]
-    }
 }
 
 /// Design range of the suspensions (thesis Table 2.2), used by sweeps and sliders.
@@ -86,25 +98,23 @@ impl Default for SuspensionRanges {
     }
 }
 
-/// A tractor-semitrailer: the parameters of docs/model.md §2.
+/// A tractor-semitrailer: the parameters of docs/model.md §2, axles listed front to back.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(try_from = "VehicleForm")]
 pub struct Vehicle {
-    #[serde(default)]
     pub name: String,
-    #[serde(default, skip_serializing_if = "String::is_empty")]
+    #[serde(skip_serializing_if = "String::is_empty")]
     pub description: String,
     pub tractor: Body,
     pub semitrailer: Body,
-    pub axles: Vec<Axle>,
     pub fifth_wheel: FifthWheel,
-    pub geometry_m: Geometry,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axles: Vec<Axle>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub suspension_ranges: Option<SuspensionRanges>,
     /// Road-test measurements of this vehicle, where there are some (CONCAVE, docs/model.md §9).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub measured: Option<MeasuredResponse>,
-    #[serde(default, skip_serializing_if = "String::is_empty")]
+    #[serde(skip_serializing_if = "String::is_empty")]
     pub source: String,
 }
 
@@ -153,6 +163,16 @@ impl Vehicle {
         self.suspension_ranges.clone().unwrap_or_default()
     }
 
+    /// Number of axles N (the model has 4 + N coordinates).
+    pub fn axle_count(&self) -> usize {
+        self.axles.len()
+    }
+
+    /// Indices (0-based) of all axles.
+    pub fn all_axles(&self) -> Vec<usize> {
+        (0..self.axles.len()).collect()
+    }
+
     /// Sets stiffness `k` (N/m) and damping `c` (N·s/m) of the suspensions whose indices
     /// (0-based) are in `axles`.
     pub fn set_suspension(&mut self, axles: &[usize], k: f64, c: f64) {
@@ -162,8 +182,25 @@ impl Vehicle {
         }
     }
 
-    /// Checks every parameter against its physical range; the error names the field.
-    /// Stability is checked separately, by the analysis ([`crate::model::modes`]).
+    /// Distance L_i of each axle behind axle 1 along the road, m (docs/model.md §1, §3):
+    /// L_i = x_1 − x_i on the tractor; on the semitrailer, from axle 1 to the fifth wheel and on
+    /// to the axle, L_i = ((x_1 − x_f,t) + x_f,s) − x_i.
+    pub fn wheel_distances_m(&self) -> Vec<f64> {
+        let first = self.axles.first().map_or(0.0, |a| a.x_m);
+        let fw = &self.fifth_wheel;
+        let to_kingpin = first - fw.x_on_tractor_m + fw.x_on_semitrailer_m;
+        self.axles
+            .iter()
+            .map(|a| match a.body {
+                BodyKind::Tractor => first - a.x_m,
+                BodyKind::Semitrailer => to_kingpin - a.x_m,
+            })
+            .collect()
+    }
+
+    /// Checks every parameter against its physical range and the layout against the rules of
+    /// [`crate::model::layout`]; the error names the field. Stability is checked separately, by
+    /// the analysis ([`crate::model::modes`]).
     pub fn validate(&self) -> Result<()> {
         check_text("name", &self.name, MAX_NAME_CHARS)?;
         check_text("description", &self.description, MAX_TEXT_CHARS)?;
@@ -193,18 +230,17 @@ impl Vehicle {
                 "kg·m²",
             )?;
         }
-        if self.axles.len() != AXLES {
-            return Err(Error::invalid(
-                "axles",
-                format!(
-                    "the model has exactly {AXLES} axles (steer, two drive, two semitrailer); got {}",
-                    self.axles.len()
-                ),
-            ));
-        }
         for (i, a) in self.axles.iter().enumerate() {
             let f = |name: &str| format!("axles[{i}].{name}");
             check_text(&f("name"), &a.name, MAX_NAME_CHARS)?;
+            check_text(&f("group"), &a.group, MAX_NAME_CHARS)?;
+            check_range(
+                &f("x_m"),
+                a.x_m,
+                -layout::MAX_POSITION_M,
+                layout::MAX_POSITION_M,
+                "m",
+            )?;
             check_above(&f("unsprung_mass_kg"), a.unsprung_mass_kg, 0.0, 1e5, "kg")?;
             check_above(
                 &f("tire_stiffness_n_per_m"),
@@ -228,32 +264,33 @@ impl Vehicle {
                 "N·s/m",
             )?;
         }
+        let fw = &self.fifth_wheel;
+        for (name, x) in [
+            ("x_on_tractor_m", fw.x_on_tractor_m),
+            ("x_on_semitrailer_m", fw.x_on_semitrailer_m),
+        ] {
+            check_range(
+                &format!("fifth_wheel.{name}"),
+                x,
+                -layout::MAX_POSITION_M,
+                layout::MAX_POSITION_M,
+                "m",
+            )?;
+        }
         check_above(
             "fifth_wheel.stiffness_n_per_m",
-            self.fifth_wheel.stiffness_n_per_m,
+            fw.stiffness_n_per_m,
             0.0,
             1e10,
             "N/m",
         )?;
         check_range(
             "fifth_wheel.damping_ns_per_m",
-            self.fifth_wheel.damping_ns_per_m,
+            fw.damping_ns_per_m,
             0.0,
             1e9,
             "N·s/m",
         )?;
-        let g = &self.geometry_m;
-        check_above("geometry_m.A1", g.A1, 0.0, 50.0, "m")?;
-        for (name, v) in [
-            ("B1", g.B1),
-            ("B2", g.B2),
-            ("B5", g.B5),
-            ("A2", g.A2),
-            ("B3", g.B3),
-            ("B4", g.B4),
-        ] {
-            check_range(&format!("geometry_m.{name}"), v, 0.0, 50.0, "m")?;
-        }
         if let Some(r) = &self.suspension_ranges {
             for (name, [lo, hi]) in [
                 ("stiffness_n_per_m", r.stiffness_n_per_m),
@@ -267,7 +304,7 @@ impl Vehicle {
                 }
             }
         }
-        Ok(())
+        layout::validate_layout(self)
     }
 }
 
@@ -292,8 +329,9 @@ mod tests {
         assert!(e.contains("axles[2].tire_stiffness_n_per_m"), "{e}");
         assert!(e.contains("greater than 0"), "{e}");
         let mut v = Vehicle::thesis_optimum();
-        v.axles.pop();
-        assert!(v.validate().unwrap_err().to_string().contains("exactly 5"));
+        v.axles[1].x_m = f64::NAN;
+        let e = v.validate().unwrap_err().to_string();
+        assert!(e.contains("axles[1].x_m"), "{e}");
         assert!(Vehicle::preset("nope").is_err());
         let mut v = Vehicle::thesis_optimum();
         v.description = "x".repeat(MAX_TEXT_CHARS + 1);
@@ -313,7 +351,20 @@ mod tests {
 
     #[test]
     fn wheel_distances() {
-        let d = Vehicle::thesis_optimum().geometry_m.wheel_distances_m();
+        let d = Vehicle::thesis_optimum().wheel_distances_m();
         assert_eq!(d, [0.0, 4.3, 6.0, 16.1, 17.3]);
+    }
+
+    /// The per-axle form is what a vehicle writes, and it reads back as the same vehicle.
+    #[test]
+    fn serialises_in_the_per_axle_form_and_reads_back() {
+        for name in PRESETS {
+            let v = Vehicle::preset(name).unwrap();
+            let json = serde_json::to_value(&v).unwrap();
+            assert!(json.get("geometry_m").is_none());
+            assert_eq!(json["axles"][3]["body"], "semitrailer");
+            let back: Vehicle = serde_json::from_value(json).unwrap();
+            assert_eq!(back, v);
+        }
     }
 }

@@ -1,6 +1,7 @@
-//! Figure 8: the active suspension (docs/model.md §10–§11, thesis Fig. 4.10–4.13, 5.1–5.12): the
-//! passive vehicle against full-state LQG (Table 4.1 weights tuned by the iterative procedure of
-//! §4.5.2, and the AS1–AS5 presets) and against H2 with a Kalman filter measuring LSM1 (suspension
+//! Figure 8: the active suspension (docs/model.md §10–§11, thesis Fig. 4.10–4.13, 5.1–5.12), one
+//! actuator per axle: the passive vehicle against full-state LQG (Table 4.1 weights for five-axle
+//! vehicles, else the `equal` weights, tuned by the iterative procedure of §4.5.2, and for five
+//! axles the AS1–AS5 presets) and against H2 with a Kalman filter measuring LSM1 (suspension
 //! deflections and their rates) or LSM2 (the four sprung-mass accelerations): closed-loop PSDs,
 //! improvements 100 (1 − E\[z²\]/E\[z²\]_passive), RMS actuator forces, and the sweeps over sensor
 //! noise V and actuator weight ρ.
@@ -8,7 +9,7 @@
 use plotters::prelude::*;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
 use truckride::control::sweeps::{rho_sweep, sensor_noise_sweep, ControlSweep};
-use truckride::control::weights::WEIGHT_PRESETS;
+use truckride::control::weights::{default_preset, FIVE_AXLE_PRESETS};
 use truckride::control::{
     evaluate_control, ControlKind, ControlOutcome, ControlSpec, Measurements, TuneSpec,
     WeightSource,
@@ -18,8 +19,7 @@ use truckride::linalg::grids::logspace;
 use truckride::model::frequency::FrequencyModel;
 use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::state_space::state_space;
-use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
-use truckride::model::vehicle::AXLES;
+use truckride::model::variables::{suspension_deflections, tire_deflections};
 
 use crate::error::ReportError;
 use crate::figures::psd_panel;
@@ -34,9 +34,37 @@ const PSD_POINTS: usize = 600;
 const NOISE_RANGE: (f64, f64, usize) = (1e-10, 1e2, 13);
 /// Actuator weights ρ of the sweep: 1e-12 to 1e0, one per decade.
 const RHO_SWEEP: (f64, f64, usize) = (1e-12, 1.0, 13);
-/// The variables shown in the PSD overlay and the sweeps.
-const PSD_VARIABLES: [usize; 6] = [0, 1, 2, 3, 4, 9];
-const SWEEP_VARIABLES: [usize; 4] = [0, 2, 4, 9];
+/// The variables shown in the PSD overlay: the four body accelerations, the front suspension
+/// and the front tire deflection of a vehicle with `axles` axles.
+fn psd_variables(axles: usize) -> [usize; 6] {
+    [
+        0,
+        1,
+        2,
+        3,
+        suspension_deflections(axles).start,
+        tire_deflections(axles).start,
+    ]
+}
+
+/// The variables shown in the sweeps: bounce accelerations, front suspension and tire.
+fn sweep_variables(axles: usize) -> [usize; 4] {
+    [
+        0,
+        2,
+        suspension_deflections(axles).start,
+        tire_deflections(axles).start,
+    ]
+}
+
+/// How the report names the base weights of a vehicle with `axles` axles.
+fn weights_label(axles: usize) -> &'static str {
+    if default_preset(axles) == "table-4.1" {
+        "Table 4.1"
+    } else {
+        "equal-variant"
+    }
+}
 
 /// A designed controller with its label.
 struct Controller {
@@ -44,11 +72,16 @@ struct Controller {
     outcome: ControlOutcome,
 }
 
-fn spec(kind: ControlKind, weights: WeightSource, tune: Option<TuneSpec>) -> ControlSpec {
+fn spec(
+    kind: ControlKind,
+    weights: WeightSource,
+    tune: Option<TuneSpec>,
+    axles: usize,
+) -> ControlSpec {
     ControlSpec {
         kind,
         weights,
-        rho: [DEFAULT_RHO; AXLES],
+        rho: vec![DEFAULT_RHO; axles],
         tune,
     }
 }
@@ -84,9 +117,12 @@ fn psd_overlay(
     passive: &[Vec<f64>],
     shown: &[&Controller],
 ) -> Result<Figure, ReportError> {
-    let infos = variable_infos();
-    let rows = PSD_VARIABLES.len().div_ceil(2);
+    let infos = ctx.analysis.variable_infos();
+    let axles = ctx.analysis.axles();
+    let shown_variables = psd_variables(axles);
+    let rows = shown_variables.len().div_ceil(2);
     let kmh = ctx.speed_kmh();
+    let weights = weights_label(axles);
     let road = ctx.analysis.scenario.road.label();
     let mut keys = vec![(Key::Line(BLACK.stroke_width(2)), "passive".to_string())];
     keys.extend(
@@ -102,7 +138,7 @@ fn psd_overlay(
             "PSDs of the sprung-mass accelerations, the front suspension deflection and the front \
              tire deflection of the passive vehicle and of the closed loops with full-state LQG and \
              with H2 (Kalman filter, sensor noise V = {DEFAULT_SENSOR_NOISE:e}) measuring LSM1 or \
-             LSM2, all with the tuned Table 4.1 weights and ρ = {DEFAULT_RHO:e}. Where a \
+             LSM2, all with the tuned {weights} weights and ρ = {DEFAULT_RHO:e}. Where a \
              controller's curve lies below the passive one (black) it improves that variable in \
              that band; the actuators act between body and axle, so they have most authority \
              around the body modes (1–3 Hz) and little near the axle hop frequencies. Where an H2 \
@@ -111,9 +147,9 @@ fn psd_overlay(
         (1100, 40 + plot::key_strip_height(keys.len(), 4) + 340 * rows as u32),
         |root| {
             let panels = plot::with_key_strip(root, &keys, 4)?;
-            for (area, &v) in plot::grid(&panels, PSD_VARIABLES.len(), 2)
+            for (area, &v) in plot::grid(&panels, shown_variables.len(), 2)
                 .iter()
-                .zip(&PSD_VARIABLES)
+                .zip(&shown_variables)
             {
                 let mut chart = psd_panel(
                     area,
@@ -142,7 +178,8 @@ fn psd_overlay(
     )
 }
 
-fn force_figure(shown: &[&Controller]) -> Result<Figure, ReportError> {
+fn force_figure(shown: &[&Controller], axles: usize) -> Result<Figure, ReportError> {
+    let weights = weights_label(axles);
     let rms: Vec<Vec<f64>> = shown
         .iter()
         .map(|c| {
@@ -156,11 +193,13 @@ fn force_figure(shown: &[&Controller]) -> Result<Figure, ReportError> {
     plot::render(
         "fig8b-active-forces.svg",
         "RMS actuator forces",
-        "RMS force of the actuator in parallel with each suspension, for each controller (tuned \
-         Table 4.1 weights, ρ = 1e-8). These are the forces the actuators must deliver \
-         continuously on this road; the largest sets the actuator size. An estimating (H2) \
-         controller that reaches LQG's ride with smaller forces is reacting less to what its \
-         sensors cannot see.",
+        &format!(
+            "RMS force of the actuator in parallel with each suspension, for each controller \
+             (tuned {weights} weights, ρ = 1e-8). These are the forces the actuators must deliver \
+             continuously on this road; the largest sets the actuator size. An estimating (H2) \
+             controller that reaches LQG's ride with smaller forces is reacting less to what its \
+             sensors cannot see."
+        ),
         (900, 520),
         |root| {
             let (upper, lower) = root.split_vertically(420);
@@ -169,7 +208,7 @@ fn force_figure(shown: &[&Controller]) -> Result<Figure, ReportError> {
                 &upper,
                 &PanelSpec {
                     title: "RMS actuator force per suspension",
-                    x: Axis::linear(0.5, AXLES as f64 + 0.5),
+                    x: Axis::linear(0.5, axles as f64 + 0.5),
                     y,
                     x_label: "actuator (suspension number)",
                     y_label: "RMS force (kN)",
@@ -193,14 +232,16 @@ fn force_figure(shown: &[&Controller]) -> Result<Figure, ReportError> {
 }
 
 fn sweep_figure(
+    ctx: &Context,
     file: &str,
     title: &str,
     caption: &str,
     x_label: &str,
     sweep: &ControlSweep,
 ) -> Result<Figure, ReportError> {
-    let infos = variable_infos();
-    let panels = SWEEP_VARIABLES.len() + 1;
+    let infos = ctx.analysis.variable_infos();
+    let swept = sweep_variables(ctx.analysis.axles());
+    let panels = swept.len() + 1;
     let keys: Vec<(Key, String)> = sweep
         .curves
         .iter()
@@ -225,7 +266,7 @@ fn sweep_figure(
             let areas = plot::grid(&below, panels, 2);
             let x = Axis::log(sweep.values[0], sweep.values[sweep.values.len() - 1]);
             let series = |values: Vec<f64>| plot::xy(&sweep.values, &values);
-            for (area, &v) in areas.iter().zip(&SWEEP_VARIABLES) {
+            for (area, &v) in areas.iter().zip(&swept) {
                 let y = Axis::linear_covering(
                     sweep
                         .curves
@@ -281,11 +322,13 @@ fn sweep_figure(
 }
 
 fn improvement_table(
+    ctx: &Context,
     controllers: &[Controller],
     passive: &[f64],
     scenario: Option<&ControlOutcome>,
 ) -> Table {
-    let infos = variable_infos();
+    let infos = ctx.analysis.variable_infos();
+    let (axles, performance) = (ctx.analysis.axles(), ctx.analysis.performance_count());
     let mut header = vec!["variable".to_string(), "passive mean square".into()];
     header.extend(controllers.iter().map(|c| c.label.clone()));
     if scenario.is_some() {
@@ -301,7 +344,7 @@ fn improvement_table(
         .map(|c| &c.outcome)
         .chain(scenario)
         .collect();
-    for (v, info) in infos.iter().enumerate().take(PERFORMANCE_COUNT) {
+    for (v, info) in infos.iter().enumerate().take(performance) {
         let mut row = vec![
             info.name.clone(),
             format!("{} {}", sci(passive[v], 3), info.mean_square_unit),
@@ -312,7 +355,7 @@ fn improvement_table(
         );
         t.row(row);
     }
-    for j in 0..AXLES {
+    for j in 0..axles {
         let mut row = vec![format!("RMS actuator force {} (N)", j + 1), String::new()];
         row.extend(
             all.iter()
@@ -344,13 +387,15 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
 
 fn designs(ctx: &Context) -> Result<Section, ReportError> {
     let a = ctx.analysis;
+    let axles = a.axles();
+    let (base_preset, base_label) = (default_preset(axles), weights_label(axles));
     let fail = ReportError::analysis;
     let inputs = control_inputs(ctx);
     let input = RoadInput::new(
         inputs,
         a.input.road,
         a.input.speed_m_per_s,
-        &a.scenario.vehicle.geometry_m,
+        &a.scenario.vehicle,
     );
     let ss = state_space(&a.mechanics, &input).map_err(fail("active suspension"))?;
     let passive = ss
@@ -370,59 +415,66 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         })
     };
     let lqg = design(
-        "LQG, Table 4.1 tuned",
+        &format!("LQG, {base_label} tuned"),
         spec(
             ControlKind::Lqg,
-            WeightSource::Preset("table-4.1".into()),
+            WeightSource::Preset(base_preset.into()),
             Some(TuneSpec::default()),
+            axles,
         ),
     )?;
-    let tuned = lqg.outcome.weights;
+    let tuned = lqg.outcome.weights.clone();
     let mut controllers = vec![lqg];
     for set in [Measurements::Lsm1, Measurements::Lsm2] {
         controllers.push(design(
             &sweep_label(Some(set)),
-            spec(h2(set), WeightSource::Values(tuned), None),
+            spec(h2(set), WeightSource::Values(tuned.clone()), None, axles),
         )?);
     }
     controllers.push(design(
-        "LQG, Table 4.1",
+        &format!("LQG, {base_label}"),
         spec(
             ControlKind::Lqg,
-            WeightSource::Preset("table-4.1".into()),
+            WeightSource::Preset(base_preset.into()),
             None,
+            axles,
         ),
     )?);
-    for preset in WEIGHT_PRESETS.iter().filter(|p| p.starts_with("AS")) {
-        controllers.push(design(
-            &format!("LQG, {preset}"),
-            spec(
-                ControlKind::Lqg,
-                WeightSource::Preset(preset.to_string()),
-                None,
-            ),
-        )?);
+    // The thesis' AS1–AS5 sets have 14 weights: five-axle vehicles only.
+    if base_preset == "table-4.1" {
+        for preset in FIVE_AXLE_PRESETS.iter().filter(|p| p.starts_with("AS")) {
+            controllers.push(design(
+                &format!("LQG, {preset}"),
+                spec(
+                    ControlKind::Lqg,
+                    WeightSource::Preset(preset.to_string()),
+                    None,
+                    axles,
+                ),
+            )?);
+        }
     }
     let shown: Vec<&Controller> = controllers.iter().take(3).collect();
     let mut figures = vec![
         psd_overlay(ctx, &freqs, &passive_psd, &shown)?,
-        force_figure(&shown)?,
+        force_figure(&shown, axles)?,
     ];
     let sets = [Measurements::Full, Measurements::Lsm1, Measurements::Lsm2];
     let weights = truckride::control::ControlWeights {
-        mu: tuned,
-        rho: [DEFAULT_RHO; AXLES],
+        mu: tuned.clone(),
+        rho: vec![DEFAULT_RHO; axles],
     };
     let noises = logspace(NOISE_RANGE.0, NOISE_RANGE.1, NOISE_RANGE.2);
     let noise =
         sensor_noise_sweep(&ss, &weights, &noises, &sets).map_err(fail("sensor-noise sweep"))?;
     figures.push(sweep_figure(
+        ctx,
         "fig8c-active-noise-sweep.svg",
         "Active suspension over sensor noise V (thesis Fig. 5.1–5.12)",
         &format!(
             "Improvement over passive of four performance variables, and the largest RMS actuator \
              force, against the sensor noise intensity V (V = v I) of the H2 controllers, with \
-             the tuned Table 4.1 weights and ρ = {DEFAULT_RHO:e}; the full-state LQG, which \
+             the tuned {base_label} weights and ρ = {DEFAULT_RHO:e}; the full-state LQG, which \
              needs no sensors, is flat. With little noise every H2 controller approaches LQG; as \
              V grows the filter trusts its sensors less and the performance falls back toward \
              the passive one (0 %). The set whose curve falls first needs the best sensors."
@@ -433,12 +485,18 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
     let rhos = logspace(RHO_SWEEP.0, RHO_SWEEP.1, RHO_SWEEP.2);
     let rho = rho_sweep(&ss, &tuned, &rhos, DEFAULT_SENSOR_NOISE, &sets)
         .map_err(fail("actuator-weight sweep"))?;
+    let all_actuators = if axles == 5 {
+        "all five actuators".to_string()
+    } else {
+        format!("all {axles} actuators")
+    };
     figures.push(sweep_figure(
+        ctx,
         "fig8d-active-rho-sweep.svg",
         "Active suspension over the actuator weight ρ (thesis Fig. 4.10–4.13)",
         &format!(
             "Improvement over passive and the largest RMS actuator force against ρ (the same for \
-             all five actuators), tuned Table 4.1 weights, H2 sensor noise V = \
+             {all_actuators}), tuned {base_label} weights, H2 sensor noise V = \
              {DEFAULT_SENSOR_NOISE:e}. Cheap control (small ρ) buys the largest improvements \
              with the largest forces; as ρ grows the actuators are penalised and the result \
              returns to the passive one. Choose ρ where the improvement you need costs the \
@@ -448,36 +506,48 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         &rho,
     )?);
     let mut tables = vec![improvement_table(
+        ctx,
         &controllers,
         &passive,
         a.control.as_ref(),
     )];
     let tuning_note = match &controllers[0].outcome.tuning {
         Some(t) => format!(
-            "Iterative weighting (§4.5.2) from Table 4.1: {} ({} designs).",
+            "Iterative weighting (§4.5.2) from {base_label}: {} ({} designs).",
             t.message,
             t.steps.len()
         ),
         None => String::new(),
     };
+    let presets_note = if base_preset == "table-4.1" {
+        "AS1–AS5 are the thesis' Table 4.2 weight sets, read from a damaged scan, so they are not \
+         expected to reproduce its Table 4.3."
+    } else {
+        "The equal-variant weights are μ_i = 1/E[z_i²] of the passive vehicle, the rule of thesis \
+         Table 4.1 applied to this layout; the thesis' weight sets (Table 4.1, AS1–AS5) are for \
+         five-axle vehicles."
+    };
     tables[0].note = format!(
         "All controllers: ρ = {DEFAULT_RHO:e} for every actuator; H2 with sensor noise V = \
-         {DEFAULT_SENSOR_NOISE:e} and the tuned Table 4.1 weights. AS1–AS5 are the thesis' Table \
-         4.2 weight sets, read from a damaged scan, so they are not expected to reproduce its \
-         Table 4.3. {tuning_note}"
+         {DEFAULT_SENSOR_NOISE:e} and the tuned {base_label} weights. {presets_note} {tuning_note}"
     );
     let mut weights_table = Table::new(
-        "Weights μ: Table 4.1 and after the iterative procedure",
-        &["variable", "Table 4.1", "tuned"],
+        format!("Weights μ: {base_label} and after the iterative procedure"),
+        &["variable", base_label, "tuned"],
     );
     let start = controllers[0]
         .outcome
         .tuning
         .as_ref()
         .and_then(|t| t.steps.first())
-        .map(|s| s.weights)
-        .unwrap_or(tuned);
-    for (v, info) in variable_infos().iter().enumerate().take(PERFORMANCE_COUNT) {
+        .map(|s| s.weights.clone())
+        .unwrap_or_else(|| tuned.clone());
+    for (v, info) in a
+        .variable_infos()
+        .iter()
+        .enumerate()
+        .take(a.performance_count())
+    {
         weights_table.row(vec![info.name.clone(), sci(start[v], 4), sci(tuned[v], 4)]);
     }
     tables.push(weights_table);

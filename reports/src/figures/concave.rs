@@ -8,7 +8,7 @@ use truckride::analysis::scenario::{RoadSpec, Scenario};
 use truckride::analysis::{analyze, Analysis};
 use truckride::model::concave::{MeasuredResponse, VALIDATION_ROAD, VALIDATION_SPEED_KMH};
 use truckride::model::frequency::{psd_peaks_hz, FrequencyGrid};
-use truckride::model::variables::{variable_index, variable_infos};
+use truckride::model::variables::variable_index;
 use truckride::model::vehicle::Vehicle;
 
 use crate::error::ReportError;
@@ -108,9 +108,9 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         .clone()
         .ok_or_else(|| ReportError::Render("the CONCAVE preset has no measured data".into()))?;
     let a = analyze(&scenario).map_err(ReportError::analysis("CONCAVE validation"))?;
-    let infos = variable_infos();
+    let infos = a.variable_infos();
     let panels = panels(&marks);
-    let index = |key: &str| variable_index(key).expect("validation variables exist");
+    let index = |key: &str| variable_index(a.axles(), key).expect("validation variables exist");
     let mut vars: Vec<usize> = panels.iter().map(|p| index(p.key)).collect();
     let user: Option<&MeasuredCurve> = ctx.measured;
     if let Some(u) = user {

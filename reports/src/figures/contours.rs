@@ -1,5 +1,5 @@
 //! Figure 5: contour maps of each performance variable's mean square over the suspension design
-//! ranges (thesis Fig. 3.3–3.7 and Table 3.2): all five suspensions set to one stiffness k and
+//! ranges (thesis Fig. 3.3–3.7 and Table 3.2): every suspension set to one stiffness k and
 //! one damping c, the mean square E\[z²\] of every variable at each grid point by Lyapunov
 //! covariance (docs/model.md §5; the closed-form delayed covariance of docs/model.md §14 for
 //! exact delays), on a log colour scale, with the scenario's suspensions and the constrained grid
@@ -11,8 +11,7 @@ use truckride::analysis::sweep::{sweep_suspensions, SuspensionGrid};
 use truckride::design::map::{constrained_map, ConstrainedMap};
 use truckride::design::spec::Limits;
 use truckride::linalg::grids::linspace;
-use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
-use truckride::model::vehicle::AXLES;
+use truckride::model::variables::VariableInfo;
 
 use crate::error::ReportError;
 use crate::format::{fixed, sci};
@@ -31,7 +30,7 @@ const LEVELS: usize = 8;
 fn suspension_points(ctx: &Context) -> Vec<((f64, f64), String)> {
     let axles = &ctx.analysis.scenario.vehicle.axles;
     let mut groups: Vec<((f64, f64), Vec<usize>)> = Vec::new();
-    for (i, a) in axles.iter().enumerate().take(AXLES) {
+    for (i, a) in axles.iter().enumerate() {
         let p = (
             a.suspension_stiffness_n_per_m / 1e3,
             a.suspension_damping_ns_per_m / 1e3,
@@ -48,6 +47,14 @@ fn suspension_points(ctx: &Context) -> Vec<((f64, f64), String)> {
             (p, names.join(","))
         })
         .collect()
+}
+
+/// `all five suspensions` (or as many as the vehicle has).
+fn all_suspensions(ctx: &Context) -> String {
+    match ctx.analysis.axles() {
+        5 => "all five suspensions".into(),
+        n => format!("all {n} suspensions"),
+    }
 }
 
 /// Draws the log colour bar of `[lo, hi]` with the contour `levels` on `area`.
@@ -118,13 +125,14 @@ fn contour_figure(
     let scenario_points = suspension_points(ctx);
     let title = format!("Mean square of the {} over k and c", info.name);
     let caption = format!(
-        "E[z²] of the {} with all five suspensions set to the stiffness and damping of each \
+        "E[z²] of the {} with {} set to the stiffness and damping of each \
          point, on a log colour scale with {LEVELS} contour lines evenly spaced in log between \
          the grid's extremes ({} to {} {}). Grey hatching covers the points outside the design \
          limits; the red cross is the smallest value within them ({}); white dots are the \
          scenario's own suspensions (axle numbers). Read the direction in which the variable \
          improves, where the limits stop it, and how flat the map is there.",
         info.name,
+        all_suspensions(ctx),
         sci(lo, 3),
         sci(hi, 3),
         info.mean_square_unit,
@@ -245,7 +253,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let n = GRID_POINTS;
     let k = linspace(ranges.stiffness_n_per_m[0], ranges.stiffness_n_per_m[1], n);
     let c = linspace(ranges.damping_ns_per_m[0], ranges.damping_ns_per_m[1], n);
-    let grid = sweep_suspensions(&ctx.sweep_base(), &[0, 1, 2, 3, 4], &k, &c)
+    let grid = sweep_suspensions(&ctx.sweep_base(), &vehicle.all_axles(), &k, &c)
         .map_err(ReportError::analysis("suspension grid"))?;
     let scenario = &ctx.analysis.scenario;
     let limits = scenario
@@ -254,13 +262,15 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         .map_or_else(Limits::default_design, |d| d.constraints);
     let map = constrained_map(&grid, vehicle, scenario.gravity_m_per_s2, &limits)
         .map_err(ReportError::analysis("design limits on the grid"))?;
-    let infos = variable_infos();
-    let figures = (0..PERFORMANCE_COUNT)
+    let infos = ctx.analysis.variable_infos();
+    let performance = ctx.analysis.performance_count();
+    let all = all_suspensions(ctx);
+    let figures = (0..performance)
         .map(|v| contour_figure(ctx, &grid, &map, v, &infos[v]))
         .collect::<Result<Vec<_>, _>>()?;
     let mut table = Table::new(
         format!(
-            "Grid minimum of each variable (thesis Table 3.2 style), {n} × {n} grid, all five suspensions together"
+            "Grid minimum of each variable (thesis Table 3.2 style), {n} × {n} grid, {all} together"
         ),
         &[
             "variable",
@@ -275,7 +285,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             "c there (kN·s/m)",
         ],
     );
-    for (v, info) in infos.iter().enumerate().take(PERFORMANCE_COUNT) {
+    for (v, info) in infos.iter().enumerate().take(performance) {
         let m = &grid.minima[v];
         let own = ctx.analysis.mean_squares[v];
         table.row(vec![
@@ -304,7 +314,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         heading: "5. Mean squares over the suspension design ranges".into(),
         intro: format!(
             "Stiffness from {} to {} kN/m and damping from {} to {} kN·s/m (the design ranges), \
-             {n} × {n} points, all five suspensions set together, on the scenario's road at its \
+             {n} × {n} points, {all} set together, on the scenario's road at its \
              speed with {} inputs.",
             fixed(ranges.stiffness_n_per_m[0] / 1e3, 0),
             fixed(ranges.stiffness_n_per_m[1] / 1e3, 0),

@@ -7,7 +7,6 @@
 use plotters::prelude::*;
 use truckride::analysis::Analysis;
 use truckride::design::DesignOutcome;
-use truckride::model::variables::variable_infos;
 
 use crate::error::ReportError;
 use crate::figures::psd_panel;
@@ -110,7 +109,7 @@ fn pareto_figure(d: &DesignOutcome, key: &str) -> Result<Figure, ReportError> {
 }
 
 fn psd_figure(base: &Analysis, optimised: &Analysis) -> Result<Figure, ReportError> {
-    let infos = variable_infos();
+    let infos = base.variable_infos();
     let freqs = &base.frequency_hz;
     plot::render(
         "fig10b-design-psd.svg",
@@ -177,12 +176,12 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             fixed(d.damping_ns_per_m[i] / 1e3, 2),
         ]);
     }
-    let infos = variable_infos();
+    let infos = base.variable_infos();
     let mut mean_squares = Table::new(
         "Mean squares at the scenario's speed and road",
         &["variable", "scenario vehicle", "optimum", "unit"],
     );
-    for (v, info) in infos.iter().enumerate().take(14) {
+    for (v, info) in infos.iter().enumerate().take(base.performance_count()) {
         mean_squares.row(vec![
             info.name.clone(),
             sci(base.mean_squares[v], 4),

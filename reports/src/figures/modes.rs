@@ -3,7 +3,6 @@
 //! natural frequency and damping ratio.
 
 use plotters::prelude::*;
-use truckride::model::mechanics::COORDINATE_NAMES;
 
 use crate::error::ReportError;
 use crate::format::fixed;
@@ -31,8 +30,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         "Modes: pole map and natural frequency against damping",
         "Left: eigenvalues of the mechanical system in the complex plane (numbers as in the table \
          below); dashed rays are lines of constant damping ratio ζ. Poles further left decay \
-         faster; poles near the imaginary axis ring longest. The two real poles are the \
-         overdamped fifth-wheel modes. Right: the same modes by natural frequency and damping \
+         faster; poles near the imaginary axis ring longest. The real poles are the \
+         overdamped modes, of the fifth wheel in particular. Right: the same modes by natural frequency and damping \
          ratio: body modes (1–2 Hz) should sit near ζ ≈ 0.2–0.4 for a good ride, axle hop modes \
          (near 10 Hz) well damped to keep tire forces low.",
         (1100, 500),
@@ -154,7 +153,10 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         },
     )?;
     let mut header = vec!["mode", "eigenvalue λ (1/s)", "f_n (Hz)", "ζ", "label"];
-    let participation: Vec<String> = COORDINATE_NAMES
+    let participation: Vec<String> = ctx
+        .analysis
+        .mechanics
+        .coordinate_names()
         .iter()
         .map(|c| format!("{c} (%)"))
         .collect();
@@ -181,11 +183,12 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     Ok(Section {
         id: "modes".into(),
         heading: "4. Modes".into(),
-        intro:
-            "Eigenvalues of the 18 × 18 mechanical block of the state matrix (docs/model.md §7). \
-                The response PSD peaks of section 2 lie near these natural frequencies but need \
-                not coincide with them: the wheel delays filter the input."
-                .into(),
+        intro: format!(
+            "Eigenvalues of the {n} × {n} mechanical block of the state matrix (docs/model.md §7). \
+             The response PSD peaks of section 2 lie near these natural frequencies but need \
+             not coincide with them: the wheel delays filter the input.",
+            n = 2 * ctx.analysis.mechanics.dof()
+        ),
         figures: vec![figure],
         tables: vec![table],
     })

@@ -5,7 +5,7 @@
 use plotters::prelude::*;
 use truckride::analysis::sweep::pade_error_table;
 use truckride::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
-use truckride::model::variables::variable_infos;
+use truckride::model::variables::{suspension_deflections, tire_deflections};
 
 use crate::error::ReportError;
 use crate::figures::responses::{natural_frequencies, psd_figure};
@@ -21,7 +21,7 @@ fn psd_with(ctx: &Context, model: InputModel) -> Result<Vec<Vec<f64>>, ReportErr
         model,
         a.input.road,
         a.input.speed_m_per_s,
-        &a.scenario.vehicle.geometry_m,
+        &a.scenario.vehicle,
     );
     truckride::model::frequency::FrequencyModel::new(&a.mechanics, &input)
         .psd(&a.frequency_hz)
@@ -31,7 +31,7 @@ fn psd_with(ctx: &Context, model: InputModel) -> Result<Vec<Vec<f64>>, ReportErr
 /// Section 3.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let a = ctx.analysis;
-    let infos = variable_infos();
+    let infos = ctx.analysis.variable_infos();
     let kmh = ctx.speed_kmh();
     let road = a.scenario.road.label();
     let models = [
@@ -88,8 +88,15 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             )
         })
         .collect();
-    lines.push(("largest, suspension deflections".into(), worst(4..9)));
-    lines.push(("largest, tire deflections".into(), worst(9..14)));
+    let axles = ctx.analysis.axles();
+    lines.push((
+        "largest, suspension deflections".into(),
+        worst(suspension_deflections(axles)),
+    ));
+    lines.push((
+        "largest, tire deflections".into(),
+        worst(tire_deflections(axles)),
+    ));
     let percent: Vec<(String, Vec<f64>)> = lines
         .into_iter()
         .map(|(l, e)| (l, e.into_iter().map(|x| 100.0 * x).collect()))

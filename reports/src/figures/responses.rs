@@ -1,4 +1,4 @@
-//! Figure 2: PSDs of the 14 performance variables of the scenario's vehicle on the three roads
+//! Figure 2: PSDs of the 4 + 2N performance variables of the scenario's vehicle on the three roads
 //! (thesis Fig. 3.8), S_z(f) = 2W Σ|H(j2πf)|² (docs/model.md §6), with the natural frequencies marked;
 //! and the table of mean squares and RMS values of every variable.
 
@@ -7,7 +7,7 @@ use truckride::analysis::sweep::sweep_roads;
 use truckride::model::frequency::FrequencyModel;
 use truckride::model::inputs::RoadInput;
 use truckride::model::road::{Road, ROAD_PRESETS};
-use truckride::model::variables::{variable_infos, VariableInfo};
+use truckride::model::variables::{suspension_deflections, tire_deflections, VariableInfo};
 
 use crate::error::ReportError;
 use crate::figures::psd_panel;
@@ -34,7 +34,7 @@ pub fn psd_on(ctx: &Context, road: Road) -> Result<Vec<Vec<f64>>, ReportError> {
         a.scenario.inputs,
         road,
         a.input.speed_m_per_s,
-        &a.scenario.vehicle.geometry_m,
+        &a.scenario.vehicle,
     );
     FrequencyModel::new(&a.mechanics, &input)
         .psd(&a.frequency_hz)
@@ -97,7 +97,8 @@ pub fn psd_figure(
 /// Section 2.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let a = ctx.analysis;
-    let infos = variable_infos();
+    let infos = a.variable_infos();
+    let axles = a.axles();
     let roads = roads_to_show(ctx);
     let psds = roads
         .iter()
@@ -124,7 +125,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         (
             "fig2b-psd-suspension-deflections.svg",
             "suspension deflections",
-            (4..9).collect(),
+            suspension_deflections(axles).collect(),
             "The area under each curve is the mean-square rattle space of that suspension; a \
              curve that stays high between the body and axle modes points to a soft or lightly \
              damped suspension.",
@@ -132,7 +133,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         (
             "fig2c-psd-tire-deflections.svg",
             "tire deflections",
-            (9..14).collect(),
+            tire_deflections(axles).collect(),
             "Tire deflection times tire stiffness is the dynamic tire force that loads the road; \
              its peaks at the axle hop modes dominate the dynamic load coefficients.",
         ),
@@ -193,9 +194,10 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         table.row(row);
     }
     table.note = format!(
-        "RMS and peaks on the scenario's road ({}); the first 14 rows are the performance \
+        "RMS and peaks on the scenario's road ({}); the first {} rows are the performance \
          variables of the thesis (Eq. 3.8), then axle accelerations and dynamic tire forces.",
-        a.scenario.road.label()
+        a.scenario.road.label(),
+        a.performance_count()
     );
     Ok(Section {
         id: "responses".into(),

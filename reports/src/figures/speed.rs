@@ -4,8 +4,7 @@
 
 use plotters::prelude::*;
 use truckride::analysis::sweep::{sweep_speed, SpeedSweep};
-use truckride::model::variables::variable_infos;
-use truckride::model::vehicle::AXLES;
+use truckride::model::variables::{suspension_deflections, tire_deflections};
 
 use crate::error::ReportError;
 use crate::format::fixed;
@@ -19,13 +18,17 @@ pub fn speeds_kmh() -> Vec<f64> {
 }
 
 fn mean_square_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure, ReportError> {
-    let infos = variable_infos();
+    let infos = ctx.analysis.variable_infos();
+    let axles = ctx.analysis.axles();
     let road = ctx.analysis.scenario.road.label();
     let groups: [(&str, Vec<usize>); 4] = [
         ("bounce accelerations", vec![0, 2]),
         ("pitch accelerations", vec![1, 3]),
-        ("suspension deflections", (4..9).collect()),
-        ("tire deflections", (9..14).collect()),
+        (
+            "suspension deflections",
+            suspension_deflections(axles).collect(),
+        ),
+        ("tire deflections", tire_deflections(axles).collect()),
     ];
     let speed = ctx.speed_kmh();
     plot::render(
@@ -113,7 +116,7 @@ fn dlc_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure, ReportE
                 RGBColor(120, 120, 120).stroke_width(1),
                 Some("scenario speed"),
             )?;
-            for axle in 0..AXLES {
+            for axle in 0..ctx.analysis.axles() {
                 plot::line(
                     &mut chart,
                     &plot::xy(&sweep.speed_kmh, &sweep.dynamic_load_coefficient[axle]),
@@ -141,7 +144,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         "RMS cab acceleration (m/s²)".into(),
         "worst RMS rattle space (mm)".into(),
     ];
-    header.extend((1..=AXLES).map(|i| format!("DLC axle {i}")));
+    let axles = ctx.analysis.axles();
+    header.extend((1..=axles).map(|i| format!("DLC axle {i}")));
     let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
     let mut table = Table::new(
         "RMS cab acceleration, rattle space and DLC over speed",
@@ -151,7 +155,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         if (kmh.round() as i64) % 10 != 0 {
             continue;
         }
-        let (worst_axle, worst) = (4..9)
+        let (worst_axle, worst) = suspension_deflections(axles)
             .map(|v| sweep.mean_squares[v][n].sqrt())
             .enumerate()
             .fold((0, 0.0), |b, (i, x)| if x > b.1 { (i, x) } else { b });
@@ -160,7 +164,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             fixed(sweep.mean_squares[0][n].sqrt(), 3),
             format!("{} (suspension {})", fixed(1e3 * worst, 2), worst_axle + 1),
         ];
-        row.extend((0..AXLES).map(|a| fixed(sweep.dynamic_load_coefficient[a][n], 3)));
+        row.extend((0..axles).map(|a| fixed(sweep.dynamic_load_coefficient[a][n], 3)));
         table.row(row);
     }
     Ok(Section {

@@ -1,9 +1,8 @@
-//! Figure 9: static deflections with equal loads on the two axles of each tandem (docs/model.md §8,
-//! thesis Table 3.5), deflection_i = load_i / k_i, against the 0.05–0.15 m window of thesis
+//! Figure 9: static deflections with equal loads on the axles of each load-sharing group
+//! (docs/model.md §8, thesis Table 3.5), deflection_i = load_i / k_i, against the 0.05–0.15 m window of thesis
 //! Table 3.2, and the check of every suspension against the design ranges.
 
 use plotters::prelude::*;
-use truckride::model::vehicle::AXLES;
 
 use crate::error::ReportError;
 use crate::format::fixed;
@@ -32,6 +31,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let v = &a.scenario.vehicle;
     let g = a.scenario.gravity_m_per_s2;
     let ranges = v.ranges();
+    let axles = v.axle_count() as f64;
     let [w_lo, w_hi] = STATIC_DEFLECTION_WINDOW_M;
     let top = s
         .suspension_deflection_m
@@ -45,7 +45,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         &format!("Static suspension deflections, g = {g} m/s²"),
         &format!(
             "Static deflection of each suspension under the vehicle's weight (g = {g} m/s²), with \
-             equal loads on the two axles of each tandem. The green band is the 0.05–0.15 m \
+             equal loads on the axles of each load-sharing group. The green band is the 0.05–0.15 m \
              window of thesis Table 3.2: below it a suspension is too stiff for a good ride, \
              above it too soft to carry the load within the available travel."
         ),
@@ -56,14 +56,14 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
                 &upper,
                 &PanelSpec {
                     title: "static deflection per suspension",
-                    x: Axis::linear(0.5, AXLES as f64 + 0.5),
+                    x: Axis::linear(0.5, axles + 0.5),
                     y: Axis::linear(0.0, top),
                     x_label: "suspension (axle number)",
                     y_label: "static deflection (m)",
                 },
             )?;
             chart.draw_series(std::iter::once(Rectangle::new(
-                [(0.5, w_lo), (AXLES as f64 + 0.5, w_hi)],
+                [(0.5, w_lo), (axles + 0.5, w_hi)],
                 window.mix(0.18).filled(),
             )))?;
             chart.draw_series(s.suspension_deflection_m.iter().enumerate().map(|(i, &d)| {
@@ -106,7 +106,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     );
     let k_range = ranges.stiffness_n_per_m.map(|x| x / 1e3);
     let c_range = ranges.damping_ns_per_m.map(|x| x / 1e3);
-    for (i, axle) in v.axles.iter().enumerate().take(AXLES) {
+    for (i, axle) in v.axles.iter().enumerate() {
         let load = s.suspension_load_n[i];
         let k = axle.suspension_stiffness_n_per_m / 1e3;
         let c = axle.suspension_damping_ns_per_m / 1e3;
@@ -141,9 +141,10 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     Ok(Section {
         id: "statics".into(),
         heading: "9. Static deflections and design ranges".into(),
-        intro: "The static equilibrium under gravity: moment balance of the semitrailer gives the \
-                fifth-wheel and tandem loads, then the tractor's balance gives the steer and \
-                drive loads; each deflection is its load over its stiffness."
+        intro: "The static equilibrium under gravity (docs/model.md §8): moment balance of the \
+                semitrailer gives the fifth-wheel load and its axle group's load, then the \
+                tractor's balance gives the loads of its two groups; the axles of a group share \
+                its load equally, and each deflection is its load over its stiffness."
             .into(),
         figures: vec![figure],
         tables: vec![table],

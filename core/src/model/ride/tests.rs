@@ -1,10 +1,25 @@
 use super::*;
 use crate::analysis::analyze;
-use crate::model::variables::{output_maps, PERFORMANCE_COUNT};
+use crate::model::variables::{output_maps, performance_count};
 use crate::model::vehicle::Vehicle;
+
+/// Coordinates and wheels of the thesis vehicle.
+const DOF: usize = 9;
+const AXLES: usize = 5;
+const PERFORMANCE_COUNT: usize = performance_count(AXLES);
 
 fn thesis() -> Mechanics {
     Mechanics::new(&Vehicle::thesis_optimum())
+}
+
+/// A 3 + 3 layout: the thesis vehicle with a third trailer axle.
+fn six_axles() -> Mechanics {
+    let mut v = Vehicle::thesis_optimum();
+    let mut third = v.axles[4].clone();
+    third.x_m = -8.0;
+    v.axles.push(third);
+    v.validate().unwrap();
+    Mechanics::new(&v)
 }
 
 #[test]
@@ -79,7 +94,7 @@ fn static_equilibrium_stays_put() {
     let mut sim = Simulator::new(&mech, 0.01).unwrap();
     let q = [0.01, -0.02, 0.005, 0.0, 0.03];
     sim.rest_on(&q).unwrap();
-    let r0 = sim.coordinates();
+    let r0 = sim.coordinates().to_vec();
     for _ in 0..100 {
         sim.step(&q, &q);
     }
@@ -90,70 +105,69 @@ fn static_equilibrium_stays_put() {
 }
 
 /// y' = A y + B q(t) by classical Runge–Kutta with `sub` substeps per step, q linear in a step.
-fn rk4_step(
-    mech: &Mechanics,
-    y: &mut [f64; 2 * DOF],
-    q0: &[f64; AXLES],
-    q1: &[f64; AXLES],
-    h: f64,
-    sub: usize,
-) {
+fn rk4_step(mech: &Mechanics, y: &mut [f64], q0: &[f64], q1: &[f64], h: f64, sub: usize) {
+    let dof = mech.dof();
     let mut sim = Simulator::new(mech, h).unwrap();
-    let f = |sim: &mut Simulator, y: &[f64; 2 * DOF], t: f64| -> [f64; 2 * DOF] {
-        let q: [f64; AXLES] = std::array::from_fn(|w| q0[w] + t / h * (q1[w] - q0[w]));
-        let v: [f64; DOF] = std::array::from_fn(|i| y[i]);
-        let r: [f64; DOF] = std::array::from_fn(|i| y[DOF + i]);
-        sim.set_state(&v, &r);
+    let f = |sim: &mut Simulator, y: &[f64], t: f64| -> Vec<f64> {
+        let q: Vec<f64> = (0..q0.len())
+            .map(|w| q0[w] + t / h * (q1[w] - q0[w]))
+            .collect();
+        sim.set_state(&y[..dof], &y[dof..]);
         let a = sim.accelerations(&q);
-        std::array::from_fn(|i| if i < DOF { a[i] } else { v[i - DOF] })
+        (0..2 * dof)
+            .map(|i| if i < dof { a[i] } else { y[i - dof] })
+            .collect()
     };
     let dt = h / sub as f64;
     for s in 0..sub {
         let t = s as f64 * dt;
-        let add = |y: &[f64; 2 * DOF], k: &[f64; 2 * DOF], c: f64| -> [f64; 2 * DOF] {
-            std::array::from_fn(|i| y[i] + c * k[i])
+        let add = |y: &[f64], k: &[f64], c: f64| -> Vec<f64> {
+            y.iter().zip(k).map(|(y, k)| y + c * k).collect()
         };
         let k1 = f(&mut sim, y, t);
         let k2 = f(&mut sim, &add(y, &k1, dt / 2.0), t + dt / 2.0);
         let k3 = f(&mut sim, &add(y, &k2, dt / 2.0), t + dt / 2.0);
         let k4 = f(&mut sim, &add(y, &k3, dt), t + dt);
-        for i in 0..2 * DOF {
+        for i in 0..2 * dof {
             y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
     }
 }
 
+/// The exact hold against fine Runge–Kutta, for the thesis vehicle and a 3 + 3 layout.
 #[test]
 fn exact_hold_matches_fine_runge_kutta() {
-    let mech = thesis();
-    let h = 0.01;
-    let mut sim = Simulator::new(&mech, h).unwrap();
-    let mut y = [0.0; 2 * DOF];
-    let q = |k: usize| -> [f64; AXLES] {
-        let t = k as f64 * h;
-        std::array::from_fn(|w| {
-            0.01 * (7.0 * t - w as f64).sin() + 0.004 * (61.0 * t + w as f64).cos()
-        })
-    };
-    for k in 0..100 {
-        sim.step(&q(k), &q(k + 1));
-        rk4_step(&mech, &mut y, &q(k), &q(k + 1), h, 200);
-    }
-    let (v, r) = (sim.velocities(), sim.coordinates());
-    let scale = y.iter().map(|x| x.abs()).fold(0.0, f64::max);
-    for i in 0..DOF {
-        assert!(
-            (v[i] - y[i]).abs() < 1e-8 * scale,
-            "velocity {i}: {} vs {}",
-            v[i],
-            y[i]
-        );
-        assert!(
-            (r[i] - y[DOF + i]).abs() < 1e-8 * scale,
-            "coordinate {i}: {} vs {}",
-            r[i],
-            y[DOF + i]
-        );
+    for mech in [thesis(), six_axles()] {
+        let (dof, wheels) = (mech.dof(), mech.axles());
+        let h = 0.01;
+        let mut sim = Simulator::new(&mech, h).unwrap();
+        let mut y = vec![0.0; 2 * dof];
+        let q = |k: usize| -> Vec<f64> {
+            let t = k as f64 * h;
+            (0..wheels)
+                .map(|w| 0.01 * (7.0 * t - w as f64).sin() + 0.004 * (61.0 * t + w as f64).cos())
+                .collect()
+        };
+        for k in 0..100 {
+            sim.step(&q(k), &q(k + 1));
+            rk4_step(&mech, &mut y, &q(k), &q(k + 1), h, 200);
+        }
+        let (v, r) = (sim.velocities(), sim.coordinates());
+        let scale = y.iter().map(|x| x.abs()).fold(0.0, f64::max);
+        for i in 0..dof {
+            assert!(
+                (v[i] - y[i]).abs() < 1e-8 * scale,
+                "{wheels} axles, velocity {i}: {} vs {}",
+                v[i],
+                y[i]
+            );
+            assert!(
+                (r[i] - y[dof + i]).abs() < 1e-8 * scale,
+                "{wheels} axles, coordinate {i}: {} vs {}",
+                r[i],
+                y[dof + i]
+            );
+        }
     }
 }
 
@@ -168,7 +182,7 @@ fn simulated_mean_squares(
     let mech = Mechanics::new(&scenario.vehicle);
     let maps = output_maps(&mech);
     let road = scenario.road.resolve().unwrap();
-    let distances = scenario.vehicle.geometry_m.wheel_distances_m();
+    let distances = scenario.vehicle.wheel_distances_m();
     let step = 1.0 / rate;
     let steps = (seconds * rate) as usize;
     let roads = wheel_roads(
@@ -269,12 +283,13 @@ fn ride_samples_and_bad_settings() {
     };
     let a = ride(&scenario, &settings).unwrap();
     assert_eq!(a.time_s.len(), 201);
-    assert_eq!(a.coordinates.len(), 201);
+    assert_eq!(a.coordinates.len(), 201 * DOF);
+    assert_eq!(a.coordinates_at(200).len(), DOF);
     assert!(a.correlated);
     // Wheel 1 rides the profile at v t; wheel 5 at v t − L_5.
     let v = a.speed_m_per_s;
-    assert!((a.wheel_elevation_m[100][0] - a.profile.at(v * 1.0)).abs() < 1e-15);
-    assert!((a.wheel_elevation_m[100][4] - a.profile.at(v * 1.0 - 17.3)).abs() < 1e-12);
+    assert!((a.wheels_at(100)[0] - a.profile.at(v * 1.0)).abs() < 1e-15);
+    assert!((a.wheels_at(100)[4] - a.profile.at(v * 1.0 - 17.3)).abs() < 1e-12);
     assert_eq!(
         ride(&scenario, &settings).unwrap().coordinates,
         a.coordinates,
