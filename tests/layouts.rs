@@ -16,7 +16,7 @@ use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::mechanics::Mechanics;
 use truckride::model::modes::modes;
 use truckride::model::road::Road;
-use truckride::model::state_space::{mechanical_block, state_space};
+use truckride::model::state_space::{mechanical_block, mechanical_states, state_space};
 use truckride::model::statics::static_state;
 use truckride::model::variables::{performance_count, variable_count, variable_infos};
 use truckride::model::vehicle::{Axle, BodyKind, Vehicle};
@@ -233,8 +233,9 @@ fn random_layouts() -> Vec<Vehicle> {
     out
 }
 
-/// ∫PSD df = Lyapunov (0.5 %) for Padé-1 and uncorrelated inputs, and the whole analysis runs
-/// with 4 + 4N variables and 2 (4 + N) eigenvalues.
+/// ∫PSD df = Lyapunov (0.5 %) for Padé-1 and uncorrelated inputs (the covariance by the
+/// block-triangular solve), and the whole analysis runs with 4 + 4N variables and 2 (4 + N)
+/// eigenvalues.
 #[test]
 fn psd_integrates_to_lyapunov_for_random_layouts() {
     for v in random_layouts() {
@@ -242,7 +243,11 @@ fn psd_integrates_to_lyapunov_for_random_layouts() {
         let n = v.axle_count();
         for model in [InputModel::Pade(1), InputModel::Uncorrelated] {
             let input = RoadInput::new(model, smooth(), 25.0, &v);
-            let lyapunov = state_space(&mech, &input).unwrap().covariance().unwrap();
+            let ss = state_space(&mech, &input).unwrap();
+            // The road drives the mechanics: the block-triangular Lyapunov solve applies.
+            assert!(ss.triangular_splits().contains(&mechanical_states(&ss)));
+            assert_eq!(mechanical_states(&ss), 2 * (4 + n));
+            let lyapunov = ss.covariance().unwrap();
             let integral = integrate_psd(&FrequencyModel::new(&mech, &input), 1e-4).unwrap();
             assert_eq!(lyapunov.mean_squares.len(), variable_count(n));
             for (info, (l, i)) in variable_infos(n)

@@ -583,3 +583,60 @@ pub fn psd_peaks_hz(frequencies_hz: &[f64], psd: &[f64]) -> Vec<f64> {
     }
     peaks
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::inputs::InputModel;
+    use crate::model::road::Road;
+    use crate::model::vehicle::Vehicle;
+
+    /// Layouts 3 + 2 (the thesis), 3 + 3 and 2 + 1, built from the thesis vehicle.
+    fn layouts() -> Vec<Vehicle> {
+        let thesis = Vehicle::thesis_optimum();
+        let mut six = thesis.clone();
+        let mut third = six.axles[4].clone();
+        third.x_m = -8.0;
+        six.axles.push(third);
+        let mut three = thesis.clone();
+        three.axles.remove(4);
+        three.axles.remove(2);
+        three.fifth_wheel.x_on_tractor_m = -2.5;
+        for v in [&six, &three] {
+            v.validate().unwrap();
+        }
+        vec![thesis, six, three]
+    }
+
+    /// The Schur-complement solve over the diagonal axle block agrees with a dense pivoted LU
+    /// of D(ω) = K − ω²M + jωC for every layout, to rounding.
+    #[test]
+    fn structured_solve_matches_a_dense_solve() {
+        for v in layouts() {
+            let mech = Mechanics::new(&v);
+            let input =
+                RoadInput::new(InputModel::Exact, Road::preset("smooth").unwrap(), 25.0, &v);
+            let model = FrequencyModel::new(&mech, &input);
+            let (dof, axles) = (mech.dof(), mech.axles());
+            let q: Vec<C64> = (0..axles)
+                .map(|i| C64::new(1.0 + i as f64, 0.5 - 0.3 * i as f64))
+                .collect();
+            for omega in [0.3, 8.0, 60.0, 75.0, 400.0] {
+                let structured = model.solve(&model.factor(omega).unwrap(), &q).unwrap();
+                let dense = DMatrix::from_fn(dof, dof, |r, c| model.entry(omega, r, c));
+                let dense = model.solve(&Factored::Dense(dense.lu()), &q).unwrap();
+                let scale = dense[..dof].iter().map(|x| x.norm()).fold(0.0, f64::max);
+                for k in 0..dof {
+                    let error = (structured[k] - dense[k]).norm() / scale;
+                    assert!(
+                        error < 1e-12,
+                        "{} axles, ω {omega}, r[{k}]: {error:e}",
+                        axles
+                    );
+                }
+                assert!(structured[dof..].iter().all(|x| *x == ZERO));
+            }
+            assert_eq!(model.variable_count(), 4 + 4 * axles);
+        }
+    }
+}
