@@ -162,13 +162,16 @@ struct Blocks {
     tire_k: [f64; MAX_AXLES],
 }
 
+/// Most body coordinates an axle couples to: its body's bounce and pitch.
+const MAX_LINKS: usize = 2;
+
 /// The non-zero body–axle couplings of one axle (its body's bounce and pitch): body rows with
 /// their stiffness and damping entries.
 #[derive(Debug, Clone, Copy, Default)]
 struct AxleLinks {
-    rows: [usize; BODY_DOF],
-    k: [f64; BODY_DOF],
-    c: [f64; BODY_DOF],
+    rows: [usize; MAX_LINKS],
+    k: [f64; MAX_LINKS],
+    c: [f64; MAX_LINKS],
     count: usize,
 }
 
@@ -182,6 +185,7 @@ impl AxleLinks {
             );
             if k != 0.0 || c != 0.0 {
                 let n = links.count;
+                assert!(n < MAX_LINKS, "an axle couples to its own body only");
                 (links.rows[n], links.k[n], links.c[n]) = (row, k, c);
                 links.count += 1;
             }
@@ -232,7 +236,7 @@ enum Factored {
     /// with its row permutation.
     Structured {
         inv_axle: [C64; MAX_AXLES],
-        coupling: [[C64; BODY_DOF]; MAX_AXLES],
+        coupling: [[C64; MAX_LINKS]; MAX_AXLES],
         lu: [[C64; BODY_DOF]; BODY_DOF],
         perm: [usize; BODY_DOF],
     },
@@ -320,7 +324,7 @@ impl FrequencyModel {
                 C64::new(b.body_k[r][c] - w2 * b.body_m[r][c], omega * b.body_c[r][c])
             })
         });
-        let mut coupling = [[ZERO; BODY_DOF]; MAX_AXLES];
+        let mut coupling = [[ZERO; MAX_LINKS]; MAX_AXLES];
         for (i, links) in b.links.iter().enumerate().take(axles) {
             let n = links.count;
             for j in 0..n {
@@ -368,14 +372,13 @@ impl FrequencyModel {
 
     /// Solves D(ω) r = K_q q (the tire forces kt∘q act on the axles only); q has one entry per
     /// wheel, r (first 4 + N entries) one per coordinate.
-    fn solve(&self, factored: &Factored, q: &[C64]) -> Result<[C64; MAX_DOF]> {
+    fn solve(&self, factored: &Factored, q: &[C64], r: &mut [C64; MAX_DOF]) -> Result<()> {
         let b = &self.blocks;
         let axles = b.axles;
         let mut axle_force = [ZERO; MAX_AXLES];
         for i in 0..axles {
             axle_force[i] = q[i] * b.tire_k[i];
         }
-        let mut r = [ZERO; MAX_DOF];
         match factored {
             Factored::Dense(lu) => {
                 let dof = BODY_DOF + axles;
@@ -427,21 +430,34 @@ impl FrequencyModel {
                 }
             }
         }
-        Ok(r)
+        Ok(())
     }
 
-    /// All variables (first 4 + 4N entries) for coordinates `r` and wheel elevations `q` at ω:
-    /// z = −ω² a·r + d·r + e·q.
-    fn outputs(&self, omega: f64, r: &[C64; MAX_DOF], q: &[C64]) -> [C64; MAX_VARIABLES] {
+    /// All variables into the first 4 + 4N entries of `z` for coordinates `r` and wheel
+    /// elevations `q` at ω: z = −ω² a·r + d·r + e·q.
+    fn outputs(&self, omega: f64, r: &[C64; MAX_DOF], q: &[C64], z: &mut [C64; MAX_VARIABLES]) {
         let w2 = omega * omega;
-        let mut z = [ZERO; MAX_VARIABLES];
+        z[..self.variables].fill(ZERO);
         for t in &self.coordinate_terms {
             z[t.var] += r[t.coord] * (t.displacement - w2 * t.acceleration);
         }
         for t in &self.road_terms {
             z[t.var] += q[t.wheel] * t.coef;
         }
-        z
+    }
+
+    /// The variables for wheel elevations `q` at ω with `factored` = D(ω), into `z`.
+    fn respond(
+        &self,
+        omega: f64,
+        factored: &Factored,
+        q: &[C64],
+        z: &mut [C64; MAX_VARIABLES],
+    ) -> Result<()> {
+        let mut r = [ZERO; MAX_DOF];
+        self.solve(factored, q, &mut r)?;
+        self.outputs(omega, &r, q, z);
+        Ok(())
     }
 
     /// Checks that `q` has one entry per wheel.
@@ -464,7 +480,8 @@ impl FrequencyModel {
     pub fn response_to_wheels(&self, omega: f64, q: &[C64]) -> Result<Vec<C64>> {
         self.check_wheels(q)?;
         let f = self.factor(omega)?;
-        let z = self.outputs(omega, &self.solve(&f, q)?, q);
+        let mut z = [ZERO; MAX_VARIABLES];
+        self.respond(omega, &f, q, &mut z)?;
         Ok(z[..self.variables].to_vec())
     }
 
@@ -474,10 +491,11 @@ impl FrequencyModel {
         let f = self.factor(omega)?;
         let axles = self.blocks.axles;
         let mut h = DMatrix::from_element(self.variables, axles, ZERO);
+        let mut z = [ZERO; MAX_VARIABLES];
         for n in 0..axles {
             let mut q = [ZERO; MAX_AXLES];
             q[n] = C64::new(1.0, 0.0);
-            let z = self.outputs(omega, &self.solve(&f, &q)?, &q);
+            self.respond(omega, &f, &q, &mut z)?;
             h.set_column(
                 n,
                 &nalgebra::DVector::from_column_slice(&z[..self.variables]),
@@ -492,8 +510,10 @@ impl FrequencyModel {
         let f = self.factor(omega)?;
         let roads = self.input.road_vectors(omega);
         let mut h = DMatrix::from_element(self.variables, roads.len(), ZERO);
-        for (j, q) in roads.columns().enumerate() {
-            let z = self.outputs(omega, &self.solve(&f, q)?, q);
+        let mut z = [ZERO; MAX_VARIABLES];
+        for j in 0..roads.len() {
+            let q = roads.column(j);
+            self.respond(omega, &f, &q, &mut z)?;
             h.set_column(
                 j,
                 &nalgebra::DVector::from_column_slice(&z[..self.variables]),
@@ -510,8 +530,11 @@ impl FrequencyModel {
         let scale = 2.0 * self.input.noise_intensity();
         let out = &mut out[..self.variables];
         out.fill(0.0);
-        for q in self.input.road_vectors(omega).columns() {
-            let z = self.outputs(omega, &self.solve(&f, q)?, q);
+        let roads = self.input.road_vectors(omega);
+        let mut z = [ZERO; MAX_VARIABLES];
+        for j in 0..roads.len() {
+            let q = roads.column(j);
+            self.respond(omega, &f, &q, &mut z)?;
             for (o, h) in out.iter_mut().zip(&z) {
                 *o += scale * h.norm_sqr();
             }
@@ -527,8 +550,8 @@ impl FrequencyModel {
         let mut at = [0.0; MAX_VARIABLES];
         for &f in frequencies_hz {
             self.psd_at(f, &mut at)?;
-            for (series, v) in psd.iter_mut().zip(at) {
-                series.push(v);
+            for (series, v) in psd.iter_mut().zip(&at) {
+                series.push(*v);
             }
         }
         Ok(psd)
@@ -622,9 +645,12 @@ mod tests {
                 .map(|i| C64::new(1.0 + i as f64, 0.5 - 0.3 * i as f64))
                 .collect();
             for omega in [0.3, 8.0, 60.0, 75.0, 400.0] {
-                let structured = model.solve(&model.factor(omega).unwrap(), &q).unwrap();
-                let dense = DMatrix::from_fn(dof, dof, |r, c| model.entry(omega, r, c));
-                let dense = model.solve(&Factored::Dense(dense.lu()), &q).unwrap();
+                let mut structured = [ZERO; MAX_DOF];
+                let f = model.factor(omega).unwrap();
+                model.solve(&f, &q, &mut structured).unwrap();
+                let lu = DMatrix::from_fn(dof, dof, |r, c| model.entry(omega, r, c)).lu();
+                let mut dense = [ZERO; MAX_DOF];
+                model.solve(&Factored::Dense(lu), &q, &mut dense).unwrap();
                 let scale = dense[..dof].iter().map(|x| x.norm()).fold(0.0, f64::max);
                 for k in 0..dof {
                     let error = (structured[k] - dense[k]).norm() / scale;

@@ -149,33 +149,41 @@ pub fn pade_delay(coef: &[f64], delay_s: f64, omega: f64) -> Complex64 {
 }
 
 /// The wheel elevations per unit white noise at one frequency: one column per noise, each
-/// with one entry per wheel (fixed capacity, so that no frequency allocates).
+/// with one entry per wheel. Correlated inputs have one column; uncorrelated ones have N, the
+/// unit vectors times the shaping filter, which are kept as their diagonal. Fixed capacity, so
+/// that no frequency allocates.
 #[derive(Debug, Clone, Copy)]
 pub struct RoadVectors {
-    columns: [[Complex64; MAX_AXLES]; MAX_AXLES],
-    count: usize,
+    /// The column (correlated) or the diagonal (uncorrelated).
+    values: [Complex64; MAX_AXLES],
     wheels: usize,
+    uncorrelated: bool,
 }
 
 impl RoadVectors {
     /// Number of noises.
     pub fn len(&self) -> usize {
-        self.count
+        if self.uncorrelated {
+            self.wheels
+        } else {
+            1
+        }
     }
 
     /// True if there is no noise.
     pub fn is_empty(&self) -> bool {
-        self.count == 0
+        self.len() == 0
     }
 
-    /// q(jω) for noise j: one entry per wheel.
-    pub fn column(&self, j: usize) -> &[Complex64] {
-        &self.columns[j][..self.wheels]
-    }
-
-    /// Every column, in noise order.
-    pub fn columns(&self) -> impl Iterator<Item = &[Complex64]> {
-        (0..self.count).map(|j| self.column(j))
+    /// q(jω) for noise j: the first N entries, one per wheel (the rest zero).
+    pub fn column(&self, j: usize) -> [Complex64; MAX_AXLES] {
+        if self.uncorrelated {
+            let mut q = [Complex64::new(0.0, 0.0); MAX_AXLES];
+            q[j] = self.values[j];
+            q
+        } else {
+            self.values
+        }
     }
 }
 
@@ -233,37 +241,19 @@ impl RoadInput {
     /// uncorrelated: q = e_j / (jω + α v).
     pub fn road_vectors(&self, omega: f64) -> RoadVectors {
         let filter = Complex64::new(self.road.pole_rad_per_s(self.speed_m_per_s), omega).inv();
-        let zero = Complex64::new(0.0, 0.0);
-        let wheels = self.wheels();
-        let mut columns = [[zero; MAX_AXLES]; MAX_AXLES];
-        let count = match self.model {
-            InputModel::Uncorrelated => {
-                for (j, column) in columns.iter_mut().enumerate().take(wheels) {
-                    column[j] = filter;
-                }
-                wheels
-            }
-            InputModel::Exact => {
-                for (q, &d) in columns[0].iter_mut().zip(&self.delays_s) {
-                    *q = Complex64::from_polar(1.0, -omega * d) * filter;
-                }
-                1
-            }
-            InputModel::Pade(_) => {
-                for (q, &d) in columns[0].iter_mut().zip(&self.delays_s) {
-                    *q = if d == 0.0 {
-                        filter
-                    } else {
-                        pade_delay(&self.pade, d, omega) * filter
-                    };
-                }
-                1
-            }
-        };
+        let mut values = [Complex64::new(0.0, 0.0); MAX_AXLES];
+        for (q, &d) in values.iter_mut().zip(&self.delays_s) {
+            *q = match self.model {
+                InputModel::Uncorrelated => filter,
+                InputModel::Exact => Complex64::from_polar(1.0, -omega * d) * filter,
+                InputModel::Pade(_) if d == 0.0 => filter,
+                InputModel::Pade(_) => pade_delay(&self.pade, d, omega) * filter,
+            };
+        }
         RoadVectors {
-            columns,
-            count,
-            wheels,
+            values,
+            wheels: self.wheels(),
+            uncorrelated: self.model == InputModel::Uncorrelated,
         }
     }
 
@@ -372,7 +362,9 @@ mod tests {
                     - dynamics.a.map(Complex64::from);
                 let x = m.lu().solve(&dynamics.b.map(Complex64::from)).unwrap();
                 let q = dynamics.c.map(Complex64::from) * x;
-                for (j, column) in input.road_vectors(omega).columns().enumerate() {
+                let roads = input.road_vectors(omega);
+                for j in 0..roads.len() {
+                    let column = roads.column(j);
                     for n in 0..5 {
                         let err = (q[(n, j)] - column[n]).norm() / column[n].norm().max(1e-300);
                         assert!(err < 1e-9, "{model:?} ω {omega} wheel {n}: {err}");

@@ -74,9 +74,13 @@ impl Mechanics {
         fifth_wheel_row[2] = -1.0;
         fifth_wheel_row[3] = -fw.x_on_semitrailer_m;
 
-        let fifth_outer = &fifth_wheel_row * fifth_wheel_row.transpose();
-        let mut stiffness = &fifth_outer * fw.stiffness_n_per_m;
-        let mut damping = &fifth_outer * fw.damping_ns_per_m;
+        // K = Σ (g gᵀ) k entry by entry, in place (the same operations as forming each outer
+        // product and adding it, without the temporaries).
+        let fifth = fifth_wheel_row.as_slice();
+        let mut stiffness =
+            DMatrix::from_fn(dof, dof, |r, c| fifth[r] * fifth[c] * fw.stiffness_n_per_m);
+        let mut damping =
+            DMatrix::from_fn(dof, dof, |r, c| fifth[r] * fifth[c] * fw.damping_ns_per_m);
         let mut mass = DMatrix::zeros(dof, dof);
         mass[(0, 0)] = v.tractor.mass_kg;
         mass[(1, 1)] = v.tractor.pitch_inertia_kgm2;
@@ -84,9 +88,18 @@ impl Mechanics {
         mass[(3, 3)] = v.semitrailer.pitch_inertia_kgm2;
         let mut tire_stiffness = Vec::with_capacity(n);
         for (i, (a, gi)) in v.axles.iter().zip(&suspension_rows).enumerate() {
-            let outer = gi * gi.transpose();
-            stiffness += &outer * a.suspension_stiffness_n_per_m;
-            damping += &outer * a.suspension_damping_ns_per_m;
+            let g = gi.as_slice();
+            let (k, c) = (
+                a.suspension_stiffness_n_per_m,
+                a.suspension_damping_ns_per_m,
+            );
+            for col in 0..dof {
+                for row in 0..dof {
+                    let outer = g[row] * g[col];
+                    stiffness[(row, col)] += outer * k;
+                    damping[(row, col)] += outer * c;
+                }
+            }
             stiffness[(BODY_DOF + i, BODY_DOF + i)] += a.tire_stiffness_n_per_m;
             mass[(BODY_DOF + i, BODY_DOF + i)] = a.unsprung_mass_kg;
             tire_stiffness.push(a.tire_stiffness_n_per_m);

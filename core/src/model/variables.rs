@@ -4,10 +4,9 @@
 //! dynamic tire forces). Each is one linear map z = a·r̈ + d·r + e·q, used both for the
 //! state-space output matrix and for the frequency response, so that the two can never disagree.
 
-use nalgebra::DVector;
 use serde::Serialize;
 
-use crate::model::mechanics::{Mechanics, BODY_DOF};
+use crate::model::mechanics::{Mechanics, BODY_DOF, MAX_DOF};
 use crate::model::vehicle::MAX_AXLES;
 
 /// Number of performance variables of a vehicle with `axles` axles (thesis Eq. 3.8a–n): 4 + 2N.
@@ -48,12 +47,13 @@ pub struct VariableInfo {
     pub psd_unit: &'static str,
 }
 
-/// z = a·r̈ + d·r + e·q.
+/// z = a·r̈ + d·r + e·q: a and d have one entry per coordinate (the first 4 + N of the fixed
+/// capacity, the rest zero), e one per wheel (the first N).
 #[derive(Debug, Clone)]
 pub struct OutputMap {
-    pub acceleration: DVector<f64>,
-    pub displacement: DVector<f64>,
-    pub road: Vec<f64>,
+    pub acceleration: [f64; MAX_DOF],
+    pub displacement: [f64; MAX_DOF],
+    pub road: [f64; MAX_AXLES],
 }
 
 fn info(key: String, name: String, unit: &'static str) -> VariableInfo {
@@ -135,44 +135,46 @@ pub fn variable_index(axles: usize, key: &str) -> Option<usize> {
 
 /// The output maps of all variables for `mech`, in the order of [`variable_infos`].
 pub fn output_maps(mech: &Mechanics) -> Vec<OutputMap> {
-    let (dof, axles) = (mech.dof(), mech.axles());
-    let unit = |i: usize| {
-        let mut r = DVector::zeros(dof);
-        r[i] = 1.0;
+    let axles = mech.axles();
+    let unit = |i: usize, s: f64| {
+        let mut r = [0.0; MAX_DOF];
+        r[i] = s;
         r
     };
-    let none = DVector::zeros(dof);
-    let no_road = vec![0.0; axles];
+    let none = [0.0; MAX_DOF];
+    let no_road = [0.0; MAX_AXLES];
     let mut maps = Vec::with_capacity(variable_count(axles));
     for i in 0..BODY_DOF {
         maps.push(OutputMap {
-            acceleration: unit(i),
-            displacement: none.clone(),
-            road: no_road.clone(),
+            acceleration: unit(i, 1.0),
+            displacement: none,
+            road: no_road,
         });
     }
     for g in &mech.suspension_rows {
+        let mut displacement = none;
+        displacement[..g.len()].copy_from_slice(g.as_slice());
         maps.push(OutputMap {
-            acceleration: none.clone(),
-            displacement: g.clone(),
-            road: no_road.clone(),
+            acceleration: none,
+            displacement,
+            road: no_road,
         });
     }
     // Tire deflection e_i = u_i − q_i, scaled by `s` (1 for the deflection, kt_i for the force).
     let tire = |i: usize, s: f64| {
-        let mut road = no_road.clone();
+        let mut road = no_road;
         road[i] = -s;
         OutputMap {
-            acceleration: none.clone(),
-            displacement: unit(BODY_DOF + i) * s,
+            acceleration: none,
+            displacement: unit(BODY_DOF + i, s),
             road,
         }
     };
     maps.extend((0..axles).map(|i| tire(i, 1.0)));
     maps.extend((0..axles).map(|i| OutputMap {
-        acceleration: unit(BODY_DOF + i),
-        displacement: none.clone(),
-        road: no_road.clone(),
+        acceleration: unit(BODY_DOF + i, 1.0),
+        displacement: none,
+        road: no_road,
     }));
     maps.extend((0..axles).map(|i| tire(i, mech.tire_stiffness[i])));
     maps
