@@ -10,8 +10,7 @@ use truckride::control::lqg::design_lqg;
 use truckride::control::weights::{resolve_preset, ControlWeights};
 use truckride::control::{design_h2, H2Spec, Measurements};
 use truckride::linalg::eigen::eigenvalues;
-use truckride::linalg::quadrature::integrate_psd;
-use truckride::model::frequency::FrequencyModel;
+use truckride::model::frequency::{integrate_psd, FrequencyModel};
 use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::mechanics::Mechanics;
 use truckride::model::modes::modes;
@@ -621,4 +620,69 @@ fn suspension_design_on_a_six_axle_vehicle() {
     assert_eq!(d.stiffness_n_per_m[3], d.stiffness_n_per_m[5]);
     assert_eq!(d.damping_ns_per_m[1], d.damping_ns_per_m[2]);
     assert!(d.objective.value <= d.objective.baseline_value * (1.0 + 1e-9));
+}
+
+/// The studies behind the figures are sized by the vehicle, not by five axles: on the 3 + 3
+/// example the Padé error curves, the headline rattle space and the contour map span all six
+/// suspensions, and the active study designs with the `equal` weights (the thesis' five-axle
+/// sets left out) one actuator per axle.
+#[test]
+fn studies_are_sized_by_the_vehicle() {
+    use truckride::analysis::studies::active::active_study;
+    use truckride::analysis::studies::inputs::compare_input_models;
+    use truckride::analysis::studies::suspension_map::SuspensionMapSpec;
+    use truckride::model::variables::suspension_deflections;
+
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../examples/tractor-3-semitrailer-3.json"),
+    )
+    .unwrap();
+    let a = analyze(&Scenario::from_json(&text).unwrap()).unwrap();
+    let n = a.axles();
+    assert_eq!(n, 6);
+    let deflections = suspension_deflections(n);
+    assert_eq!(deflections, 4..10);
+
+    let c = compare_input_models(&a).unwrap();
+    let pade1 = &c.table.rows[0].relative_error;
+    let worst = deflections
+        .clone()
+        .map(|v| pade1[v].abs())
+        .fold(0.0, f64::max);
+    assert_eq!(c.error_curves[4].error_percent[0], 100.0 * worst);
+
+    let rattle: Vec<f64> = deflections.map(|v| a.mean_squares[v].sqrt()).collect();
+    let s = a.passive_summary();
+    assert_eq!(
+        rattle[s.worst_rattle_space.suspension],
+        s.worst_rattle_space.rms_m
+    );
+    assert!(rattle.iter().all(|r| *r <= s.worst_rattle_space.rms_m));
+
+    let v = &a.scenario.vehicle;
+    let mut map = SuspensionMapSpec::design_ranges(v);
+    assert_eq!(map.axles, (0..6).collect::<Vec<_>>());
+    map.validate("map", v).unwrap();
+    map.axles = vec![6];
+    let e = map.validate("map", v).unwrap_err().to_string();
+    assert!(e.contains("map.axles") && e.contains("6 axles"), "{e}");
+
+    let study = active_study(&a).unwrap();
+    assert_eq!(study.base_preset, "equal");
+    let labels: Vec<&str> = study.controllers.iter().map(|c| c.label.as_str()).collect();
+    assert_eq!(
+        labels,
+        [
+            "LQG, equal-variant tuned",
+            "H2, LSM1",
+            "H2, LSM2",
+            "LQG, equal-variant"
+        ]
+    );
+    for c in &study.controllers {
+        assert_eq!(c.outcome.actuator_rms_force_n.len(), n);
+    }
+    assert_eq!(study.tuned_weights.len(), performance_count(n));
+    assert_eq!(study.rho_sweep.curves[0].actuator_rms_force_n[0].len(), n);
 }

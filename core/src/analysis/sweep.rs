@@ -6,14 +6,18 @@
 
 use serde::Serialize;
 
-use crate::analysis::{dynamic_load_coefficients, mean_squares};
+use crate::analysis::scenario::Scenario;
+use crate::analysis::summary::{worst_rattle_space, WorstRattleSpace};
+use crate::analysis::{dynamic_load_coefficients, mean_squares, root_mean_squares};
 use crate::error::{Error, Result};
 use crate::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
 use crate::model::layout::groups;
 use crate::model::mechanics::Mechanics;
 use crate::model::road::Road;
 use crate::model::statics::static_state;
-use crate::model::variables::{variable_count, variable_infos};
+use crate::model::variables::{
+    axles_of_variables, suspension_deflections, variable_count, variable_infos,
+};
 use crate::model::vehicle::Vehicle;
 
 /// Where a variable's mean square is smallest on a grid.
@@ -48,6 +52,21 @@ pub struct SweepBase {
 }
 
 impl SweepBase {
+    /// The vehicle, road, speed and input model of `scenario` (its road resolved here).
+    pub fn from_scenario(scenario: &Scenario) -> Result<SweepBase> {
+        Ok(SweepBase::on_road(scenario, scenario.road.resolve()?))
+    }
+
+    /// The vehicle, speed and input model of `scenario` on the already resolved `road`.
+    pub(crate) fn on_road(scenario: &Scenario, road: Road) -> SweepBase {
+        SweepBase {
+            vehicle: scenario.vehicle.clone(),
+            road,
+            speed_m_per_s: scenario.speed_m_per_s(),
+            inputs: scenario.inputs,
+        }
+    }
+
     /// Mean squares of all variables of `vehicle` (a variant of the base vehicle).
     pub fn mean_squares_of(&self, vehicle: &Vehicle) -> Result<Vec<f64>> {
         let input = RoadInput::new(self.inputs, self.road, self.speed_m_per_s, vehicle);
@@ -62,11 +81,13 @@ impl SweepBase {
     }
 }
 
-fn check_axles(axles: &[usize], vehicle: &Vehicle) -> Result<()> {
+/// Checks that `axles` names one or more suspensions of `vehicle`, 0-based; `field` names them
+/// in the error.
+pub(crate) fn check_axles(field: &str, axles: &[usize], vehicle: &Vehicle) -> Result<()> {
     let n = vehicle.axle_count();
     if axles.is_empty() || axles.iter().any(|&i| i >= n) {
         return Err(Error::invalid(
-            "axles",
+            field,
             format!(
                 "choose one or more suspensions among 0 to {} (0-based; the vehicle has {n} axles)",
                 n.saturating_sub(1)
@@ -161,7 +182,7 @@ pub fn sweep_suspensions(
     stiffness_n_per_m: &[f64],
     damping_ns_per_m: &[f64],
 ) -> Result<SuspensionGrid> {
-    check_axles(axles, &base.vehicle)?;
+    check_axles("axles", axles, &base.vehicle)?;
     let mut ms = vec![
         vec![vec![0.0; damping_ns_per_m.len()]; stiffness_n_per_m.len()];
         variable_count(base.vehicle.axle_count())
@@ -187,7 +208,7 @@ pub fn sweep_suspensions(
 /// The smallest value of each variable's grid and where it lies (`ms` holds every variable of
 /// a vehicle, 4 + 4N grids).
 pub fn grid_minima(ms: &[Vec<Vec<f64>>], k: &[f64], c: &[f64]) -> Vec<GridMinimum> {
-    variable_infos((ms.len().saturating_sub(4)) / 4)
+    variable_infos(axles_of_variables(ms.len()))
         .into_iter()
         .zip(ms)
         .map(|(info, grid)| {
@@ -209,12 +230,19 @@ pub fn grid_minima(ms: &[Vec<Vec<f64>>], k: &[f64], c: &[f64]) -> Vec<GridMinimu
         .collect()
 }
 
-/// Mean squares and dynamic load coefficients over speed.
+/// The speeds of the standard speed sweep, km/h: 10 to 120 in steps of 5.
+pub fn standard_speeds_kmh() -> Vec<f64> {
+    (2..=24).map(|i| 5.0 * i as f64).collect()
+}
+
+/// Mean squares, RMS values and dynamic load coefficients over speed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SpeedSweep {
     pub speed_kmh: Vec<f64>,
-    /// `mean_squares[variable][speed index]`.
+    /// `mean_squares[variable][speed index]`, in the variable's mean-square unit.
     pub mean_squares: Vec<Vec<f64>>,
+    /// `rms[variable][speed index]` = √E\[z²\], in the variable's unit.
+    pub rms: Vec<Vec<f64>>,
     /// `dynamic_load_coefficient[axle][speed index]`.
     pub dynamic_load_coefficient: Vec<Vec<f64>>,
 }
@@ -252,9 +280,18 @@ pub fn sweep_speed(
     }
     Ok(SpeedSweep {
         speed_kmh: speeds_kmh.to_vec(),
+        rms: ms.iter().map(|m| root_mean_squares(m)).collect(),
         mean_squares: ms,
         dynamic_load_coefficient: dlc,
     })
+}
+
+impl SpeedSweep {
+    /// The largest RMS suspension deflection at speed index `point`.
+    pub fn worst_rattle_space(&self, point: usize) -> WorstRattleSpace {
+        let axles = self.dynamic_load_coefficient.len();
+        worst_rattle_space(suspension_deflections(axles).map(|v| self.rms[v][point]))
+    }
 }
 
 /// Mean squares of every variable on each road: `result[road index][variable]`.

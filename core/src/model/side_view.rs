@@ -111,11 +111,7 @@ mod tests {
     #[test]
     fn drawn_points_move_as_the_deflection_rows_say() {
         let thesis = Vehicle::thesis_optimum();
-        let mut six = thesis.clone();
-        let mut third = six.axles[4].clone();
-        third.x_m = -8.0;
-        six.axles.push(third);
-        six.validate().unwrap();
+        let six = Vehicle::thesis_with_tridem();
         for v in [thesis, six] {
             drawn_points_of(&v);
         }

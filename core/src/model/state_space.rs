@@ -156,11 +156,7 @@ mod tests {
     #[test]
     fn suspension_derivatives_are_the_difference_quotients() {
         let thesis = Vehicle::thesis_optimum();
-        let mut six = thesis.clone();
-        let mut third = six.axles[4].clone();
-        third.x_m = -8.0;
-        six.axles.push(third);
-        six.validate().unwrap();
+        let six = Vehicle::thesis_with_tridem();
         for vehicle in [thesis, six] {
             difference_quotients(&vehicle);
         }

@@ -19,6 +19,11 @@ pub const fn variable_count(axles: usize) -> usize {
     BODY_DOF + 4 * axles
 }
 
+/// Number of axles N of a vehicle with `variables` = 4 + 4N response variables.
+pub const fn axles_of_variables(variables: usize) -> usize {
+    variables.saturating_sub(BODY_DOF) / 4
+}
+
 /// Indices of the N suspension deflections among the variables.
 pub fn suspension_deflections(axles: usize) -> std::ops::Range<usize> {
     BODY_DOF..BODY_DOF + axles
@@ -75,55 +80,40 @@ fn info(key: String, name: String, unit: &'static str) -> VariableInfo {
 /// Names and units of all variables of a vehicle with `axles` axles, performance variables
 /// first.
 pub fn variable_infos(axles: usize) -> Vec<VariableInfo> {
-    let mut v = vec![
-        info(
-            "tractor_bounce_acc".into(),
-            "tractor bounce acceleration".into(),
+    let body = [
+        ("tractor_bounce_acc", "tractor bounce acceleration", "m/s²"),
+        ("tractor_pitch_acc", "tractor pitch acceleration", "rad/s²"),
+        (
+            "semitrailer_bounce_acc",
+            "semitrailer bounce acceleration",
             "m/s²",
         ),
-        info(
-            "tractor_pitch_acc".into(),
-            "tractor pitch acceleration".into(),
-            "rad/s²",
-        ),
-        info(
-            "semitrailer_bounce_acc".into(),
-            "semitrailer bounce acceleration".into(),
-            "m/s²",
-        ),
-        info(
-            "semitrailer_pitch_acc".into(),
-            "semitrailer pitch acceleration".into(),
+        (
+            "semitrailer_pitch_acc",
+            "semitrailer pitch acceleration",
             "rad/s²",
         ),
     ];
-    for i in 1..=axles {
-        v.push(info(
-            format!("suspension_{i}_deflection"),
-            format!("suspension {i} deflection (rattle space)"),
+    // One variable per axle i = 1..N of each family; `#` stands for i in key and name.
+    let per_axle = [
+        (
+            "suspension_#_deflection",
+            "suspension # deflection (rattle space)",
             "m",
-        ));
-    }
-    for i in 1..=axles {
-        v.push(info(
-            format!("tire_{i}_deflection"),
-            format!("tire {i} deflection"),
-            "m",
-        ));
-    }
-    for i in 1..=axles {
-        v.push(info(
-            format!("axle_{i}_acc"),
-            format!("axle {i} acceleration"),
-            "m/s²",
-        ));
-    }
-    for i in 1..=axles {
-        v.push(info(
-            format!("tire_{i}_force"),
-            format!("tire {i} dynamic force"),
-            "N",
-        ));
+        ),
+        ("tire_#_deflection", "tire # deflection", "m"),
+        ("axle_#_acc", "axle # acceleration", "m/s²"),
+        ("tire_#_force", "tire # dynamic force", "N"),
+    ];
+    let mut v: Vec<VariableInfo> = body
+        .iter()
+        .map(|&(key, name, unit)| info(key.into(), name.into(), unit))
+        .collect();
+    for (key, name, unit) in per_axle {
+        v.extend((1..=axles).map(|i| {
+            let n = i.to_string();
+            info(key.replace('#', &n), name.replace('#', &n), unit)
+        }));
     }
     v
 }

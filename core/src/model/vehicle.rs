@@ -153,6 +153,18 @@ impl Vehicle {
         Vehicle::preset("thesis-optimum").expect("the built-in preset parses")
     }
 
+    /// A 3 + 3 layout for tests: the thesis vehicle with a third trailer axle, a copy of axle 5
+    /// 8 m behind the semitrailer's CG in its group (a tridem).
+    #[cfg(test)]
+    pub(crate) fn thesis_with_tridem() -> Vehicle {
+        let mut v = Vehicle::thesis_optimum();
+        let mut third = v.axles[4].clone();
+        third.x_m = -8.0;
+        v.axles.push(third);
+        v.validate().expect("the 3 + 3 layout is valid");
+        v
+    }
+
     /// The CONCAVE road-test vehicle (Table 3.1).
     pub fn concave() -> Vehicle {
         Vehicle::preset("concave-test-vehicle").expect("the built-in preset parses")

@@ -14,12 +14,7 @@ fn thesis() -> Mechanics {
 
 /// A 3 + 3 layout: the thesis vehicle with a third trailer axle.
 fn six_axles() -> Mechanics {
-    let mut v = Vehicle::thesis_optimum();
-    let mut third = v.axles[4].clone();
-    third.x_m = -8.0;
-    v.axles.push(third);
-    v.validate().unwrap();
-    Mechanics::new(&v)
+    Mechanics::new(&Vehicle::thesis_with_tridem())
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! Standard workloads of the benchmark definitions (`analyze`, `sweep41`, `exact_ms`,
 //! `exact_sweep41`, `h2_full`, `h2_lsm2`, `design_tandems`, `analyze_6_axles` on the 3 + 3
-//! example `examples/tractor-3-semitrailer-3.json`) and the report's build time (`report`): prints one
-//! JSON object of median seconds. `exact_ms` is the closed-form delayed covariance (the
+//! example `examples/tractor-3-semitrailer-3.json`) and the report's build time (`report`):
+//! prints one JSON object of median seconds. `exact_ms` is the closed-form delayed covariance (the
 //! library's default for exact delays); `exact_ms_quadrature` the same mean squares by adaptive
 //! quadrature of the PSD (the cross-check method), timed in the same run for the ratio.
 //!
@@ -11,11 +11,13 @@
 //! normalised sum of the body-acceleration mean squares until the driver's ISO 2631-1 a_v is
 //! available as an objective.
 //!
-//! `cargo run --release --bin bench [-- --repeats N]`
+//! `cargo run --release --bin bench [-- --repeats N]`; `bash scripts/bench-compare.sh` runs it
+//! with the Python peers beside it in `bench/`.
 
 use std::time::Instant;
 
 use truckride::analysis::scenario::Scenario;
+use truckride::analysis::studies::suspension_map::SuspensionMapSpec;
 use truckride::analysis::sweep::{sweep_suspensions, SweepBase};
 use truckride::analysis::{
     analyze, mean_squares, mean_squares_by, MeanSquareMethod, EXACT_REL_TOL,
@@ -23,14 +25,9 @@ use truckride::analysis::{
 use truckride::control::h2::{design_h2, H2Spec, Measurements};
 use truckride::control::weights::{preset_mu, ControlWeights};
 use truckride::design::optimise;
-use truckride::linalg::grids::linspace;
-use truckride::linalg::quadrature::integrate_psd;
-use truckride::model::frequency::FrequencyModel;
-use truckride::model::inputs::{InputModel, RoadInput};
-use truckride::model::mechanics::Mechanics;
-use truckride::model::road::Road;
+use truckride::model::frequency::{integrate_psd, FrequencyModel};
+use truckride::model::inputs::InputModel;
 use truckride::model::state_space::state_space;
-use truckride::model::vehicle::Vehicle;
 
 /// The 3 + 3 example scenario of `analyze_6_axles`.
 const SIX_AXLES: &str = include_str!("../../examples/tractor-3-semitrailer-3.json");
@@ -66,44 +63,44 @@ fn main() {
     let analyze_6_axles_s = median_seconds(repeats, || {
         std::hint::black_box(analyze(&six_axles).expect("the 3 + 3 example analyses"));
     });
-    let base = SweepBase {
-        vehicle: Vehicle::thesis_optimum(),
-        road: Road::preset("smooth").expect("preset"),
-        speed_m_per_s: 25.0,
-        inputs: InputModel::Pade(1),
-    };
-    let k = linspace(10e3, 510e3, 41);
-    let c = linspace(9e3, 59e3, 41);
+    // The default scenario: thesis optimum, smooth road, 90 km/h, Padé-1.
+    let base = SweepBase::from_scenario(&scenario).expect("the default scenario resolves");
+    // All five suspensions over the design ranges, 10–510 kN/m × 9–59 kN·s/m, 41 × 41 points.
+    let map = SuspensionMapSpec::design_ranges(&scenario.vehicle);
+    let (axles, k, c) = (
+        &map.axles,
+        map.stiffness_grid_n_per_m(),
+        map.damping_grid_ns_per_m(),
+    );
     let sweep_s = median_seconds(repeats.min(5), || {
-        std::hint::black_box(sweep_suspensions(&base, &[0, 1, 2, 3, 4], &k, &c).expect("sweep"));
+        std::hint::black_box(sweep_suspensions(&base, axles, &k, &c).expect("sweep"));
     });
-    let vehicle = Vehicle::thesis_optimum();
-    let mech = Mechanics::new(&vehicle);
-    let exact = RoadInput::new(InputModel::Exact, base.road, 25.0, &vehicle);
+    let analysis = analyze(&scenario).expect("default scenario analyses");
+    let mech = &analysis.mechanics;
+    let exact = analysis.road_input(InputModel::Exact, base.road);
     let exact_s = median_seconds(repeats, || {
-        std::hint::black_box(mean_squares(&mech, &exact).expect("exact mean squares"));
+        std::hint::black_box(mean_squares(mech, &exact).expect("exact mean squares"));
     });
     let exact_quadrature_s = median_seconds(repeats, || {
         std::hint::black_box(
-            mean_squares_by(&mech, &exact, MeanSquareMethod::Quadrature)
+            mean_squares_by(mech, &exact, MeanSquareMethod::Quadrature)
                 .expect("exact mean squares by quadrature"),
         );
     });
-    let exact_base = SweepBase {
+    let exact_base = SweepBase::from_scenario(&Scenario {
         inputs: InputModel::Exact,
-        ..base.clone()
-    };
+        ..scenario.clone()
+    })
+    .expect("the default scenario resolves");
     let exact_sweep_s = median_seconds(repeats.min(5), || {
-        std::hint::black_box(
-            sweep_suspensions(&exact_base, &[0, 1, 2, 3, 4], &k, &c).expect("exact sweep"),
-        );
+        std::hint::black_box(sweep_suspensions(&exact_base, axles, &k, &c).expect("exact sweep"));
     });
-    let evaluations = integrate_psd(&FrequencyModel::new(&mech, &exact), EXACT_REL_TOL)
+    let evaluations = integrate_psd(&FrequencyModel::new(mech, &exact), EXACT_REL_TOL)
         .expect("exact mean squares")
         .evaluations;
     // The model is built once outside the timing, as the peer does.
-    let pade1 = RoadInput::new(InputModel::Pade(1), base.road, 25.0, &vehicle);
-    let ss = state_space(&mech, &pade1).expect("state space");
+    let pade1 = analysis.road_input(InputModel::Pade(1), base.road);
+    let ss = state_space(mech, &pade1).expect("state space");
     let weights = ControlWeights {
         mu: preset_mu("table-4.1", "weights").expect("preset"),
         rho: vec![1e-8; 5],
