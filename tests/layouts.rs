@@ -233,7 +233,7 @@ fn random_layouts() -> Vec<Vehicle> {
 }
 
 /// ∫PSD df = Lyapunov (0.5 %) for Padé-1 and uncorrelated inputs (the covariance by the
-/// block-triangular solve), and the whole analysis runs with 4 + 4N variables and 2 (4 + N)
+/// block-triangular solve), and the whole analysis runs with 4 + 4N + 2 variables and 2 (4 + N)
 /// eigenvalues.
 #[test]
 fn psd_integrates_to_lyapunov_for_random_layouts() {
@@ -685,4 +685,96 @@ fn studies_are_sized_by_the_vehicle() {
     }
     assert_eq!(study.tuned_weights.len(), performance_count(n));
     assert_eq!(study.rho_sweep.curves[0].actuator_rms_force_n[0].len(), n);
+}
+
+/// ISO 2631-1 comfort and the pavement loading are sized by the vehicle: on the 3 + 3 example
+/// the seat variables come after the 4 + 4·6 per-axle ones, their weighted mean squares (the
+/// seat filters appended to the state space) equal the quadrature of the weighted PSDs, the
+/// driver's a_v is finite and positive, and `road_damage`, the dynamic load coefficients and
+/// `results.json` have one entry per axle, each axle's quarter vehicle on its own static load.
+#[test]
+fn comfort_and_road_damage_are_sized_by_the_vehicle() {
+    use truckride::analysis::mean_squares_with_seat;
+    use truckride::analysis::results::Results;
+    use truckride::model::frequency::integrate_seat_psd;
+    use truckride::model::pavement::QuarterVehicle;
+    use truckride::model::seat::seat_variable_indices;
+    use truckride::model::variables::{
+        driver_variables, variable_index, DRIVER_FORE_AFT_KEY, DRIVER_VERTICAL_KEY,
+    };
+
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../examples/tractor-3-semitrailer-3.json"),
+    )
+    .unwrap();
+    let scenario = Scenario::from_json(&text).unwrap();
+    let a = analyze(&scenario).unwrap();
+    let n = a.axles();
+    assert_eq!(n, 6);
+    assert_eq!(variable_count(n), 4 + 4 * 6 + 2);
+    assert_eq!(driver_variables(n), 28..30);
+    assert_eq!(variable_index(n, DRIVER_VERTICAL_KEY), Some(4 + 4 * 6));
+    assert_eq!(variable_index(n, DRIVER_FORE_AFT_KEY), Some(4 + 4 * 6 + 1));
+    assert_eq!(seat_variable_indices(n), [28, 29, 1]);
+    assert_eq!(a.psd.len(), 30);
+    assert_eq!(a.mean_squares.len(), 30);
+
+    // The weighted seat mean squares by a second method: ∫ |W(f)|² S(f) df.
+    let input = a.road_input(scenario.inputs, a.input.road);
+    let lyapunov = mean_squares_with_seat(&a.mechanics, &input).unwrap();
+    let quadrature = integrate_seat_psd(&FrequencyModel::new(&a.mechanics, &input), 1e-7).unwrap();
+    for (l, q) in lyapunov.seat.to_array().iter().zip(&quadrature.values) {
+        assert!((l / q - 1.0).abs() < 1e-5, "{l:e} vs {q:e}");
+    }
+    assert_eq!(lyapunov.seat, a.seat_mean_squares);
+
+    let comfort = &a.assessment.comfort;
+    assert!(comfort.a_v_m_per_s2.is_finite() && comfort.a_v_m_per_s2 > 0.0);
+    let want = (a.seat_mean_squares.vertical_wk + a.seat_mean_squares.fore_aft_wd).sqrt();
+    assert_eq!(comfort.a_v_m_per_s2, want);
+    for w in &comfort.weighted_psd {
+        assert_eq!(w.psd.len(), a.frequency_hz.len());
+        assert!(w.psd.iter().all(|p| p.is_finite() && *p >= 0.0));
+    }
+
+    let damage = &a.assessment.road_damage;
+    assert_eq!(damage.len(), 6);
+    assert_eq!(a.dynamic_load_coefficient.len(), 6);
+    for (i, d) in damage.iter().enumerate() {
+        assert_eq!(d.axle, i + 1);
+        assert_eq!(d.static_load_n, a.statics.tire_load_n[i]);
+        assert_eq!(d.dlc, a.dynamic_load_coefficient[i]);
+        assert!(d.dlc.is_finite() && d.dlc > 0.0);
+        let mode = QuarterVehicle::of_axle(
+            d.static_load_n,
+            scenario.gravity_m_per_s2,
+            &scenario.vehicle.axles[i],
+        )
+        .lower_mode()
+        .unwrap();
+        assert_eq!(d.quarter_vehicle_frequency_hz, mode.frequency_hz);
+    }
+    // The semitrailer's three axles share their group's load equally: each quarter vehicle's
+    // sprung mass is the same third of it.
+    let sprung: Vec<f64> = (3..6)
+        .map(|i| {
+            QuarterVehicle::of_axle(
+                damage[i].static_load_n,
+                scenario.gravity_m_per_s2,
+                &scenario.vehicle.axles[i],
+            )
+            .sprung_mass_kg
+        })
+        .collect();
+    assert!(
+        sprung.iter().all(|m| (m / sprung[0] - 1.0).abs() < 1e-12),
+        "{sprung:?}"
+    );
+    assert!(a.assessment.pavement_wear_factor > 1.0);
+
+    let results = serde_json::to_value(Results::new(&a)).unwrap();
+    assert_eq!(results["road_damage"].as_array().unwrap().len(), 6);
+    assert_eq!(results["variables"].as_array().unwrap().len(), 30);
+    assert_eq!(results["variables"][28]["key"], DRIVER_VERTICAL_KEY);
 }

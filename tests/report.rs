@@ -125,6 +125,12 @@ fn default_report_is_complete_and_well_formed() {
         "RMS cab",
         "worst rattle space",
         "worst dynamic load coefficient",
+        "Ride comfort at the driver",
+        "Pavement loading and road-friendliness",
+        "ISO 2631-1 total value a_v",
+        "road-friendly suspensions (Directive 96/53/EC)",
+        "ISO 8608 class A",
+        "No linear-model assumption fails",
     ] {
         assert!(html.contains(section), "the page lacks {section}");
     }
@@ -155,7 +161,7 @@ fn default_report_is_complete_and_well_formed() {
 }
 
 /// The example layouts of `examples/` (2 + 3 and 3 + 3) run through the whole report: every
-/// figure well formed, `results.json` with 4 + 4N variables and N-long per-axle arrays, and the
+/// figure well formed, `results.json` with 4 + 4N + 2 variables and N-long per-axle arrays, and the
 /// active-suspension section designed (not replaced by an error) with one actuator per axle.
 #[test]
 fn example_layouts_run_through_the_report() {
@@ -181,12 +187,13 @@ fn example_layouts_run_through_the_report() {
         let results: serde_json::Value = serde_json::from_slice(&files["results.json"]).unwrap();
         assert_eq!(
             results["variables"].as_array().unwrap().len(),
-            4 + 4 * axles
+            4 + 4 * axles + 2
         );
         for field in [
             "static_deflection_m",
             "static_tire_load_n",
             "dynamic_load_coefficient",
+            "road_damage",
         ] {
             assert_eq!(
                 results[field].as_array().unwrap().len(),
@@ -194,6 +201,12 @@ fn example_layouts_run_through_the_report() {
                 "{file} {field}"
             );
         }
+        assert_eq!(
+            results["variables"][4 + 4 * axles]["key"],
+            "driver_vertical_acc"
+        );
+        let a_v = results["comfort"]["a_v_m_per_s2"].as_f64().unwrap();
+        assert!(a_v.is_finite() && a_v > 0.0, "{file}: a_v {a_v}");
         assert_eq!(
             results["modes"][0]["participation"]
                 .as_array()
@@ -273,14 +286,14 @@ fn bad_scenarios_fail_cleanly() {
         serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
     bad_layout["axles"][4]["group"] = serde_json::json!("second");
     let bad_layout = serde_json::json!({ "vehicle": bad_layout }).to_string();
-    let cases: [(&str, &[&str]); 6] = [
+    let cases: [(&str, &[&str]); 11] = [
         (
             &bad_layout,
             &["vehicle.axles", "semitrailer: 2 load-sharing groups"],
         ),
         (
             r#"{"vehicle": "thesis-optimum", "speed_kmh": -5}"#,
-            &["speed_kmh", "greater than 0"],
+            &["speed_kmh", "outside the allowed range 10 to 300 km/h"],
         ),
         (
             r#"{"vehicle": "thesis-optimum", "speeed_kmh": 80}"#,
@@ -295,6 +308,29 @@ fn bad_scenarios_fail_cleanly() {
             r#"{"vehicle": "thesis-optimum", "frequency": {"min_hz": 10, "max_hz": 1}}"#,
             &["frequency.max_hz"],
         ),
+        (
+            r#"{"vehicle": "thesis-optimum", "design": {"bounds": {"stiffness_n_per_m": [1000, 5e5]}}}"#,
+            &[
+                "design.bounds.stiffness_n_per_m[0]",
+                "outside the allowed range 10000 to 1000000000 N/m",
+            ],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "road": {"iso8608": "J"}}"#,
+            &["road.iso8608", "A to H"],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "driver": {"x_m": -6}}"#,
+            &["driver.x_m", "outside the tractor"],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "driver": {"height_m": 0}}"#,
+            &["driver.height_m", "greater than 0"],
+        ),
+        (
+            r#"{"vehicle": "thesis-optimum", "exposure_hours": 30}"#,
+            &["exposure_hours", "at most 24"],
+        ),
     ];
     for (i, (json, needles)) in cases.iter().enumerate() {
         let case = dir.join(format!("case{i}"));
@@ -304,12 +340,33 @@ fn bad_scenarios_fail_cleanly() {
         let e = expect_clean_failure(&case, &["--scenario", path.to_str().unwrap()], needles);
         assert_eq!(e.exit_code(), 1);
     }
+    // Files that are not scenarios: endless, a directory, another encoding.
+    let hostile = dir.join("hostile");
+    fs::create_dir_all(&hostile).unwrap();
+    let utf16 = hostile.join("utf16.json");
+    fs::write(&utf16, [0xff, 0xfe, b'{', 0, b'}', 0]).unwrap();
+    for (path, needle) in [
+        ("/dev/zero", "the scenario is larger than 1048576 bytes"),
+        (hostile.to_str().unwrap(), "the scenario is a directory"),
+        (utf16.to_str().unwrap(), "the scenario is UTF-16 text"),
+    ] {
+        if Path::new(path).exists() {
+            expect_clean_failure(&hostile, &["--scenario", path], &[path, needle]);
+        }
+    }
+    if Path::new("/dev/zero").exists() {
+        expect_clean_failure(
+            &hostile,
+            &["--measured", "/dev/zero"],
+            &["measured PSD /dev/zero", "is larger than 16777216 bytes"],
+        );
+    }
     let missing = dir.join("missing");
     fs::create_dir_all(&missing).unwrap();
     expect_clean_failure(
         &missing,
         &["--scenario", "/nonexistent/scenario.json"],
-        &["/nonexistent/scenario.json", "cannot read"],
+        &["/nonexistent/scenario.json", "cannot be read"],
     );
     fs::remove_dir_all(&dir).unwrap();
 }
@@ -319,10 +376,11 @@ fn an_unstable_vehicle_is_reported_as_such() {
     let dir = scratch("unstable");
     let mut vehicle =
         serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
+    // No damper anywhere: a static state exists, but no steady state.
     for axle in vehicle["axles"].as_array_mut().unwrap() {
-        axle["suspension_stiffness_n_per_m"] = serde_json::json!(0.0);
         axle["suspension_damping_ns_per_m"] = serde_json::json!(0.0);
     }
+    vehicle["fifth_wheel"]["damping_ns_per_m"] = serde_json::json!(0.0);
     let path = dir.join("scenario.json");
     fs::write(&path, serde_json::json!({ "vehicle": vehicle }).to_string()).unwrap();
     expect_clean_failure(
@@ -406,4 +464,116 @@ fn command_line_errors_exit_with_2() {
         assert_eq!(e.exit_code(), 2, "{e}");
     }
     assert!(matches!(report(&["--help"]).unwrap(), Outcome::Help));
+}
+
+#[test]
+fn a_flag_is_not_a_directory_and_errors_name_the_users_path() {
+    let e = report(&["--out", "--time"]).unwrap_err();
+    assert_eq!(e.exit_code(), 2);
+    assert!(e.to_string().contains("not the flag \"--time\""), "{e}");
+    assert!(!Path::new("--time").exists());
+    #[cfg(target_os = "linux")]
+    {
+        // No directory can be made in /proc: the error names the path given, not a staging one.
+        let e = report(&["--out", "/proc/truckride-out"])
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("/proc/truckride-out: "), "{e}");
+        assert!(!e.contains("partial"), "{e}");
+    }
+}
+
+#[test]
+fn a_byte_order_mark_is_accepted() {
+    let dir = scratch("bom");
+    let (plain, bom) = (dir.join("plain.json"), dir.join("bom.json"));
+    let text = r#"{"vehicle": "thesis-optimum", "speed_kmh": 80}"#;
+    fs::write(&plain, text).unwrap();
+    fs::write(&bom, format!("\u{feff}{text}")).unwrap();
+    let read = truckride_reports::cli::read_scenario;
+    assert_eq!(read(&bom).unwrap(), read(&plain).unwrap());
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+/// An ISO 8608 road shows its class, α and σ in the resolved scenario, the results and the page.
+#[test]
+fn an_iso_road_shows_its_class() {
+    let dir = scratch("iso-road");
+    let path = dir.join("scenario.json");
+    fs::write(
+        &path,
+        r#"{"vehicle": "thesis-optimum", "road": {"iso8608": "C"}, "exposure_hours": 4}"#,
+    )
+    .unwrap();
+    let out = dir.join("out");
+    report(&[
+        "--scenario",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .unwrap();
+    let results: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    assert_eq!(results["scenario"]["road"]["iso8608"], "C");
+    assert_eq!(results["scenario"]["road"]["alpha_per_m"], 0.05);
+    let sigma = results["scenario"]["road"]["sigma_m"].as_f64().unwrap();
+    assert!((sigma - 0.022_479).abs() < 1e-5, "{sigma}");
+    assert_eq!(results["road"]["iso8608"]["class"], "C");
+    assert_eq!(results["comfort"]["exposure_hours"], 4.0);
+    assert_eq!(results["road_damage"].as_array().unwrap().len(), 5);
+    let html = fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("ISO 8608 class C"));
+    fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Dampers of 1 N·s/m: every wheel lifts off and suspensions reach their stops; the report
+/// runs and lists the warnings on its page and in results.json.
+#[test]
+fn failed_linear_assumptions_are_warned_about() {
+    let dir = scratch("warnings");
+    let mut vehicle =
+        serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
+    for axle in vehicle["axles"].as_array_mut().unwrap() {
+        axle["suspension_damping_ns_per_m"] = serde_json::json!(1.0);
+    }
+    let path = dir.join("scenario.json");
+    fs::write(&path, serde_json::json!({ "vehicle": vehicle }).to_string()).unwrap();
+    let out = dir.join("out");
+    report(&[
+        "--scenario",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .unwrap();
+    let results: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let warnings: Vec<&str> = results["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap())
+        .collect();
+    for axle in 1..=5 {
+        assert!(
+            warnings
+                .iter()
+                .any(|w| w.starts_with(&format!("axle {axle}: the wheel lifts off"))),
+            "{warnings:?}"
+        );
+    }
+    assert!(warnings.iter().any(|w| w.contains("reach its stops")));
+    let html = fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("Warnings: where the linear model does not hold"));
+    for w in &warnings {
+        assert!(
+            html.contains(&w.replace('\'', "&#39;")),
+            "the page lacks {w}"
+        );
+    }
+    // The default vehicle has none.
+    let default = Results::new(&analyze(&Scenario::default()).unwrap());
+    assert!(default.warnings.is_empty(), "{:?}", default.warnings);
+    fs::remove_dir_all(&dir).unwrap();
 }

@@ -73,6 +73,11 @@ impl Axis {
     pub fn hi(&self) -> f64 {
         self.0.hi()
     }
+
+    /// Whether `v` lies on the axis.
+    pub fn contains(&self, v: f64) -> bool {
+        v.is_finite() && v >= self.lo() && v <= self.hi()
+    }
 }
 
 impl Ranged for Axis {

@@ -1,10 +1,17 @@
 //! The (k, c) contour map computed in steps: each call of [`ContourJob::step`] evaluates one
 //! damping column of the grid with `truckride::analysis::sweep::sweep_suspensions`, so the page can draw
-//! progress and stay responsive between calls.
+//! progress and stay responsive between calls. The scenario is validated and the grid must lie
+//! within the vehicle parameter ranges of the suspensions. Every point carries the mean squares
+//! of all variables and the ISO-weighted seat values, so the map can show any sweep quantity of
+//! the catalog (`quantities`), the driver's a_v (`driver_a_v`) included.
 
+use serde::Serialize;
+use truckride::analysis::quantity::SweepQuantity;
 use truckride::analysis::scenario::Scenario;
 use truckride::analysis::studies::suspension_map::{explorable_ranges, SuspensionMapSpec};
 use truckride::analysis::sweep::{grid_minima, sweep_suspensions, SweepBase};
+use truckride::error::number;
+use truckride::model::seat::SeatMeanSquares;
 use truckride::model::variables::variable_count;
 use wasm_bindgen::prelude::*;
 
@@ -17,14 +24,27 @@ pub struct ContourJob {
     axles: Vec<usize>,
     stiffness_n_per_m: Vec<f64>,
     damping_ns_per_m: Vec<f64>,
-    /// `mean_squares[variable][k index][c index]` for the columns computed so far.
+    /// `mean_squares\[variable\]\[k index\][c index]` for the columns computed so far.
     mean_squares: Vec<Vec<Vec<f64>>>,
+    /// `seat\[k index\][c index]`: a_wz², a_wx², pitch a_w² for the columns computed so far.
+    seat: Vec<Vec<SeatMeanSquares>>,
     columns_done: usize,
 }
 
+/// Where a quantity is smallest on the grid.
+#[derive(Serialize)]
+struct QuantityMinimum<'a> {
+    key: &'a str,
+    value: f64,
+    stiffness_n_per_m: f64,
+    damping_ns_per_m: f64,
+}
+
 impl ContourJob {
-    /// A job over the grid of `spec` for the scenario's vehicle, road, speed and input model.
+    /// A job over the grid of `spec` for the scenario's vehicle, road, speed and input model;
+    /// the scenario is validated first.
     pub fn create(scenario: &Scenario, spec: &SuspensionMapSpec) -> truckride::Result<ContourJob> {
+        scenario.validate()?;
         spec.validate("contour", &scenario.vehicle)?;
         let nc = spec.damping_points;
         Ok(ContourJob {
@@ -36,6 +56,7 @@ impl ContourJob {
                 vec![Vec::with_capacity(nc); spec.stiffness_points];
                 variable_count(scenario.vehicle.axle_count())
             ],
+            seat: vec![Vec::with_capacity(nc); spec.stiffness_points],
             columns_done: 0,
         })
     }
@@ -49,35 +70,86 @@ impl ContourJob {
                     self.mean_squares[variable][ik].extend(row);
                 }
             }
+            for (ik, row) in column.seat_mean_squares.into_iter().enumerate() {
+                self.seat[ik].extend(row);
+            }
             self.columns_done += 1;
         }
         Ok(self.columns_done < self.damping_ns_per_m.len())
+    }
+
+    /// `quantity` at (k\[ik\], c\[ic\]) of a computed column.
+    fn quantity_at(&self, quantity: SweepQuantity, ik: usize, ic: usize) -> f64 {
+        match quantity {
+            SweepQuantity::MeanSquare(v) => self.mean_squares[v][ik][ic],
+            SweepQuantity::DriverAv => self.seat[ik][ic].a_v(),
+        }
+    }
+
+    /// Values of the quantity `key` on the computed columns, column after column.
+    pub fn values_of(&self, key: &str) -> truckride::Result<Vec<f64>> {
+        let q = SweepQuantity::parse(key, "contour.quantity", self.base.vehicle.axle_count())?;
+        let nk = self.stiffness_n_per_m.len();
+        Ok((0..self.columns_done)
+            .flat_map(|ic| (0..nk).map(move |ik| (ik, ic)))
+            .map(|(ik, ic)| self.quantity_at(q, ik, ic))
+            .collect())
+    }
+
+    /// The grid minimum of `key` as JSON once every column is computed, `null` before.
+    pub fn minimum_of(&self, key: &str) -> truckride::Result<String> {
+        let q = SweepQuantity::parse(key, "contour.quantity", self.base.vehicle.axle_count())?;
+        if self.columns_done < self.damping_ns_per_m.len() {
+            return Ok("null".into());
+        }
+        let mut best = QuantityMinimum {
+            key,
+            value: f64::INFINITY,
+            stiffness_n_per_m: f64::NAN,
+            damping_ns_per_m: f64::NAN,
+        };
+        for (ik, &k) in self.stiffness_n_per_m.iter().enumerate() {
+            for (ic, &c) in self.damping_ns_per_m.iter().enumerate() {
+                let v = self.quantity_at(q, ik, ic);
+                if v < best.value {
+                    (best.value, best.stiffness_n_per_m, best.damping_ns_per_m) = (v, k, c);
+                }
+            }
+        }
+        Ok(serde_json::to_string(&best).expect("a minimum serializes"))
     }
 }
 
 #[wasm_bindgen]
 impl ContourJob {
     /// A job over `nk` × `nc` evenly spaced points of [k_min, k_max] (N/m) × [c_min, c_max]
-    /// (N·s/m) for the 0-based suspensions `axles` (see [`ContourJob::create`]).
+    /// (N·s/m) for the 0-based suspensions `axles` (see [`ContourJob::create`]). Counts and
+    /// indices arrive as JavaScript numbers (f64) and are checked before any conversion, which
+    /// for `usize` or `u32` would wrap them (4294967301 would become 5).
     #[wasm_bindgen(constructor)]
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         scenario_json: &str,
-        axles: Vec<u32>,
+        axles: Vec<f64>,
         k_min: f64,
         k_max: f64,
-        nk: usize,
+        nk: f64,
         c_min: f64,
         c_max: f64,
-        nc: usize,
+        nc: f64,
     ) -> Result<ContourJob, JsError> {
         let scenario = parse_scenario(scenario_json).map_err(js_error)?;
         let spec = SuspensionMapSpec {
-            axles: axles.into_iter().map(|a| a as usize).collect(),
+            axles: axles
+                .iter()
+                .enumerate()
+                .map(|(i, &a)| whole(a, &format!("contour.axles[{i}]")))
+                .collect::<truckride::Result<Vec<usize>>>()
+                .map_err(js_error)?,
             stiffness_n_per_m: [k_min, k_max],
-            stiffness_points: nk,
+            stiffness_points: whole(nk, "contour.stiffness_points").map_err(js_error)?,
             damping_ns_per_m: [c_min, c_max],
-            damping_points: nc,
+            damping_points: whole(nc, "contour.damping_points").map_err(js_error)?,
         };
         ContourJob::create(&scenario, &spec).map_err(js_error)
     }
@@ -103,7 +175,7 @@ impl ContourJob {
     }
 
     /// Mean squares of `variable` on the computed columns, column after column:
-    /// element `ic * nk + ik` is at `(k[ik], c[ic])`; empty for an index out of range.
+    /// element `ic * nk + ik` is at `(k\[ik\], c\[ic\])`; empty for an index out of range.
     pub fn values(&self, variable: usize) -> Vec<f64> {
         let Some(grid) = self.mean_squares.get(variable) else {
             return Vec::new();
@@ -111,6 +183,20 @@ impl ContourJob {
         (0..self.columns_done)
             .flat_map(|ic| grid.iter().map(move |row| row[ic]))
             .collect()
+    }
+
+    /// Values of the sweep quantity `key` (a variable key for its mean square, or `driver_a_v`
+    /// for the driver's ISO 2631-1 a_v in m/s²) on the computed columns, column after column as
+    /// in [`ContourJob::values`]; throws for an unknown key.
+    pub fn quantity_values(&self, key: &str) -> Result<Vec<f64>, JsError> {
+        self.values_of(key).map_err(js_error)
+    }
+
+    /// The grid minimum of the sweep quantity `key` as JSON (`key`, `value`,
+    /// `stiffness_n_per_m`, `damping_ns_per_m`) once every column is computed; `null` before;
+    /// throws for an unknown key.
+    pub fn quantity_minimum(&self, key: &str) -> Result<String, JsError> {
+        self.minimum_of(key).map_err(js_error)
     }
 
     /// The grid minimum of `variable` as JSON (`key`, `mean_square`, `stiffness_n_per_m`,
@@ -127,6 +213,23 @@ impl ContourJob {
         .get(variable)
         .map(|m| serde_json::to_string(m).expect("a minimum serializes"))
         .unwrap_or_else(|| "null".into())
+    }
+}
+
+/// `x` as a count or index if it is a whole number from 0 to 2³²; an error naming `field`
+/// otherwise (the ranges of the values are checked where they are used).
+fn whole(x: f64, field: &str) -> truckride::Result<usize> {
+    if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x <= u32::MAX as f64 {
+        Ok(x as usize)
+    } else {
+        Err(truckride::Error::invalid(
+            field,
+            format!(
+                "{} must be a whole number from 0 to {}",
+                number(x),
+                u32::MAX
+            ),
+        ))
     }
 }
 
@@ -182,6 +285,33 @@ mod tests {
         let min: serde_json::Value = serde_json::from_str(&job.minimum(0)).unwrap();
         let smallest = values.iter().cloned().fold(f64::INFINITY, f64::min);
         assert_eq!(min["mean_square"].as_f64().unwrap(), smallest);
+        // The driver's a_v, by key, as the analysis gives it.
+        assert_eq!(job.values_of("tractor_bounce_acc").unwrap(), values);
+        let a_v = job.values_of("driver_a_v").unwrap();
+        let direct_av = analyze(&s).unwrap().assessment.comfort.a_v_m_per_s2;
+        assert!((a_v[5] / direct_av - 1.0).abs() < 1e-12);
+        let min: serde_json::Value =
+            serde_json::from_str(&job.minimum_of("driver_a_v").unwrap()).unwrap();
+        let smallest = a_v.iter().cloned().fold(f64::INFINITY, f64::min);
+        assert_eq!(min["value"].as_f64().unwrap(), smallest);
+        assert!(job
+            .values_of("nope")
+            .unwrap_err()
+            .to_string()
+            .contains("contour.quantity"));
+    }
+
+    #[test]
+    fn counts_are_checked_before_conversion() {
+        assert_eq!(whole(5.0, "n").unwrap(), 5);
+        assert!(whole(2.5, "n").is_err());
+        assert!(whole(-1.0, "n").is_err());
+        // Beyond u32: refused, not wrapped to 5.
+        let e = whole(4_294_967_301.0, "contour.stiffness_points").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid contour.stiffness_points: 4294967301 must be a whole number from 0 to 4294967295"
+        );
     }
 
     #[test]
@@ -196,6 +326,25 @@ mod tests {
             .err()
             .unwrap();
         assert!(e.to_string().contains("contour.stiffness"), "{e}");
+        for (k, c) in [
+            ([0.0, 3e5], [1e4, 3e4]),
+            ([1e3, 3e5], [1e4, 3e4]),
+            ([1e5, 1e300], [1e4, 3e4]),
+            ([1e5, 3e5], [-1.0, 3e4]),
+        ] {
+            let grid = SuspensionMapSpec {
+                damping_ns_per_m: c,
+                ..spec(&[0], k)
+            };
+            let e = ContourJob::create(&s, &grid).err().unwrap();
+            assert!(e.to_string().contains("must satisfy"), "{e}");
+        }
+        let mut bad = Scenario::default();
+        bad.vehicle.tractor.mass_kg = 1e-300;
+        let e = ContourJob::create(&bad, &spec(&[0], [1e5, 3e5]))
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains("vehicle.tractor.mass_kg"), "{e}");
         let r: serde_json::Value =
             serde_json::from_str(&suspension_ranges(r#"{"vehicle": "thesis-optimum"}"#).unwrap())
                 .unwrap();

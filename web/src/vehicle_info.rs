@@ -1,9 +1,11 @@
 //! What one vehicle offers the page's controls, for any axle layout: its axles (name, body,
 //! position, group, distance behind axle 1), the response variables and coordinates of its
-//! layout, the suspension selections a (k, c) map can sweep, and the weight presets that fit it.
+//! layout, what a sweep or (k, c) map of it can show, the suspension selections a map can sweep,
+//! and the weight presets that fit it.
 //! Everything comes from core; the page draws one slider pair per entry of `axles`.
 
 use serde::Serialize;
+use truckride::analysis::quantity::{sweep_quantities, QuantityInfo};
 use truckride::analysis::sweep::{axle_selections, AxleSelection};
 use truckride::control::weights::{default_preset, EQUAL_WEIGHTS, FIVE_AXLES, FIVE_AXLE_PRESETS};
 use truckride::model::mechanics::coordinate_names;
@@ -30,6 +32,8 @@ struct VehicleInfo<'a> {
     variables: Vec<VariableInfo>,
     performance_count: usize,
     coordinates: Vec<String>,
+    /// Every variable's mean square (4 + 4N + 2), then `driver_a_v`.
+    quantities: Vec<QuantityInfo>,
     /// `all`, each load-sharing group of two or more axles, each axle.
     selections: Vec<AxleSelection>,
     /// The weight presets that fit this layout.
@@ -63,6 +67,7 @@ pub fn vehicle_info_json(vehicle: &Vehicle) -> String {
         variables: variable_infos(n),
         performance_count: performance_count(n),
         coordinates: coordinate_names(n),
+        quantities: sweep_quantities(n),
         selections: axle_selections(vehicle),
         weight_presets,
         default_weights: default_preset(n),
@@ -71,8 +76,8 @@ pub fn vehicle_info_json(vehicle: &Vehicle) -> String {
 }
 
 /// The layout information of the vehicle of `scenario_json` (validated as by the `report`
-/// binary) as JSON: `axles`, `variables`, `performance_count`, `coordinates`, `selections`,
-/// `weight_presets`, `default_weights`.
+/// binary) as JSON: `axles`, `variables`, `performance_count`, `coordinates`, `quantities`,
+/// `selections`, `weight_presets`, `default_weights`.
 #[wasm_bindgen]
 pub fn vehicle_info(scenario_json: &str) -> Result<String, JsError> {
     let scenario = parse_scenario(scenario_json).map_err(js_error)?;
@@ -90,7 +95,8 @@ mod tests {
         assert_eq!(v["axles"].as_array().unwrap().len(), 5);
         assert_eq!(v["axles"][3]["body"], "semitrailer");
         assert_eq!(v["axles"][4]["distance_behind_first_m"], 17.3);
-        assert_eq!(v["variables"].as_array().unwrap().len(), 24);
+        assert_eq!(v["variables"].as_array().unwrap().len(), 26);
+        assert_eq!(v["quantities"].as_array().unwrap().len(), 27);
         assert_eq!(v["performance_count"], 14);
         assert_eq!(v["coordinates"][8], "axle 5 bounce");
         assert_eq!(
@@ -111,7 +117,9 @@ mod tests {
         vehicle["axles"].as_array_mut().unwrap().push(third);
         let text = serde_json::json!({ "vehicle": vehicle }).to_string();
         let v: serde_json::Value = serde_json::from_str(&vehicle_info(&text).unwrap()).unwrap();
-        assert_eq!(v["variables"].as_array().unwrap().len(), 28);
+        assert_eq!(v["variables"].as_array().unwrap().len(), 30);
+        assert_eq!(v["variables"][28]["key"], "driver_vertical_acc");
+        assert_eq!(v["quantities"][30]["key"], "driver_a_v");
         assert_eq!(v["performance_count"], 16);
         assert_eq!(v["default_weights"], "equal");
         assert_eq!(v["weight_presets"], serde_json::json!(["equal"]));

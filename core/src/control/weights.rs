@@ -12,7 +12,7 @@
 
 use serde::Serialize;
 
-use crate::error::{Error, Result};
+use crate::error::{echo, number, Error, Result};
 use crate::model::variables::performance_count;
 
 /// The thesis' weight sets, for five-axle vehicles.
@@ -33,8 +33,31 @@ pub const WEIGHT_PRESETS: [&str; 7] = [
 pub const FIVE_AXLES: usize = 5;
 /// Smallest and largest accepted ρ (the range the Riccati solver is tested over).
 pub const RHO_RANGE: (f64, f64) = (1e-12, 1e4);
-/// Largest accepted μ.
-pub const MAX_MU: f64 = 1e15;
+/// Smallest and largest accepted μ of the four body accelerations, 1/(m/s²)² or 1/(rad/s²)².
+pub const MU_RANGE_ACCELERATION: (f64, f64) = (1e-12, 1e6);
+/// Smallest and largest accepted μ of the 2N deflections (ten for five axles), 1/m².
+pub const MU_RANGE_DEFLECTION: (f64, f64) = (1e-12, 1e12);
+/// Performance variables (the first ones) whose rows of D are non-zero: the accelerations.
+const ACCELERATIONS: usize = 4;
+
+/// The accepted range of μ_i (0-based `i`).
+///
+/// The gain depends only on the ratios of the weights (J and a positive multiple of it have
+/// the same minimiser), so scaling Q and R together changes nothing, and the limits are limits
+/// on ratios to ρ: an acceleration weight enters R̃ = R + Dᵀ Q D (D ≈ 1 / mass on the
+/// acceleration rows); with ρ = 1e-12, μ_1 = 1e6 makes the condition number of R̃ 7.5e11 and
+/// solves, μ_1 = 1e7 makes it 7.5e12 and no iterate meets the residual bound. Deflections do
+/// not enter R̃; above 1e12 (with ρ = 1e-12) control is so cheap that the residual stalls.
+/// For the thesis vehicle every combination of μ in these ranges with ρ in [`RHO_RANGE`]
+/// solves (`tests/control.rs` designs the ends); a vehicle far from it may still meet a
+/// numerical limit inside them, which is then reported as the Riccati solver's.
+pub fn mu_range(i: usize) -> (f64, f64) {
+    if i < ACCELERATIONS {
+        MU_RANGE_ACCELERATION
+    } else {
+        MU_RANGE_DEFLECTION
+    }
+}
 
 const WEIGHTS_JSON: &str = include_str!("../../data/control-weights.json");
 
@@ -46,8 +69,8 @@ pub struct ControlWeights {
 }
 
 impl ControlWeights {
-    /// Checks 4 + 2N weights μ_i > 0 (at most [`MAX_MU`]) and N weights ρ_j within
-    /// [`RHO_RANGE`] for a vehicle with `axles` axles; `field` prefixes the error paths
+    /// Checks 4 + 2N weights μ_i within [`mu_range`] and N weights ρ_j within [`RHO_RANGE`]
+    /// for a vehicle with `axles` axles; `field` prefixes the error paths
     /// (`control.weights[3]`, `control.rho[0]`).
     pub fn validate(&self, field: &str, axles: usize) -> Result<()> {
         check_count(&format!("{field}.weights"), self.mu.len(), axles)?;
@@ -61,10 +84,19 @@ impl ControlWeights {
             ));
         }
         for (i, &m) in self.mu.iter().enumerate() {
-            if !(m.is_finite() && m > 0.0 && m <= MAX_MU) {
+            let (lo, hi) = mu_range(i);
+            if !(m.is_finite() && m >= lo && m <= hi) {
+                let kind = if i < ACCELERATIONS {
+                    "an acceleration"
+                } else {
+                    "a deflection"
+                };
                 return Err(Error::invalid(
                     format!("{field}.weights[{i}]"),
-                    format!("{m} must be greater than 0 and at most {MAX_MU:e}"),
+                    format!(
+                        "{} is outside the allowed range {lo:e} to {hi:e} for the weight of {kind} (larger ratios to ρ are beyond double precision)",
+                        number(m)
+                    ),
                 ));
             }
         }
@@ -73,8 +105,10 @@ impl ControlWeights {
                 return Err(Error::invalid(
                     format!("{field}.rho[{j}]"),
                     format!(
-                        "{r} is outside the allowed range {:e} to {:e} (ρ must be positive: only four rows of D are non-zero, so ρ = 0 is singular)",
-                        RHO_RANGE.0, RHO_RANGE.1
+                        "{} is outside the allowed range {:e} to {:e} (ρ must be positive: only four rows of D are non-zero, so ρ = 0 is singular)",
+                        number(r),
+                        RHO_RANGE.0,
+                        RHO_RANGE.1
                     ),
                 ));
             }
@@ -118,7 +152,8 @@ pub fn check_preset(name: &str, field: &str, axles: usize) -> Result<()> {
         return Err(Error::invalid(
             field,
             format!(
-                "unknown weight preset \"{name}\"; the presets are {} (or give {} numbers)",
+                "unknown weight preset {}; the presets are {} (or give {} numbers)",
+                echo(name),
                 WEIGHT_PRESETS.join(", "),
                 performance_count(axles)
             ),
@@ -169,12 +204,19 @@ pub fn equal_variant_weights(passive: &[f64], field: &str) -> Result<Vec<f64>> {
         .enumerate()
         .map(|(i, &m)| {
             let mu = 1.0 / m;
-            if mu.is_finite() && mu > 0.0 && mu <= MAX_MU {
+            let (lo, hi) = mu_range(i);
+            if mu.is_finite() && mu >= lo && mu <= hi {
                 Ok(mu)
             } else {
                 Err(Error::invalid(
                     field,
-                    format!("\"equal\" weights need a positive passive mean square of variable {}, which is {m:e}", i + 1),
+                    format!(
+                        "\"equal\" weights need the passive mean square of variable {} within {:e} to {:e} (μ = 1/E[z²] within {lo:e} to {hi:e}); it is {}",
+                        i + 1,
+                        1.0 / hi,
+                        1.0 / lo,
+                        number(m)
+                    ),
                 ))
             }
         })

@@ -21,9 +21,11 @@ use serde::ser::SerializeMap;
 use serde::{Serialize, Serializer};
 use serde_json::{Map, Value};
 
-use crate::analysis::scenario::RoadSpec;
-use crate::error::{check_above, check_range, Error, Result};
+use crate::analysis::json_input::typed;
+use crate::analysis::scenario::{check_speed, RoadSpec};
+use crate::error::{check_above, check_range, echo, echo_value, join_key, Error, Result};
 use crate::model::inputs::InputModel;
+use crate::model::parameter_ranges::{SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M};
 use crate::model::variables::{variable_index, variable_infos};
 use crate::model::vehicle::Vehicle;
 
@@ -39,6 +41,20 @@ pub const MAX_PARETO_POINTS: usize = 50;
 pub const DEFAULT_OPTIMISATION_INPUTS: InputModel = InputModel::Pade(4);
 /// The keys of the limits, in the order they are listed.
 pub const LIMIT_KEYS: [&str; 3] = ["rms_suspension_deflection_m", "dlc", "static_deflection_m"];
+/// The largest accepted value of each limit of [`LIMIT_KEYS`] and its unit: an RMS deflection
+/// of 1 m, a dynamic load coefficient of 10 and a static deflection of 2 m are beyond any
+/// suspension, so a larger limit can only be a mistake.
+pub const LIMIT_MAXIMA: [(f64, &str); 3] = [(1.0, "m"), (10.0, ""), (2.0, "m")];
+/// The largest weight of an objective term or of an operating condition.
+pub const MAX_WEIGHT: f64 = 1e6;
+
+/// The largest accepted value of limit `key` and its unit.
+fn limit_maximum(key: &str) -> (f64, &'static str) {
+    LIMIT_KEYS
+        .iter()
+        .position(|k| *k == key)
+        .map_or((f64::INFINITY, ""), |i| LIMIT_MAXIMA[i])
+}
 
 /// What is minimised, per condition (the conditions' values are then averaged by weight).
 #[derive(Debug, Clone, PartialEq)]
@@ -202,7 +218,8 @@ pub struct ParetoSpec {
     /// One of [`LIMIT_KEYS`], constrained in `constraints`.
     pub constraint: String,
     pub points: usize,
-    /// Limits spanned, geometrically spaced; default half to twice the constraint's limit.
+    /// Limits spanned, geometrically spaced; default half to twice the constraint's limit (at
+    /// most the limit's largest accepted value, [`LIMIT_MAXIMA`]).
     pub range: [f64; 2],
 }
 
@@ -233,15 +250,18 @@ const FIELDS: [&str; 8] = [
 ];
 
 fn object<'a>(value: &'a Value, field: &str) -> Result<&'a Map<String, Value>> {
-    value
-        .as_object()
-        .ok_or_else(|| Error::invalid(field, "must be a JSON object"))
+    value.as_object().ok_or_else(|| {
+        Error::invalid(
+            field,
+            format!("must be a JSON object, not {}", echo_value(value)),
+        )
+    })
 }
 
 fn unknown_fields(obj: &Map<String, Value>, field: &str, allowed: &[&str]) -> Result<()> {
     match obj.keys().find(|k| !allowed.contains(&k.as_str())) {
         Some(k) => Err(Error::invalid(
-            format!("{field}.{k}"),
+            join_key(field, k),
             format!("unknown field; the fields are {}", allowed.join(", ")),
         )),
         None => Ok(()),
@@ -249,21 +269,28 @@ fn unknown_fields(obj: &Map<String, Value>, field: &str, allowed: &[&str]) -> Re
 }
 
 fn number(value: &Value, field: &str) -> Result<f64> {
-    value
-        .as_f64()
-        .ok_or_else(|| Error::invalid(field, "must be a number"))
+    value.as_f64().ok_or_else(|| {
+        Error::invalid(
+            field,
+            format!("must be a number, not {}", echo_value(value)),
+        )
+    })
 }
 
 fn known_key(value: &Value, field: &str, axles: usize) -> Result<String> {
-    let key = value
-        .as_str()
-        .ok_or_else(|| Error::invalid(field, "must be a response variable key"))?;
+    let key = value.as_str().ok_or_else(|| {
+        Error::invalid(
+            field,
+            format!("must be a response variable key, not {}", echo_value(value)),
+        )
+    })?;
     if variable_index(axles, key).is_none() {
         let keys: Vec<String> = variable_infos(axles).into_iter().map(|v| v.key).collect();
         return Err(Error::invalid(
             field,
             format!(
-                "unknown objective \"{key}\"; the response variables are {}",
+                "unknown objective {}; the response variables are {}",
+                echo(key),
                 keys.join(", ")
             ),
         ));
@@ -304,10 +331,10 @@ fn objective(value: &Value, axles: usize) -> Result<ObjectiveSpec> {
     weights
         .iter()
         .map(|(k, w)| {
-            let f = format!("{field}.{k}");
+            let f = join_key(&field, k);
             known_key(&Value::String(k.clone()), &f, axles)?;
             let w = number(w, &f)?;
-            check_above(&f, w, 0.0, 1e6, "")?;
+            check_above(&f, w, 0.0, MAX_WEIGHT, "")?;
             Ok((k.clone(), w))
         })
         .collect::<Result<Vec<_>>>()
@@ -348,15 +375,28 @@ fn suspensions(value: &Value, axles: usize) -> Result<Suspensions> {
     }
 }
 
-fn range(value: &Value, field: &str, max: f64, unit: &str) -> Result<[f64; 2]> {
-    let pair = value
-        .as_array()
-        .filter(|a| a.len() == 2)
-        .ok_or_else(|| Error::invalid(field, "must be [min, max]"))?;
-    let lo = number(&pair[0], &format!("{field}[0]"))?;
-    let hi = number(&pair[1], &format!("{field}[1]"))?;
-    check_above(&format!("{field}[0]"), lo, 0.0, max, unit)?;
-    check_above(&format!("{field}[1]"), hi, 0.0, max, unit)?;
+/// A `[min, max]` pair with both ends in `allowed`: above `allowed.0` when that is 0 (the
+/// optimiser works on logarithms and a front on a geometric scale), from it otherwise.
+fn range(value: &Value, field: &str, allowed: (f64, f64), unit: &str) -> Result<[f64; 2]> {
+    let pair = value.as_array().filter(|a| a.len() == 2).ok_or_else(|| {
+        Error::invalid(
+            field,
+            format!("must be [min, max], not {}", echo_value(value)),
+        )
+    })?;
+    let (min, max) = allowed;
+    let mut ends = [0.0; 2];
+    for (i, end) in ends.iter_mut().enumerate() {
+        let f = format!("{field}[{i}]");
+        let x = number(&pair[i], &f)?;
+        if min > 0.0 {
+            check_range(&f, x, min, max, unit)?;
+        } else {
+            check_above(&f, x, 0.0, max, unit)?;
+        }
+        *end = x;
+    }
+    let [lo, hi] = ends;
     if lo >= hi {
         return Err(Error::invalid(
             field,
@@ -377,10 +417,20 @@ fn bounds(value: Option<&Value>, vehicle: &Vehicle) -> Result<DesignBounds> {
         let obj = object(value, FIELD)?;
         unknown_fields(obj, FIELD, &["stiffness_n_per_m", "damping_ns_per_m"])?;
         if let Some(v) = obj.get("stiffness_n_per_m") {
-            b.stiffness_n_per_m = range(v, &format!("{FIELD}.stiffness_n_per_m"), 1e9, "N/m")?;
+            b.stiffness_n_per_m = range(
+                v,
+                &format!("{FIELD}.stiffness_n_per_m"),
+                SUSPENSION_STIFFNESS_N_PER_M,
+                "N/m",
+            )?;
         }
         if let Some(v) = obj.get("damping_ns_per_m") {
-            b.damping_ns_per_m = range(v, &format!("{FIELD}.damping_ns_per_m"), 1e8, "N·s/m")?;
+            b.damping_ns_per_m = range(
+                v,
+                &format!("{FIELD}.damping_ns_per_m"),
+                SUSPENSION_DAMPING_NS_PER_M,
+                "N·s/m",
+            )?;
         }
     }
     for (name, [lo, _]) in [
@@ -406,7 +456,8 @@ fn limits(value: Option<&Value>) -> Result<Limits> {
     let mut allowed = LIMIT_KEYS.to_vec();
     allowed.push("road_friendly");
     unknown_fields(obj, FIELD, &allowed)?;
-    let limit = |key: &str, max: f64, unit: &str| -> Result<Option<f64>> {
+    let limit = |key: &str| -> Result<Option<f64>> {
+        let (max, unit) = limit_maximum(key);
         obj.get(key)
             .filter(|v| !v.is_null())
             .map(|v| {
@@ -428,9 +479,9 @@ fn limits(value: Option<&Value>) -> Result<Limits> {
         }
     };
     Ok(Limits {
-        rms_suspension_deflection_m: limit("rms_suspension_deflection_m", 1.0, "m")?,
-        dlc: limit("dlc", 10.0, "")?,
-        static_deflection_m: limit("static_deflection_m", 2.0, "m")?,
+        rms_suspension_deflection_m: limit("rms_suspension_deflection_m")?,
+        dlc: limit("dlc")?,
+        static_deflection_m: limit("static_deflection_m")?,
         road_friendly,
     })
 }
@@ -444,9 +495,12 @@ fn conditions(value: Option<&Value>, speed_kmh: f64, road: &RoadSpec) -> Result<
             weight: 1.0,
         }]);
     };
-    let list = value
-        .as_array()
-        .ok_or_else(|| Error::invalid(FIELD, "must be a list of conditions"))?;
+    let list = value.as_array().ok_or_else(|| {
+        Error::invalid(
+            FIELD,
+            format!("must be a list of conditions, not {}", echo_value(value)),
+        )
+    })?;
     if list.is_empty() || list.len() > MAX_CONDITIONS {
         return Err(Error::invalid(
             FIELD,
@@ -466,16 +520,9 @@ fn conditions(value: Option<&Value>, speed_kmh: f64, road: &RoadSpec) -> Result<
                 Some(v) => number(v, &format!("{f}.speed_kmh"))?,
                 None => speed_kmh,
             };
-            check_above(
-                &format!("{f}.speed_kmh"),
-                speed_kmh,
-                0.0,
-                crate::analysis::scenario::MAX_SPEED_KMH,
-                "km/h",
-            )?;
+            check_speed(&format!("{f}.speed_kmh"), speed_kmh)?;
             let road = match obj.get("road") {
-                Some(v) => serde_json::from_value::<RoadSpec>(v.clone())
-                    .map_err(|e| Error::invalid(format!("{f}.road"), e.to_string()))?,
+                Some(v) => RoadSpec::from_value(v).map_err(|e| e.within(&f))?,
                 None => road.clone(),
             };
             road.resolve().map_err(|e| e.within(&f))?;
@@ -483,7 +530,7 @@ fn conditions(value: Option<&Value>, speed_kmh: f64, road: &RoadSpec) -> Result<
                 Some(v) => number(v, &format!("{f}.weight"))?,
                 None => 1.0,
             };
-            check_above(&format!("{f}.weight"), weight, 0.0, 1e6, "")?;
+            check_above(&format!("{f}.weight"), weight, 0.0, MAX_WEIGHT, "")?;
             Ok(Condition {
                 speed_kmh,
                 road,
@@ -528,9 +575,10 @@ fn pareto(value: Option<&Value>, limits: &Limits) -> Result<Option<ParetoSpec>> 
         }
         None => 8,
     };
+    let (max, unit) = limit_maximum(constraint);
     let range = match obj.get("range") {
-        Some(v) => self::range(v, &format!("{FIELD}.range"), 10.0, "")?,
-        None => [0.5 * limit, 2.0 * limit],
+        Some(v) => self::range(v, &format!("{FIELD}.range"), (0.0, max), unit)?,
+        None => [0.5 * limit, (2.0 * limit).min(max)],
     };
     Ok(Some(ParetoSpec {
         constraint: constraint.into(),
@@ -565,8 +613,8 @@ impl DesignSpec {
         };
         let optimisation_inputs = match obj.get("optimisation_inputs") {
             Some(v) => {
-                let m: InputModel = serde_json::from_value(v.clone())
-                    .map_err(|e| Error::invalid("design.optimisation_inputs", e.to_string()))?;
+                let m: InputModel = typed(v, "design.optimisation_inputs")?;
+                m.validate("design.optimisation_inputs")?;
                 if m == InputModel::Exact {
                     return Err(Error::invalid(
                         "design.optimisation_inputs",
@@ -629,6 +677,12 @@ mod tests {
         let spec = parse(weighted).unwrap();
         assert_eq!(parse(serde_json::to_value(&spec).unwrap()).unwrap(), spec);
         assert_eq!(spec.pareto.unwrap().range, [0.05, 0.2]);
+        // A limit at its largest value: the default front stops there, and the resolved spec
+        // still reads back.
+        let at_max = parse(json!({"constraints": {"dlc": 10}, "pareto": {"constraint": "dlc"}}));
+        let spec = at_max.unwrap();
+        assert_eq!(spec.pareto.as_ref().unwrap().range, [5.0, 10.0]);
+        assert_eq!(parse(serde_json::to_value(&spec).unwrap()).unwrap(), spec);
     }
 
     #[test]

@@ -13,11 +13,12 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result};
+use crate::error::{number, Error, Result};
 use crate::linalg::grids::{linspace, logspace};
 use crate::linalg::quadrature::{integrate_spectrum, Integral};
 use crate::model::inputs::RoadInput;
 use crate::model::mechanics::{Mechanics, BODY_DOF, MAX_DOF};
+use crate::model::seat::{seat_variable_indices, SEAT_WEIGHTINGS};
 use crate::model::variables::{output_maps, MAX_VARIABLES};
 use crate::model::vehicle::MAX_AXLES;
 
@@ -88,7 +89,7 @@ impl FrequencyGrid {
         if !(self.min_hz.is_finite() && min_ok) {
             return Err(Error::invalid(
                 format!("{field}.min_hz"),
-                format!("{} Hz must be at least {lower}", self.min_hz),
+                format!("{} Hz must be at least {lower}", number(self.min_hz)),
             ));
         }
         if !(self.max_hz.is_finite() && self.max_hz > self.min_hz && self.max_hz <= 10_000.0) {
@@ -96,7 +97,8 @@ impl FrequencyGrid {
                 format!("{field}.max_hz"),
                 format!(
                     "{} Hz must be greater than min_hz ({} Hz) and at most 10000 Hz",
-                    self.max_hz, self.min_hz
+                    number(self.max_hz),
+                    number(self.min_hz)
                 ),
             ));
         }
@@ -284,7 +286,7 @@ impl FrequencyModel {
         &self.input
     }
 
-    /// Number of response variables (4 + 4N).
+    /// Number of response variables (4 + 4N + 2: the per-axle ones, then the seat's).
     pub fn variable_count(&self) -> usize {
         self.variables
     }
@@ -434,7 +436,7 @@ impl FrequencyModel {
         Ok(())
     }
 
-    /// All variables into the first 4 + 4N entries of `z` for coordinates `r` and wheel
+    /// All variables into the first 4 + 4N + 2 entries of `z` for coordinates `r` and wheel
     /// elevations `q` at ω: z = −ω² a·r + d·r + e·q.
     fn outputs(&self, omega: f64, r: &[C64; MAX_DOF], q: &[C64], z: &mut [C64; MAX_VARIABLES]) {
         let w2 = omega * omega;
@@ -523,7 +525,7 @@ impl FrequencyModel {
         Ok(h)
     }
 
-    /// Single-sided PSD per Hz of every variable at `f_hz` into the first 4 + 4N entries of
+    /// Single-sided PSD per Hz of every variable at `f_hz` into the first 4 + 4N + 2 entries of
     /// `out`: S(f) = 2π · (W/π) Σ_j |H_j(j2πf)|² = 2 W Σ_j |H_j|².
     pub fn psd_at(&self, f_hz: f64, out: &mut [f64]) -> Result<()> {
         let omega = std::f64::consts::TAU * f_hz;
@@ -566,6 +568,28 @@ pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
         "exact-delay integration",
         model.variable_count(),
         |f, out| model.psd_at(f, out),
+        rel_tol,
+    )
+}
+
+/// ∫₀^∞ |W(f)|² S(f) df of the three ISO 2631-1 weighted seat signals of `model` (in the order
+/// of [`SEAT_WEIGHTINGS`]) to relative accuracy `rel_tol`: the weighted mean squares by
+/// quadrature, the second method beside the covariance of the system with the weighting
+/// filters appended (docs/model.md §12.4).
+pub fn integrate_seat_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
+    let weightings = SEAT_WEIGHTINGS.map(|(_, w)| w.cascade());
+    let seat = seat_variable_indices(model.axles());
+    let mut at = [0.0; MAX_VARIABLES];
+    integrate_spectrum::<3>(
+        "weighted-PSD integration",
+        3,
+        |f, out| {
+            model.psd_at(f, &mut at)?;
+            for k in 0..3 {
+                out[k] = weightings[k].magnitude_hz(f).powi(2) * at[seat[k]];
+            }
+            Ok(())
+        },
         rel_tol,
     )
 }
@@ -688,7 +712,7 @@ mod tests {
                 }
                 assert!(structured[dof..].iter().all(|x| *x == ZERO));
             }
-            assert_eq!(model.variable_count(), 4 + 4 * axles);
+            assert_eq!(model.variable_count(), 4 + 4 * axles + 2);
         }
     }
 
@@ -702,7 +726,7 @@ mod tests {
         FrequencyModel::new(&Mechanics::new(vehicle), &input)
     }
 
-    /// The 4 + 4N variables for wheel displacements `q` at ω by a dense complex LU of
+    /// The 4 + 4N + 2 variables for wheel displacements `q` at ω by a dense complex LU of
     /// D(ω) = K − ω²M + jωC and the definitions of docs/model.md §1.3 (accelerations −ω² r,
     /// suspension deflections g_i·r, tire deflections u_i − q_i, tire forces kt_i (u_i − q_i)):
     /// a second method, sharing nothing with the structured solve and the output maps. Also

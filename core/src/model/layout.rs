@@ -27,7 +27,8 @@
 //! - **Loads**: every static axle load is positive (checked on the loads of [`super::statics`],
 //!   which also needs the tractor's CG and the kingpin load to balance between its groups).
 
-use crate::error::{Error, Result};
+use crate::error::{echo, number, Error, Result};
+use crate::model::parameter_ranges::AXLE_POSITION_M;
 use crate::model::statics::support_loads;
 use crate::model::vehicle::{BodyKind, Vehicle};
 
@@ -37,8 +38,9 @@ pub const MAX_AXLES_PER_BODY: usize = 4;
 /// diameter (1 m for truck tires) the tires would overlap; 0.5 m refuses near-coincident axles
 /// while leaving room for small wheels.
 pub const MIN_AXLE_SPACING_M: f64 = 0.5;
-/// Largest distance of an axle or the fifth wheel from its body's CG, m.
-pub const MAX_POSITION_M: f64 = 50.0;
+/// Largest distance of an axle or the fifth wheel from its body's CG, m (the bound of
+/// [`crate::model::parameter_ranges::AXLE_POSITION_M`]).
+pub const MAX_POSITION_M: f64 = AXLE_POSITION_M.1;
 
 /// A load-sharing group: adjacent axles of one body that share its static load equally.
 #[derive(Debug, Clone, PartialEq)]
@@ -164,7 +166,7 @@ fn check_spacing(v: &Vehicle) -> Result<()> {
                 axle_field(i, "x_m"),
                 format!(
                     "{} m is {where_} axles[{}] on the {}: list the axles front to back, each at least {MIN_AXLE_SPACING_M} m behind the one before it (or, in one load-sharing group, exactly at its position: a tandem lumped at its centre)",
-                    a.x_m,
+                    number(a.x_m),
                     i - 1,
                     a.body.key()
                 ),
@@ -212,8 +214,8 @@ fn check_groups(v: &Vehicle) -> Result<()> {
             return Err(Error::invalid(
                 axle_field(first, "group"),
                 format!(
-                    "\"{}\" is also the group of axles[{}] on the {}: {why}",
-                    g.name,
+                    "{} is also the group of axles[{}] on the {}: {why}",
+                    echo(&g.name),
                     other.axles[0],
                     other.body.key()
                 ),

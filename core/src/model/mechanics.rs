@@ -1,7 +1,7 @@
 //! The equations of motion M r̈ + C ṙ + K r = K_q q (docs/model.md §1, thesis Eq. 2.1, 3.1)
 //! for any axle layout.
 //!
-//! Coordinates r = [z_t, θ_t, z_s, θ_s, u_1 … u_N], axles front to back: 4 + N degrees of
+//! Coordinates r = \[z_t, θ_t, z_s, θ_s, u_1 … u_N\], axles front to back: 4 + N degrees of
 //! freedom. A point x ahead of a body's CG moves z + x θ, so suspension i on body b at x_i has
 //! the deflection row g_i (d_i = g_i·r) with 1 at z_b, x_i at θ_b and −1 at u_i; the fifth
 //! wheel's row g_f has 1, x_f,t at the tractor's z, θ and −1, −x_f,s at the semitrailer's.
@@ -10,6 +10,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use crate::model::seat::DriverSeat;
 use crate::model::vehicle::{Vehicle, MAX_AXLES};
 
 /// Number of sprung-body coordinates (z_t, θ_t, z_s, θ_s).
@@ -38,7 +39,7 @@ pub struct Mechanics {
     pub mass: DMatrix<f64>,
     pub damping: DMatrix<f64>,
     pub stiffness: DMatrix<f64>,
-    /// Tire stiffnesses kt_i; K_q[4+i, i] = kt_i.
+    /// Tire stiffnesses kt_i; K_q\[4+i, i\] = kt_i.
     pub tire_stiffness: Vec<f64>,
     /// Suspension deflection rows g_1..g_N.
     pub suspension_rows: Vec<DVector<f64>>,
@@ -46,11 +47,19 @@ pub struct Mechanics {
     pub fifth_wheel_row: DVector<f64>,
     /// Fifth-wheel damping c_f, N·s/m.
     pub fifth_wheel_damping: f64,
+    /// Where the driver's seat accelerations are taken.
+    pub driver_seat: DriverSeat,
 }
 
 impl Mechanics {
-    /// Builds the matrices of `v` (which should be validated; at most [`MAX_AXLES`] axles).
+    /// Builds the matrices of `v` (which should be validated; at most [`MAX_AXLES`] axles), with
+    /// the driver's seat at its default ([`DriverSeat::default_for`]).
     pub fn new(v: &Vehicle) -> Self {
+        Mechanics::with_seat(v, DriverSeat::default_for(v))
+    }
+
+    /// Builds the matrices of `v` with the driver's seat at `driver_seat`.
+    pub fn with_seat(v: &Vehicle, driver_seat: DriverSeat) -> Self {
         let n = v.axles.len();
         assert!(n <= MAX_AXLES, "at most {MAX_AXLES} axles");
         let dof = BODY_DOF + n;
@@ -112,6 +121,7 @@ impl Mechanics {
             suspension_rows,
             fifth_wheel_row,
             fifth_wheel_damping: fw.damping_ns_per_m,
+            driver_seat,
         }
     }
 
@@ -139,7 +149,7 @@ impl Mechanics {
         kq
     }
 
-    /// F = [g_1ᵀ … g_Nᵀ] (dof × N): how actuator forces in parallel with the suspensions enter.
+    /// F = \[g_1ᵀ … g_Nᵀ\] (dof × N): how actuator forces in parallel with the suspensions enter.
     pub fn actuator_matrix(&self) -> DMatrix<f64> {
         DMatrix::from_fn(self.dof(), self.axles(), |r, i| self.suspension_rows[i][r])
     }

@@ -1,4 +1,4 @@
-//! The state-space model (docs/model.md §4, thesis Eq. 3.8): x = [ṙ; r; x_q],
+//! The state-space model (docs/model.md §4, thesis Eq. 3.8): x = \[ṙ; r; x_q\],
 //! ẋ = A x + B ξ + B_u u, z = C_z x + D u, as a [`LinearSystem`], for a vehicle with N axles:
 //! 2 (4 + N) mechanical states, then the road states; one actuator per axle.
 
@@ -133,12 +133,12 @@ pub fn dof(system: &LinearSystem) -> usize {
     BODY_DOF + axles(system)
 }
 
-/// Number of mechanical states [ṙ; r] of a vehicle's state space, 2 (4 + N): the leading block.
+/// Number of mechanical states \[ṙ; r\] of a vehicle's state space, 2 (4 + N): the leading block.
 pub fn mechanical_states(system: &LinearSystem) -> usize {
     2 * dof(system)
 }
 
-/// The mechanical block of A ([ṙ; r], 2 (4 + N) states; 18 for five axles), whose eigenvalues
+/// The mechanical block of A (\[ṙ; r\], 2 (4 + N) states; 18 for five axles), whose eigenvalues
 /// are the vehicle's modes.
 pub fn mechanical_block(system: &LinearSystem) -> DMatrix<f64> {
     let m = mechanical_states(system);

@@ -1,8 +1,10 @@
 //! The response variables of a vehicle with N axles: the 4 + 2N performance variables of thesis
 //! Eq. 3.8 (in its order: the four body accelerations, the N suspension deflections, the N tire
-//! deflections; 14 for the thesis' five axles) and the extras (the N axle accelerations and
-//! dynamic tire forces). Each is one linear map z = a·r̈ + d·r + e·q, used both for the
-//! state-space output matrix and for the frequency response, so that the two can never disagree.
+//! deflections; 14 for the thesis' five axles), the extras (the N axle accelerations and
+//! dynamic tire forces), then the driver's seat accelerations of docs/model.md §12 (vertical
+//! z̈_t + x·θ̈_t and fore-aft −h·θ̈_t): 4 + 4N + 2 in all. Each is one linear map
+//! z = a·r̈ + d·r + e·q, used both for the state-space output matrix and for the frequency
+//! response, so that the two can never disagree.
 
 use serde::Serialize;
 
@@ -14,14 +16,24 @@ pub const fn performance_count(axles: usize) -> usize {
     BODY_DOF + 2 * axles
 }
 
-/// Number of all response variables of a vehicle with `axles` axles: 4 + 4N.
-pub const fn variable_count(axles: usize) -> usize {
+/// Number of driver's seat variables (vertical and fore-aft acceleration).
+pub const DRIVER_VARIABLES: usize = 2;
+
+/// Number of the per-axle response variables of a vehicle with `axles` axles (the body
+/// accelerations and the four per-axle families): 4 + 4N.
+pub const fn axle_variable_count(axles: usize) -> usize {
     BODY_DOF + 4 * axles
 }
 
-/// Number of axles N of a vehicle with `variables` = 4 + 4N response variables.
+/// Number of all response variables of a vehicle with `axles` axles: the 4 + 4N, then the
+/// driver's seat's two, 4 + 4N + 2.
+pub const fn variable_count(axles: usize) -> usize {
+    axle_variable_count(axles) + DRIVER_VARIABLES
+}
+
+/// Number of axles N of a vehicle with `variables` = 4 + 4N + 2 response variables.
 pub const fn axles_of_variables(variables: usize) -> usize {
-    variables.saturating_sub(BODY_DOF) / 4
+    variables.saturating_sub(BODY_DOF + DRIVER_VARIABLES) / 4
 }
 
 /// Indices of the N suspension deflections among the variables.
@@ -34,8 +46,19 @@ pub fn tire_deflections(axles: usize) -> std::ops::Range<usize> {
     BODY_DOF + axles..BODY_DOF + 2 * axles
 }
 
+/// Indices of the driver's seat variables (vertical, then fore-aft), after the 4 + 4N.
+pub fn driver_variables(axles: usize) -> std::ops::Range<usize> {
+    axle_variable_count(axles)..variable_count(axles)
+}
+
 /// Largest number of response variables (of a vehicle with [`MAX_AXLES`] axles).
 pub const MAX_VARIABLES: usize = variable_count(MAX_AXLES);
+/// Key of the driver's vertical seat acceleration.
+pub const DRIVER_VERTICAL_KEY: &str = "driver_vertical_acc";
+/// Key of the driver's fore-aft seat acceleration.
+pub const DRIVER_FORE_AFT_KEY: &str = "driver_fore_aft_acc";
+/// Key of the tractor pitch acceleration, the driver's rotational input.
+pub const TRACTOR_PITCH_KEY: &str = "tractor_pitch_acc";
 
 /// What a variable is called and measured in.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -115,6 +138,16 @@ pub fn variable_infos(axles: usize) -> Vec<VariableInfo> {
             info(key.replace('#', &n), name.replace('#', &n), unit)
         }));
     }
+    v.push(info(
+        DRIVER_VERTICAL_KEY.into(),
+        "driver's seat vertical acceleration".into(),
+        "m/s²",
+    ));
+    v.push(info(
+        DRIVER_FORE_AFT_KEY.into(),
+        "driver's seat fore-aft acceleration".into(),
+        "m/s²",
+    ));
     v
 }
 
@@ -167,6 +200,17 @@ pub fn output_maps(mech: &Mechanics) -> Vec<OutputMap> {
         road: no_road,
     }));
     maps.extend((0..axles).map(|i| tire(i, mech.tire_stiffness[i])));
+    // Driver's seat: z̈_t + x θ̈_t and −h θ̈_t.
+    let seat = mech.driver_seat;
+    let mut vertical = unit(0, 1.0);
+    vertical[1] = seat.x_m;
+    for acceleration in [vertical, unit(1, -seat.height_m)] {
+        maps.push(OutputMap {
+            acceleration,
+            displacement: none,
+            road: no_road,
+        });
+    }
     maps
 }
 
@@ -180,7 +224,7 @@ mod tests {
         let infos = variable_infos(5);
         let maps = output_maps(&Mechanics::new(&Vehicle::thesis_optimum()));
         assert_eq!(infos.len(), variable_count(5));
-        assert_eq!(maps.len(), 24);
+        assert_eq!(maps.len(), 26);
         assert_eq!(performance_count(5), 14);
         assert_eq!(infos[13].key, "tire_5_deflection");
         assert_eq!(maps[13].road[4], -1.0);
@@ -189,9 +233,21 @@ mod tests {
         assert_eq!(infos[23].key, "tire_5_force");
         assert_eq!(maps[23].road[4], -1_576_000.0);
         assert_eq!(variable_index(5, "suspension_3_deflection"), Some(6));
+        assert_eq!(infos[24].key, DRIVER_VERTICAL_KEY);
+        assert_eq!(maps[24].acceleration[0], 1.0);
+        assert_eq!(maps[24].acceleration[1], 1.5);
+        assert_eq!(infos[25].key, DRIVER_FORE_AFT_KEY);
+        assert_eq!(maps[25].acceleration[1], -1.0);
+        assert_eq!(variable_index(5, TRACTOR_PITCH_KEY), Some(1));
+        assert_eq!(driver_variables(5), 24..26);
+        assert_eq!(axles_of_variables(variable_count(5)), 5);
         let six = variable_infos(6);
+        assert_eq!(six.len(), 30);
         assert_eq!(six[15].key, "tire_6_deflection");
         assert_eq!(six[16].key, "axle_1_acc");
         assert_eq!(variable_index(6, "tire_6_force"), Some(27));
+        assert_eq!(six[28].key, DRIVER_VERTICAL_KEY);
+        assert_eq!(driver_variables(6), 28..30);
+        assert_eq!(axles_of_variables(variable_count(6)), 6);
     }
 }

@@ -10,9 +10,14 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_above, check_range, check_text, Error, Result};
+use crate::error::{check_range, check_text, echo, number, Error, Result};
 use crate::model::concave::MeasuredResponse;
 use crate::model::layout;
+use crate::model::parameter_ranges::{
+    AXLE_POSITION_M, BODY_MASS_KG, FIFTH_WHEEL_DAMPING_NS_PER_M, FIFTH_WHEEL_STIFFNESS_N_PER_M,
+    PITCH_INERTIA_KGM2, SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M,
+    TIRE_STIFFNESS_N_PER_M, UNSPRUNG_MASS_KG,
+};
 use crate::model::vehicle_form::VehicleForm;
 
 /// Largest number of axles of a vehicle (four per body).
@@ -139,7 +144,8 @@ impl Vehicle {
                 return Err(Error::invalid(
                     "vehicle",
                     format!(
-                        "unknown preset \"{name}\"; the presets are {}",
+                        "unknown preset {}; the presets are {}",
+                        echo(name),
                         PRESETS.join(", ")
                     ),
                 ))
@@ -185,6 +191,16 @@ impl Vehicle {
         (0..self.axles.len()).collect()
     }
 
+    /// Longitudinal position of each of the tractor's axles, m ahead of the tractor's CG
+    /// (behind it negative), front to back.
+    pub fn tractor_axle_positions_m(&self) -> Vec<f64> {
+        self.axles
+            .iter()
+            .filter(|a| a.body == BodyKind::Tractor)
+            .map(|a| a.x_m)
+            .collect()
+    }
+
     /// Sets stiffness `k` (N/m) and damping `c` (N·s/m) of the suspensions whose indices
     /// (0-based) are in `axles`.
     pub fn set_suspension(&mut self, axles: &[usize], k: f64, c: f64) {
@@ -210,9 +226,9 @@ impl Vehicle {
             .collect()
     }
 
-    /// Checks every parameter against its physical range and the layout against the rules of
-    /// [`crate::model::layout`]; the error names the field. Stability is checked separately, by
-    /// the analysis ([`crate::model::modes`]).
+    /// Checks every parameter against its range ([`crate::model::parameter_ranges`]) and the
+    /// layout against the rules of [`crate::model::layout`]; the error names the field (its JSON
+    /// path). Stability is checked separately, by the analysis ([`crate::model::modes`]).
     pub fn validate(&self) -> Result<()> {
         check_text("name", &self.name, MAX_NAME_CHARS)?;
         check_text("description", &self.description, MAX_TEXT_CHARS)?;
@@ -229,16 +245,18 @@ impl Vehicle {
                 ));
             }
         }
+        let check = |field: &str, value: f64, (min, max): (f64, f64), unit: &str| {
+            check_range(field, value, min, max, unit)
+        };
         for (body, b) in [
             ("tractor", &self.tractor),
             ("semitrailer", &self.semitrailer),
         ] {
-            check_above(&format!("{body}.mass_kg"), b.mass_kg, 0.0, 1e6, "kg")?;
-            check_above(
+            check(&format!("{body}.mass_kg"), b.mass_kg, BODY_MASS_KG, "kg")?;
+            check(
                 &format!("{body}.pitch_inertia_kgm2"),
                 b.pitch_inertia_kgm2,
-                0.0,
-                1e8,
+                PITCH_INERTIA_KGM2,
                 "kg·m²",
             )?;
         }
@@ -246,33 +264,29 @@ impl Vehicle {
             let f = |name: &str| format!("axles[{i}].{name}");
             check_text(&f("name"), &a.name, MAX_NAME_CHARS)?;
             check_text(&f("group"), &a.group, MAX_NAME_CHARS)?;
-            check_range(
-                &f("x_m"),
-                a.x_m,
-                -layout::MAX_POSITION_M,
-                layout::MAX_POSITION_M,
-                "m",
+            check(&f("x_m"), a.x_m, AXLE_POSITION_M, "m")?;
+            check(
+                &f("unsprung_mass_kg"),
+                a.unsprung_mass_kg,
+                UNSPRUNG_MASS_KG,
+                "kg",
             )?;
-            check_above(&f("unsprung_mass_kg"), a.unsprung_mass_kg, 0.0, 1e5, "kg")?;
-            check_above(
+            check(
                 &f("tire_stiffness_n_per_m"),
                 a.tire_stiffness_n_per_m,
-                0.0,
-                1e9,
+                TIRE_STIFFNESS_N_PER_M,
                 "N/m",
             )?;
-            check_range(
+            check(
                 &f("suspension_stiffness_n_per_m"),
                 a.suspension_stiffness_n_per_m,
-                0.0,
-                1e9,
+                SUSPENSION_STIFFNESS_N_PER_M,
                 "N/m",
             )?;
-            check_range(
+            check(
                 &f("suspension_damping_ns_per_m"),
                 a.suspension_damping_ns_per_m,
-                0.0,
-                1e8,
+                SUSPENSION_DAMPING_NS_PER_M,
                 "N·s/m",
             )?;
         }
@@ -281,40 +295,49 @@ impl Vehicle {
             ("x_on_tractor_m", fw.x_on_tractor_m),
             ("x_on_semitrailer_m", fw.x_on_semitrailer_m),
         ] {
-            check_range(
-                &format!("fifth_wheel.{name}"),
-                x,
-                -layout::MAX_POSITION_M,
-                layout::MAX_POSITION_M,
-                "m",
-            )?;
+            check(&format!("fifth_wheel.{name}"), x, AXLE_POSITION_M, "m")?;
         }
-        check_above(
+        check(
             "fifth_wheel.stiffness_n_per_m",
             fw.stiffness_n_per_m,
-            0.0,
-            1e10,
+            FIFTH_WHEEL_STIFFNESS_N_PER_M,
             "N/m",
         )?;
-        check_range(
+        check(
             "fifth_wheel.damping_ns_per_m",
             fw.damping_ns_per_m,
-            0.0,
-            1e9,
+            FIFTH_WHEEL_DAMPING_NS_PER_M,
             "N·s/m",
         )?;
         if let Some(r) = &self.suspension_ranges {
-            for (name, [lo, hi]) in [
-                ("stiffness_n_per_m", r.stiffness_n_per_m),
-                ("damping_ns_per_m", r.damping_ns_per_m),
+            for (name, [lo, hi], (min, max), unit) in [
+                (
+                    "stiffness_n_per_m",
+                    r.stiffness_n_per_m,
+                    SUSPENSION_STIFFNESS_N_PER_M,
+                    "N/m",
+                ),
+                (
+                    "damping_ns_per_m",
+                    r.damping_ns_per_m,
+                    SUSPENSION_DAMPING_NS_PER_M,
+                    "N·s/m",
+                ),
             ] {
-                if !(lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo < hi) {
+                if !(lo.is_finite() && hi.is_finite() && min <= lo && lo < hi && hi <= max) {
                     return Err(Error::invalid(
                         format!("suspension_ranges.{name}"),
-                        format!("[{lo}, {hi}] must be finite with 0 <= min < max"),
+                        format!(
+                            "[{}, {}] {unit} must satisfy {min} <= min < max <= {max}",
+                            number(lo),
+                            number(hi)
+                        ),
                     ));
                 }
             }
+        }
+        if let Some(m) = &self.measured {
+            m.validate().map_err(|e| e.within("measured"))?;
         }
         layout::validate_layout(self)
     }
@@ -339,7 +362,10 @@ mod tests {
         v.axles[2].tire_stiffness_n_per_m = -1.0;
         let e = v.validate().unwrap_err().to_string();
         assert!(e.contains("axles[2].tire_stiffness_n_per_m"), "{e}");
-        assert!(e.contains("greater than 0"), "{e}");
+        assert_eq!(
+            e,
+            "invalid axles[2].tire_stiffness_n_per_m: -1 N/m is outside the allowed range 10000 to 1000000000 N/m"
+        );
         let mut v = Vehicle::thesis_optimum();
         v.axles[1].x_m = f64::NAN;
         let e = v.validate().unwrap_err().to_string();

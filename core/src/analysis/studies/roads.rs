@@ -2,13 +2,18 @@
 //! the scenario's own road if it is not a preset: in temporal frequency at the scenario's speed,
 //! Φ(f) = 2π Φ(ω = 2πf) with Φ(ω) = (2αvσ²/π)/(α²v² + ω²), and in wavenumber,
 //! Φ(Ω) = (2ασ²/π)/(α² + Ω²), with the white-noise intensity 2αvσ² and the corner frequency
-//! αv/2π of each road.
+//! αv/2π of each road; and the same roads per cycles/m, G(n) = 4ασ²/(α² + 4π²n²), beside the
+//! eight ISO 8608 classes realised as first-order roads (docs/model.md §3.6), with the class each
+//! road falls in.
 
 use serde::Serialize;
 
 use crate::analysis::scenario::{RoadSpec, Scenario};
 use crate::analysis::Analysis;
 use crate::linalg::grids::logspace;
+use crate::model::iso8608::{
+    RoadClass, RoadClassification, DEFAULT_ALPHA_PER_M, WAVENUMBER_RANGE_CYCLES_PER_M,
+};
 use crate::model::road::{Road, ROAD_PRESETS};
 
 /// Points of each spectrum curve.
@@ -19,15 +24,17 @@ pub const WAVENUMBER_RANGE_RAD_PER_M: [f64; 2] = [0.01, 10.0];
 /// One road of the comparison.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RoadCase {
-    /// The preset key (`smooth`, `medium`, `rough`) or `scenario road`.
+    /// The preset key (`smooth`, `medium`, `rough`), `scenario road` or
+    /// `scenario road (ISO class C)`.
     pub label: String,
     /// The preset's description (`smooth asphalt`), none for the scenario's own road.
     pub description: Option<&'static str>,
     pub road: Road,
 }
 
-/// The preset roads, then the scenario's road if it is given by its coefficients.
-pub fn road_cases(scenario: &Scenario) -> Vec<RoadCase> {
+/// The preset roads, then the scenario's road if it is given by its coefficients or by an ISO
+/// 8608 class; `road` is the scenario's road resolved.
+pub fn road_cases(scenario: &Scenario, road: Road) -> Vec<RoadCase> {
     let mut cases: Vec<RoadCase> = ROAD_PRESETS
         .iter()
         .map(|&(key, description, road)| RoadCase {
@@ -36,9 +43,14 @@ pub fn road_cases(scenario: &Scenario) -> Vec<RoadCase> {
             road,
         })
         .collect();
-    if let RoadSpec::Custom(road) = scenario.road {
+    let label = match &scenario.road {
+        RoadSpec::Preset(_) => None,
+        RoadSpec::Custom(_) => Some("scenario road".to_string()),
+        RoadSpec::Iso8608(iso) => Some(format!("scenario road (ISO class {})", iso.iso8608)),
+    };
+    if let Some(label) = label {
         cases.push(RoadCase {
-            label: "scenario road".into(),
+            label,
             description: None,
             road,
         });
@@ -58,6 +70,19 @@ pub struct RoadSpectrum {
     pub noise_intensity_m2_per_s: f64,
     /// Corner frequency αv/2π of the temporal spectrum, Hz.
     pub corner_frequency_hz: f64,
+    /// Displacement PSD per cycles/m on [`RoadSpectra::cycles_per_m`], m³.
+    pub displacement_psd_m3: Vec<f64>,
+    /// The ISO 8608 class and the PSD at n0 = 0.1 cycles/m.
+    pub classification: RoadClassification,
+}
+
+/// One ISO 8608 class as a first-order road with α = [`DEFAULT_ALPHA_PER_M`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClassSpectrum {
+    /// `A` … `H`.
+    pub class: &'static str,
+    /// Displacement PSD per cycles/m on [`RoadSpectra::cycles_per_m`], m³.
+    pub displacement_psd_m3: Vec<f64>,
 }
 
 /// The spectra of every road of [`road_cases`].
@@ -68,8 +93,12 @@ pub struct RoadSpectra {
     pub frequency_hz: Vec<f64>,
     /// Log-spaced over [`WAVENUMBER_RANGE_RAD_PER_M`], rad/m.
     pub wavenumber_rad_per_m: Vec<f64>,
+    /// Log-spaced over ISO 8608's band [`WAVENUMBER_RANGE_CYCLES_PER_M`], cycles/m.
+    pub cycles_per_m: Vec<f64>,
     pub speed_m_per_s: f64,
     pub roads: Vec<RoadSpectrum>,
+    /// The eight ISO 8608 classes, A (smoothest) to H.
+    pub classes: Vec<ClassSpectrum>,
 }
 
 /// The lowest positive and the highest frequency of a grid (1 mHz and 10 mHz for a grid with
@@ -91,7 +120,15 @@ pub fn road_spectra(analysis: &Analysis) -> RoadSpectra {
     let frequency_hz = logspace(lo, hi, SPECTRUM_POINTS);
     let [k_lo, k_hi] = WAVENUMBER_RANGE_RAD_PER_M;
     let wavenumber_rad_per_m = logspace(k_lo, k_hi, SPECTRUM_POINTS);
-    let roads = road_cases(&analysis.scenario)
+    let [n_lo, n_hi] = WAVENUMBER_RANGE_CYCLES_PER_M;
+    let cycles_per_m = logspace(n_lo, n_hi, SPECTRUM_POINTS);
+    let per_cycle = |r: &Road| -> Vec<f64> {
+        cycles_per_m
+            .iter()
+            .map(|&n| r.spatial_psd_per_cycle_per_m(n))
+            .collect()
+    };
+    let roads = road_cases(&analysis.scenario, analysis.input.road)
         .into_iter()
         .map(|case| {
             let r = case.road;
@@ -103,15 +140,26 @@ pub fn road_spectra(analysis: &Analysis) -> RoadSpectra {
                     .collect(),
                 noise_intensity_m2_per_s: r.noise_intensity(v),
                 corner_frequency_hz: r.pole_rad_per_s(v) / std::f64::consts::TAU,
+                displacement_psd_m3: per_cycle(&r),
+                classification: RoadClassification::of(&r),
                 case,
             }
+        })
+        .collect();
+    let classes = RoadClass::all()
+        .into_iter()
+        .map(|c| ClassSpectrum {
+            class: c.letter(),
+            displacement_psd_m3: per_cycle(&c.road(DEFAULT_ALPHA_PER_M)),
         })
         .collect();
     RoadSpectra {
         frequency_hz,
         wavenumber_rad_per_m,
+        cycles_per_m,
         speed_m_per_s: v,
         roads,
+        classes,
     }
 }
 
@@ -139,9 +187,14 @@ mod tests {
             alpha_per_m: 0.3,
             sigma_m: 0.004,
         });
-        let cases = road_cases(&s);
+        let cases = road_cases(&s, s.road.resolve().unwrap());
         assert_eq!(cases.len(), 4);
         assert_eq!(cases[3].label, "scenario road");
+        // The classes step by 4 in G(n0); the smooth preset is class A.
+        assert_eq!(spectra.classes.len(), 8);
+        let g = |c: usize| spectra.classes[c].displacement_psd_m3[0];
+        assert!((g(1) / g(0) - 4.0).abs() < 1e-12);
+        assert_eq!(smooth.classification.class, "A");
         assert_eq!(positive_span_hz(&[0.0, 0.5, 2.0]), [0.5, 2.0]);
         assert_eq!(positive_span_hz(&[]), [1e-3, 1e-2]);
     }
