@@ -778,3 +778,41 @@ fn comfort_and_road_damage_are_sized_by_the_vehicle() {
     assert_eq!(results["variables"].as_array().unwrap().len(), 30);
     assert_eq!(results["variables"][28]["key"], DRIVER_VERTICAL_KEY);
 }
+
+/// An H2 controller under exact delays on the 3 + 3 example: designed on Padé-2, evaluated on
+/// the truck with exact delays, with 16 weights, six actuators and the seat values of the
+/// exact loop; a design-order sweep over two orders gives rows of the same sizes.
+#[test]
+fn exact_delay_control_on_a_six_axle_vehicle() {
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../examples/tractor-3-semitrailer-3.json"),
+    )
+    .unwrap();
+    let mut s: serde_json::Value = serde_json::from_str(&text).unwrap();
+    s["inputs"] = serde_json::json!("exact");
+    s["control"] = serde_json::json!({
+        "kind": "h2", "measurements": "lsm2", "design_inputs": {"pade": 2},
+        "design_order_sweep": [1, 3]
+    });
+    let a = analyze(&Scenario::from_json(&s.to_string()).unwrap()).unwrap();
+    let c = a.control.as_ref().unwrap();
+    assert_eq!(c.mean_square_method, "delayed-lyapunov");
+    assert_eq!(c.weights.len(), performance_count(6));
+    assert_eq!(c.actuator_rms_force_n.len(), 6);
+    assert_eq!(c.mean_squares.len(), variable_count(6));
+    let design = c.design_model.as_ref().unwrap();
+    assert_eq!(design.passive_mean_square.len(), 16);
+    assert_eq!(design.actuator_mean_square_force_n2.len(), 6);
+    let sweep = c.design_order_sweep.as_ref().unwrap();
+    assert_eq!(sweep.rows.len(), 2);
+    for row in &sweep.rows {
+        assert_eq!(row.exact_improvement_percent.len(), 16);
+        assert_eq!(row.surviving_fraction.len(), 16);
+        assert_eq!(row.exact_actuator_mean_square_force_n2.len(), 6);
+    }
+    let seat = c.seat_mean_squares;
+    assert!(seat.a_v().is_finite() && seat.a_v() > 0.0);
+    let shown = a.control_assessment.as_ref().unwrap();
+    assert_eq!(shown.road_damage.len(), 6);
+}

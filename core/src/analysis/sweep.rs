@@ -31,6 +31,7 @@ use crate::model::variables::{
     axles_of_variables, suspension_deflections, variable_count, variable_infos,
 };
 use crate::model::vehicle::Vehicle;
+use crate::parallel::par_map;
 
 /// Where a variable's mean square is smallest on a grid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -257,16 +258,19 @@ pub fn sweep_suspensions(
         }
     }
     let (nk, nc) = (stiffness_n_per_m.len(), damping_ns_per_m.len());
+    let points: Vec<(usize, usize)> = (0..nk)
+        .flat_map(|ik| (0..nc).map(move |ic| (ik, ic)))
+        .collect();
+    let values = par_map(&points, |&(ik, ic)| {
+        base.point_at(axles, stiffness_n_per_m[ik], damping_ns_per_m[ic])
+    })?;
     let mut ms = vec![vec![vec![0.0; nc]; nk]; variable_count(base.vehicle.axle_count())];
     let mut seat = vec![vec![SeatMeanSquares::default(); nc]; nk];
-    for (ik, &k) in stiffness_n_per_m.iter().enumerate() {
-        for (ic, &c) in damping_ns_per_m.iter().enumerate() {
-            let point = base.point_at(axles, k, c)?;
-            for (v, value) in point.values.into_iter().enumerate() {
-                ms[v][ik][ic] = value;
-            }
-            seat[ik][ic] = point.seat;
+    for (&(ik, ic), point) in points.iter().zip(values) {
+        for (v, value) in point.values.into_iter().enumerate() {
+            ms[v][ik][ic] = value;
         }
+        seat[ik][ic] = point.seat;
     }
     let minima = grid_minima(&ms, stiffness_n_per_m, damping_ns_per_m);
     Ok(SuspensionGrid {
@@ -336,17 +340,21 @@ pub fn sweep_speed(
 ) -> Result<SpeedSweep> {
     let statics = static_state(&base.vehicle, gravity_m_per_s2)?;
     let axles = base.vehicle.axle_count();
+    for (i, &kmh) in speeds_kmh.iter().enumerate() {
+        check_speed(&format!("speed_kmh[{i}]"), kmh)?;
+    }
+    let points = par_map(speeds_kmh, |&kmh| {
+        SweepBase {
+            speed_m_per_s: kmh / 3.6,
+            ..base.clone()
+        }
+        .point_of(&base.vehicle)
+    })?;
     let mut ms = vec![Vec::new(); variable_count(axles)];
     let mut dlc = vec![Vec::new(); axles];
     let mut stress = vec![Vec::new(); axles];
     let mut seat = Vec::new();
-    for (i, &kmh) in speeds_kmh.iter().enumerate() {
-        check_speed(&format!("speed_kmh[{i}]"), kmh)?;
-        let at = SweepBase {
-            speed_m_per_s: kmh / 3.6,
-            ..base.clone()
-        };
-        let point = at.point_of(&base.vehicle)?;
+    for point in points {
         for (axle, d) in dynamic_load_coefficients(&point.values, &statics)
             .into_iter()
             .enumerate()
@@ -424,16 +432,13 @@ impl SpeedSweep {
 
 /// Mean squares of every variable on each road: `result[road index][variable]`.
 pub fn sweep_roads(base: &SweepBase, roads: &[Road]) -> Result<Vec<Vec<f64>>> {
-    roads
-        .iter()
-        .map(|&road| {
-            SweepBase {
-                road,
-                ..base.clone()
-            }
-            .mean_squares_of(&base.vehicle)
-        })
-        .collect()
+    par_map(roads, |&road| {
+        SweepBase {
+            road,
+            ..base.clone()
+        }
+        .mean_squares_of(&base.vehicle)
+    })
 }
 
 /// One input model's mean squares against the exact-delay ones.
@@ -485,10 +490,7 @@ pub fn pade_error_row(base: &SweepBase, model: InputModel, exact: &[f64]) -> Res
 /// monotonically with N: it is a ratio of truncated series evaluated far beyond ωΔ ≈ 2N.
 pub fn pade_error_table(base: &SweepBase) -> Result<PadeErrorTable> {
     let exact = mean_squares_with(base, InputModel::Exact)?;
-    let rows = pade_table_models()
-        .into_iter()
-        .map(|m| pade_error_row(base, m, &exact))
-        .collect::<Result<_>>()?;
+    let rows = par_map(&pade_table_models(), |&m| pade_error_row(base, m, &exact))?;
     Ok(PadeErrorTable { exact, rows })
 }
 

@@ -13,6 +13,7 @@ use crate::error::Result;
 use crate::linalg::eigen::Pole;
 use crate::linalg::lyapunov::LyapunovSolution;
 use crate::linalg::system::LinearSystem;
+use crate::model::seat::{seat_filters, SeatMeanSquares};
 
 use super::weights::ControlWeights;
 
@@ -82,6 +83,18 @@ impl ClosedLoop {
     /// Poles of A_c sorted by natural frequency; an error if any has Re λ ≥ 0.
     pub fn modes(&self) -> Result<Vec<Pole>> {
         self.system.poles()
+    }
+
+    /// a_wz², a_wx² and pitch a_w² at the driver's seat: the closed loop with the ISO 2631-1
+    /// weighting filters appended to its seat outputs ([`seat_filters`]), by Lyapunov.
+    pub fn seat_mean_squares(&self) -> Result<SeatMeanSquares> {
+        let weighted = self
+            .system
+            .with_output_filters(&seat_filters(self.actuators));
+        let cov = weighted.covariance()?;
+        Ok(SeatMeanSquares::from_slice(
+            &cov.mean_squares[self.system.outputs()..],
+        ))
     }
 
     /// Single-sided PSD per Hz on `frequency_hz` of every response variable, then of the

@@ -1,19 +1,25 @@
 //! The active suspension of a scenario: designs the controller its `control` field asks for
 //! (tuning the weights first if asked), and collects what `results.json` reports — variants,
 //! passive mean squares, improvements, actuator forces, gains, closed-loop modes, residuals,
-//! and the closed loop's mean squares and PSDs of every response variable.
+//! and the closed loop's mean squares and PSDs of every response variable. Under exact delays
+//! ([`evaluate_control_exactly`]) the controller is designed on a Padé-N model and these are
+//! the values on the truck with exact delays, with the design model's own promise beside them.
 
 use nalgebra::DMatrix;
 use serde::Serialize;
 
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::linalg::delayed::DelayedInputs;
 use crate::linalg::system::LinearSystem;
 use crate::model::frequency::psd_peaks;
-use crate::model::seat::{seat_filters, SeatMeanSquares};
+use crate::model::inputs::InputModel;
+use crate::model::seat::SeatMeanSquares;
 use crate::model::state_space::axles;
 use crate::model::variables::performance_count;
 
 use super::closed_loop::{ClosedLoop, Performance};
+use super::design_orders::DesignOrderSweep;
+use super::exact::{exact_loop, Controller, ExactLoop, FULL_STATE_UNDER_EXACT_DELAYS};
 use super::h2::{design_h2, H2Spec, Measurements};
 use super::iterate::{improvement_percent, tune_weights, Tuning};
 use super::lqg::design_lqg;
@@ -63,7 +69,17 @@ pub struct ControlOutcome {
     /// The iterative weighting procedure, if asked for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tuning: Option<Tuning>,
-    /// E\[z²\] of every response variable (4 + 4N + 2), closed loop.
+    /// How the closed-loop mean squares were computed: `lyapunov` (the design model's loop)
+    /// or `delayed-lyapunov` (the loop on the truck with exact delays, docs/model.md §14.6).
+    pub mean_square_method: &'static str,
+    /// Under exact delays: what the design model promises, beside the exact evaluation above.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design_model: Option<DesignModelOutcome>,
+    /// Under `design_order_sweep`: the same controller designed on each Padé order and
+    /// evaluated exactly.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design_order_sweep: Option<DesignOrderSweep>,
+    /// E\[z²\] of every response variable, closed loop.
     #[serde(skip)]
     pub mean_squares: Vec<f64>,
     /// Closed-loop PSD per Hz of every variable on the scenario's grid: `psd\[variable\][point]`.
@@ -77,6 +93,23 @@ pub struct ControlOutcome {
     /// Closed-loop PSD at each of those peaks, in the variable's PSD unit.
     #[serde(skip)]
     pub psd_peak_heights: Vec<Vec<f64>>,
+}
+
+/// The design model's own evaluation of a controller designed on it (its promise).
+#[derive(Debug, Clone, Serialize)]
+pub struct DesignModelOutcome {
+    /// The road model of the design: `{"pade": N}`.
+    pub inputs: InputModel,
+    /// μ_i E\[z_i²\] of the design model's closed loop.
+    pub variants: Vec<f64>,
+    /// E\[z_i²\] of the passive vehicle on the design model's road.
+    pub passive_mean_square: Vec<f64>,
+    /// 100 (1 − E\[z_i²\] / E\[z_i²\]_passive) on the design model: the promised improvement.
+    pub improvement_percent: Vec<f64>,
+    /// E\[u_j²\] on the design model, N² (one per axle).
+    pub actuator_mean_square_force_n2: Vec<f64>,
+    /// Relative residual of the design model's closed-loop covariance.
+    pub covariance_residual: f64,
 }
 
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
@@ -127,17 +160,15 @@ fn design(ss: &LinearSystem, kind: ControlKind, weights: &ControlWeights) -> Res
     })
 }
 
-/// Designs and evaluates the controller of `spec` for `ss`; `passive_mean_squares` are the
-/// passive vehicle's (at least the 4 + 2N performance variables), `frequency_hz` the PSD grid.
-pub fn evaluate_control(
+/// The weights of `spec` (tuned on `ss` if asked) and the controller designed with them;
+/// `passive` are the passive mean squares of the 4 + 2N performance variables.
+fn tuned_design(
     spec: &ControlSpec,
     ss: &LinearSystem,
-    passive_mean_squares: &[f64],
-    frequency_hz: &[f64],
-) -> Result<ControlOutcome> {
+    passive: &[f64],
+) -> Result<(ControlWeights, Option<Tuning>, Designed)> {
     let axles = axles(ss);
     spec.validate(axles)?;
-    let passive = &passive_mean_squares[..performance_count(axles)];
     let mut weights = spec.weights(axles, passive)?;
     let tuning = match &spec.tune {
         Some(t) => {
@@ -149,14 +180,147 @@ pub fn evaluate_control(
         }
         None => None,
     };
-    let d = design(ss, spec.kind, &weights)?;
+    let designed = design(ss, spec.kind, &weights)?;
+    Ok((weights, tuning, designed))
+}
+
+/// Designs and evaluates the controller of `spec` for `ss`; `passive_mean_squares` are the
+/// passive vehicle's (at least the 4 + 2N performance variables), `frequency_hz` the PSD grid.
+pub fn evaluate_control(
+    spec: &ControlSpec,
+    ss: &LinearSystem,
+    passive_mean_squares: &[f64],
+    frequency_hz: &[f64],
+) -> Result<ControlOutcome> {
+    let passive = &passive_mean_squares[..performance_count(axles(ss))];
+    let (weights, tuning, d) = tuned_design(spec, ss, passive)?;
     let psd = d.closed_loop.psd(frequency_hz)?;
-    let seat = d
-        .closed_loop
-        .system
-        .with_output_filters(&seat_filters(axles))
-        .covariance()?;
-    let seat_values = &seat.mean_squares[d.closed_loop.system.outputs()..];
+    let modes = d.closed_loop.modes()?;
+    let seat = d.closed_loop.seat_mean_squares()?;
+    Ok(outcome(
+        spec,
+        &weights,
+        &d,
+        (&d.performance, passive, seat),
+        (psd, modes, frequency_hz),
+        tuning,
+    ))
+}
+
+/// The truck with exact delays a controller is evaluated on: the system with one road filter
+/// per wheel, how its noise columns are delayed, and its passive mean squares.
+#[derive(Debug, Clone, Copy)]
+pub struct ExactPlant<'a> {
+    pub system: &'a LinearSystem,
+    pub inputs: &'a DelayedInputs,
+    /// E\[z_i²\] of the passive truck with exact delays (at least the 4 + 2N performance
+    /// variables).
+    pub passive_mean_squares: &'a [f64],
+}
+
+/// A controller designed on a Padé model, with its promise and its exact evaluation.
+pub struct ExactEvaluation {
+    pub weights: ControlWeights,
+    pub tuning: Option<Tuning>,
+    designed: Designed,
+    /// The design model's own closed loop.
+    pub promised: Performance,
+    /// The loop on the truck with exact delays.
+    pub exact_loop: ExactLoop,
+    pub exact: Performance,
+}
+
+/// Designs the H2 controller of `spec` on `design_ss` (passive mean squares `design_passive`,
+/// tuning there if asked) and evaluates it on `plant` (docs/model.md §14.6). An error for a
+/// controller that needs the design model's road states as measurements.
+pub fn design_and_evaluate_exactly(
+    spec: &ControlSpec,
+    design_ss: &LinearSystem,
+    design_passive: &[f64],
+    plant: &ExactPlant,
+) -> Result<ExactEvaluation> {
+    spec.validate_with_inputs(InputModel::Exact)?;
+    let (weights, tuning, designed) = tuned_design(
+        spec,
+        design_ss,
+        &design_passive[..performance_count(axles(design_ss))],
+    )?;
+    let Some((measurements, sensor_noise)) = spec.h2_measurements() else {
+        return Err(Error::invalid(
+            "control.kind",
+            format!("full-state LQG {FULL_STATE_UNDER_EXACT_DELAYS}"),
+        ));
+    };
+    let filter_gain = designed
+        .filter_gain
+        .as_ref()
+        .expect("an H2 design has a filter gain");
+    let controller = Controller {
+        gain: &designed.gain,
+        filter_gain,
+        measurements,
+        sensor_noise,
+    };
+    let exact_loop = exact_loop(design_ss, &controller, plant.system, plant.inputs)?;
+    let exact = exact_loop.performance(&weights)?;
+    Ok(ExactEvaluation {
+        weights,
+        tuning,
+        promised: designed.performance.clone(),
+        designed,
+        exact_loop,
+        exact,
+    })
+}
+
+/// [`evaluate_control`] under exact delays: the controller of `spec` designed on `design_ss`
+/// (Padé-N, passive mean squares `design_passive`) and evaluated on `plant`; the outcome's
+/// values are the exact ones, with the design model's promise in `design_model`.
+pub fn evaluate_control_exactly(
+    spec: &ControlSpec,
+    design_ss: &LinearSystem,
+    design_passive: &[f64],
+    plant: &ExactPlant,
+    frequency_hz: &[f64],
+) -> Result<ControlOutcome> {
+    let e = design_and_evaluate_exactly(spec, design_ss, design_passive, plant)?;
+    let psd = e.exact_loop.psd(frequency_hz)?;
+    let modes = e.exact_loop.modes()?;
+    let seat = e.exact_loop.seat_mean_squares()?;
+    let performance = performance_count(axles(design_ss));
+    let passive = &plant.passive_mean_squares[..performance];
+    let design_passive = &design_passive[..performance];
+    let mut outcome = outcome(
+        spec,
+        &e.weights,
+        &e.designed,
+        (&e.exact, passive, seat),
+        (psd, modes, frequency_hz),
+        e.tuning.clone(),
+    );
+    outcome.mean_square_method = "delayed-lyapunov";
+    outcome.design_model = Some(DesignModelOutcome {
+        inputs: spec.design_model(),
+        variants: e.promised.variants,
+        passive_mean_square: design_passive.to_vec(),
+        improvement_percent: improvement_percent(&e.promised.mean_squares, design_passive),
+        actuator_mean_square_force_n2: e.promised.actuator_mean_squares,
+        covariance_residual: e.promised.covariance_residual,
+    });
+    Ok(outcome)
+}
+
+/// The outcome of design `d` with `weights`, evaluated as `performance` against `passive`
+/// (with the driver's seat values `seat`), with the PSDs and modes of that evaluation on
+/// `frequency_hz`.
+fn outcome(
+    spec: &ControlSpec,
+    weights: &ControlWeights,
+    d: &Designed,
+    (p, passive, seat): (&Performance, &[f64], SeatMeanSquares),
+    (psd, modes, frequency_hz): (Vec<Vec<f64>>, Vec<Pole>, &[f64]),
+    tuning: Option<Tuning>,
+) -> ControlOutcome {
     let (psd_peaks_hz, psd_peak_heights) = psd
         .iter()
         .map(|s| {
@@ -164,20 +328,13 @@ pub fn evaluate_control(
             (p.frequency_hz, p.height)
         })
         .unzip();
-    let (measurements, sensor_noise) = match spec.kind {
-        ControlKind::Lqg => (None, None),
-        ControlKind::H2 {
-            measurements,
-            sensor_noise,
-        } => (Some(measurements), Some(sensor_noise)),
-    };
-    let p = &d.performance;
-    Ok(ControlOutcome {
+    let (measurements, sensor_noise) = spec.h2_measurements().unzip();
+    ControlOutcome {
         kind: spec.kind_key(),
         measurements,
         sensor_noise,
-        weights: weights.mu,
-        rho: weights.rho,
+        weights: weights.mu.clone(),
+        rho: weights.rho.clone(),
         variants: p.variants.clone(),
         passive_mean_square: passive.to_vec(),
         improvement_percent: improvement_percent(&p.mean_squares, passive),
@@ -186,15 +343,18 @@ pub fn evaluate_control(
         actuator_variants: p.actuator_variants.clone(),
         gain: rows(&d.gain),
         filter_gain: d.filter_gain.as_ref().map(rows),
-        closed_loop_modes: d.closed_loop.modes()?,
+        closed_loop_modes: modes,
         control_riccati: d.control_riccati,
         filter_riccati: d.filter_riccati,
         covariance_residual: p.covariance_residual,
         tuning,
+        mean_square_method: "lyapunov",
+        design_model: None,
+        design_order_sweep: None,
         mean_squares: p.mean_squares.clone(),
         psd,
         psd_peaks_hz,
-        seat_mean_squares: SeatMeanSquares::from_slice(seat_values),
+        seat_mean_squares: seat,
         psd_peak_heights,
-    })
+    }
 }

@@ -4,12 +4,14 @@
 //! axles the AS1–AS5 presets) and against H2 with a Kalman filter measuring LSM1 (suspension
 //! deflections and their rates) or LSM2 (the four sprung-mass accelerations): closed-loop PSDs,
 //! improvements 100 (1 − E\[z²\]/E\[z²\]_passive), RMS actuator forces, and the sweeps over sensor
-//! noise V and actuator weight ρ.
+//! noise V and actuator weight ρ; and the H2 controllers designed on Padé-N and evaluated with
+//! exact delays ([`super::design_orders`]).
 
 use plotters::prelude::*;
 use truckride::analysis::studies::active::{
     active_study, controller_label, weights_label, Controller, COMPARED_CONTROLLERS,
 };
+use truckride::analysis::studies::design_orders::design_order_study;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
 use truckride::control::sweeps::ControlSweep;
 use truckride::control::ControlOutcome;
@@ -18,7 +20,7 @@ use truckride::model::variables::{suspension_deflections, tire_deflections};
 use truckride_chart::palette;
 
 use crate::error::ReportError;
-use crate::figures::psd_panel;
+use crate::figures::{design_orders, psd_panel};
 use crate::format::{fixed, sci, signed_percent};
 use crate::html::Table;
 use crate::plot::{self, Axis, Figure, Key, PanelSpec};
@@ -270,8 +272,14 @@ fn improvement_table(
     let (axles, performance) = (ctx.analysis.axles(), ctx.analysis.performance_count());
     let mut header = vec!["variable".to_string(), "passive mean square".into()];
     header.extend(controllers.iter().map(|c| c.label.clone()));
-    if scenario.is_some() {
-        header.push("scenario's control".into());
+    if let Some(c) = scenario {
+        header.push(match &c.design_model {
+            Some(d) => format!(
+                "scenario's control (designed on {}, evaluated with exact delays)",
+                d.inputs.label()
+            ),
+            None => "scenario's control".into(),
+        });
     }
     let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
     let mut t = Table::new(
@@ -368,6 +376,10 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         "actuator weight ρ (1/N²)",
         &study.rho_sweep,
     )?);
+    let order_sweeps = design_order_study(a, tuned).map_err(ReportError::analysis(
+        "active suspension designed on Padé-N",
+    ))?;
+    figures.push(design_orders::figure(ctx, &order_sweeps)?);
     let mut tables = vec![improvement_table(
         ctx,
         controllers,
@@ -408,6 +420,8 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
         weights_table.row(vec![info.name.clone(), sci(start[v], 4), sci(tuned[v], 4)]);
     }
     tables.push(weights_table);
+    tables.push(design_orders::index_table(&order_sweeps));
+    tables.push(design_orders::variable_table(ctx, &order_sweeps));
     Ok(Section {
         id: "active".into(),
         heading: HEADING.into(),
@@ -415,7 +429,10 @@ fn designs(ctx: &Context) -> Result<Section, ReportError> {
             "An actuator in parallel with each suspension, driven by full-state LQG (docs/model.md \
              §10) or by H2 control with a Kalman filter on limited measurements (§11), designed \
              for the scenario's vehicle, road and speed with {} inputs. Improvements are of the \
-             mean squares against the passive vehicle on the same road.",
+             mean squares against the passive vehicle on the same road. The last figure and \
+             tables take the H2 controllers designed on Padé-1 … Padé-6 road models to the \
+             truck that meets the road with exact delays (docs/model.md §14.6) and show how \
+             much of the promised improvement survives.",
             study.inputs.label()
         ),
         figures,

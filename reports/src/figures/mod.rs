@@ -5,6 +5,7 @@ pub mod comfort;
 pub mod concave;
 pub mod contours;
 pub mod design;
+pub mod design_orders;
 pub mod modes;
 pub mod pade;
 pub mod responses;

@@ -85,6 +85,8 @@ fn spec(
         weights,
         rho: vec![DEFAULT_RHO; axles],
         tune,
+        design_inputs: None,
+        design_order_sweep: Vec::new(),
     }
 }
 
