@@ -20,15 +20,15 @@ use truckride::model::inputs::{InputModel, RoadInput};
 use truckride::model::mechanics::Mechanics;
 use truckride::model::road::Road;
 use truckride::model::state_space::{delayed_wheel_inputs, state_space};
-use truckride::model::variables::VARIABLE_COUNT;
-use truckride::model::vehicle::{Vehicle, AXLES};
+use truckride::model::variables::variable_count;
+use truckride::model::vehicle::Vehicle;
 
 const P: usize = 14;
 
 fn weights() -> ControlWeights {
     ControlWeights {
         mu: preset_mu("table-4.1", "weights").unwrap(),
-        rho: [1e-8; 5],
+        rho: vec![1e-8; 5],
     }
 }
 
@@ -45,8 +45,8 @@ fn designed(
     let mech = Mechanics::new(&v);
     let road = Road::preset("smooth").unwrap();
     let scaled = |model| {
-        let mut input = RoadInput::new(model, road, speed, &v.geometry_m);
-        input.delays_s = input.delays_s.map(|d| d * scale);
+        let mut input = RoadInput::new(model, road, speed, &v);
+        input.delays_s.iter_mut().for_each(|d| *d *= scale);
         input
     };
     let design_ss = state_space(&mech, &scaled(InputModel::Pade(order))).unwrap();
@@ -129,9 +129,11 @@ fn exact_closed_loop_psd_integrates_to_its_covariance() {
         let system = &l.closed_loop.system;
         let mut evaluator = PsdEvaluator::delayed(system, &l.inputs).unwrap();
         // Every response variable, then the actuator forces.
-        assert_eq!(system.outputs(), VARIABLE_COUNT + AXLES);
-        let integral = integrate_spectrum::<{ VARIABLE_COUNT + AXLES }>(
+        const OUTPUTS: usize = variable_count(5) + 5;
+        assert_eq!(system.outputs(), OUTPUTS);
+        let integral = integrate_spectrum::<OUTPUTS>(
             "closed-loop integration",
+            OUTPUTS,
             |f, out| evaluator.psd_at(f, out),
             1e-7,
         )

@@ -14,7 +14,6 @@ use truckride::control::ControlOutcome;
 use truckride::model::modes::Mode;
 use truckride::model::seat::SEAT_WEIGHTINGS;
 use truckride::model::side_view::side_view;
-use truckride::model::vehicle::AXLES;
 use wasm_bindgen::prelude::*;
 
 use crate::{csv, js_error, parse_scenario, scenario_json};
@@ -36,9 +35,9 @@ struct Summary<'a> {
     mean_square_method: MeanSquareMethod,
     mean_square_accuracy: f64,
     variables: Vec<VariableSummary<'a>>,
-    static_deflection_m: [f64; AXLES],
-    static_tire_load_n: [f64; AXLES],
-    dynamic_load_coefficient: [f64; AXLES],
+    static_deflection_m: &'a [f64],
+    static_tire_load_n: &'a [f64],
+    dynamic_load_coefficient: &'a [f64],
     road: &'a RoadSummary,
     /// `results.json`'s `comfort` with `weighted_psd\[\].psd` left out.
     comfort: serde_json::Value,
@@ -84,9 +83,9 @@ impl AnalysisView {
                     psd_peak_heights: &v.psd_peak_heights,
                 })
                 .collect(),
-            static_deflection_m: r.static_deflection_m,
-            static_tire_load_n: r.static_tire_load_n,
-            dynamic_load_coefficient: r.dynamic_load_coefficient,
+            static_deflection_m: &r.static_deflection_m,
+            static_tire_load_n: &r.static_tire_load_n,
+            dynamic_load_coefficient: &r.dynamic_load_coefficient,
             road: &r.road,
             comfort: {
                 let mut c = serde_json::to_value(&r.comfort).expect("comfort serializes");
@@ -190,13 +189,17 @@ impl AnalysisView {
 
     /// The PSDs of every variable as CSV: one row per frequency, units in the header.
     pub fn psd_csv(&self) -> String {
-        let psd: Vec<&[f64]> = self
+        let columns: Vec<csv::Column> = self
             .results
             .variables
             .iter()
-            .map(|v| v.psd.as_slice())
+            .map(|v| csv::Column {
+                key: &v.key,
+                unit: &v.psd_unit,
+                values: &v.psd,
+            })
             .collect();
-        csv::psd_csv(&self.results.frequency_hz, &psd)
+        csv::psd_csv(&self.results.frequency_hz, &columns)
     }
 }
 
@@ -212,7 +215,7 @@ mod tests {
         let results_text =
             serde_json::to_string(&Results::new(&analyze(&Scenario::default()).unwrap())).unwrap();
         let results: serde_json::Value = serde_json::from_str(&results_text).unwrap();
-        for i in 0..truckride::model::variables::VARIABLE_COUNT {
+        for i in 0..truckride::model::variables::variable_count(5) {
             assert_eq!(
                 summary["variables"][i]["key"],
                 results["variables"][i]["key"]
@@ -236,7 +239,7 @@ mod tests {
             summary["variables"].as_array().unwrap().len()
         );
         assert!(view
-            .psd(truckride::model::variables::VARIABLE_COUNT)
+            .psd(truckride::model::variables::variable_count(5))
             .is_empty());
         // Comfort, road damage and warnings as in results.json, the PSD arrays apart.
         for key in ["a_v_m_per_s2", "a8_m_per_s2", "eu_2002_44", "comfort_bands"] {

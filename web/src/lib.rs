@@ -15,6 +15,8 @@
 //! - [`scenario_problems`]: which of several scenarios core refuses, and why (the page asks it
 //!   which controls combine instead of knowing the rules).
 //! - [`DesignJob`]: the suspension design optimisation, a few SQP iterations per call.
+//! - [`vehicle_info`]: the axles, variables, sweep selections and weight presets of one
+//!   vehicle's layout.
 //! - [`axis_ticks`], [`log_axis_covering`], [`linear_axis_covering`], [`palette`]: the report's
 //!   axis ticks and colours, so that the page's plots look like the report's figures.
 
@@ -26,6 +28,7 @@ mod csv;
 mod design;
 mod pade;
 mod ride;
+mod vehicle_info;
 
 pub use analysis_view::AnalysisView;
 pub use catalog::catalog;
@@ -34,6 +37,7 @@ pub use contour::{default_contour_map, suspension_ranges, ContourJob};
 pub use design::DesignJob;
 pub use pade::PadeComparison;
 pub use ride::RideView;
+pub use vehicle_info::vehicle_info;
 
 use truckride::analysis::scenario::Scenario;
 use wasm_bindgen::prelude::*;

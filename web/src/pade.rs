@@ -188,7 +188,7 @@ mod tests {
         assert_eq!(c.psd_uncorrelated(0).len(), c.frequency_hz().len());
         assert_eq!(c.variable_count(), exact.psd.len());
         assert!(c
-            .psd_exact(truckride::model::variables::VARIABLE_COUNT)
+            .psd_exact(truckride::model::variables::variable_count(5))
             .is_empty());
         let curves: serde_json::Value = serde_json::from_str(&c.error_curves()).unwrap();
         assert_eq!(curves["error_curves"].as_array().unwrap().len(), 6);

@@ -19,8 +19,9 @@ use crate::model::road::Road;
 use crate::model::seat::{seat_filters, SeatMeanSquares};
 use crate::model::state_space::{delayed_wheel_inputs, mechanical_block, state_space};
 use crate::model::statics::{static_state, StaticState};
-use crate::model::variables::{variable_index, PERFORMANCE_COUNT, VARIABLE_COUNT};
-use crate::model::vehicle::AXLES;
+use crate::model::variables::{
+    performance_count, variable_count, variable_index, variable_infos, VariableInfo,
+};
 
 /// Relative accuracy asked of the PSD quadrature (the analysis promises 0.1 %).
 pub const EXACT_REL_TOL: f64 = 1e-4;
@@ -60,7 +61,7 @@ pub struct Analysis {
     pub mean_square_accuracy: f64,
     pub statics: StaticState,
     /// RMS dynamic tire force over static tire load, per axle.
-    pub dynamic_load_coefficient: [f64; AXLES],
+    pub dynamic_load_coefficient: Vec<f64>,
     /// a_wz², a_wx², pitch a_w² at the driver's seat.
     pub seat_mean_squares: SeatMeanSquares,
     /// Comfort, road damage and warnings of the passive vehicle.
@@ -90,7 +91,8 @@ pub struct MeanSquares {
 /// for finite realizations and by the closed-form delayed covariance for exact delays
 /// (docs/model.md §12.4, §14).
 pub fn mean_squares_with_seat(mech: &Mechanics, input: &RoadInput) -> Result<MeanSquares> {
-    let filters = seat_filters();
+    let axles = mech.axles();
+    let filters = seat_filters(axles);
     let (cov, method) = if input.model == InputModel::Exact {
         (
             delayed_wheel_inputs(mech, input)
@@ -107,7 +109,7 @@ pub fn mean_squares_with_seat(mech: &Mechanics, input: &RoadInput) -> Result<Mea
         )
     };
     let mut values = cov.mean_squares;
-    let seat = values.split_off(VARIABLE_COUNT);
+    let seat = values.split_off(variable_count(axles));
     Ok(MeanSquares {
         seat: SeatMeanSquares::from_slice(&seat),
         values,
@@ -175,9 +177,15 @@ pub fn root_mean_squares(mean_squares: &[f64]) -> Vec<f64> {
 }
 
 /// RMS dynamic tire force / static tire load per axle, from the mean squares of all variables.
-pub fn dynamic_load_coefficients(mean_squares: &[f64], statics: &StaticState) -> [f64; AXLES] {
-    let first = variable_index("tire_1_force").expect("tire force variables exist");
-    std::array::from_fn(|i| mean_squares[first + i].sqrt() / statics.tire_load_n[i])
+pub fn dynamic_load_coefficients(mean_squares: &[f64], statics: &StaticState) -> Vec<f64> {
+    let axles = statics.tire_load_n.len();
+    let first = variable_index(axles, "tire_1_force").expect("tire force variables exist");
+    statics
+        .tire_load_n
+        .iter()
+        .enumerate()
+        .map(|(i, load)| mean_squares[first + i].sqrt() / load)
+        .collect()
 }
 
 /// Runs the passive analysis of `scenario` (validated again here).
@@ -312,23 +320,33 @@ fn active_suspension(
 
 /// The road input of `scenario`'s vehicle at its speed, with input model `model` on `road`.
 fn road_input(scenario: &Scenario, model: InputModel, road: Road) -> RoadInput {
-    RoadInput::new(
-        model,
-        road,
-        scenario.speed_m_per_s(),
-        &scenario.vehicle.geometry_m,
-    )
+    RoadInput::new(model, road, scenario.speed_m_per_s(), &scenario.vehicle)
 }
 
 impl Analysis {
+    /// Number of axles N of the scenario's vehicle.
+    pub fn axles(&self) -> usize {
+        self.mechanics.axles()
+    }
+
+    /// Number of performance variables, 4 + 2N.
+    pub fn performance_count(&self) -> usize {
+        performance_count(self.axles())
+    }
+
+    /// Names and units of the vehicle's response variables.
+    pub fn variable_infos(&self) -> Vec<VariableInfo> {
+        variable_infos(self.axles())
+    }
+
     /// The assessment results show: the closed loop's with a `control`, else the passive one.
     pub fn shown_assessment(&self) -> &Assessment {
         self.control_assessment.as_ref().unwrap_or(&self.assessment)
     }
 
-    /// The 14 performance mean squares (thesis Table 3.4 order).
+    /// The 4 + 2N performance mean squares (thesis Table 3.4 order; 14 for five axles).
     pub fn performance_mean_squares(&self) -> &[f64] {
-        &self.mean_squares[..PERFORMANCE_COUNT]
+        &self.mean_squares[..self.performance_count()]
     }
 
     /// √E\[z²\] of every variable of the passive vehicle, in the variable's unit.
@@ -375,34 +393,20 @@ impl Analysis {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::linalg::quadrature::integrate_spectrum;
+    use crate::model::frequency::integrate_seat_psd;
     use crate::model::road::Road;
-    use crate::model::seat::{seat_variable_indices, SEAT_WEIGHTINGS};
+    use crate::model::seat::seat_variable_indices;
     use crate::model::vehicle::Vehicle;
 
     fn input(v: &Vehicle, model: InputModel) -> RoadInput {
-        RoadInput::new(model, Road::preset("smooth").unwrap(), 25.0, &v.geometry_m)
+        RoadInput::new(model, Road::preset("smooth").unwrap(), 25.0, v)
     }
 
     /// ∫ |W(f)|² S(f) df of the seat signals by adaptive quadrature.
     fn weighted_integrals(mech: &Mechanics, input: &RoadInput) -> Vec<f64> {
-        let model = FrequencyModel::new(mech, input);
-        let weightings = SEAT_WEIGHTINGS.map(|(_, w)| w.cascade());
-        let seat = seat_variable_indices();
-        let mut at = [0.0; VARIABLE_COUNT];
-        integrate_spectrum::<3>(
-            "weighted-PSD integration",
-            |f, out| {
-                model.psd_at(f, &mut at)?;
-                for k in 0..3 {
-                    out[k] = weightings[k].magnitude_hz(f).powi(2) * at[seat[k]];
-                }
-                Ok(())
-            },
-            1e-7,
-        )
-        .unwrap()
-        .values
+        integrate_seat_psd(&FrequencyModel::new(mech, input), 1e-7)
+            .unwrap()
+            .values
     }
 
     /// The weighted PSDs integrate to the Lyapunov mean squares of the augmented system, for
@@ -459,7 +463,7 @@ mod tests {
         }
         // Weighting only removes energy here: Wk ≤ 1.06, Wd ≤ 1.02 everywhere, and the seat
         // PSDs lie mostly where the weightings are below one.
-        let seat = seat_variable_indices();
+        let seat = seat_variable_indices(5);
         for (k, w) in exact.seat.to_array().iter().enumerate() {
             assert!(*w < exact.values[seat[k]], "{k}: {w}");
         }

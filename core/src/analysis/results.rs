@@ -12,7 +12,6 @@ use crate::design::DesignOutcome;
 use crate::model::iso8608::RoadClassification;
 use crate::model::modes::Mode;
 use crate::model::variables::variable_infos;
-use crate::model::vehicle::AXLES;
 
 /// One response variable in `results.json`.
 #[derive(Debug, Clone, Serialize)]
@@ -42,14 +41,15 @@ pub struct Results {
     /// of the PSD quadrature.
     pub mean_square_accuracy: f64,
     pub variables: Vec<VariableResult>,
-    pub static_deflection_m: [f64; AXLES],
-    pub static_tire_load_n: [f64; AXLES],
-    pub dynamic_load_coefficient: [f64; AXLES],
+    /// One per axle, front to back.
+    pub static_deflection_m: Vec<f64>,
+    pub static_tire_load_n: Vec<f64>,
+    pub dynamic_load_coefficient: Vec<f64>,
     /// The road as run: its α, σ and ISO 8608 class.
     pub road: RoadSummary,
     /// ISO 2631-1 comfort at the driver's seat.
     pub comfort: Comfort,
-    /// Pavement loading and road-friendliness, one entry per axle.
+    /// Pavement loading and road-friendliness, one entry per axle of the vehicle.
     pub road_damage: Vec<AxleRoadDamage>,
     /// The vehicle's fourth-power wear relative to its static loads.
     pub pavement_wear_factor: f64,
@@ -92,7 +92,7 @@ impl Results {
             ),
         };
         let assessment = analysis.shown_assessment();
-        let variables = variable_infos()
+        let variables = variable_infos(analysis.mechanics.axles())
             .into_iter()
             .enumerate()
             .map(|(i, info)| VariableResult {
@@ -115,11 +115,11 @@ impl Results {
             mean_square_method: analysis.mean_square_method,
             mean_square_accuracy: analysis.mean_square_accuracy,
             variables,
-            static_deflection_m: analysis.statics.suspension_deflection_m,
-            static_tire_load_n: analysis.statics.tire_load_n,
+            static_deflection_m: analysis.statics.suspension_deflection_m.clone(),
+            static_tire_load_n: analysis.statics.tire_load_n.clone(),
             dynamic_load_coefficient: match &analysis.control {
                 Some(c) => dynamic_load_coefficients(&c.mean_squares, &analysis.statics),
-                None => analysis.dynamic_load_coefficient,
+                None => analysis.dynamic_load_coefficient.clone(),
             },
             road: RoadSummary {
                 alpha_per_m: analysis.input.road.alpha_per_m,

@@ -8,7 +8,7 @@
 //!
 //! Per variable, the surviving fraction is exact / promised improvement, given where the
 //! design promises an improvement (promised > 0); the performance index
-//! J = Σ_i μ_i E\[z_i²\] (thesis Eq. 3.15, the 14 performance variables) summarises all of them.
+//! J = Σ_i μ_i E\[z_i²\] (thesis Eq. 3.15, the 4 + 2N performance variables) summarises all of them.
 
 use serde::Serialize;
 
@@ -18,8 +18,8 @@ use crate::model::inputs::{InputModel, RoadInput};
 use crate::model::mechanics::Mechanics;
 use crate::model::road::Road;
 use crate::model::state_space::{delayed_wheel_inputs, state_space};
-use crate::model::variables::PERFORMANCE_COUNT;
-use crate::model::vehicle::{Vehicle, AXLES};
+use crate::model::variables::performance_count;
+use crate::model::vehicle::Vehicle;
 use crate::parallel::par_map;
 
 use super::h2::Measurements;
@@ -33,22 +33,22 @@ pub struct DesignOrderRow {
     /// The design model's road: `{"pade": N}` (`"pade1"` for N = 1).
     pub design_inputs: InputModel,
     /// μ of the design (after tuning on this design model, if asked).
-    pub weights: [f64; PERFORMANCE_COUNT],
+    pub weights: Vec<f64>,
     /// 100 (1 − E\[z_i²\] / E\[z_i²\]_passive) on the design model, %.
-    pub promised_improvement_percent: [f64; PERFORMANCE_COUNT],
+    pub promised_improvement_percent: Vec<f64>,
     /// The same on the truck with exact delays, %.
-    pub exact_improvement_percent: [f64; PERFORMANCE_COUNT],
+    pub exact_improvement_percent: Vec<f64>,
     /// exact / promised improvement where the design promises one (> 0), else None.
-    pub surviving_fraction: [Option<f64>; PERFORMANCE_COUNT],
+    pub surviving_fraction: Vec<Option<f64>>,
     /// Improvement of J = Σ μ_i E\[z_i²\] over passive on the design model, %.
     pub promised_index_improvement_percent: f64,
     /// The same with exact delays, %.
     pub exact_index_improvement_percent: f64,
     /// exact / promised improvement of J, where J is promised to improve, else None.
     pub surviving_index_fraction: Option<f64>,
-    /// E\[u_j²\] on the design model and with exact delays, N².
-    pub promised_actuator_mean_square_force_n2: [f64; AXLES],
-    pub exact_actuator_mean_square_force_n2: [f64; AXLES],
+    /// E\[u_j²\] on the design model and with exact delays, N² (one per axle).
+    pub promised_actuator_mean_square_force_n2: Vec<f64>,
+    pub exact_actuator_mean_square_force_n2: Vec<f64>,
 }
 
 /// The controller of one spec designed on each Padé order and evaluated with exact delays.
@@ -58,7 +58,7 @@ pub struct DesignOrderSweep {
     /// Sensor noise intensity v of V = v I.
     pub sensor_noise: f64,
     /// E\[z_i²\] of the passive truck with exact delays.
-    pub exact_passive_mean_square: [f64; PERFORMANCE_COUNT],
+    pub exact_passive_mean_square: Vec<f64>,
     /// One row per design order, in the order asked.
     pub rows: Vec<DesignOrderRow>,
 }
@@ -83,7 +83,7 @@ pub fn design_order_sweep(
     spec: &ControlSpec,
     orders: &[usize],
 ) -> Result<DesignOrderSweep> {
-    spec.validate()?;
+    spec.validate(vehicle.axle_count())?;
     spec.validate_with_inputs(InputModel::Exact)?;
     let Some((measurements, sensor_noise)) = spec.h2_measurements() else {
         return Err(Error::invalid(
@@ -97,7 +97,7 @@ pub fn design_order_sweep(
             "needs at least one Padé order",
         ));
     }
-    let input = |model| RoadInput::new(model, road, speed_m_per_s, &vehicle.geometry_m);
+    let input = |model| RoadInput::new(model, road, speed_m_per_s, vehicle);
     for (i, &n) in orders.iter().enumerate() {
         InputModel::Pade(n).validate(&format!("control.design_order_sweep[{i}]"))?;
     }
@@ -111,24 +111,30 @@ pub fn design_order_sweep(
         inputs: &inputs,
         passive_mean_squares: &passive,
     };
-    let passive = &passive[..PERFORMANCE_COUNT];
+    let performance = performance_count(vehicle.axle_count());
+    let passive = &passive[..performance];
     let rows = par_map(orders, |&n| {
         let design_inputs = InputModel::Pade(n);
         let design_ss = state_space(&mech, &input(design_inputs))?;
         let design_passive = design_ss.covariance()?.mean_squares;
         let e = design_and_evaluate_exactly(spec, &design_ss, &design_passive, &exact_plant)?;
-        let design_passive = &design_passive[..PERFORMANCE_COUNT];
+        let design_passive = &design_passive[..performance];
         let promised = improvement_percent(&e.promised.mean_squares, design_passive);
         let exact = improvement_percent(&e.exact.mean_squares, passive);
         let mu = &e.weights.mu;
         let promised_index = index_improvement(mu, &e.promised.mean_squares, design_passive);
         let exact_index = index_improvement(mu, &e.exact.mean_squares, passive);
+        let surviving_fraction = exact
+            .iter()
+            .zip(&promised)
+            .map(|(e, p)| fraction(*e, *p))
+            .collect();
         Ok(DesignOrderRow {
             design_inputs,
-            weights: *mu,
+            weights: mu.clone(),
             promised_improvement_percent: promised,
             exact_improvement_percent: exact,
-            surviving_fraction: std::array::from_fn(|i| fraction(exact[i], promised[i])),
+            surviving_fraction,
             promised_index_improvement_percent: promised_index,
             exact_index_improvement_percent: exact_index,
             surviving_index_fraction: fraction(exact_index, promised_index),
@@ -139,7 +145,7 @@ pub fn design_order_sweep(
     Ok(DesignOrderSweep {
         measurements,
         sensor_noise,
-        exact_passive_mean_square: std::array::from_fn(|i| passive[i]),
+        exact_passive_mean_square: passive.to_vec(),
         rows,
     })
 }

@@ -1,17 +1,18 @@
 //! Sweeps of the active suspension over the sensor noise intensity v and the actuator weight ρ
 //! for each measurement set, with the full-state LQG alongside (the data of the thesis'
-//! Figures 5.1–5.12): at each value, the improvement over passive of the 14 variables and the
-//! actuator mean-square forces. K does not depend on the sensors: the sensor-noise sweep solves
-//! the control Riccati equation once, the ρ sweep once per point; each point solves one filter
-//! equation per set. The points run in parallel ([`crate::parallel::par_map`]).
+//! Figures 5.1–5.12): at each value, the improvement over passive of the 4 + 2N performance
+//! variables and the actuator mean-square forces. K does not depend on the sensors: the
+//! sensor-noise sweep solves the control Riccati equation once, the ρ sweep once per point; each
+//! point solves one filter equation per set. The points run in parallel
+//! ([`crate::parallel::par_map`]).
 
 use serde::Serialize;
 
 use crate::error::{Error, Result};
 
 use crate::linalg::system::LinearSystem;
-use crate::model::variables::PERFORMANCE_COUNT;
-use crate::model::vehicle::AXLES;
+use crate::model::state_space::axles;
+use crate::model::variables::performance_count;
 
 use super::closed_loop::Performance;
 use super::h2::{design_h2_with_gain, H2Spec, Measurements};
@@ -27,11 +28,11 @@ pub struct SweepCurve {
     /// `None` for the full-state LQG, else the H2 measurement set.
     pub measurements: Option<Measurements>,
     /// `improvement_percent[point][variable]`.
-    pub improvement_percent: Vec<[f64; PERFORMANCE_COUNT]>,
+    pub improvement_percent: Vec<Vec<f64>>,
     /// `actuator_mean_square_force_n2[point][actuator]`, N².
-    pub actuator_mean_square_force_n2: Vec<[f64; AXLES]>,
+    pub actuator_mean_square_force_n2: Vec<Vec<f64>>,
     /// `actuator_rms_force_n[point][actuator]` = √E\[u²\], N.
-    pub actuator_rms_force_n: Vec<[f64; AXLES]>,
+    pub actuator_rms_force_n: Vec<Vec<f64>>,
 }
 
 /// A sweep of one parameter.
@@ -73,9 +74,9 @@ impl SweepCurve {
         self.improvement_percent
             .push(improvement_percent(&p.mean_squares, passive));
         self.actuator_mean_square_force_n2
-            .push(p.actuator_mean_squares);
+            .push(p.actuator_mean_squares.clone());
         self.actuator_rms_force_n
-            .push(p.actuator_mean_squares.map(f64::sqrt));
+            .push(p.actuator_mean_squares.iter().map(|m| m.sqrt()).collect());
     }
 }
 
@@ -91,7 +92,7 @@ fn sweep_point(
     let mut performances = vec![lqg_closed_loop(ss, &control.gain).performance(weights)?];
     for &set in sets {
         let spec = H2Spec {
-            weights: *weights,
+            weights: weights.clone(),
             measurements: set,
             sensor_noise: v,
         };
@@ -99,6 +100,13 @@ fn sweep_point(
             .push(design_h2_with_gain(ss, &spec, &control.gain, control.report())?.performance);
     }
     Ok(performances)
+}
+
+/// The passive mean squares of the performance variables of `ss`.
+fn passive_performance(ss: &LinearSystem) -> Result<Vec<f64>> {
+    let mut ms = ss.covariance()?.mean_squares;
+    ms.truncate(performance_count(axles(ss)));
+    Ok(ms)
 }
 
 /// The curves of `sets` (LQG first) from the performances of every point.
@@ -123,7 +131,7 @@ pub fn sensor_noise_sweep(
     sets: &[Measurements],
 ) -> Result<ControlSweep> {
     check_values("sensor_noise", noises)?;
-    let passive = ss.covariance()?.mean_squares;
+    let passive = passive_performance(ss)?;
     // K does not depend on the sensors: one control Riccati equation for the whole sweep.
     let control = lqg_gain(ss, weights)?;
     let points = par_map(noises, |&v| sweep_point(ss, weights, &control, v, sets))?;
@@ -134,21 +142,21 @@ pub fn sensor_noise_sweep(
     })
 }
 
-/// LQG and H2 results for every ρ in `rhos` (the same for all five actuators), weights `mu`,
+/// LQG and H2 results for every ρ in `rhos` (the same for all N actuators), weights `mu`,
 /// sensor noise `sensor_noise`, sets `sets`.
 pub fn rho_sweep(
     ss: &LinearSystem,
-    mu: &[f64; PERFORMANCE_COUNT],
+    mu: &[f64],
     rhos: &[f64],
     sensor_noise: f64,
     sets: &[Measurements],
 ) -> Result<ControlSweep> {
     check_values("rho", rhos)?;
-    let passive = ss.covariance()?.mean_squares;
+    let passive = passive_performance(ss)?;
     let points = par_map(rhos, |&rho| {
         let weights = ControlWeights {
-            mu: *mu,
-            rho: [rho; AXLES],
+            mu: mu.to_vec(),
+            rho: vec![rho; axles(ss)],
         };
         let control = lqg_gain(ss, &weights)?;
         sweep_point(ss, &weights, &control, sensor_noise, sets)

@@ -10,7 +10,6 @@ use truckride::analysis::comfort::{
 };
 use truckride::analysis::sweep::comfort_by_road_class;
 use truckride::model::seat::{seat_variable_indices, SEAT_WEIGHTINGS};
-use truckride::model::variables::variable_infos;
 
 use crate::error::ReportError;
 use crate::format::{fixed, sci};
@@ -22,9 +21,9 @@ use truckride::analysis::sweep::standard_speeds_kmh;
 /// Unweighted and weighted seat PSDs, one panel per signal, and the weightings' magnitudes.
 fn psd_figure(ctx: &Context, comfort: &Comfort) -> Result<Figure, ReportError> {
     let a = ctx.analysis;
-    let infos = variable_infos();
+    let infos = a.variable_infos();
     let freqs = &a.frequency_hz;
-    let seat = seat_variable_indices();
+    let seat = seat_variable_indices(a.axles());
     let magnitudes: Vec<Vec<f64>> = SEAT_WEIGHTINGS
         .iter()
         .map(|(_, w)| w.magnitudes(freqs))

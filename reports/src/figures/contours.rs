@@ -1,5 +1,5 @@
 //! Figure 5: contour maps of each performance variable's mean square over the suspension design
-//! ranges (thesis Fig. 3.3–3.7 and Table 3.2): all five suspensions set to one stiffness k and
+//! ranges (thesis Fig. 3.3–3.7 and Table 3.2): every suspension set to one stiffness k and
 //! one damping c, the mean square E\[z²\] of every variable at each grid point by Lyapunov
 //! covariance (docs/model.md §5; the closed-form delayed covariance of docs/model.md §14 for
 //! exact delays), on a log colour scale, with the scenario's suspensions and the constrained grid
@@ -15,7 +15,6 @@ use truckride::analysis::studies::suspension_map::{
 use truckride::analysis::sweep::SuspensionGrid;
 use truckride::design::map::{constrained_map, ConstrainedMap};
 use truckride::design::spec::Limits;
-use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
 
 use truckride_chart::palette;
 
@@ -39,6 +38,14 @@ fn suspension_marks(ctx: &Context) -> Vec<((f64, f64), String)> {
             )
         })
         .collect()
+}
+
+/// `all five suspensions` (or as many as the vehicle has).
+fn all_suspensions(ctx: &Context) -> String {
+    match ctx.analysis.axles() {
+        5 => "all five suspensions".into(),
+        n => format!("all {n} suspensions"),
+    }
 }
 
 /// `s` with its first letter in upper case.
@@ -123,13 +130,14 @@ fn contour_figure(
     let scenario_points = suspension_marks(ctx);
     let title = format!("{} over k and c", capitalised(&drawn.what));
     let caption = format!(
-        "The {} with all five suspensions set to the stiffness and damping of each \
+        "The {} with {} set to the stiffness and damping of each \
          point, with {}, on a log colour scale with {CONTOUR_LEVELS} contour lines evenly spaced \
          in log between the grid's extremes ({} to {} {}). Grey hatching covers the points \
          outside the design limits; the red cross is the smallest value within them ({}); white \
          dots are the scenario's own suspensions (axle numbers). Read the direction in which the \
          quantity improves, where the limits stop it, and how flat the map is there.",
         drawn.what,
+        all_suspensions(ctx),
         ctx.inputs_phrase(),
         sci(lo, 3),
         sci(hi, 3),
@@ -259,10 +267,12 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         .map_or_else(Limits::default_design, |d| d.constraints);
     let map = constrained_map(&grid, vehicle, scenario.gravity_m_per_s2, &limits)
         .map_err(ReportError::analysis("design limits on the grid"))?;
-    let infos = variable_infos();
+    let infos = ctx.analysis.variable_infos();
+    let performance = ctx.analysis.performance_count();
+    let all = all_suspensions(ctx);
     let mut maps: Vec<MapQuantity> = infos
         .iter()
-        .take(PERFORMANCE_COUNT)
+        .take(performance)
         .enumerate()
         .map(|(v, info)| MapQuantity {
             key: &info.key,
@@ -285,7 +295,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         .collect::<Result<Vec<_>, _>>()?;
     let mut table = Table::new(
         format!(
-            "Grid minimum of each variable (thesis Table 3.2 style), {n} × {n} grid, all five suspensions together, {}",
+            "Grid minimum of each variable (thesis Table 3.2 style), {n} × {n} grid, {all} together, {}",
             ctx.inputs_phrase()
         ),
         &[
@@ -301,7 +311,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
             "c there (kN·s/m)",
         ],
     );
-    for (v, info) in infos.iter().enumerate().take(PERFORMANCE_COUNT) {
+    for (v, info) in infos.iter().enumerate().take(performance) {
         let m = &grid.minima[v];
         let own = ctx.analysis.mean_squares[v];
         table.row(vec![
@@ -348,7 +358,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         heading: "5. Mean squares over the suspension design ranges".into(),
         intro: format!(
             "Stiffness from {} to {} kN/m and damping from {} to {} kN·s/m (the design ranges), \
-             {n} × {n} points, all five suspensions set together, on the scenario's road at its \
+             {n} × {n} points, {all} set together, on the scenario's road at its \
              speed with {}.",
             fixed(k_lo / 1e3, 0),
             fixed(k_hi / 1e3, 0),

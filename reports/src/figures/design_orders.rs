@@ -9,7 +9,6 @@ use plotters::prelude::*;
 use truckride::analysis::studies::design_orders::{LabelledDesignOrderSweep, DESIGN_ORDERS};
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
 use truckride::control::DesignOrderRow;
-use truckride::model::variables::{variable_infos, PERFORMANCE_COUNT};
 
 use crate::error::ReportError;
 use crate::format::fixed;
@@ -17,13 +16,16 @@ use crate::html::Table;
 use crate::plot::{self, Axis, Figure, Key, PanelSpec};
 use crate::section::Context;
 
-/// The variables drawn beside the index J.
-pub const SHOWN: [usize; 6] = [0, 1, 2, 3, 4, 9];
+/// The variables drawn beside the index J for a vehicle with `axles` axles: the four body
+/// accelerations, the first suspension deflection and the first tire deflection.
+pub fn shown(axles: usize) -> [usize; 6] {
+    [0, 1, 2, 3, 4, 4 + axles]
+}
 
-/// Improvement against N: the index J and the variables of [`SHOWN`], promised (dashed) and
+/// Improvement against N: the index J and the variables of [`shown`], promised (dashed) and
 /// exact (solid) for every sweep.
 pub fn figure(ctx: &Context, sweeps: &[LabelledDesignOrderSweep]) -> Result<Figure, ReportError> {
-    let infos = variable_infos();
+    let infos = ctx.analysis.variable_infos();
     let kmh = ctx.speed_kmh();
     let road = ctx.analysis.scenario.road.label();
     let mut keys = Vec::new();
@@ -53,7 +55,11 @@ pub fn figure(ctx: &Context, sweeps: &[LabelledDesignOrderSweep]) -> Result<Figu
     };
     let mut panels: Vec<(String, Pick, usize)> =
         vec![("performance index J = Σ μ_i E[z_i²]".into(), index, 0)];
-    panels.extend(SHOWN.iter().map(|&v| (infos[v].name.clone(), variable, v)));
+    panels.extend(
+        shown(ctx.analysis.axles())
+            .iter()
+            .map(|&v| (infos[v].name.clone(), variable, v)),
+    );
     let rows = panels.len().div_ceil(2);
     plot::render(
         "fig8e-active-designed-on-pade.svg",
@@ -150,8 +156,8 @@ pub fn index_table(sweeps: &[LabelledDesignOrderSweep]) -> Table {
 
 /// Every performance variable: the exact improvement and the promised one, per design order,
 /// for each sweep.
-pub fn variable_table(sweeps: &[LabelledDesignOrderSweep]) -> Table {
-    let infos = variable_infos();
+pub fn variable_table(ctx: &Context, sweeps: &[LabelledDesignOrderSweep]) -> Table {
+    let infos = ctx.analysis.variable_infos();
     let mut header = vec!["variable".to_string()];
     for LabelledDesignOrderSweep { label, .. } in sweeps {
         header.extend(
@@ -165,7 +171,11 @@ pub fn variable_table(sweeps: &[LabelledDesignOrderSweep]) -> Table {
         "Improvement over passive of each variable with exact delays, and (in brackets) as promised by the Padé-N design model",
         &refs,
     );
-    for (v, info) in infos.iter().enumerate().take(PERFORMANCE_COUNT) {
+    for (v, info) in infos
+        .iter()
+        .enumerate()
+        .take(ctx.analysis.performance_count())
+    {
         let mut row = vec![info.name.clone()];
         for s in sweeps {
             row.extend(s.sweep.rows.iter().map(|r| {

@@ -5,7 +5,6 @@
 use plotters::prelude::*;
 use truckride::analysis::studies::inputs::compare_input_models;
 use truckride::model::inputs::MAX_PADE_ORDER;
-use truckride::model::variables::variable_infos;
 
 use crate::error::ReportError;
 use crate::figures::responses::psd_figure;
@@ -17,7 +16,7 @@ use crate::section::{Context, Section};
 /// Section 3.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let a = ctx.analysis;
-    let infos = variable_infos();
+    let infos = ctx.analysis.variable_infos();
     let kmh = ctx.speed_kmh();
     let road = a.scenario.road.label();
     let comparison = compare_input_models(a).map_err(ReportError::analysis("Padé comparison"))?;

@@ -1,10 +1,10 @@
-//! Figure 2: PSDs of the 14 performance variables of the scenario's vehicle on the three roads
+//! Figure 2: PSDs of the 4 + 2N performance variables of the scenario's vehicle on the three roads
 //! (thesis Fig. 3.8), S_z(f) = 2W Σ|H(j2πf)|² (docs/model.md §6), with the natural frequencies marked;
 //! and the table of mean squares and RMS values of every variable.
 
 use plotters::prelude::*;
 use truckride::analysis::studies::responses::responses_on_roads;
-use truckride::model::variables::{variable_infos, VariableInfo};
+use truckride::model::variables::{suspension_deflections, tire_deflections, VariableInfo};
 
 use truckride_chart::palette;
 
@@ -71,7 +71,8 @@ pub fn psd_figure(
 /// Section 2.
 pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     let a = ctx.analysis;
-    let infos = variable_infos();
+    let infos = a.variable_infos();
+    let axles = a.axles();
     let responses = responses_on_roads(a).map_err(ReportError::analysis("road PSDs"))?;
     let curves: Vec<(String, &Vec<Vec<f64>>)> = responses
         .roads
@@ -95,7 +96,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         (
             "fig2b-psd-suspension-deflections.svg",
             "suspension deflections",
-            (4..9).collect(),
+            suspension_deflections(axles).collect(),
             "The area under each curve is the mean-square rattle space of that suspension; a \
              curve that stays high between the body and axle modes points to a soft or lightly \
              damped suspension.",
@@ -103,7 +104,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         (
             "fig2c-psd-tire-deflections.svg",
             "tire deflections",
-            (9..14).collect(),
+            tire_deflections(axles).collect(),
             "Tire deflection times tire stiffness is the dynamic tire force that loads the road; \
              its peaks at the axle hop modes dominate the dynamic load coefficients.",
         ),
@@ -159,9 +160,10 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         table.row(row);
     }
     table.note = format!(
-        "RMS and peaks on the scenario's road ({}); the first 14 rows are the performance \
+        "RMS and peaks on the scenario's road ({}); the first {} rows are the performance \
          variables of the thesis (Eq. 3.8), then axle accelerations and dynamic tire forces.",
-        a.scenario.road.label()
+        a.scenario.road.label(),
+        a.performance_count()
     );
     Ok(Section {
         id: "responses".into(),

@@ -4,8 +4,7 @@
 
 use plotters::prelude::*;
 use truckride::analysis::sweep::{standard_speeds_kmh, sweep_speed, SpeedSweep};
-use truckride::model::variables::variable_infos;
-use truckride::model::vehicle::AXLES;
+use truckride::model::variables::{suspension_deflections, tire_deflections};
 
 use truckride_chart::palette;
 
@@ -45,13 +44,17 @@ fn speed_panel<'a, 'b>(
 }
 
 fn mean_square_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure, ReportError> {
-    let infos = variable_infos();
+    let infos = ctx.analysis.variable_infos();
+    let axles = ctx.analysis.axles();
     let road = ctx.analysis.scenario.road.label();
     let groups: [(&str, Vec<usize>); 4] = [
         ("bounce accelerations", vec![0, 2]),
         ("pitch accelerations", vec![1, 3]),
-        ("suspension deflections", (4..9).collect()),
-        ("tire deflections", (9..14).collect()),
+        (
+            "suspension deflections",
+            suspension_deflections(axles).collect(),
+        ),
+        ("tire deflections", tire_deflections(axles).collect()),
     ];
     let speed = ctx.speed_kmh();
     plot::render(
@@ -125,7 +128,7 @@ fn dlc_figure(ctx: &Context, sweep: &SpeedSweep) -> Result<plot::Figure, ReportE
                 "dynamic load coefficient (–)",
                 y,
             )?;
-            for axle in 0..AXLES {
+            for axle in 0..ctx.analysis.axles() {
                 plot::line(
                     &mut chart,
                     &plot::xy(&sweep.speed_kmh, &sweep.dynamic_load_coefficient[axle]),
@@ -153,7 +156,8 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
         "RMS cab acceleration (m/s²)".into(),
         "worst RMS rattle space (mm)".into(),
     ];
-    header.extend((1..=AXLES).map(|i| format!("DLC axle {i}")));
+    let axles = ctx.analysis.axles();
+    header.extend((1..=axles).map(|i| format!("DLC axle {i}")));
     let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
     let mut table = Table::new(
         format!(
@@ -176,7 +180,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
                 worst.suspension + 1
             ),
         ];
-        row.extend((0..AXLES).map(|a| fixed(sweep.dynamic_load_coefficient[a][n], 3)));
+        row.extend((0..axles).map(|a| fixed(sweep.dynamic_load_coefficient[a][n], 3)));
         table.row(row);
     }
     Ok(Section {

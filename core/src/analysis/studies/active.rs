@@ -1,7 +1,8 @@
 //! The active suspensions compared with the passive vehicle (docs/model.md §10–§11, thesis
-//! Fig. 4.10–4.13, 5.1–5.12): full-state LQG with the Table 4.1 weights tuned by the iterative
-//! procedure of §4.5.2, H2 with a Kalman filter measuring LSM1 or LSM2 with the tuned weights,
-//! LQG with the untuned Table 4.1 and the AS1–AS5 weights; the passive and closed-loop PSDs on a
+//! Fig. 4.10–4.13, 5.1–5.12): full-state LQG with the base weights (Table 4.1 for five-axle
+//! vehicles, else the `equal` weights) tuned by the iterative procedure of §4.5.2, H2 with a
+//! Kalman filter measuring LSM1 or LSM2 with the tuned weights, LQG with the untuned base weights
+//! and, for five axles, the AS1–AS5 weights; the passive and closed-loop PSDs on a
 //! grid of their own, improvements 100 (1 − E\[z²\]/E\[z²\]_passive), RMS actuator forces, and the
 //! sweeps over the sensor noise intensity v and the actuator weight ρ.
 //!
@@ -11,7 +12,7 @@ use super::roads::positive_span_hz;
 use crate::analysis::Analysis;
 use crate::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
 use crate::control::sweeps::{rho_sweep, sensor_noise_sweep, ControlSweep};
-use crate::control::weights::WEIGHT_PRESETS;
+use crate::control::weights::{default_preset, FIVE_AXLE_PRESETS};
 use crate::control::{
     evaluate_control, ControlKind, ControlOutcome, ControlSpec, ControlWeights, Measurements,
     TuneSpec, WeightSource,
@@ -20,8 +21,6 @@ use crate::error::Result;
 use crate::linalg::grids::logspace;
 use crate::model::inputs::InputModel;
 use crate::model::state_space::state_space;
-use crate::model::variables::PERFORMANCE_COUNT;
-use crate::model::vehicle::AXLES;
 
 /// Points of the PSD grid, log-spaced over the scenario's frequency range.
 pub const PSD_POINTS: usize = 600;
@@ -57,24 +56,34 @@ pub struct ActiveStudy {
     pub passive_mean_squares: Vec<f64>,
     /// Passive PSDs per Hz under `inputs`: `passive_psd[variable][point]`.
     pub passive_psd: Vec<Vec<f64>>,
-    /// LQG with tuned Table 4.1 weights, H2 LSM1 and LSM2 with those weights, LQG with the
-    /// Table 4.1 weights, LQG with AS1 … AS5; ρ = 1e-8 and v = 1e-6 throughout.
+    /// The weight preset the designs start from: `table-4.1` for five axles, else `equal`.
+    pub base_preset: &'static str,
+    /// How the figures name it: `Table 4.1` or `equal-variant`.
+    pub base_label: &'static str,
+    /// LQG with the tuned base weights, H2 LSM1 and LSM2 with those weights, LQG with the base
+    /// weights, for five axles LQG with AS1 … AS5; ρ = 1e-8 and v = 1e-6 throughout.
     pub controllers: Vec<Controller>,
-    /// The Table 4.1 weights the tuning started from.
-    pub start_weights: [f64; PERFORMANCE_COUNT],
+    /// The base weights the tuning started from.
+    pub start_weights: Vec<f64>,
     /// The weights after the tuning.
-    pub tuned_weights: [f64; PERFORMANCE_COUNT],
+    pub tuned_weights: Vec<f64>,
     /// LQG and H2 (full, LSM1, LSM2) over the sensor noise, tuned weights, ρ = 1e-8.
     pub noise_sweep: ControlSweep,
     /// LQG and H2 over ρ (the same for all actuators), tuned weights, v = 1e-6.
     pub rho_sweep: ControlSweep,
 }
 
-fn spec(kind: ControlKind, weights: WeightSource, tune: Option<TuneSpec>) -> ControlSpec {
+/// The controller of `kind` with ρ = [`DEFAULT_RHO`] on each of the `axles` actuators.
+fn spec(
+    axles: usize,
+    kind: ControlKind,
+    weights: WeightSource,
+    tune: Option<TuneSpec>,
+) -> ControlSpec {
     ControlSpec {
         kind,
         weights,
-        rho: [DEFAULT_RHO; AXLES],
+        rho: vec![DEFAULT_RHO; axles],
         tune,
         design_inputs: None,
         design_order_sweep: Vec::new(),
@@ -85,6 +94,15 @@ fn h2(measurements: Measurements) -> ControlKind {
     ControlKind::H2 {
         measurements,
         sensor_noise: DEFAULT_SENSOR_NOISE,
+    }
+}
+
+/// How the figures name the base weights of a vehicle with `axles` axles.
+pub fn weights_label(axles: usize) -> &'static str {
+    if default_preset(axles) == "table-4.1" {
+        "Table 4.1"
+    } else {
+        "equal-variant"
     }
 }
 
@@ -104,6 +122,7 @@ pub fn active_study(analysis: &Analysis) -> Result<ActiveStudy> {
         InputModel::Exact => InputModel::Pade(1),
         other => other,
     };
+    let axles = analysis.axles();
     let input = analysis.road_input(inputs, analysis.input.road);
     let ss = state_space(&analysis.mechanics, &input)?;
     let passive_mean_squares = ss.covariance()?.mean_squares;
@@ -116,34 +135,47 @@ pub fn active_study(analysis: &Analysis) -> Result<ActiveStudy> {
             outcome: evaluate_control(&s, &ss, &passive_mean_squares, &frequency_hz)?,
         })
     };
-    let table_4_1 = || WeightSource::Preset("table-4.1".into());
+    let (base_preset, base_label) = (default_preset(axles), weights_label(axles));
+    let base = || WeightSource::Preset(base_preset.into());
     let lqg = design(
-        "LQG, Table 4.1 tuned",
-        spec(ControlKind::Lqg, table_4_1(), Some(TuneSpec::default())),
+        &format!("LQG, {base_label} tuned"),
+        spec(axles, ControlKind::Lqg, base(), Some(TuneSpec::default())),
     )?;
-    let tuned_weights = lqg.outcome.weights;
+    let tuned_weights = lqg.outcome.weights.clone();
     let start_weights = lqg
         .outcome
         .tuning
         .as_ref()
         .and_then(|t| t.steps.first())
-        .map(|s| s.weights)
-        .unwrap_or(tuned_weights);
+        .map(|s| s.weights.clone())
+        .unwrap_or_else(|| tuned_weights.clone());
     let mut controllers = vec![lqg];
     for set in [Measurements::Lsm1, Measurements::Lsm2] {
         controllers.push(design(
             &controller_label(Some(set)),
-            spec(h2(set), WeightSource::Values(tuned_weights), None),
+            spec(
+                axles,
+                h2(set),
+                WeightSource::Values(tuned_weights.clone()),
+                None,
+            ),
         )?);
     }
     controllers.push(design(
-        "LQG, Table 4.1",
-        spec(ControlKind::Lqg, table_4_1(), None),
+        &format!("LQG, {base_label}"),
+        spec(axles, ControlKind::Lqg, base(), None),
     )?);
-    for preset in WEIGHT_PRESETS.iter().filter(|p| p.starts_with("AS")) {
+    // The thesis' AS1–AS5 sets have 14 weights: five-axle vehicles only.
+    let five_axle_sets: &[&str] = if base_preset == "table-4.1" {
+        &FIVE_AXLE_PRESETS[1..]
+    } else {
+        &[]
+    };
+    for preset in five_axle_sets {
         controllers.push(design(
             &format!("LQG, {preset}"),
             spec(
+                axles,
                 ControlKind::Lqg,
                 WeightSource::Preset(preset.to_string()),
                 None,
@@ -151,8 +183,8 @@ pub fn active_study(analysis: &Analysis) -> Result<ActiveStudy> {
         )?);
     }
     let weights = ControlWeights {
-        mu: tuned_weights,
-        rho: [DEFAULT_RHO; AXLES],
+        mu: tuned_weights.clone(),
+        rho: vec![DEFAULT_RHO; axles],
     };
     let noises = logspace(SENSOR_NOISE_SWEEP[0], SENSOR_NOISE_SWEEP[1], SWEEP_POINTS);
     let noise_sweep = sensor_noise_sweep(&ss, &weights, &noises, &SWEEP_SETS)?;
@@ -169,6 +201,8 @@ pub fn active_study(analysis: &Analysis) -> Result<ActiveStudy> {
         frequency_hz,
         passive_mean_squares,
         passive_psd,
+        base_preset,
+        base_label,
         controllers,
         start_weights,
         tuned_weights,
@@ -223,7 +257,7 @@ mod tests {
             assert_eq!(sweep.values.len(), SWEEP_POINTS);
             assert_eq!(sweep.curves.len(), 1 + SWEEP_SETS.len());
             let largest = sweep.curves[0].largest_actuator_rms_force_n();
-            let first = sweep.curves[0].actuator_rms_force_n[0];
+            let first = &sweep.curves[0].actuator_rms_force_n[0];
             assert_eq!(largest[0], first.iter().copied().fold(0.0, f64::max));
         }
         assert!((s.noise_sweep.values[12] / SENSOR_NOISE_SWEEP[1] - 1.0).abs() < 1e-12);

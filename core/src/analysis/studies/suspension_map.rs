@@ -9,7 +9,7 @@ use crate::analysis::sweep::{check_axles, sweep_suspensions, SuspensionGrid, Swe
 use crate::error::{number, Error, Result};
 use crate::linalg::grids::linspace;
 use crate::model::parameter_ranges::{SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M};
-use crate::model::vehicle::{SuspensionRanges, Vehicle, AXLES};
+use crate::model::vehicle::{SuspensionRanges, Vehicle};
 
 /// Largest number of points per axis of a map.
 pub const MAX_MAP_POINTS: usize = 201;
@@ -29,13 +29,13 @@ pub struct SuspensionMapSpec {
 }
 
 impl SuspensionMapSpec {
-    /// All five suspensions over the vehicle's design ranges, 41 × 41 points (1681 covariance
+    /// All the vehicle's suspensions over its design ranges, 41 × 41 points (1681 covariance
     /// solutions, closed-form ones for exact delays).
     pub fn design_ranges(vehicle: &Vehicle) -> SuspensionMapSpec {
         let ranges = vehicle.ranges();
         let n = 41;
         SuspensionMapSpec {
-            axles: (0..AXLES).collect(),
+            axles: (0..vehicle.axle_count()).collect(),
             stiffness_n_per_m: ranges.stiffness_n_per_m,
             stiffness_points: n,
             damping_ns_per_m: ranges.damping_ns_per_m,
@@ -43,11 +43,12 @@ impl SuspensionMapSpec {
         }
     }
 
-    /// Checks the axles, finite ranges with 0 < min < max inside the suspension parameter
-    /// ranges ([`SUSPENSION_STIFFNESS_N_PER_M`], [`SUSPENSION_DAMPING_NS_PER_M`]) and 2..=201
-    /// points per axis; `field` prefixes the names in the message.
-    pub fn validate(&self, field: &str) -> Result<()> {
-        check_axles(&format!("{field}.axles"), &self.axles)?;
+    /// Checks the axles (suspensions of `vehicle`), finite ranges with 0 < min < max inside the
+    /// suspension parameter ranges ([`SUSPENSION_STIFFNESS_N_PER_M`],
+    /// [`SUSPENSION_DAMPING_NS_PER_M`]) and 2..=201 points per axis; `field` prefixes the names
+    /// in the message.
+    pub fn validate(&self, field: &str, vehicle: &Vehicle) -> Result<()> {
+        check_axles(&format!("{field}.axles"), &self.axles, vehicle)?;
         for (name, [lo, hi], n, (min, max), unit) in [
             (
                 "stiffness_n_per_m",
@@ -102,7 +103,7 @@ impl SuspensionMapSpec {
 
     /// The mean squares of every variable of `base` on the whole grid.
     pub fn sweep(&self, base: &SweepBase) -> Result<SuspensionGrid> {
-        self.validate("map")?;
+        self.validate("map", &base.vehicle)?;
         sweep_suspensions(
             base,
             &self.axles,
@@ -246,18 +247,18 @@ mod tests {
         let k = spec.stiffness_grid_n_per_m();
         assert_eq!((k.len(), k[0], k[40]), (41, 10_000.0, 510_000.0));
         assert_eq!(k[1] - k[0], 12_500.0);
-        spec.validate("map").unwrap();
+        spec.validate("map", &v).unwrap();
         let mut bad = spec.clone();
         bad.stiffness_n_per_m = [3e5, 1e5];
-        let e = bad.validate("contour").unwrap_err().to_string();
+        let e = bad.validate("contour", &v).unwrap_err().to_string();
         assert!(e.contains("contour.stiffness_n_per_m"), "{e}");
         bad = spec.clone();
         bad.damping_points = 202;
-        let e = bad.validate("contour").unwrap_err().to_string();
+        let e = bad.validate("contour", &v).unwrap_err().to_string();
         assert!(e.contains("contour.damping_points"), "{e}");
         bad = spec.clone();
         bad.axles = vec![5];
-        let e = bad.validate("contour").unwrap_err().to_string();
+        let e = bad.validate("contour", &v).unwrap_err().to_string();
         assert!(e.contains("contour.axles"), "{e}");
     }
 
