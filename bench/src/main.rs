@@ -6,9 +6,8 @@
 //!
 //! `design_tandems`: the tandem-tied design (6 parameters) of the thesis vehicle over three
 //! conditions (60 km/h smooth, 90 km/h medium, 110 km/h smooth) with every constraint (rattle
-//! space, DLC, static deflection, road-friendly check), four starts. Its objective is the
-//! normalised sum of the body-acceleration mean squares until the driver's ISO 2631-1 a_v is
-//! available as an objective.
+//! space, DLC, static deflection, road-friendly check), four starts, the driver's ISO 2631-1
+//! a_v as objective.
 //!
 //! `cargo run --release --bin bench [-- --repeats N]`; `bash scripts/bench-compare.sh` runs it
 //! with the Python peers beside it in `bench/`.
@@ -121,6 +120,7 @@ fn main() {
     let design = Scenario::from_value(&serde_json::json!({
         "vehicle": "thesis-optimum",
         "design": {
+            "objective": "driver_a_v",
             "suspensions": "tandems",
             "conditions": [{"speed_kmh": 60, "road": "smooth"}, {"speed_kmh": 90, "road": "medium"},
                            {"speed_kmh": 110, "road": "smooth"}],

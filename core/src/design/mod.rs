@@ -372,11 +372,52 @@ mod tests {
     }
 
     /// Every gradient of the programme (objective over three conditions, rattle space, DLC,
-    /// static deflection, road-friendly f and ζ) against central differences in y.
+    /// static deflection, road-friendly f and ζ) against central differences in y, for a
+    /// weighted sum of mean squares and for the driver's a_v (filtered seat outputs).
     #[test]
     fn gradients_match_central_differences() {
+        check_gradients(
+            serde_json::json!({"weights": {"tractor_bounce_acc": 1, "semitrailer_pitch_acc": 2}}),
+            1e-7,
+        );
+        // 43 states with the seat filters: the covariance carries about 1e-10 of relative
+        // rounding, which the differences divide by h.
+        check_gradients(serde_json::json!("driver_a_v"), 1e-6);
+    }
+
+    /// The driver objective of the scenario's own vehicle in one condition is the analysis'
+    /// a_v there, and the optimum improves it while keeping every limit.
+    #[test]
+    fn driver_objective_is_the_analysis_a_v() {
         let s = scenario(serde_json::json!({
-            "objective": {"weights": {"tractor_bounce_acc": 1, "semitrailer_pitch_acc": 2}},
+            "objective": "driver_a_v",
+            "suspensions": "tandems",
+            "conditions": [{"speed_kmh": 90, "road": "medium"}],
+            "constraints": {"rms_suspension_deflection_m": 0.004, "dlc": 0.15,
+                            "static_deflection_m": 0.15, "road_friendly": false},
+            "starts": 2
+        }));
+        let problem = DesignProblem::new(&s, s.design.as_ref().unwrap()).unwrap();
+        let analysis = crate::analysis::analyze(&Scenario {
+            speed_kmh: 90.0,
+            road: crate::analysis::scenario::RoadSpec::Preset("medium".into()),
+            design: None,
+            ..s.clone()
+        })
+        .unwrap();
+        let a_v = analysis.assessment.comfort.a_v_m_per_s2;
+        assert!(
+            (problem.baseline_objective / a_v - 1.0).abs() < 1e-10,
+            "{a_v}"
+        );
+        let outcome = optimise(&s).unwrap();
+        assert_eq!(outcome.objective.unit, "m/s²");
+        assert!(outcome.feasible && outcome.objective.value < outcome.objective.baseline_value);
+    }
+
+    fn check_gradients(objective: serde_json::Value, tolerance: f64) {
+        let s = scenario(serde_json::json!({
+            "objective": objective,
             "constraints": {"rms_suspension_deflection_m": 0.003, "dlc": 0.1,
                             "static_deflection_m": 0.15, "road_friendly": true},
             "conditions": [{"speed_kmh": 60, "road": "smooth"}, {"speed_kmh": 90, "road": "medium", "weight": 2},
@@ -424,7 +465,7 @@ mod tests {
             for j in 0..n {
                 let err = (adjoint[j] - reference[j]).abs() / scale;
                 assert!(
-                    err < 1e-7,
+                    err < tolerance,
                     "function {i} y{j}: {} vs {}",
                     adjoint[j],
                     reference[j]

@@ -7,7 +7,9 @@
 //! alike and every iterate is a physical suspension (dp/dy = p ln(p_max/p_min)).
 //!
 //! Objective: Σ_c ω_c f_c with ω_c the condition weights over their sum and f_c a weighted sum
-//! of mean squares J_c (or its square root for an RMS), divided by its value for the
+//! of mean squares J_c (or its square root for an RMS, and for the driver's ISO 2631-1 a_v
+//! = (a_wz² + a_wx²)^½, whose weighted seat signals are outputs of the weighting filters
+//! appended to the state space, docs/model.md §12.4), divided by its value for the
 //! scenario's own vehicle so that the optimiser sees numbers near 1. Each J_c and each
 //! mean-square constraint gets its gradient from one adjoint Lyapunov equation on the
 //! condition's Schur form ([`crate::linalg::sensitivity`]), with ∂A, ∂C from
@@ -20,8 +22,8 @@
 //! - static deflection F_i/k_i, ∂/∂y = −(F_i/k_i) ln(k_max/k_min) on the axle's own k;
 //! - road-friendly lower mode f ≤ 2 Hz, ζ ≥ 0.20 of every axle ([`super::quarter_vehicle`]).
 
-use crate::analysis::mean_squares;
 use crate::analysis::scenario::Scenario;
+use crate::analysis::{mean_squares, mean_squares_with_seat};
 use crate::design::quarter_vehicle::{
     QuarterVehicle, ROAD_FRIENDLY_MAX_FREQUENCY_HZ, ROAD_FRIENDLY_MIN_DAMPING_RATIO,
 };
@@ -31,6 +33,7 @@ use crate::linalg::sensitivity::{MeanSquareSensitivity, SystemDerivative};
 use crate::linalg::sqp::{Nlp, NlpPoint};
 use crate::model::inputs::{InputModel, RoadInput};
 use crate::model::mechanics::Mechanics;
+use crate::model::seat::{seat_filters, DriverSeat};
 use crate::model::state_space::{state_space, suspension_derivatives};
 use crate::model::statics::{static_state, StaticState, LOAD_SHARING_GROUPS};
 use crate::model::variables::variable_index;
@@ -137,8 +140,14 @@ pub struct DesignProblem {
     root: bool,
     statics: StaticState,
     gravity_m_per_s2: f64,
-    /// ∂A, ∂C per parameter (k then c of each group).
+    /// ∂A, ∂C per parameter (k then c of each group), of the filtered system when
+    /// `seat_filtered`.
     derivatives: Vec<SystemDerivative>,
+    /// Where the driver sits (the scenario's seat).
+    driver: DriverSeat,
+    /// Whether the ISO 2631-1 seat filters are appended (the a_v objective): their three
+    /// outputs then follow the response variables.
+    seat_filtered: bool,
     /// Mean squares of the scenario's vehicle in each condition (normalisation of weights).
     baseline_mean_squares: Vec<Vec<f64>>,
     /// The objective of the scenario's vehicle.
@@ -174,14 +183,20 @@ impl DesignProblem {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
+        let mech = Mechanics::with_seat(&vehicle, scenario.driver);
+        let probe = RoadInput::new(inputs, conditions[0].road, 1.0, &vehicle.geometry_m);
+        let (states, outputs) = {
+            let ss = state_space(&mech, &probe)?;
+            (ss.states(), ss.outputs())
+        };
+        let seat_filtered = spec.objective == ObjectiveSpec::DriverAv;
+        // a_wz² and a_wx²: the first two filter outputs (Wk vertical, Wd fore-aft).
         let (objective_rows, root) = match &spec.objective {
             ObjectiveSpec::MeanSquare(k) => (vec![(row(k), 1.0)], false),
             ObjectiveSpec::Rms(k) => (vec![(row(k), 1.0)], true),
             ObjectiveSpec::Weights(w) => (w.iter().map(|(k, x)| (row(k), *x)).collect(), false),
+            ObjectiveSpec::DriverAv => (vec![(outputs, 1.0), (outputs + 1, 1.0)], true),
         };
-        let mech = Mechanics::new(&vehicle);
-        let probe = RoadInput::new(inputs, conditions[0].road, 1.0, &vehicle.geometry_m);
-        let states = state_space(&mech, &probe)?.states();
         let per_axle = suspension_derivatives(&mech, states);
         let derivatives = groups
             .iter()
@@ -193,10 +208,15 @@ impl DesignProblem {
                         a += &per_axle[i][which].a;
                         c += per_axle[i][which].c.as_ref().expect("C derivative");
                     }
-                    SystemDerivative {
+                    let d = SystemDerivative {
                         a,
                         b: None,
                         c: Some(c),
+                    };
+                    if seat_filtered {
+                        d.with_output_filters(outputs, &seat_filters())
+                    } else {
+                        d
                     }
                 })
             })
@@ -214,6 +234,8 @@ impl DesignProblem {
             statics: static_state(&vehicle, scenario.gravity_m_per_s2)?,
             gravity_m_per_s2: scenario.gravity_m_per_s2,
             derivatives,
+            driver: scenario.driver,
+            seat_filtered,
             baseline_mean_squares: Vec::new(),
             baseline_objective: 1.0,
             vehicle,
@@ -297,15 +319,20 @@ impl DesignProblem {
         v
     }
 
-    /// Mean squares of `vehicle` in every condition under `inputs` (Lyapunov, or the exact-delay
-    /// integral).
+    /// Mean squares of `vehicle` in every condition under `inputs` (Lyapunov, or the closed-form
+    /// exact-delay covariance), followed by a_wz², a_wx² and pitch a_w² when `seat_filtered`.
     pub fn mean_squares_of(&self, vehicle: &Vehicle, inputs: InputModel) -> Result<Vec<Vec<f64>>> {
-        let mech = Mechanics::new(vehicle);
+        let mech = Mechanics::with_seat(vehicle, self.driver);
         self.conditions
             .iter()
             .map(|c| {
                 let input = RoadInput::new(inputs, c.road, c.speed_m_per_s, &vehicle.geometry_m);
-                Ok(mean_squares(&mech, &input)?.0)
+                if self.seat_filtered {
+                    let m = mean_squares_with_seat(&mech, &input)?;
+                    Ok(m.values.into_iter().chain(m.seat.to_array()).collect())
+                } else {
+                    Ok(mean_squares(&mech, &input)?.0)
+                }
             })
             .collect()
     }
@@ -319,14 +346,20 @@ impl DesignProblem {
                 hi - lo
             })
             .collect();
-        let mech = Mechanics::new(&vehicle);
+        let mech = Mechanics::with_seat(&vehicle, self.driver);
+        let filters = seat_filters();
         let systems = self
             .conditions
             .iter()
             .map(|c| {
                 let input =
                     RoadInput::new(self.inputs, c.road, c.speed_m_per_s, &vehicle.geometry_m);
-                state_space(&mech, &input)
+                let ss = state_space(&mech, &input)?;
+                Ok(if self.seat_filtered {
+                    ss.with_output_filters(&filters)
+                } else {
+                    ss
+                })
             })
             .collect::<Result<Vec<_>>>()?;
         let sensitivities = systems

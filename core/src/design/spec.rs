@@ -22,6 +22,7 @@ use serde::{Serialize, Serializer};
 use serde_json::{Map, Value};
 
 use crate::analysis::json_input::typed;
+use crate::analysis::quantity::DRIVER_A_V_KEY;
 use crate::analysis::scenario::{check_speed, RoadSpec};
 use crate::error::{check_above, check_range, echo, echo_value, join_key, Error, Result};
 use crate::model::inputs::InputModel;
@@ -66,6 +67,9 @@ pub enum ObjectiveSpec {
     /// Σ w_k E\[z_k²\] / E_0\[z_k²\], each mean square over its value for the scenario's vehicle
     /// (sorted by key, as JSON objects are read).
     Weights(Vec<(String, f64)>),
+    /// The driver's ISO 2631-1 total value a_v = (a_wx² + a_wz²)^½ at the scenario's seat
+    /// (docs/model.md §12), m/s².
+    DriverAv,
 }
 
 impl ObjectiveSpec {
@@ -85,6 +89,7 @@ impl ObjectiveSpec {
         match self {
             ObjectiveSpec::MeanSquare(k) => k.clone(),
             ObjectiveSpec::Rms(k) => format!("rms({k})"),
+            ObjectiveSpec::DriverAv => DRIVER_A_V_KEY.into(),
             ObjectiveSpec::Weights(w) => {
                 let terms: Vec<String> = w.iter().map(|(k, x)| format!("{x}·{k}")).collect();
                 format!("weighted({})", terms.join(" + "))
@@ -100,6 +105,7 @@ impl ObjectiveSpec {
             ObjectiveSpec::MeanSquare(k) => info(k).mean_square_unit.into(),
             ObjectiveSpec::Rms(k) => info(k).unit.into(),
             ObjectiveSpec::Weights(_) => "1".into(),
+            ObjectiveSpec::DriverAv => "m/s²".into(),
         }
     }
 }
@@ -108,6 +114,7 @@ impl Serialize for ObjectiveSpec {
     fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
         match self {
             ObjectiveSpec::MeanSquare(k) => s.serialize_str(k),
+            ObjectiveSpec::DriverAv => s.serialize_str(DRIVER_A_V_KEY),
             ObjectiveSpec::Rms(k) => {
                 let mut m = s.serialize_map(Some(1))?;
                 m.serialize_entry("rms", k)?;
@@ -299,12 +306,8 @@ fn known_key(value: &Value, field: &str) -> Result<String> {
 fn objective(value: &Value) -> Result<ObjectiveSpec> {
     const FIELD: &str = "design.objective";
     if let Some(key) = value.as_str() {
-        if key == "driver_a_v" {
-            return Err(Error::invalid(
-                FIELD,
-                "driver_a_v needs the ISO 2631-1 driver-seat model, which this version does not \
-                 have yet; use a response variable key, {\"rms\": key} or {\"weights\": {…}}",
-            ));
+        if key == DRIVER_A_V_KEY {
+            return Ok(ObjectiveSpec::DriverAv);
         }
         return Ok(ObjectiveSpec::MeanSquare(known_key(value, FIELD)?));
     }

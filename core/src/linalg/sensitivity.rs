@@ -29,6 +29,7 @@ use nalgebra::DMatrix;
 
 use super::lyapunov::{check_solution, solve_in_schur_basis, solve_lyapunov_with_schur};
 use super::schur::{real_schur, RealSchur};
+use super::sections::SisoStateSpace;
 use super::system::{output_mean_squares, LinearSystem};
 use crate::error::{Error, Result};
 
@@ -41,6 +42,40 @@ pub struct SystemDerivative {
     pub b: Option<DMatrix<f64>>,
     /// ∂C/∂p (p × n), if C depends on p.
     pub c: Option<DMatrix<f64>>,
+}
+
+impl SystemDerivative {
+    /// The derivative of the system with `filters` appended to its outputs
+    /// ([`LinearSystem::with_output_filters`]): the filters are constant, so only the blocks
+    /// that carry A and C move, ∂A_w = [0, B_f ∂C_r; 0, ∂A] and ∂C_w = [0, ∂C; 0, D_f ∂C_r]
+    /// (filter states first), for a system of `outputs` outputs. ∂B, which the filters leave as
+    /// it is, gets their zero rows.
+    pub fn with_output_filters(
+        &self,
+        outputs: usize,
+        filters: &[(usize, SisoStateSpace)],
+    ) -> SystemDerivative {
+        let (n, p) = (self.a.nrows(), outputs);
+        let c = self.c.clone().unwrap_or_else(|| DMatrix::zeros(p, n));
+        let carrier = LinearSystem::new(self.a.clone(), DMatrix::zeros(n, 0), Vec::new(), c);
+        let mut w = carrier.with_output_filters(filters);
+        let mut offset = 0;
+        for (i, (_, f)) in filters.iter().enumerate() {
+            let m = f.a.nrows();
+            w.a.view_mut((offset, offset), (m, m)).fill(0.0);
+            w.c.view_mut((p + i, offset), (1, m)).fill(0.0);
+            offset += m;
+        }
+        SystemDerivative {
+            b: self.b.as_ref().map(|b| {
+                let mut padded = DMatrix::zeros(offset + n, b.ncols());
+                padded.view_mut((offset, 0), b.shape()).copy_from(b);
+                padded
+            }),
+            a: w.a,
+            c: Some(w.c),
+        }
+    }
 }
 
 /// A weighted sum of output mean squares Σ_r w_r E\[y_r²\]: pairs (output row r, weight w_r).
@@ -274,6 +309,44 @@ mod tests {
                 let err = (grad[j] - fd).abs() / fd.abs().max(1e-3 * sens.value(&FUNCTION));
                 assert!(err < 1e-7, "seed {seed} p{j}: adjoint {} fd {fd}", grad[j]);
             }
+        }
+    }
+
+    /// With output filters appended (two second-order filters on outputs 1 and 3, one with a
+    /// direct feed-through), the filtered derivative gives the gradient of a filtered output's
+    /// mean square that central differences of the filtered system give.
+    #[test]
+    fn filtered_gradient_matches_central_differences() {
+        let filter = |w: f64, d: f64| SisoStateSpace {
+            a: DMatrix::from_row_slice(2, 2, &[0.0, w, -w, -1.2 * w]),
+            b: DMatrix::from_row_slice(2, 1, &[0.0, w]),
+            c: DMatrix::from_row_slice(1, 2, &[0.8, -0.3]),
+            d,
+        };
+        let filters = [(1, filter(3.0, 0.0)), (3, filter(1.5, 0.4))];
+        let family = Family::new(5);
+        let p = [0.1, 0.2, -0.3];
+        let outputs = family.at(&p).outputs();
+        let function = [(outputs, 1.0), (outputs + 1, 2.0), (0, 0.5)];
+        let system = family.at(&p).with_output_filters(&filters);
+        let sens = MeanSquareSensitivity::new(&system).unwrap();
+        let derivatives: Vec<SystemDerivative> = family
+            .derivatives()
+            .iter()
+            .map(|d| d.with_output_filters(outputs, &filters))
+            .collect();
+        let grad = sens.gradient(&function, &derivatives).unwrap();
+        for j in 0..3 {
+            let h = 1e-5;
+            let value = |d: f64| {
+                let mut q = p;
+                q[j] += d;
+                let s = family.at(&q).with_output_filters(&filters);
+                MeanSquareSensitivity::new(&s).unwrap().value(&function)
+            };
+            let fd = (value(h) - value(-h)) / (2.0 * h);
+            let err = (grad[j] - fd).abs() / fd.abs().max(1e-3 * sens.value(&function));
+            assert!(err < 1e-7, "p{j}: adjoint {} fd {fd}", grad[j]);
         }
     }
 
