@@ -32,7 +32,7 @@ fn system_of(vehicle: &Vehicle) -> LinearSystem {
         InputModel::Pade(1),
         Road::preset("smooth").unwrap(),
         25.0,
-        &vehicle.geometry_m,
+        vehicle,
     );
     state_space(&Mechanics::new(vehicle), &input).unwrap()
 }
@@ -44,7 +44,7 @@ fn thesis() -> LinearSystem {
 fn weights(rho: f64) -> ControlWeights {
     ControlWeights {
         mu: preset_mu("table-4.1", "weights").unwrap(),
-        rho: [rho; 5],
+        rho: vec![rho; 5],
     }
 }
 
@@ -278,8 +278,8 @@ fn iterative_weighting_improves_all_fourteen() {
     let check = design_lqg(
         &ss,
         &ControlWeights {
-            mu: c.weights,
-            rho: [1e-8; 5],
+            mu: c.weights.clone(),
+            rho: vec![1e-8; 5],
         },
     )
     .unwrap()
@@ -326,7 +326,7 @@ fn closed_loop_psd_integrates_to_the_mean_squares() {
         InputModel::Pade(1),
         Road::preset("smooth").unwrap(),
         25.0,
-        &v.geometry_m,
+        &v,
     );
     let grid = logspace(0.1, 30.0, 200);
     let open = FrequencyModel::new(&Mechanics::new(&v), &input)
@@ -533,15 +533,18 @@ fn weight_range_ends_solve() {
         cases.push((all_but, RHO_RANGE.0));
     }
     for (mu, rho) in cases {
-        let w = ControlWeights { mu, rho: [rho; 5] };
+        let w = ControlWeights {
+            mu: mu.to_vec(),
+            rho: vec![rho; 5],
+        };
         let d = design_lqg(&ss, &w).unwrap_or_else(|e| panic!("μ {mu:?}, ρ {rho}: {e}"));
         assert!(d.riccati.relative_residual <= MAX_RELATIVE_RESIDUAL);
         assert!(d.performance.mean_squares.iter().all(|m| m.is_finite()));
     }
     let hardest = H2Spec {
         weights: ControlWeights {
-            mu: top,
-            rho: [RHO_RANGE.0; 5],
+            mu: top.to_vec(),
+            rho: vec![RHO_RANGE.0; 5],
         },
         measurements: Measurements::Lsm2,
         sensor_noise: 1e-10,
@@ -550,10 +553,10 @@ fn weight_range_ends_solve() {
     let mut beyond = top;
     beyond[0] *= 1.01;
     let e = ControlWeights {
-        mu: beyond,
-        rho: [1e-8; 5],
+        mu: beyond.to_vec(),
+        rho: vec![1e-8; 5],
     }
-    .validate("control")
+    .validate("control", 5)
     .unwrap_err()
     .to_string();
     assert!(

@@ -10,11 +10,11 @@
 use truckride::analysis::analyze;
 use truckride::analysis::scenario::Scenario;
 use truckride::analysis::sweep::{pade_error_table, PadeErrorTable};
-use truckride::model::variables::variable_index;
+use truckride::model::variables::{axles_of_variables, variable_index};
 
 /// Mean square with input model `inputs` over the exact-delay one, for variable `key`.
 fn ratio(table: &PadeErrorTable, inputs: &str, key: &str) -> f64 {
-    let v = variable_index(key).unwrap();
+    let v = variable_index(axles_of_variables(table.exact.len()), key).unwrap();
     let row = table.rows.iter().find(|r| r.inputs == inputs).unwrap();
     row.mean_squares[v] / table.exact[v]
 }

@@ -6,10 +6,11 @@
 use serde_json::{json, Value};
 use truckride::analysis::scenario::{Scenario, MAX_SCENARIO_BYTES};
 use truckride::model::variables::variable_infos;
+use truckride::model::vehicle::Vehicle;
 
 /// The response variables' keys as an error lists them.
 fn variable_keys() -> String {
-    let keys: Vec<String> = variable_infos().into_iter().map(|v| v.key).collect();
+    let keys: Vec<String> = variable_infos(5).into_iter().map(|v| v.key).collect();
     keys.join(", ")
 }
 
@@ -39,6 +40,14 @@ fn vehicle() -> Value {
 /// A scenario with the vehicle object changed by `edit`.
 fn with_vehicle(edit: impl FnOnce(&mut Value)) -> String {
     let mut v = vehicle();
+    edit(&mut v);
+    json!({ "vehicle": v }).to_string()
+}
+
+/// A scenario with the thesis vehicle in the per-axle form (each axle's `body`, `x_m` and
+/// `group`, the fifth wheel's positions) changed by `edit`.
+fn with_layout(edit: impl FnOnce(&mut Value)) -> String {
+    let mut v = serde_json::to_value(Vehicle::thesis_optimum()).unwrap();
     edit(&mut v);
     json!({ "vehicle": v }).to_string()
 }
@@ -92,7 +101,7 @@ fn cases() -> Vec<(String, String)> {
         ),
         (
             with_vehicle(|v| v["axles"][4]["damping"] = json!(1)),
-            "invalid vehicle.axles[4].damping: unknown field; the fields are name, unsprung_mass_kg, tire_stiffness_n_per_m, suspension_stiffness_n_per_m, suspension_damping_ns_per_m".into(),
+            "invalid vehicle.axles[4].damping: unknown field; the fields are name, body, x_m, group, unsprung_mass_kg, tire_stiffness_n_per_m, suspension_stiffness_n_per_m, suspension_damping_ns_per_m".into(),
         ),
         (
             preset(r#""road": {"alpha_per_m": 0.2}"#),
@@ -256,6 +265,80 @@ fn cases() -> Vec<(String, String)> {
             "[1, 2, 3]".into(),
             r#"invalid scenario: must be a JSON object such as {"vehicle": "thesis-optimum"}, not [1,2,3]"#.into(),
         ),
+        // The layout fields of the per-axle form, by name.
+        (
+            with_layout(|v| v["axles"][1]["body"] = json!("dolly")),
+            "invalid vehicle.axles[1].body: unknown variant `dolly`, expected `tractor` or `semitrailer`".into(),
+        ),
+        (
+            with_layout(|v| v["axles"][3]["x_m"] = json!(60)),
+            "invalid vehicle.axles[3].x_m: 60 m is outside the allowed range -50 to 50 m".into(),
+        ),
+        (
+            with_layout(|v| v["axles"][2]["x_m"] = json!("far")),
+            r#"invalid vehicle.axles[2].x_m: invalid type: string "far", expected a number"#.into(),
+        ),
+        (
+            with_layout(|v| v["axles"][2]["x_m"] = json!(-2.5)),
+            "invalid vehicle.axles[2].x_m: -2.5 m is 0.300 m ahead of axles[1] on the tractor: list the axles front to back, each at least 0.5 m behind the one before it (or, in one load-sharing group, exactly at its position: a tandem lumped at its centre)".into(),
+        ),
+        (
+            with_layout(|v| v["axles"][4]["group"] = json!("second")),
+            "invalid vehicle.axles: semitrailer: 2 load-sharing groups make the statics indeterminate; the semitrailer's axles must form one group".into(),
+        ),
+        (
+            with_layout(|v| v["axles"][0]["group"] = json!(" ")),
+            r#"invalid vehicle.axles[0].group: must name the axle's load-sharing group (e.g. "steer", "drive", "trailer")"#.into(),
+        ),
+        (
+            with_layout(|v| v["axles"][1]["group"] = json!("trailer")),
+            r#"invalid vehicle.axles[3].group: "trailer" is also the group of axles[1] on the tractor: a load-sharing group belongs to one body"#.into(),
+        ),
+        (
+            with_layout(|v| {
+                v["axles"][3].as_object_mut().unwrap().remove("body");
+            }),
+            "invalid vehicle.axles[3].body: is required (or describe the vehicle in the thesis form with geometry_m and five axles)".into(),
+        ),
+        (
+            with_layout(|v| {
+                v["fifth_wheel"].as_object_mut().unwrap().remove("x_on_tractor_m");
+            }),
+            "invalid vehicle.fifth_wheel.x_on_tractor_m: is required (or describe the vehicle in the thesis form with geometry_m and five axles)".into(),
+        ),
+        (
+            with_layout(|v| v["fifth_wheel"]["x_on_semitrailer_m"] = json!(-1e3)),
+            "invalid vehicle.fifth_wheel.x_on_semitrailer_m: -1000 m is outside the allowed range -50 to 50 m".into(),
+        ),
+        (
+            with_layout(|v| v["fifth_wheel"]["x_on_tractor_m"] = json!(2.0)),
+            "invalid vehicle.fifth_wheel.x_on_tractor_m: 2 m is outside the tractor's wheelbase: it must lie strictly between the centres of its rear group (-3.65 m) and front group (1.5 m), so that the kingpin load presses on both".into(),
+        ),
+        (
+            with_layout(|v| {
+                let axles = v["axles"].as_array_mut().unwrap();
+                for x in [-8.0, -9.4, -10.8] {
+                    let mut a = axles[4].clone();
+                    a["x_m"] = json!(x);
+                    axles.push(a);
+                }
+            }),
+            "invalid vehicle.axles: the semitrailer has 5 axles; the model takes 1 to 4 per body".into(),
+        ),
+        (
+            with_layout(|v| {
+                v["axles"].as_array_mut().unwrap().remove(0);
+                v["axles"].as_array_mut().unwrap().remove(0);
+            }),
+            "invalid vehicle.axles: the tractor has one axle: a one-axle tractor is a mechanism (it pitches freely about its axle under the kingpin load); give it at least 2 axles in two load-sharing groups".into(),
+        ),
+        (
+            with_vehicle(|v| {
+                let extra = v["axles"][4].clone();
+                v["axles"].as_array_mut().unwrap().push(extra);
+            }),
+            "invalid vehicle.axles: geometry_m (the thesis form) places exactly 5 axles (steer, two drive, two semitrailer); got 6: give every axle its body, x_m and group instead".into(),
+        ),
         (
             "\u{feff}\u{feff}{}".into(),
             "invalid scenario: malformed JSON: expected value at line 1 column 1".into(),
@@ -301,6 +384,16 @@ fn what_the_checks_must_not_refuse() {
         2000.0
     );
     let ends = [
+        with_layout(|_| {}),
+        // Four axles on the semitrailer, the most a body takes.
+        with_layout(|v| {
+            let axles = v["axles"].as_array_mut().unwrap();
+            for x in [-8.0, -9.4] {
+                let mut a = axles[4].clone();
+                a["x_m"] = json!(x);
+                axles.push(a);
+            }
+        }),
         preset(r#""speed_kmh": 10"#),
         preset(r#""speed_kmh": 300"#),
         with_vehicle(|v| {

@@ -173,7 +173,7 @@ fn unstable_vehicles_are_reported_not_computed() {
         InputModel::Pade(1),
         Road::preset("smooth").unwrap(),
         25.0,
-        &no_stiffness.geometry_m,
+        &no_stiffness,
     );
     let block = mechanical_block(&state_space(&mech, &input).unwrap());
     match modes(&mech, &block) {
@@ -229,7 +229,7 @@ fn every_input_model_works_at_the_speed_bounds() {
         .mean_squares
     };
     let (exact, uncorrelated) = (at(InputModel::Exact), at(InputModel::Uncorrelated));
-    let axle_acc = variable_index("axle_1_acc").unwrap();
+    let axle_acc = variable_index(5, "axle_1_acc").unwrap();
     for i in (0..4).chain(axle_acc..axle_acc + 5) {
         assert!(
             (exact[i] / uncorrelated[i] - 1.0).abs() < 0.03,

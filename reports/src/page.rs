@@ -6,7 +6,6 @@ use truckride::analysis::summary::RideSummary;
 use truckride::analysis::{Analysis, MeanSquareMethod};
 use truckride::model::frequency::Spacing;
 use truckride::model::iso8608::RoadClassification;
-use truckride::model::variables::variable_infos;
 
 use crate::format::{fixed, sci};
 use crate::html::{escape, Table};
@@ -135,21 +134,26 @@ fn scenario_tables(a: &Analysis) -> Vec<Table> {
         fixed(v.fifth_wheel.stiffness_n_per_m, 0),
         fixed(v.fifth_wheel.damping_ns_per_m, 0),
     ]);
-    let g = &v.geometry_m;
     bodies.note = format!(
-        "Geometry (m): A1 = {}, B1 = {}, B2 = {}, B5 = {}, A2 = {}, B3 = {}, B4 = {} (docs/model.md §1).",
-        g.A1, g.B1, g.B2, g.B5, g.A2, g.B3, g.B4
+        "Fifth wheel {} m ahead of the tractor's CG and {} m ahead of the semitrailer's \
+         (negative: behind; docs/model.md §1).",
+        v.fifth_wheel.x_on_tractor_m, v.fifth_wheel.x_on_semitrailer_m
     );
     let mut axles = Table::new(
-        "Vehicle: axles",
+        "Vehicle: axles, front to back",
         &[
             "axle",
+            "body",
+            "load-sharing group",
+            "x ahead of the body's CG (m)",
+            "distance behind axle 1 (m)",
             "unsprung mass (kg)",
             "tire stiffness (N/m)",
             "suspension stiffness (N/m)",
             "suspension damping (N·s/m)",
         ],
     );
+    let distances = v.wheel_distances_m();
     for (i, x) in v.axles.iter().enumerate() {
         let name = if x.name.is_empty() {
             format!("{}", i + 1)
@@ -158,6 +162,10 @@ fn scenario_tables(a: &Analysis) -> Vec<Table> {
         };
         axles.row(vec![
             name,
+            x.body.key().to_string(),
+            x.group.clone(),
+            fixed(x.x_m, 3),
+            fixed(distances[i], 3),
             fixed(x.unsprung_mass_kg, 0),
             fixed(x.tire_stiffness_n_per_m, 0),
             fixed(x.suspension_stiffness_n_per_m, 0),
@@ -174,7 +182,7 @@ fn summary_html(a: &Analysis) -> String {
         (Some(x), Some(c)) => format!("; with the scenario's {} control: {}", c.kind_key(), f(x)),
         _ => String::new(),
     };
-    let infos = variable_infos();
+    let infos = a.variable_infos();
     let cab = &infos[0];
     let cab_rms =
         |x: &RideSummary| format!("{} {}", fixed(x.rms_cab_acceleration_m_per_s2, 3), cab.unit);

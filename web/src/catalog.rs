@@ -10,20 +10,20 @@ use truckride::analysis::quantity::{sweep_quantities, QuantityInfo};
 use truckride::analysis::scenario::{Scenario, MAX_SCENARIO_BYTES, MAX_SPEED_KMH, MIN_SPEED_KMH};
 use truckride::control::h2::SENSOR_NOISE_RANGE;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
-use truckride::control::weights::{RHO_RANGE, WEIGHT_PRESETS};
+use truckride::control::weights::{FIVE_AXLE_PRESETS, RHO_RANGE, WEIGHT_PRESETS};
 use truckride::control::Measurements;
 use truckride::model::concave::{VALIDATION_ROAD, VALIDATION_SPEED_KMH};
 use truckride::model::inputs::{InputModel, MAX_PADE_ORDER};
 use truckride::model::iso8608::{
     RoadClass, DEFAULT_ALPHA_PER_M, REFERENCE_WAVENUMBER_CYCLES_PER_M,
 };
-use truckride::model::mechanics::{COORDINATE_NAMES, DOF};
+use truckride::model::mechanics::coordinate_names;
 use truckride::model::pavement::{ROAD_FRIENDLY_MAX_FREQUENCY_HZ, ROAD_FRIENDLY_MIN_DAMPING_RATIO};
 use truckride::model::road::ROAD_PRESETS;
 use truckride::model::seat::{
     DriverSeat, DEFAULT_HEIGHT_M, MAX_AHEAD_OF_STEER_AXLE_M, MAX_HEIGHT_M,
 };
-use truckride::model::variables::{variable_infos, VariableInfo, PERFORMANCE_COUNT};
+use truckride::model::variables::{performance_count, variable_infos, VariableInfo};
 use truckride::model::vehicle::{SuspensionRanges, Vehicle, PRESETS};
 use wasm_bindgen::prelude::*;
 
@@ -46,7 +46,10 @@ struct TestConditions {
 #[derive(Serialize)]
 struct ControlOptions {
     measurements: Vec<&'static str>,
-    weight_presets: [&'static str; 6],
+    /// Every weight preset; the thesis' sets (`five_axle_weight_presets`) fit five-axle
+    /// vehicles only, `equal` any layout.
+    weight_presets: Vec<&'static str>,
+    five_axle_weight_presets: Vec<&'static str>,
     default_rho: f64,
     rho_range: (f64, f64),
     default_sensor_noise: f64,
@@ -106,12 +109,15 @@ struct Catalog {
     /// Built-in vehicles by preset name, as full vehicle objects.
     vehicles: Vec<Vehicle>,
     roads: Vec<RoadPreset>,
+    /// The variables of the default (five-axle) vehicle; [`crate::vehicle_info`] gives those of
+    /// any vehicle.
     variables: Vec<VariableInfo>,
     performance_count: usize,
     /// Input model labels offered by the input select.
     inputs: Vec<String>,
     max_pade_order: usize,
-    coordinates: [&'static str; DOF],
+    /// The coordinates of the default vehicle.
+    coordinates: Vec<String>,
     /// Lowest accepted speed (the point-contact tire's limit), km/h.
     min_speed_kmh: f64,
     max_speed_kmh: f64,
@@ -122,7 +128,8 @@ struct Catalog {
     /// ISO 8608 classes for the road selector.
     iso8608: IsoRoads,
     comfort: ComfortOptions,
-    /// What a sweep or (k, c) map can show: every variable's mean square, then `driver_a_v`.
+    /// What a sweep or (k, c) map of the default vehicle can show: every variable's mean
+    /// square, then `driver_a_v` ([`crate::vehicle_info`] gives those of any vehicle).
     quantities: Vec<QuantityInfo>,
     default_scenario: Scenario,
     /// Largest scenario file accepted, bytes.
@@ -134,6 +141,7 @@ fn finite(x: f64) -> Option<f64> {
 }
 
 fn build() -> Catalog {
+    let default_axles = Scenario::default().vehicle.axle_count();
     let vehicles: Vec<Vehicle> = PRESETS
         .iter()
         .map(|name| Vehicle::preset(name).expect("the built-in presets parse"))
@@ -175,7 +183,7 @@ fn build() -> Catalog {
             road_friendly_max_frequency_hz: ROAD_FRIENDLY_MAX_FREQUENCY_HZ,
             road_friendly_min_damping_ratio: ROAD_FRIENDLY_MIN_DAMPING_RATIO,
         },
-        quantities: sweep_quantities(),
+        quantities: sweep_quantities(default_axles),
         vehicles,
         roads: ROAD_PRESETS
             .iter()
@@ -186,8 +194,8 @@ fn build() -> Catalog {
                 sigma_m: road.sigma_m,
             })
             .collect(),
-        variables: variable_infos(),
-        performance_count: PERFORMANCE_COUNT,
+        variables: variable_infos(default_axles),
+        performance_count: performance_count(default_axles),
         inputs: [
             InputModel::Pade(1),
             InputModel::Exact,
@@ -197,7 +205,7 @@ fn build() -> Catalog {
         .map(InputModel::label)
         .collect(),
         max_pade_order: MAX_PADE_ORDER,
-        coordinates: COORDINATE_NAMES,
+        coordinates: coordinate_names(default_axles),
         min_speed_kmh: MIN_SPEED_KMH,
         max_speed_kmh: MAX_SPEED_KMH,
         default_suspension_ranges: SuspensionRanges::default(),
@@ -207,7 +215,8 @@ fn build() -> Catalog {
         },
         control: ControlOptions {
             measurements: Measurements::ALL.iter().map(Measurements::key).collect(),
-            weight_presets: WEIGHT_PRESETS,
+            weight_presets: WEIGHT_PRESETS.to_vec(),
+            five_axle_weight_presets: FIVE_AXLE_PRESETS.to_vec(),
             default_rho: DEFAULT_RHO,
             rho_range: RHO_RANGE,
             default_sensor_noise: DEFAULT_SENSOR_NOISE,
@@ -238,7 +247,7 @@ mod tests {
         assert_eq!(v["roads"][2]["key"], "rough");
         assert_eq!(
             v["variables"].as_array().unwrap().len(),
-            truckride::model::variables::VARIABLE_COUNT
+            truckride::model::variables::variable_count(5)
         );
         assert_eq!(v["variables"][24]["key"], "driver_vertical_acc");
         assert_eq!(v["iso8608"]["classes"][2]["class"], "C");

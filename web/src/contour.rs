@@ -12,7 +12,7 @@ use truckride::analysis::studies::suspension_map::{explorable_ranges, Suspension
 use truckride::analysis::sweep::{grid_minima, sweep_suspensions, SweepBase};
 use truckride::error::number;
 use truckride::model::seat::SeatMeanSquares;
-use truckride::model::variables::VARIABLE_COUNT;
+use truckride::model::variables::variable_count;
 use wasm_bindgen::prelude::*;
 
 use crate::{js_error, parse_scenario};
@@ -45,14 +45,17 @@ impl ContourJob {
     /// the scenario is validated first.
     pub fn create(scenario: &Scenario, spec: &SuspensionMapSpec) -> truckride::Result<ContourJob> {
         scenario.validate()?;
-        spec.validate("contour")?;
+        spec.validate("contour", &scenario.vehicle)?;
         let nc = spec.damping_points;
         Ok(ContourJob {
             base: SweepBase::from_scenario(scenario)?,
             axles: spec.axles.clone(),
             stiffness_n_per_m: spec.stiffness_grid_n_per_m(),
             damping_ns_per_m: spec.damping_grid_ns_per_m(),
-            mean_squares: vec![vec![Vec::with_capacity(nc); spec.stiffness_points]; VARIABLE_COUNT],
+            mean_squares: vec![
+                vec![Vec::with_capacity(nc); spec.stiffness_points];
+                variable_count(scenario.vehicle.axle_count())
+            ],
             seat: vec![Vec::with_capacity(nc); spec.stiffness_points],
             columns_done: 0,
         })
@@ -85,7 +88,7 @@ impl ContourJob {
 
     /// Values of the quantity `key` on the computed columns, column after column.
     pub fn values_of(&self, key: &str) -> truckride::Result<Vec<f64>> {
-        let q = SweepQuantity::parse(key, "contour.quantity")?;
+        let q = SweepQuantity::parse(key, "contour.quantity", self.base.vehicle.axle_count())?;
         let nk = self.stiffness_n_per_m.len();
         Ok((0..self.columns_done)
             .flat_map(|ic| (0..nk).map(move |ik| (ik, ic)))
@@ -95,7 +98,7 @@ impl ContourJob {
 
     /// The grid minimum of `key` as JSON once every column is computed, `null` before.
     pub fn minimum_of(&self, key: &str) -> truckride::Result<String> {
-        let q = SweepQuantity::parse(key, "contour.quantity")?;
+        let q = SweepQuantity::parse(key, "contour.quantity", self.base.vehicle.axle_count())?;
         if self.columns_done < self.damping_ns_per_m.len() {
             return Ok("null".into());
         }

@@ -41,9 +41,12 @@ impl Assessment {
         let axles = road_damage(&scenario.vehicle, statics, &dlc, scenario.gravity_m_per_s2)?;
         let rms_deflection: Vec<f64> = (1..=scenario.vehicle.axles.len())
             .map(|i| {
-                variable_index(&format!("suspension_{i}_deflection"))
-                    .map(|v| mean_squares[v].sqrt())
-                    .unwrap_or(0.0)
+                variable_index(
+                    scenario.vehicle.axles.len(),
+                    &format!("suspension_{i}_deflection"),
+                )
+                .map(|v| mean_squares[v].sqrt())
+                .unwrap_or(0.0)
             })
             .collect();
         Ok(Assessment {

@@ -16,7 +16,7 @@ use serde::Serialize;
 
 use crate::error::{check_above, Result};
 use crate::model::seat::{seat_variable_indices, DriverSeat, SeatMeanSquares, SEAT_WEIGHTINGS};
-use crate::model::variables::variable_infos;
+use crate::model::variables::{axles_of_variables, variable_infos};
 
 /// Default daily exposure, h.
 pub const DEFAULT_EXPOSURE_HOURS: f64 = 8.0;
@@ -112,8 +112,9 @@ impl Comfort {
         let vdv =
             |factor: f64| factor * seconds.powf(0.25) * (a_wx.powi(4) + a_wz.powi(4)).powf(0.25);
         let a8 = (1.4 * a_wx).max(a_wz) * (exposure_hours / 8.0).sqrt();
-        let infos = variable_infos();
-        let weighted_psd = seat_variable_indices()
+        let axles = axles_of_variables(psd.len());
+        let infos = variable_infos(axles);
+        let weighted_psd = seat_variable_indices(axles)
             .iter()
             .zip(SEAT_WEIGHTINGS)
             .map(|(&v, (key, w))| WeightedPsd {

@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::model::seat::SeatMeanSquares;
-use crate::model::variables::{variable_index, variable_infos, VARIABLE_COUNT};
+use crate::model::variables::{variable_count, variable_index, variable_infos};
 
 /// Key of the driver's total value a_v.
 pub const DRIVER_A_V_KEY: &str = "driver_a_v";
@@ -29,13 +29,13 @@ pub struct QuantityInfo {
 }
 
 impl SweepQuantity {
-    /// The quantity of `key`: a variable key (its mean square) or `driver_a_v`; an error
-    /// naming `field` otherwise.
-    pub fn parse(key: &str, field: &str) -> Result<SweepQuantity> {
+    /// The quantity of `key` of a vehicle with `axles` axles: a variable key (its mean square)
+    /// or `driver_a_v`; an error naming `field` otherwise.
+    pub fn parse(key: &str, field: &str, axles: usize) -> Result<SweepQuantity> {
         if key == DRIVER_A_V_KEY {
             return Ok(SweepQuantity::DriverAv);
         }
-        variable_index(key)
+        variable_index(axles, key)
             .map(SweepQuantity::MeanSquare)
             .ok_or_else(|| {
                 Error::invalid(
@@ -57,9 +57,10 @@ impl SweepQuantity {
     }
 }
 
-/// Every quantity a sweep offers: the variables' mean squares in variable order, then a_v.
-pub fn sweep_quantities() -> Vec<QuantityInfo> {
-    let mut q: Vec<QuantityInfo> = variable_infos()
+/// Every quantity a sweep of a vehicle with `axles` axles offers: the variables' mean squares
+/// in variable order, then a_v.
+pub fn sweep_quantities(axles: usize) -> Vec<QuantityInfo> {
+    let mut q: Vec<QuantityInfo> = variable_infos(axles)
         .into_iter()
         .map(|v| QuantityInfo {
             name: format!("mean square of the {}", v.name),
@@ -72,7 +73,7 @@ pub fn sweep_quantities() -> Vec<QuantityInfo> {
         name: "driver's ISO 2631-1 total value a_v".into(),
         unit: "m/s²",
     });
-    debug_assert_eq!(q.len(), VARIABLE_COUNT + 1);
+    debug_assert_eq!(q.len(), variable_count(axles) + 1);
     q
 }
 
@@ -87,16 +88,23 @@ mod tests {
             fore_aft_wd: 0.16,
             pitch_we: 1.0,
         };
-        let ms: Vec<f64> = (0..VARIABLE_COUNT).map(|i| i as f64).collect();
-        let av = SweepQuantity::parse(DRIVER_A_V_KEY, "q").unwrap();
+        let ms: Vec<f64> = (0..variable_count(6)).map(|i| i as f64).collect();
+        let av = SweepQuantity::parse(DRIVER_A_V_KEY, "q", 5).unwrap();
         assert!((av.value(&ms, &seat) - 0.5).abs() < 1e-15);
-        let q = SweepQuantity::parse("tire_2_force", "q").unwrap();
+        let q = SweepQuantity::parse("tire_2_force", "q", 5).unwrap();
         assert_eq!(q.value(&ms, &seat), 20.0);
-        assert!(SweepQuantity::parse("nope", "map.quantity")
+        let q = SweepQuantity::parse("tire_2_force", "q", 6).unwrap();
+        assert_eq!(q.value(&ms, &seat), 23.0);
+        let q = SweepQuantity::parse("driver_vertical_acc", "q", 6).unwrap();
+        assert_eq!(q.value(&ms, &seat), 28.0);
+        assert!(SweepQuantity::parse("tire_6_force", "q", 5).is_err());
+        assert!(SweepQuantity::parse("nope", "map.quantity", 5)
             .unwrap_err()
             .to_string()
             .contains("map.quantity"));
-        let infos = sweep_quantities();
+        let infos = sweep_quantities(5);
+        assert_eq!(infos.len(), 27);
+        assert_eq!(sweep_quantities(6).len(), 31);
         assert_eq!(infos.last().unwrap().key, DRIVER_A_V_KEY);
         assert_eq!(infos[0].unit, "(m/s²)²");
     }

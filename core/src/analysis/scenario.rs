@@ -23,6 +23,7 @@ use crate::model::iso8608::{RoadClass, DEFAULT_ALPHA_PER_M};
 use crate::model::road::{Road, ROAD_PRESETS};
 use crate::model::seat::{DriverSeat, DriverSeatSpec};
 use crate::model::vehicle::Vehicle;
+use crate::model::vehicle_form::VehicleForm;
 
 pub use crate::analysis::json_input::MAX_SCENARIO_BYTES;
 
@@ -283,7 +284,8 @@ impl Scenario {
                 ))
             }
             Some(Value::String(name)) => Vehicle::preset(name)?,
-            Some(v @ Value::Object(_)) => typed::<Vehicle>(v, "vehicle")?,
+            Some(v @ Value::Object(_)) => Vehicle::try_from(typed::<VehicleForm>(v, "vehicle")?)
+                .map_err(|e| e.within("vehicle"))?,
             Some(other) => {
                 return Err(Error::invalid(
                     "vehicle",
@@ -296,6 +298,7 @@ impl Scenario {
         };
         vehicle.validate().map_err(|e| e.within("vehicle"))?;
         let defaults = Scenario::default();
+        let axles = vehicle.axle_count();
         let mut scenario = Scenario {
             speed_kmh: field(obj, "speed_kmh")?.unwrap_or(defaults.speed_kmh),
             road: obj
@@ -314,7 +317,7 @@ impl Scenario {
             exposure_hours: field(obj, "exposure_hours")?.unwrap_or(defaults.exposure_hours),
             control: match obj.get("control") {
                 None | Some(Value::Null) => None,
-                Some(v) => Some(ControlSpec::from_value(v)?),
+                Some(v) => Some(ControlSpec::from_value(v, axles)?),
             },
             design: None,
             vehicle,
@@ -356,7 +359,7 @@ impl Scenario {
         self.driver.validate(&self.vehicle)?;
         validate_exposure(self.exposure_hours)?;
         if let Some(control) = &self.control {
-            control.validate()?;
+            control.validate(self.vehicle.axle_count())?;
             control.validate_with_inputs(self.inputs)?;
         }
         Ok(())
@@ -460,7 +463,7 @@ mod tests {
         assert_eq!(s.driver.height_m, 1.0);
         assert_eq!(s.exposure_hours, 4.0);
         let concave = Scenario::from_json(r#"{"vehicle": "concave-test-vehicle"}"#).unwrap();
-        assert_eq!(concave.driver.x_m, concave.vehicle.geometry_m.A1);
+        assert_eq!(concave.driver.x_m, concave.vehicle.axles[0].x_m);
         for (text, field) in [
             (r#""driver": {"x_m": -5}"#, "driver.x_m"),
             (r#""driver": {"x_m": 3.6}"#, "driver.x_m"),

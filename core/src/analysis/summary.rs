@@ -6,8 +6,7 @@ use serde::Serialize;
 
 use crate::analysis::{dynamic_load_coefficients, root_mean_squares, Analysis};
 use crate::model::modes::Mode;
-use crate::model::variables::variable_index;
-use crate::model::vehicle::AXLES;
+use crate::model::variables::{suspension_deflections, variable_index};
 
 /// Modes below this natural frequency, and not overdamped, are the sprung-body modes, Hz.
 pub const BODY_MODE_LIMIT_HZ: f64 = 5.0;
@@ -62,17 +61,19 @@ pub fn worst_rattle_space(rms_m: impl IntoIterator<Item = f64>) -> WorstRattleSp
 }
 
 impl RideSummary {
-    /// The summary of the mean squares of all variables and the dynamic load coefficients.
-    pub fn of(mean_squares: &[f64], dynamic_load_coefficient: &[f64; AXLES]) -> RideSummary {
+    /// The summary of the mean squares of all variables of a vehicle with N axles and its N
+    /// dynamic load coefficients.
+    pub fn of(mean_squares: &[f64], dynamic_load_coefficient: &[f64]) -> RideSummary {
+        let axles = dynamic_load_coefficient.len();
         let rms = root_mean_squares(mean_squares);
-        let index = |key: &str| variable_index(key).expect("the summary's variables exist");
-        let cab = index("tractor_bounce_acc");
-        let first = index("suspension_1_deflection");
+        let cab = variable_index(axles, "tractor_bounce_acc").expect("a body variable");
         let (axle, coefficient) = largest(dynamic_load_coefficient.iter().copied());
         RideSummary {
             cab_acceleration_mean_square: mean_squares[cab],
             rms_cab_acceleration_m_per_s2: rms[cab],
-            worst_rattle_space: worst_rattle_space(rms[first..first + AXLES].iter().copied()),
+            worst_rattle_space: worst_rattle_space(
+                rms[suspension_deflections(axles)].iter().copied(),
+            ),
             worst_dynamic_load: WorstDynamicLoad { axle, coefficient },
         }
     }
@@ -123,7 +124,7 @@ mod tests {
         let worst = rattle.iter().copied().fold(0.0, f64::max);
         assert_eq!(s.worst_rattle_space.rms_m, worst);
         assert_eq!(rattle[s.worst_rattle_space.suspension], worst);
-        let dlc = a.dynamic_load_coefficient;
+        let dlc = &a.dynamic_load_coefficient;
         assert_eq!(
             dlc[s.worst_dynamic_load.axle],
             s.worst_dynamic_load.coefficient

@@ -1,7 +1,9 @@
 //! Parameter sweeps: mean squares over a (stiffness, damping) grid of chosen suspensions with the
 //! grid minimum of each variable (thesis Table 3.2, Fig. 3.3–3.7), over speed (with dynamic load
 //! coefficients and road stress factors), over roads, the driver's a_v over speed on the eight
-//! ISO 8608 classes, and the error of Padé-N delays against exact delays.
+//! ISO 8608 classes, and the error of Padé-N delays against exact delays. A "suspension" is any
+//! axle's; [`axle_selections`] lists the usual choices of a vehicle: all axles, each
+//! load-sharing group of two or more, each axle.
 //!
 //! Every grid and speed point carries the ISO-weighted seat mean squares beside the mean
 //! squares of the variables (one Lyapunov equation of the weighted system), so that any
@@ -15,17 +17,20 @@ use crate::analysis::summary::{worst_rattle_space, WorstRattleSpace};
 use crate::analysis::{
     dynamic_load_coefficients, mean_squares, mean_squares_with_seat, root_mean_squares, MeanSquares,
 };
-use crate::error::{check_range, Error, Result};
+use crate::error::{check_range, echo, Error, Result};
 use crate::model::inputs::{InputModel, RoadInput, MAX_PADE_ORDER};
 use crate::model::iso8608::{RoadClass, DEFAULT_ALPHA_PER_M};
+use crate::model::layout::groups;
 use crate::model::mechanics::Mechanics;
 use crate::model::parameter_ranges::{SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M};
 use crate::model::pavement::road_stress_factor;
 use crate::model::road::Road;
 use crate::model::seat::{DriverSeat, SeatMeanSquares};
 use crate::model::statics::static_state;
-use crate::model::variables::{variable_index, variable_infos, VARIABLE_COUNT};
-use crate::model::vehicle::{Vehicle, AXLES};
+use crate::model::variables::{
+    axles_of_variables, suspension_deflections, variable_count, variable_infos,
+};
+use crate::model::vehicle::Vehicle;
 use crate::parallel::par_map;
 
 /// Where a variable's mean square is smallest on a grid.
@@ -112,23 +117,13 @@ impl SweepBase {
     /// Mean squares of all variables and at the seat of `vehicle` (a variant of the base
     /// vehicle).
     pub fn point_of(&self, vehicle: &Vehicle) -> Result<MeanSquares> {
-        let input = RoadInput::new(
-            self.inputs,
-            self.road,
-            self.speed_m_per_s,
-            &vehicle.geometry_m,
-        );
+        let input = RoadInput::new(self.inputs, self.road, self.speed_m_per_s, vehicle);
         mean_squares_with_seat(&Mechanics::with_seat(vehicle, self.driver), &input)
     }
 
     /// Mean squares of all variables of `vehicle` (a variant of the base vehicle).
     pub fn mean_squares_of(&self, vehicle: &Vehicle) -> Result<Vec<f64>> {
-        let input = RoadInput::new(
-            self.inputs,
-            self.road,
-            self.speed_m_per_s,
-            &vehicle.geometry_m,
-        );
+        let input = RoadInput::new(self.inputs, self.road, self.speed_m_per_s, vehicle);
         Ok(mean_squares(&Mechanics::with_seat(vehicle, self.driver), &input)?.0)
     }
 
@@ -140,18 +135,99 @@ impl SweepBase {
     }
 }
 
-/// Checks that `axles` names one or more suspensions, 0-based; `field` names them in the error.
-pub(crate) fn check_axles(field: &str, axles: &[usize]) -> Result<()> {
-    if axles.is_empty() || axles.iter().any(|&i| i >= AXLES) {
+/// Checks that `axles` names one or more suspensions of `vehicle`, 0-based; `field` names them
+/// in the error.
+pub(crate) fn check_axles(field: &str, axles: &[usize], vehicle: &Vehicle) -> Result<()> {
+    let n = vehicle.axle_count();
+    if axles.is_empty() || axles.iter().any(|&i| i >= n) {
         return Err(Error::invalid(
             field,
             format!(
-                "choose one or more suspensions among 0 to {} (0-based)",
-                AXLES - 1
+                "choose one or more suspensions among 0 to {} (0-based; the vehicle has {n} axles)",
+                n.saturating_sub(1)
             ),
         ));
     }
     Ok(())
+}
+
+/// A choice of suspensions swept together.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AxleSelection {
+    /// `all`, `group:NAME` or `axle:I` (I 1-based).
+    pub key: String,
+    /// What it is, e.g. `all 5 axles`, `group drive (axles 2, 3)`, `axle 1 (steer)`.
+    pub label: String,
+    /// The axles, 0-based.
+    pub axles: Vec<usize>,
+}
+
+/// The selections of `vehicle`: all axles, each load-sharing group of two or more axles, each
+/// axle.
+pub fn axle_selections(vehicle: &Vehicle) -> Vec<AxleSelection> {
+    let numbers = |axles: &[usize]| {
+        axles
+            .iter()
+            .map(|i| (i + 1).to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut out = vec![AxleSelection {
+        key: "all".into(),
+        label: format!("all {} axles", vehicle.axle_count()),
+        axles: vehicle.all_axles(),
+    }];
+    out.extend(
+        groups(vehicle)
+            .into_iter()
+            .filter(|g| g.axles.len() > 1)
+            .map(|g| AxleSelection {
+                key: format!("group:{}", g.name),
+                label: format!(
+                    "group {} on the {} (axles {})",
+                    g.name,
+                    g.body.key(),
+                    numbers(&g.axles)
+                ),
+                axles: g.axles,
+            }),
+    );
+    out.extend(
+        vehicle
+            .axles
+            .iter()
+            .enumerate()
+            .map(|(i, a)| AxleSelection {
+                key: format!("axle:{}", i + 1),
+                label: if a.name.is_empty() {
+                    format!("axle {}", i + 1)
+                } else {
+                    format!("axle {} ({})", i + 1, a.name)
+                },
+                axles: vec![i],
+            }),
+    );
+    out
+}
+
+/// The axles of the selection `key` of `vehicle` (one of [`axle_selections`]); `field` names
+/// the input in the error.
+pub fn resolve_selection(vehicle: &Vehicle, key: &str, field: &str) -> Result<Vec<usize>> {
+    let all = axle_selections(vehicle);
+    all.iter()
+        .find(|s| s.key == key)
+        .map(|s| s.axles.clone())
+        .ok_or_else(|| {
+            let keys: Vec<&str> = all.iter().map(|s| s.key.as_str()).collect();
+            Error::invalid(
+                field,
+                format!(
+                    "unknown selection {}; this vehicle has {}",
+                    echo(key),
+                    keys.join(", ")
+                ),
+            )
+        })
 }
 
 /// Mean squares of every variable on the grid `k × c` for suspensions `axles`; every k and c
@@ -162,7 +238,7 @@ pub fn sweep_suspensions(
     stiffness_n_per_m: &[f64],
     damping_ns_per_m: &[f64],
 ) -> Result<SuspensionGrid> {
-    check_axles("axles", axles)?;
+    check_axles("axles", axles, &base.vehicle)?;
     for (name, values, (min, max), unit) in [
         (
             "stiffness_n_per_m",
@@ -188,7 +264,7 @@ pub fn sweep_suspensions(
     let values = par_map(&points, |&(ik, ic)| {
         base.point_at(axles, stiffness_n_per_m[ik], damping_ns_per_m[ic])
     })?;
-    let mut ms = vec![vec![vec![0.0; nc]; nk]; VARIABLE_COUNT];
+    let mut ms = vec![vec![vec![0.0; nc]; nk]; variable_count(base.vehicle.axle_count())];
     let mut seat = vec![vec![SeatMeanSquares::default(); nc]; nk];
     for (&(ik, ic), point) in points.iter().zip(values) {
         for (v, value) in point.values.into_iter().enumerate() {
@@ -207,9 +283,10 @@ pub fn sweep_suspensions(
     })
 }
 
-/// The smallest value of each variable's grid and where it lies.
+/// The smallest value of each variable's grid and where it lies (`ms` holds every variable of
+/// a vehicle, 4 + 4N + 2 grids).
 pub fn grid_minima(ms: &[Vec<Vec<f64>>], k: &[f64], c: &[f64]) -> Vec<GridMinimum> {
-    variable_infos()
+    variable_infos(axles_of_variables(ms.len()))
         .into_iter()
         .zip(ms)
         .map(|(info, grid)| {
@@ -262,7 +339,7 @@ pub fn sweep_speed(
     gravity_m_per_s2: f64,
 ) -> Result<SpeedSweep> {
     let statics = static_state(&base.vehicle, gravity_m_per_s2)?;
-    let axles = base.vehicle.axles.len();
+    let axles = base.vehicle.axle_count();
     for (i, &kmh) in speeds_kmh.iter().enumerate() {
         check_speed(&format!("speed_kmh[{i}]"), kmh)?;
     }
@@ -273,7 +350,7 @@ pub fn sweep_speed(
         }
         .point_of(&base.vehicle)
     })?;
-    let mut ms = vec![Vec::new(); VARIABLE_COUNT];
+    let mut ms = vec![Vec::new(); variable_count(axles)];
     let mut dlc = vec![Vec::new(); axles];
     let mut stress = vec![Vec::new(); axles];
     let mut seat = Vec::new();
@@ -348,8 +425,8 @@ pub fn comfort_by_road_class(base: &SweepBase, speeds_kmh: &[f64]) -> Result<Roa
 impl SpeedSweep {
     /// The largest RMS suspension deflection at speed index `point`.
     pub fn worst_rattle_space(&self, point: usize) -> WorstRattleSpace {
-        let first = variable_index("suspension_1_deflection").expect("deflection variables exist");
-        worst_rattle_space((0..AXLES).map(|i| self.rms[first + i][point]))
+        let axles = self.dynamic_load_coefficient.len();
+        worst_rattle_space(suspension_deflections(axles).map(|v| self.rms[v][point]))
     }
 }
 
@@ -456,7 +533,7 @@ mod tests {
     fn grids_and_speed_sweeps_carry_the_driver_a_v() {
         let base = SweepBase::from_scenario(&Scenario::default()).unwrap();
         let grid = sweep_suspensions(&base, &[0, 1, 2, 3, 4], &[2e5, 3e5], &[2e4]).unwrap();
-        let av = SweepQuantity::parse(DRIVER_A_V_KEY, "q").unwrap();
+        let av = SweepQuantity::parse(DRIVER_A_V_KEY, "q", 5).unwrap();
         let values = grid.values(av);
         let mut s = Scenario::default();
         s.vehicle.set_suspension(&[0, 1, 2, 3, 4], 3e5, 2e4);

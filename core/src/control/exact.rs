@@ -213,7 +213,7 @@ impl ExactLoop {
     /// filters add states, not inputs, so the delayed columns stay as they are).
     pub fn seat_mean_squares(&self) -> Result<SeatMeanSquares> {
         let system = &self.closed_loop.system;
-        let weighted = system.with_output_filters(&seat_filters());
+        let weighted = system.with_output_filters(&seat_filters(self.closed_loop.actuators));
         let cov = delayed_covariance_of(
             &weighted.a,
             &weighted.b,
@@ -242,7 +242,7 @@ mod tests {
             InputModel::Pade(order),
             Road::preset("smooth").unwrap(),
             25.0,
-            &v.geometry_m,
+            &v,
         );
         state_space(&Mechanics::new(&v), &input).unwrap()
     }
@@ -254,13 +254,13 @@ mod tests {
     fn the_design_model_as_plant_gives_the_design() {
         let weights = ControlWeights {
             mu: preset_mu("table-4.1", "weights").unwrap(),
-            rho: [1e-8; 5],
+            rho: vec![1e-8; 5],
         };
         for order in [1, 3] {
             let ss = thesis_pade(order);
             for measurements in [Measurements::Lsm1, Measurements::Lsm2] {
                 let spec = H2Spec {
-                    weights,
+                    weights: weights.clone(),
                     measurements,
                     sensor_noise: 1e-6,
                 };
@@ -309,7 +309,7 @@ mod tests {
         let ss = thesis_pade(1);
         let weights = ControlWeights {
             mu: preset_mu("table-4.1", "weights").unwrap(),
-            rho: [1e-8; 5],
+            rho: vec![1e-8; 5],
         };
         let spec = H2Spec {
             weights,

@@ -14,8 +14,8 @@ use crate::linalg::system::LinearSystem;
 use crate::model::frequency::psd_peaks;
 use crate::model::inputs::InputModel;
 use crate::model::seat::SeatMeanSquares;
-use crate::model::variables::PERFORMANCE_COUNT;
-use crate::model::vehicle::AXLES;
+use crate::model::state_space::axles;
+use crate::model::variables::performance_count;
 
 use super::closed_loop::{ClosedLoop, Performance};
 use super::design_orders::DesignOrderSweep;
@@ -38,28 +38,28 @@ pub struct ControlOutcome {
     pub measurements: Option<Measurements>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sensor_noise: Option<f64>,
-    /// μ used (after tuning, the weights it found).
-    pub weights: [f64; PERFORMANCE_COUNT],
-    /// ρ used.
-    pub rho: [f64; AXLES],
+    /// μ used (after tuning, the weights it found), one per performance variable (4 + 2N).
+    pub weights: Vec<f64>,
+    /// ρ used, one per actuator (N).
+    pub rho: Vec<f64>,
     /// μ_i E\[z_i²\], closed loop.
-    pub variants: [f64; PERFORMANCE_COUNT],
+    pub variants: Vec<f64>,
     /// E\[z_i²\] of the passive vehicle.
-    pub passive_mean_square: [f64; PERFORMANCE_COUNT],
+    pub passive_mean_square: Vec<f64>,
     /// 100 (1 − E\[z_i²\] / E\[z_i²\]_passive): positive is better than passive.
-    pub improvement_percent: [f64; PERFORMANCE_COUNT],
+    pub improvement_percent: Vec<f64>,
     /// E\[u_j²\], N².
-    pub actuator_mean_square_force_n2: [f64; AXLES],
+    pub actuator_mean_square_force_n2: Vec<f64>,
     /// √E\[u_j²\], the RMS actuator forces, N.
-    pub actuator_rms_force_n: [f64; AXLES],
+    pub actuator_rms_force_n: Vec<f64>,
     /// ρ_j E\[u_j²\].
-    pub actuator_variants: [f64; AXLES],
-    /// K (5 × states): u = −K x (LQG) or u = −K x̂ (H2).
+    pub actuator_variants: Vec<f64>,
+    /// K (N × states): u = −K x (LQG) or u = −K x̂ (H2).
     pub gain: Vec<Vec<f64>>,
     /// Kalman gain L (states × measurements), H2 only.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub filter_gain: Option<Vec<Vec<f64>>>,
-    /// Eigenvalues of the closed loop (23 or 46 states).
+    /// Eigenvalues of the closed loop (n or 2n states; 23 or 46 for the thesis vehicle).
     pub closed_loop_modes: Vec<Pole>,
     pub control_riccati: RiccatiReport,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -101,13 +101,13 @@ pub struct DesignModelOutcome {
     /// The road model of the design: `{"pade": N}`.
     pub inputs: InputModel,
     /// μ_i E\[z_i²\] of the design model's closed loop.
-    pub variants: [f64; PERFORMANCE_COUNT],
+    pub variants: Vec<f64>,
     /// E\[z_i²\] of the passive vehicle on the design model's road.
-    pub passive_mean_square: [f64; PERFORMANCE_COUNT],
+    pub passive_mean_square: Vec<f64>,
     /// 100 (1 − E\[z_i²\] / E\[z_i²\]_passive) on the design model: the promised improvement.
-    pub improvement_percent: [f64; PERFORMANCE_COUNT],
-    /// E\[u_j²\] on the design model, N².
-    pub actuator_mean_square_force_n2: [f64; AXLES],
+    pub improvement_percent: Vec<f64>,
+    /// E\[u_j²\] on the design model, N² (one per axle).
+    pub actuator_mean_square_force_n2: Vec<f64>,
     /// Relative residual of the design model's closed-loop covariance.
     pub covariance_residual: f64,
 }
@@ -143,7 +143,7 @@ fn design(ss: &LinearSystem, kind: ControlKind, weights: &ControlWeights) -> Res
             sensor_noise,
         } => {
             let spec = H2Spec {
-                weights: *weights,
+                weights: weights.clone(),
                 measurements,
                 sensor_noise,
             };
@@ -160,14 +160,16 @@ fn design(ss: &LinearSystem, kind: ControlKind, weights: &ControlWeights) -> Res
     })
 }
 
-/// The weights of `spec` (tuned on `ss` if asked) and the controller designed with them.
+/// The weights of `spec` (tuned on `ss` if asked) and the controller designed with them;
+/// `passive` are the passive mean squares of the 4 + 2N performance variables.
 fn tuned_design(
     spec: &ControlSpec,
     ss: &LinearSystem,
     passive: &[f64],
 ) -> Result<(ControlWeights, Option<Tuning>, Designed)> {
-    spec.validate()?;
-    let mut weights = spec.weights()?;
+    let axles = axles(ss);
+    spec.validate(axles)?;
+    let mut weights = spec.weights(axles, passive)?;
     let tuning = match &spec.tune {
         Some(t) => {
             let tuning = tune_weights(&weights, passive, t, |w| {
@@ -183,14 +185,14 @@ fn tuned_design(
 }
 
 /// Designs and evaluates the controller of `spec` for `ss`; `passive_mean_squares` are the
-/// passive vehicle's (at least the 14 performance variables), `frequency_hz` the PSD grid.
+/// passive vehicle's (at least the 4 + 2N performance variables), `frequency_hz` the PSD grid.
 pub fn evaluate_control(
     spec: &ControlSpec,
     ss: &LinearSystem,
     passive_mean_squares: &[f64],
     frequency_hz: &[f64],
 ) -> Result<ControlOutcome> {
-    let passive = &passive_mean_squares[..PERFORMANCE_COUNT];
+    let passive = &passive_mean_squares[..performance_count(axles(ss))];
     let (weights, tuning, d) = tuned_design(spec, ss, passive)?;
     let psd = d.closed_loop.psd(frequency_hz)?;
     let modes = d.closed_loop.modes()?;
@@ -211,7 +213,8 @@ pub fn evaluate_control(
 pub struct ExactPlant<'a> {
     pub system: &'a LinearSystem,
     pub inputs: &'a DelayedInputs,
-    /// E\[z_i²\] of the passive truck with exact delays (at least the 14 performance variables).
+    /// E\[z_i²\] of the passive truck with exact delays (at least the 4 + 2N performance
+    /// variables).
     pub passive_mean_squares: &'a [f64],
 }
 
@@ -237,8 +240,11 @@ pub fn design_and_evaluate_exactly(
     plant: &ExactPlant,
 ) -> Result<ExactEvaluation> {
     spec.validate_with_inputs(InputModel::Exact)?;
-    let (weights, tuning, designed) =
-        tuned_design(spec, design_ss, &design_passive[..PERFORMANCE_COUNT])?;
+    let (weights, tuning, designed) = tuned_design(
+        spec,
+        design_ss,
+        &design_passive[..performance_count(axles(design_ss))],
+    )?;
     let Some((measurements, sensor_noise)) = spec.h2_measurements() else {
         return Err(Error::invalid(
             "control.kind",
@@ -281,8 +287,9 @@ pub fn evaluate_control_exactly(
     let psd = e.exact_loop.psd(frequency_hz)?;
     let modes = e.exact_loop.modes()?;
     let seat = e.exact_loop.seat_mean_squares()?;
-    let passive = &plant.passive_mean_squares[..PERFORMANCE_COUNT];
-    let design_passive = &design_passive[..PERFORMANCE_COUNT];
+    let performance = performance_count(axles(design_ss));
+    let passive = &plant.passive_mean_squares[..performance];
+    let design_passive = &design_passive[..performance];
     let mut outcome = outcome(
         spec,
         &e.weights,
@@ -295,7 +302,7 @@ pub fn evaluate_control_exactly(
     outcome.design_model = Some(DesignModelOutcome {
         inputs: spec.design_model(),
         variants: e.promised.variants,
-        passive_mean_square: std::array::from_fn(|i| design_passive[i]),
+        passive_mean_square: design_passive.to_vec(),
         improvement_percent: improvement_percent(&e.promised.mean_squares, design_passive),
         actuator_mean_square_force_n2: e.promised.actuator_mean_squares,
         covariance_residual: e.promised.covariance_residual,
@@ -326,14 +333,14 @@ fn outcome(
         kind: spec.kind_key(),
         measurements,
         sensor_noise,
-        weights: weights.mu,
-        rho: weights.rho,
-        variants: p.variants,
-        passive_mean_square: std::array::from_fn(|i| passive[i]),
+        weights: weights.mu.clone(),
+        rho: weights.rho.clone(),
+        variants: p.variants.clone(),
+        passive_mean_square: passive.to_vec(),
         improvement_percent: improvement_percent(&p.mean_squares, passive),
-        actuator_mean_square_force_n2: p.actuator_mean_squares,
-        actuator_rms_force_n: p.actuator_mean_squares.map(f64::sqrt),
-        actuator_variants: p.actuator_variants,
+        actuator_mean_square_force_n2: p.actuator_mean_squares.clone(),
+        actuator_rms_force_n: p.actuator_mean_squares.iter().map(|m| m.sqrt()).collect(),
+        actuator_variants: p.actuator_variants.clone(),
         gain: rows(&d.gain),
         filter_gain: d.filter_gain.as_ref().map(rows),
         closed_loop_modes: modes,

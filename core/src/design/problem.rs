@@ -32,10 +32,11 @@ use crate::error::Result;
 use crate::linalg::sensitivity::{MeanSquareSensitivity, SystemDerivative};
 use crate::linalg::sqp::{Nlp, NlpPoint};
 use crate::model::inputs::{InputModel, RoadInput};
+use crate::model::layout::groups as load_sharing_groups;
 use crate::model::mechanics::Mechanics;
 use crate::model::seat::{seat_filters, DriverSeat};
 use crate::model::state_space::{state_space, suspension_derivatives};
-use crate::model::statics::{static_state, StaticState, LOAD_SHARING_GROUPS};
+use crate::model::statics::{static_state, StaticState};
 use crate::model::variables::variable_index;
 use crate::model::vehicle::Vehicle;
 
@@ -154,8 +155,8 @@ pub struct DesignProblem {
     pub baseline_objective: f64,
 }
 
-fn row(key: &str) -> usize {
-    variable_index(key).expect("a validated variable key")
+fn row(axles: usize, key: &str) -> usize {
+    variable_index(axles, key).expect("a validated variable key")
 }
 
 impl DesignProblem {
@@ -163,7 +164,10 @@ impl DesignProblem {
     pub fn new(scenario: &Scenario, spec: &DesignSpec) -> Result<DesignProblem> {
         let vehicle = scenario.vehicle.clone();
         let groups: Vec<Vec<usize>> = match &spec.suspensions {
-            Suspensions::Tandems => LOAD_SHARING_GROUPS.iter().map(|g| g.to_vec()).collect(),
+            Suspensions::Tandems => load_sharing_groups(&vehicle)
+                .into_iter()
+                .map(|g| g.axles)
+                .collect(),
             Suspensions::All => (0..vehicle.axles.len()).map(|i| vec![i]).collect(),
             Suspensions::Axles(list) => list.iter().map(|n| vec![n - 1]).collect(),
         };
@@ -183,8 +187,9 @@ impl DesignProblem {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
+        let axles = vehicle.axle_count();
         let mech = Mechanics::with_seat(&vehicle, scenario.driver);
-        let probe = RoadInput::new(inputs, conditions[0].road, 1.0, &vehicle.geometry_m);
+        let probe = RoadInput::new(inputs, conditions[0].road, 1.0, &vehicle);
         let (states, outputs) = {
             let ss = state_space(&mech, &probe)?;
             (ss.states(), ss.outputs())
@@ -192,9 +197,11 @@ impl DesignProblem {
         let seat_filtered = spec.objective == ObjectiveSpec::DriverAv;
         // a_wz² and a_wx²: the first two filter outputs (Wk vertical, Wd fore-aft).
         let (objective_rows, root) = match &spec.objective {
-            ObjectiveSpec::MeanSquare(k) => (vec![(row(k), 1.0)], false),
-            ObjectiveSpec::Rms(k) => (vec![(row(k), 1.0)], true),
-            ObjectiveSpec::Weights(w) => (w.iter().map(|(k, x)| (row(k), *x)).collect(), false),
+            ObjectiveSpec::MeanSquare(k) => (vec![(row(axles, k), 1.0)], false),
+            ObjectiveSpec::Rms(k) => (vec![(row(axles, k), 1.0)], true),
+            ObjectiveSpec::Weights(w) => {
+                (w.iter().map(|(k, x)| (row(axles, k), *x)).collect(), false)
+            }
             ObjectiveSpec::DriverAv => (vec![(outputs, 1.0), (outputs + 1, 1.0)], true),
         };
         let per_axle = suspension_derivatives(&mech, states);
@@ -214,7 +221,7 @@ impl DesignProblem {
                         c: Some(c),
                     };
                     if seat_filtered {
-                        d.with_output_filters(outputs, &seat_filters())
+                        d.with_output_filters(outputs, &seat_filters(axles))
                     } else {
                         d
                     }
@@ -326,7 +333,7 @@ impl DesignProblem {
         self.conditions
             .iter()
             .map(|c| {
-                let input = RoadInput::new(inputs, c.road, c.speed_m_per_s, &vehicle.geometry_m);
+                let input = RoadInput::new(inputs, c.road, c.speed_m_per_s, vehicle);
                 if self.seat_filtered {
                     let m = mean_squares_with_seat(&mech, &input)?;
                     Ok(m.values.into_iter().chain(m.seat.to_array()).collect())
@@ -347,13 +354,12 @@ impl DesignProblem {
             })
             .collect();
         let mech = Mechanics::with_seat(&vehicle, self.driver);
-        let filters = seat_filters();
+        let filters = seat_filters(vehicle.axle_count());
         let systems = self
             .conditions
             .iter()
             .map(|c| {
-                let input =
-                    RoadInput::new(self.inputs, c.road, c.speed_m_per_s, &vehicle.geometry_m);
+                let input = RoadInput::new(self.inputs, c.road, c.speed_m_per_s, &vehicle);
                 let ss = state_space(&mech, &input)?;
                 Ok(if self.seat_filtered {
                     ss.with_output_filters(&filters)
@@ -420,8 +426,8 @@ impl DesignProblem {
             })
             .unwrap_or_default();
         let axles = vehicle.axles.len();
-        let deflection = row("suspension_1_deflection");
-        let force = row("tire_1_force");
+        let deflection = row(axles, "suspension_1_deflection");
+        let force = row(axles, "tire_1_force");
         for (c, cond) in self.conditions.iter().enumerate() {
             let rows: Vec<(usize, f64)> = self
                 .objective_rows

@@ -5,7 +5,7 @@
 //!
 //! [0, F_tail] with F_tail = 256 Hz is first cut into panels no wider than 0.25 Hz below 8 Hz and
 //! a doubling sequence above, so that each panel holds well under one period of the wheelbase
-//! oscillations of a vehicle's PSD (period 1/(Δ5 − Δ1) Hz); the tail [F_tail, ∞) is mapped to
+//! oscillations of a vehicle's PSD (period 1/(Δ_N − Δ_1) Hz); the tail [F_tail, ∞) is mapped to
 //! t ∈ (0, 1] by f = F_tail/t, where every integrand decaying at least as f⁻² stays bounded. Each
 //! panel gets a 7-point Gauss / 15-point Kronrod pair; the panel with the largest error estimate,
 //! relative to the running total of each component, is bisected until for every component the
@@ -91,14 +91,16 @@ impl<const N: usize> Ord for Panel<N> {
     }
 }
 
-/// ∫₀^∞ S_i(f) df of the N components of `integrand` (which writes S(f) into its array) to
-/// relative accuracy `rel_tol` (e.g. 1e-4) for every component; `method` names the integral in
-/// an error.
+/// ∫₀^∞ S_i(f) df of the first `count` (at most N) components of `integrand` (which writes S(f)
+/// into its array of capacity N) to relative accuracy `rel_tol` (e.g. 1e-4) for every component;
+/// `method` names the integral in an error.
 pub fn integrate_spectrum<const N: usize>(
     method: &str,
+    count: usize,
     mut integrand: impl FnMut(f64, &mut [f64; N]) -> Result<()>,
     rel_tol: f64,
 ) -> Result<Integral> {
+    let count = count.min(N);
     let mut evaluations = 0usize;
     let mut eval = |a: f64, b: f64, tail: bool| -> Result<Panel<N>> {
         let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
@@ -116,7 +118,7 @@ pub fn integrate_spectrum<const N: usize>(
                 };
                 integrand(f, &mut s)?;
                 evaluations += 1;
-                for v in 0..N {
+                for v in 0..count {
                     let y = s[v] * jac;
                     k15[v] += WGK[i] * y;
                     if i % 2 == 1 {
@@ -154,13 +156,13 @@ pub fn integrate_spectrum<const N: usize>(
     let mut totals = [0.0; N];
     let mut errors = [0.0; N];
     for p in &panels {
-        for v in 0..N {
+        for v in 0..count {
             totals[v] += p.value[v];
             errors[v] += p.error[v];
         }
     }
     let priority = |p: &Panel<N>, totals: &[f64; N]| {
-        (0..N)
+        (0..count)
             .map(|v| p.error[v] / totals[v].abs().max(f64::MIN_POSITIVE))
             .fold(0.0, f64::max)
     };
@@ -172,10 +174,14 @@ pub fn integrate_spectrum<const N: usize>(
         })
         .collect();
     let converged = |totals: &[f64; N], errors: &[f64; N]| {
-        (0..N).all(|v| errors[v] <= rel_tol * totals[v].abs())
+        (0..count).all(|v| errors[v] <= rel_tol * totals[v].abs())
     };
-    let finite =
-        |totals: &[f64; N], errors: &[f64; N]| totals.iter().chain(errors).all(|x| x.is_finite());
+    let finite = |totals: &[f64; N], errors: &[f64; N]| {
+        totals[..count]
+            .iter()
+            .chain(&errors[..count])
+            .all(|x| x.is_finite())
+    };
     loop {
         // An infinite sum would pass the relative test (∞ ≤ tol · ∞): it is a divergence.
         if !finite(&totals, &errors) {
@@ -197,22 +203,22 @@ pub fn integrate_spectrum<const N: usize>(
         let mid = 0.5 * (worst.a + worst.b);
         for (a, b) in [(worst.a, mid), (mid, worst.b)] {
             let mut p = eval(a, b, worst.tail)?;
-            for v in 0..N {
+            for v in 0..count {
                 totals[v] += p.value[v];
                 errors[v] += p.error[v];
             }
             p.priority = priority(&p, &totals);
             heap.push(p);
         }
-        for v in 0..N {
+        for v in 0..count {
             totals[v] -= worst.value[v];
             errors[v] -= worst.error[v];
         }
     }
     // Sum again from the panels to shed the rounding of the running updates.
-    let (mut values, mut error_estimates) = (vec![0.0; N], vec![0.0; N]);
+    let (mut values, mut error_estimates) = (vec![0.0; count], vec![0.0; count]);
     for p in heap.iter() {
-        for v in 0..N {
+        for v in 0..count {
             values[v] += p.value[v];
             error_estimates[v] += p.error[v];
         }
@@ -244,7 +250,7 @@ mod tests {
     fn known_integrals_to_the_asked_accuracy_with_honest_estimates() {
         let exact = [PI / 2.0, 1.0, 0.5 + (3.0f64 / 0.01).atan() / PI, PI / 2.0];
         for rel_tol in [1e-4, 1e-8] {
-            let r = integrate_spectrum("test integral", spectra, rel_tol).unwrap();
+            let r = integrate_spectrum("test integral", 4, spectra, rel_tol).unwrap();
             for i in 0..4 {
                 let error = (r.values[i] - exact[i]).abs();
                 assert!(
@@ -273,6 +279,7 @@ mod tests {
         // ∫_256^∞ of 1/f² is 1/256: a spectrum that vanishes below 256 Hz.
         let r = integrate_spectrum(
             "tail",
+            1,
             |f, out: &mut [f64; 1]| {
                 out[0] = if f >= TAIL_HZ { 1.0 / (f * f) } else { 0.0 };
                 Ok(())
@@ -292,6 +299,7 @@ mod tests {
         // ∫ 1/f df diverges at 0: the bisection gives up with an error naming the integral.
         let e = integrate_spectrum(
             "divergent integral",
+            1,
             |f, out: &mut [f64; 1]| {
                 out[0] = 1.0 / (f * (1.0 + f * f));
                 Ok(())
@@ -302,6 +310,7 @@ mod tests {
         assert!(e.to_string().contains("divergent integral"), "{e}");
         let e = integrate_spectrum(
             "x",
+            1,
             |_, _: &mut [f64; 1]| Err(Error::numerical("integrand", "broken")),
             1e-6,
         )

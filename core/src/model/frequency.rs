@@ -1,11 +1,13 @@
 //! Frequency response (docs/model.md §6, thesis Eq. 3.19–3.21): the transfer matrices from the
 //! wheel displacements and from the road white noise, and single-sided response PSDs per Hz.
 //!
-//! Instead of (jωI − A)⁻¹ on the 23-state system, each frequency solves the 9-DOF dynamic
-//! stiffness D(ω) r = K_q q with D = K − ω²M + jωC. The five axles couple only to their bodies,
-//! so the axle block of D is diagonal: eliminating it leaves a 4 × 4 complex system for the
-//! bodies (Schur complement), about twenty times cheaper than a dense solve. Where an axle
-//! pivot vanishes (an undamped axle exactly at its hop frequency) a dense pivoted LU is used.
+//! Instead of (jωI − A)⁻¹ on the whole state-space system, each frequency solves the (4 + N)-DOF
+//! dynamic stiffness D(ω) r = K_q q with D = K − ω²M + jωC. Every axle couples only to its own
+//! body, so the N × N axle block of D is diagonal whatever the layout: eliminating it leaves a
+//! 4 × 4 complex system for the bodies (Schur complement), about twenty times cheaper than a
+//! dense solve. Where an axle pivot vanishes (an undamped axle exactly at its hop frequency) a
+//! dense pivoted LU is used. The per-frequency work uses fixed-capacity arrays
+//! ([`MAX_AXLES`], [`MAX_DOF`], [`MAX_VARIABLES`]) and allocates nothing.
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
@@ -15,9 +17,10 @@ use crate::error::{number, Error, Result};
 use crate::linalg::grids::{linspace, logspace};
 use crate::linalg::quadrature::{integrate_spectrum, Integral};
 use crate::model::inputs::RoadInput;
-use crate::model::mechanics::{Mechanics, BODY_DOF, DOF};
-use crate::model::variables::{output_maps, VARIABLE_COUNT};
-use crate::model::vehicle::AXLES;
+use crate::model::mechanics::{Mechanics, BODY_DOF, MAX_DOF};
+use crate::model::seat::{seat_variable_indices, SEAT_WEIGHTINGS};
+use crate::model::variables::{output_maps, MAX_VARIABLES};
+use crate::model::vehicle::MAX_AXLES;
 
 type C64 = Complex64;
 const ZERO: C64 = C64 { re: 0.0, im: 0.0 };
@@ -142,6 +145,7 @@ struct RoadTerm {
 pub struct FrequencyModel {
     mech: Mechanics,
     input: RoadInput,
+    variables: usize,
     coordinate_terms: Vec<CoordinateTerm>,
     road_terms: Vec<RoadTerm>,
     blocks: Blocks,
@@ -150,22 +154,27 @@ pub struct FrequencyModel {
 /// K, C, M split into the body block, the body–axle coupling and the (diagonal) axle block.
 #[derive(Debug, Clone)]
 struct Blocks {
+    axles: usize,
     body_k: [[f64; BODY_DOF]; BODY_DOF],
     body_c: [[f64; BODY_DOF]; BODY_DOF],
     body_m: [[f64; BODY_DOF]; BODY_DOF],
-    links: [AxleLinks; AXLES],
-    axle_k: [f64; AXLES],
-    axle_c: [f64; AXLES],
-    axle_m: [f64; AXLES],
+    links: [AxleLinks; MAX_AXLES],
+    axle_k: [f64; MAX_AXLES],
+    axle_c: [f64; MAX_AXLES],
+    axle_m: [f64; MAX_AXLES],
+    tire_k: [f64; MAX_AXLES],
 }
+
+/// Most body coordinates an axle couples to: its body's bounce and pitch.
+const MAX_LINKS: usize = 2;
 
 /// The non-zero body–axle couplings of one axle (its body's bounce and pitch): body rows with
 /// their stiffness and damping entries.
 #[derive(Debug, Clone, Copy, Default)]
 struct AxleLinks {
-    rows: [usize; BODY_DOF],
-    k: [f64; BODY_DOF],
-    c: [f64; BODY_DOF],
+    rows: [usize; MAX_LINKS],
+    k: [f64; MAX_LINKS],
+    c: [f64; MAX_LINKS],
     count: usize,
 }
 
@@ -179,6 +188,7 @@ impl AxleLinks {
             );
             if k != 0.0 || c != 0.0 {
                 let n = links.count;
+                assert!(n < MAX_LINKS, "an axle couples to its own body only");
                 (links.rows[n], links.k[n], links.c[n]) = (row, k, c);
                 links.count += 1;
             }
@@ -189,20 +199,33 @@ impl AxleLinks {
 
 impl Blocks {
     fn new(m: &Mechanics) -> Self {
-        let body = |x: &crate::model::mechanics::Mat9| {
-            std::array::from_fn(|r| std::array::from_fn(|c| x[(r, c)]))
-        };
-        let axle = |x: &crate::model::mechanics::Mat9| {
-            std::array::from_fn(|i| x[(BODY_DOF + i, BODY_DOF + i)])
+        let axles = m.axles();
+        let body = |x: &DMatrix<f64>| std::array::from_fn(|r| std::array::from_fn(|c| x[(r, c)]));
+        let axle = |x: &DMatrix<f64>| {
+            std::array::from_fn(|i| {
+                if i < axles {
+                    x[(BODY_DOF + i, BODY_DOF + i)]
+                } else {
+                    0.0
+                }
+            })
         };
         Blocks {
+            axles,
             body_k: body(&m.stiffness),
             body_c: body(&m.damping),
             body_m: body(&m.mass),
-            links: std::array::from_fn(|i| AxleLinks::new(m, i)),
+            links: std::array::from_fn(|i| {
+                if i < axles {
+                    AxleLinks::new(m, i)
+                } else {
+                    AxleLinks::default()
+                }
+            }),
             axle_k: axle(&m.stiffness),
             axle_c: axle(&m.damping),
             axle_m: axle(&m.mass),
+            tire_k: std::array::from_fn(|i| m.tire_stiffness.get(i).copied().unwrap_or(0.0)),
         }
     }
 }
@@ -215,8 +238,8 @@ enum Factored {
     /// order of its [`AxleLinks`]), LU of the body Schur complement S = D_bb − D_ba D_aa⁻¹ D_ab
     /// with its row permutation.
     Structured {
-        inv_axle: [C64; AXLES],
-        coupling: [[C64; BODY_DOF]; AXLES],
+        inv_axle: [C64; MAX_AXLES],
+        coupling: [[C64; MAX_LINKS]; MAX_AXLES],
         lu: [[C64; BODY_DOF]; BODY_DOF],
         perm: [usize; BODY_DOF],
     },
@@ -228,8 +251,9 @@ impl FrequencyModel {
     pub fn new(mech: &Mechanics, input: &RoadInput) -> Self {
         let mut coordinate_terms = Vec::new();
         let mut road_terms = Vec::new();
-        for (var, map) in output_maps(mech).iter().enumerate() {
-            for coord in 0..DOF {
+        let maps = output_maps(mech);
+        for (var, map) in maps.iter().enumerate() {
+            for coord in 0..mech.dof() {
                 let (displacement, acceleration) =
                     (map.displacement[coord], map.acceleration[coord]);
                 if displacement != 0.0 || acceleration != 0.0 {
@@ -250,6 +274,7 @@ impl FrequencyModel {
         FrequencyModel {
             mech: mech.clone(),
             input: input.clone(),
+            variables: maps.len(),
             coordinate_terms,
             road_terms,
             blocks: Blocks::new(mech),
@@ -259,6 +284,16 @@ impl FrequencyModel {
     /// The road input.
     pub fn input(&self) -> &RoadInput {
         &self.input
+    }
+
+    /// Number of response variables (4 + 4N + 2: the per-axle ones, then the seat's).
+    pub fn variable_count(&self) -> usize {
+        self.variables
+    }
+
+    /// Number of axles N.
+    pub fn axles(&self) -> usize {
+        self.blocks.axles
     }
 
     /// D(ω)[r][c] = K − ω²M + jωC.
@@ -272,17 +307,19 @@ impl FrequencyModel {
 
     fn factor(&self, omega: f64) -> Result<Factored> {
         let b = &self.blocks;
+        let axles = b.axles;
         let w2 = omega * omega;
-        let mut inv_axle = [ZERO; AXLES];
+        let mut inv_axle = [ZERO; MAX_AXLES];
         let mut singular = false;
-        for (i, inv) in inv_axle.iter_mut().enumerate() {
+        for (i, inv) in inv_axle.iter_mut().enumerate().take(axles) {
             let d = C64::new(b.axle_k[i] - w2 * b.axle_m[i], omega * b.axle_c[i]);
             let tiny = 1e-12 * b.axle_k[i];
             singular |= d.norm_sqr() <= tiny * tiny;
             *inv = d.inv();
         }
         if singular {
-            let dense = DMatrix::from_fn(DOF, DOF, |r, c| self.entry(omega, r, c));
+            let dof = self.mech.dof();
+            let dense = DMatrix::from_fn(dof, dof, |r, c| self.entry(omega, r, c));
             return Ok(Factored::Dense(dense.lu()));
         }
         let mut s: [[C64; BODY_DOF]; BODY_DOF] = std::array::from_fn(|r| {
@@ -290,8 +327,8 @@ impl FrequencyModel {
                 C64::new(b.body_k[r][c] - w2 * b.body_m[r][c], omega * b.body_c[r][c])
             })
         });
-        let mut coupling = [[ZERO; BODY_DOF]; AXLES];
-        for (i, links) in b.links.iter().enumerate() {
+        let mut coupling = [[ZERO; MAX_LINKS]; MAX_AXLES];
+        for (i, links) in b.links.iter().enumerate().take(axles) {
             let n = links.count;
             for j in 0..n {
                 coupling[i][j] = C64::new(links.k[j], omega * links.c[j]);
@@ -336,20 +373,26 @@ impl FrequencyModel {
         })
     }
 
-    /// Solves D(ω) r = K_q q (the tire forces kt∘q act on the axles only).
-    fn solve(&self, factored: &Factored, q: &[C64; AXLES]) -> Result<[C64; DOF]> {
-        let axle_force: [C64; AXLES] = std::array::from_fn(|i| q[i] * self.mech.tire_stiffness[i]);
-        let mut r = [ZERO; DOF];
+    /// Solves D(ω) r = K_q q (the tire forces kt∘q act on the axles only); q has one entry per
+    /// wheel, r (first 4 + N entries) one per coordinate.
+    fn solve(&self, factored: &Factored, q: &[C64], r: &mut [C64; MAX_DOF]) -> Result<()> {
+        let b = &self.blocks;
+        let axles = b.axles;
+        let mut axle_force = [ZERO; MAX_AXLES];
+        for i in 0..axles {
+            axle_force[i] = q[i] * b.tire_k[i];
+        }
         match factored {
             Factored::Dense(lu) => {
-                let mut rhs = nalgebra::DVector::from_element(DOF, ZERO);
-                for i in 0..AXLES {
+                let dof = BODY_DOF + axles;
+                let mut rhs = nalgebra::DVector::from_element(dof, ZERO);
+                for i in 0..axles {
                     rhs[BODY_DOF + i] = axle_force[i];
                 }
                 let x = lu.solve(&rhs).ok_or_else(|| Error::Unstable {
                     reason: "the dynamic stiffness is singular".into(),
                 })?;
-                r.copy_from_slice(x.as_slice());
+                r[..dof].copy_from_slice(x.as_slice());
             }
             Factored::Structured {
                 inv_axle,
@@ -358,17 +401,17 @@ impl FrequencyModel {
                 perm,
             } => {
                 // Body right-hand side: −D_ba D_aa⁻¹ f_a.
-                let links = &self.blocks.links;
-                let mut b = [ZERO; BODY_DOF];
-                for i in 0..AXLES {
+                let links = &b.links;
+                let mut rhs = [ZERO; BODY_DOF];
+                for i in 0..axles {
                     let scaled = axle_force[i] * inv_axle[i];
                     for j in 0..links[i].count {
-                        b[links[i].rows[j]] -= coupling[i][j] * scaled;
+                        rhs[links[i].rows[j]] -= coupling[i][j] * scaled;
                     }
                 }
                 let mut y = [ZERO; BODY_DOF];
                 for i in 0..BODY_DOF {
-                    let mut v = b[perm[i]];
+                    let mut v = rhs[perm[i]];
                     for k in 0..i {
                         v -= lu[i][k] * y[k];
                     }
@@ -381,7 +424,7 @@ impl FrequencyModel {
                     }
                     r[i] = v / lu[i][i];
                 }
-                for i in 0..AXLES {
+                for i in 0..axles {
                     let mut v = axle_force[i];
                     for j in 0..links[i].count {
                         v -= coupling[i][j] * r[links[i].rows[j]];
@@ -390,42 +433,76 @@ impl FrequencyModel {
                 }
             }
         }
-        Ok(r)
+        Ok(())
     }
 
-    /// All variables for coordinates `r` and wheel elevations `q` at ω: z = −ω² a·r + d·r + e·q.
-    fn outputs(&self, omega: f64, r: &[C64; DOF], q: &[C64; AXLES]) -> [C64; VARIABLE_COUNT] {
+    /// All variables into the first 4 + 4N + 2 entries of `z` for coordinates `r` and wheel
+    /// elevations `q` at ω: z = −ω² a·r + d·r + e·q.
+    fn outputs(&self, omega: f64, r: &[C64; MAX_DOF], q: &[C64], z: &mut [C64; MAX_VARIABLES]) {
         let w2 = omega * omega;
-        let mut z = [ZERO; VARIABLE_COUNT];
+        z[..self.variables].fill(ZERO);
         for t in &self.coordinate_terms {
             z[t.var] += r[t.coord] * (t.displacement - w2 * t.acceleration);
         }
         for t in &self.road_terms {
             z[t.var] += q[t.wheel] * t.coef;
         }
-        z
     }
 
-    /// Responses of every variable to a given set of wheel displacements q at ω.
-    pub fn response_to_wheels(
+    /// The variables for wheel elevations `q` at ω with `factored` = D(ω), into `z`.
+    fn respond(
         &self,
         omega: f64,
-        q: &[C64; AXLES],
-    ) -> Result<[C64; VARIABLE_COUNT]> {
-        let f = self.factor(omega)?;
-        Ok(self.outputs(omega, &self.solve(&f, q)?, q))
+        factored: &Factored,
+        q: &[C64],
+        z: &mut [C64; MAX_VARIABLES],
+    ) -> Result<()> {
+        let mut r = [ZERO; MAX_DOF];
+        self.solve(factored, q, &mut r)?;
+        self.outputs(omega, &r, q, z);
+        Ok(())
     }
 
-    /// Transfer matrix from the five wheel displacements to every variable at ω
-    /// (variables × 5): accelerations −ω² R, deflections g·R, tire deflections R_u − I, …
+    /// Checks that `q` has one entry per wheel.
+    fn check_wheels(&self, q: &[C64]) -> Result<()> {
+        if q.len() == self.blocks.axles {
+            Ok(())
+        } else {
+            Err(Error::invalid(
+                "wheel displacements",
+                format!(
+                    "{} given for a vehicle with {} axles",
+                    q.len(),
+                    self.blocks.axles
+                ),
+            ))
+        }
+    }
+
+    /// Responses of every variable to a given set of wheel displacements q (one per wheel) at ω.
+    pub fn response_to_wheels(&self, omega: f64, q: &[C64]) -> Result<Vec<C64>> {
+        self.check_wheels(q)?;
+        let f = self.factor(omega)?;
+        let mut z = [ZERO; MAX_VARIABLES];
+        self.respond(omega, &f, q, &mut z)?;
+        Ok(z[..self.variables].to_vec())
+    }
+
+    /// Transfer matrix from the N wheel displacements to every variable at ω
+    /// (variables × N): accelerations −ω² R, deflections g·R, tire deflections R_u − I, …
     pub fn wheel_transfer_matrix(&self, omega: f64) -> Result<DMatrix<C64>> {
         let f = self.factor(omega)?;
-        let mut h = DMatrix::from_element(VARIABLE_COUNT, AXLES, ZERO);
-        for n in 0..AXLES {
-            let mut q = [ZERO; AXLES];
+        let axles = self.blocks.axles;
+        let mut h = DMatrix::from_element(self.variables, axles, ZERO);
+        let mut z = [ZERO; MAX_VARIABLES];
+        for n in 0..axles {
+            let mut q = [ZERO; MAX_AXLES];
             q[n] = C64::new(1.0, 0.0);
-            let z = self.outputs(omega, &self.solve(&f, &q)?, &q);
-            h.set_column(n, &nalgebra::DVector::from_column_slice(&z));
+            self.respond(omega, &f, &q, &mut z)?;
+            h.set_column(
+                n,
+                &nalgebra::DVector::from_column_slice(&z[..self.variables]),
+            );
         }
         Ok(h)
     }
@@ -435,23 +512,32 @@ impl FrequencyModel {
     pub fn noise_transfer_matrix(&self, omega: f64) -> Result<DMatrix<C64>> {
         let f = self.factor(omega)?;
         let roads = self.input.road_vectors(omega);
-        let mut h = DMatrix::from_element(VARIABLE_COUNT, roads.as_slice().len(), ZERO);
-        for (j, q) in roads.as_slice().iter().enumerate() {
-            let z = self.outputs(omega, &self.solve(&f, q)?, q);
-            h.set_column(j, &nalgebra::DVector::from_column_slice(&z));
+        let mut h = DMatrix::from_element(self.variables, roads.len(), ZERO);
+        let mut z = [ZERO; MAX_VARIABLES];
+        for j in 0..roads.len() {
+            let q = roads.column(j);
+            self.respond(omega, &f, &q, &mut z)?;
+            h.set_column(
+                j,
+                &nalgebra::DVector::from_column_slice(&z[..self.variables]),
+            );
         }
         Ok(h)
     }
 
-    /// Single-sided PSD per Hz of every variable at `f_hz`:
-    /// S(f) = 2π · (W/π) Σ_j |H_j(j2πf)|² = 2 W Σ_j |H_j|².
-    pub fn psd_at(&self, f_hz: f64, out: &mut [f64; VARIABLE_COUNT]) -> Result<()> {
+    /// Single-sided PSD per Hz of every variable at `f_hz` into the first 4 + 4N + 2 entries of
+    /// `out`: S(f) = 2π · (W/π) Σ_j |H_j(j2πf)|² = 2 W Σ_j |H_j|².
+    pub fn psd_at(&self, f_hz: f64, out: &mut [f64]) -> Result<()> {
         let omega = std::f64::consts::TAU * f_hz;
         let f = self.factor(omega)?;
         let scale = 2.0 * self.input.noise_intensity();
+        let out = &mut out[..self.variables];
         out.fill(0.0);
-        for q in self.input.road_vectors(omega).as_slice() {
-            let z = self.outputs(omega, &self.solve(&f, q)?, q);
+        let roads = self.input.road_vectors(omega);
+        let mut z = [ZERO; MAX_VARIABLES];
+        for j in 0..roads.len() {
+            let q = roads.column(j);
+            self.respond(omega, &f, &q, &mut z)?;
             for (o, h) in out.iter_mut().zip(&z) {
                 *o += scale * h.norm_sqr();
             }
@@ -461,14 +547,14 @@ impl FrequencyModel {
 
     /// PSDs per Hz of every variable on `frequencies_hz`: `psd[variable][point]`.
     pub fn psd(&self, frequencies_hz: &[f64]) -> Result<Vec<Vec<f64>>> {
-        let mut psd: Vec<Vec<f64>> = (0..VARIABLE_COUNT)
+        let mut psd: Vec<Vec<f64>> = (0..self.variables)
             .map(|_| Vec::with_capacity(frequencies_hz.len()))
             .collect();
-        let mut at = [0.0; VARIABLE_COUNT];
+        let mut at = [0.0; MAX_VARIABLES];
         for &f in frequencies_hz {
             self.psd_at(f, &mut at)?;
-            for (series, v) in psd.iter_mut().zip(at) {
-                series.push(v);
+            for (series, v) in psd.iter_mut().zip(&at) {
+                series.push(*v);
             }
         }
         Ok(psd)
@@ -478,9 +564,32 @@ impl FrequencyModel {
 /// ∫₀^∞ PSD df of every variable of `model` to relative accuracy `rel_tol` (e.g. 1e-4): the
 /// mean squares with exact delays (docs/model.md §6.6).
 pub fn integrate_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
-    integrate_spectrum::<VARIABLE_COUNT>(
+    integrate_spectrum::<MAX_VARIABLES>(
         "exact-delay integration",
+        model.variable_count(),
         |f, out| model.psd_at(f, out),
+        rel_tol,
+    )
+}
+
+/// ∫₀^∞ |W(f)|² S(f) df of the three ISO 2631-1 weighted seat signals of `model` (in the order
+/// of [`SEAT_WEIGHTINGS`]) to relative accuracy `rel_tol`: the weighted mean squares by
+/// quadrature, the second method beside the covariance of the system with the weighting
+/// filters appended (docs/model.md §12.4).
+pub fn integrate_seat_psd(model: &FrequencyModel, rel_tol: f64) -> Result<Integral> {
+    let weightings = SEAT_WEIGHTINGS.map(|(_, w)| w.cascade());
+    let seat = seat_variable_indices(model.axles());
+    let mut at = [0.0; MAX_VARIABLES];
+    integrate_spectrum::<3>(
+        "weighted-PSD integration",
+        3,
+        |f, out| {
+            model.psd_at(f, &mut at)?;
+            for k in 0..3 {
+                out[k] = weightings[k].magnitude_hz(f).powi(2) * at[seat[k]];
+            }
+            Ok(())
+        },
         rel_tol,
     )
 }
@@ -561,28 +670,79 @@ mod tests {
     use crate::model::vehicle::Vehicle;
     use nalgebra::DVector;
 
+    /// Layouts 3 + 2 (the thesis), 3 + 3 and 2 + 1, built from the thesis vehicle.
+    fn layouts() -> Vec<Vehicle> {
+        let thesis = Vehicle::thesis_optimum();
+        let mut three = thesis.clone();
+        three.axles.remove(4);
+        three.axles.remove(2);
+        three.fifth_wheel.x_on_tractor_m = -2.5;
+        three.validate().unwrap();
+        vec![thesis, Vehicle::thesis_with_tridem(), three]
+    }
+
+    /// The Schur-complement solve over the diagonal axle block agrees with a dense pivoted LU
+    /// of D(ω) = K − ω²M + jωC for every layout, to rounding.
+    #[test]
+    fn structured_solve_matches_a_dense_solve() {
+        for v in layouts() {
+            let mech = Mechanics::new(&v);
+            let input =
+                RoadInput::new(InputModel::Exact, Road::preset("smooth").unwrap(), 25.0, &v);
+            let model = FrequencyModel::new(&mech, &input);
+            let (dof, axles) = (mech.dof(), mech.axles());
+            let q: Vec<C64> = (0..axles)
+                .map(|i| C64::new(1.0 + i as f64, 0.5 - 0.3 * i as f64))
+                .collect();
+            for omega in [0.3, 8.0, 60.0, 75.0, 400.0] {
+                let mut structured = [ZERO; MAX_DOF];
+                let f = model.factor(omega).unwrap();
+                model.solve(&f, &q, &mut structured).unwrap();
+                let lu = DMatrix::from_fn(dof, dof, |r, c| model.entry(omega, r, c)).lu();
+                let mut dense = [ZERO; MAX_DOF];
+                model.solve(&Factored::Dense(lu), &q, &mut dense).unwrap();
+                let scale = dense[..dof].iter().map(|x| x.norm()).fold(0.0, f64::max);
+                for k in 0..dof {
+                    let error = (structured[k] - dense[k]).norm() / scale;
+                    assert!(
+                        error < 1e-12,
+                        "{} axles, ω {omega}, r[{k}]: {error:e}",
+                        axles
+                    );
+                }
+                assert!(structured[dof..].iter().all(|x| *x == ZERO));
+            }
+            assert_eq!(model.variable_count(), 4 + 4 * axles + 2);
+        }
+    }
+
     fn model_of(vehicle: &Vehicle) -> FrequencyModel {
         let input = RoadInput::new(
             InputModel::Exact,
             Road::preset("smooth").unwrap(),
             25.0,
-            &vehicle.geometry_m,
+            vehicle,
         );
         FrequencyModel::new(&Mechanics::new(vehicle), &input)
     }
 
-    /// The 24 variables for wheel displacements `q` at ω by a dense complex LU of
+    /// The 4 + 4N + 2 variables for wheel displacements `q` at ω by a dense complex LU of
     /// D(ω) = K − ω²M + jωC and the definitions of docs/model.md §1.3 (accelerations −ω² r,
     /// suspension deflections g_i·r, tire deflections u_i − q_i, tire forces kt_i (u_i − q_i)):
-    /// a second method, sharing nothing with the structured solve and the output maps.
-    fn dense_response(m: &Mechanics, omega: f64, q: &[C64; AXLES]) -> Vec<C64> {
-        let d = DMatrix::from_fn(DOF, DOF, |r, c| {
+    /// a second method, sharing nothing with the structured solve and the output maps. Also
+    /// the size of the terms each variable sums (Σ |g_j r_j| for a suspension deflection,
+    /// |u_i| + |q_i| for a tire deflection, times kt_i for its force): the scale of its rounding
+    /// where the terms cancel, as in a statically determinate layout at ω = 0, whose every
+    /// deflection is zero.
+    fn dense_response(m: &Mechanics, omega: f64, q: &[C64]) -> (Vec<C64>, Vec<f64>) {
+        let (dof, axles) = (m.dof(), m.axles());
+        let d = DMatrix::from_fn(dof, dof, |r, c| {
             C64::new(
                 m.stiffness[(r, c)] - omega * omega * m.mass[(r, c)],
                 omega * m.damping[(r, c)],
             )
         });
-        let rhs = DVector::from_fn(DOF, |r, _| {
+        let rhs = DVector::from_fn(dof, |r, _| {
             if r >= BODY_DOF {
                 q[r - BODY_DOF] * m.tire_stiffness[r - BODY_DOF]
             } else {
@@ -592,43 +752,53 @@ mod tests {
         let r = d.lu().solve(&rhs).expect("D(ω) is regular");
         let acc = |j: usize| -r[j] * omega * omega;
         let mut z: Vec<C64> = (0..BODY_DOF).map(acc).collect();
-        z.extend(
-            m.suspension_rows
-                .iter()
-                .map(|g| (0..DOF).map(|j| r[j] * g[j]).fold(ZERO, |sum, x| sum + x)),
-        );
-        z.extend((0..AXLES).map(|i| r[BODY_DOF + i] - q[i]));
-        z.extend((0..AXLES).map(|i| acc(BODY_DOF + i)));
-        z.extend((0..AXLES).map(|i| (r[BODY_DOF + i] - q[i]) * m.tire_stiffness[i]));
-        z
+        let mut terms: Vec<f64> = z.iter().map(|a| a.norm()).collect();
+        for g in &m.suspension_rows {
+            z.push((0..dof).map(|j| r[j] * g[j]).fold(ZERO, |sum, x| sum + x));
+            terms.push((0..dof).map(|j| (r[j] * g[j]).norm()).sum());
+        }
+        let tire = |i: usize| r[BODY_DOF + i].norm() + q[i].norm();
+        z.extend((0..axles).map(|i| r[BODY_DOF + i] - q[i]));
+        terms.extend((0..axles).map(tire));
+        z.extend((0..axles).map(|i| acc(BODY_DOF + i)));
+        terms.extend((0..axles).map(|i| acc(BODY_DOF + i).norm()));
+        z.extend((0..axles).map(|i| (r[BODY_DOF + i] - q[i]) * m.tire_stiffness[i]));
+        terms.extend((0..axles).map(|i| tire(i) * m.tire_stiffness[i]));
+        (z, terms)
     }
 
-    fn assert_close(got: &[C64], want: &[C64], what: &str) {
-        let scale = want.iter().map(|w| w.norm()).fold(0.0, f64::max);
-        for (v, (g, w)) in got.iter().zip(want).enumerate() {
-            let err = (g - w).norm() / (w.norm() + 1e-12 * scale);
-            assert!(err < 1e-9, "{what}, variable {v}: {g} vs {w} ({err:e})");
+    /// Each variable to 1e-9 relative, or to 1e-12 of the terms it sums where they cancel.
+    fn assert_close(got: &[C64], (want, terms): &(Vec<C64>, Vec<f64>), what: &str) {
+        for (v, ((g, w), t)) in got.iter().zip(want).zip(terms).enumerate() {
+            let err = (g - w).norm();
+            assert!(
+                err <= 1e-9 * w.norm() + 1e-12 * t,
+                "{what}, variable {v}: {g} vs {w} ({err:e}, terms {t:e})"
+            );
         }
     }
 
     /// A road input with a different phase at every wheel.
-    fn wheels(omega: f64) -> [C64; AXLES] {
-        std::array::from_fn(|i| C64::from_polar(1.0 + 0.1 * i as f64, -0.3 * omega * i as f64))
+    fn wheels(omega: f64, axles: usize) -> Vec<C64> {
+        (0..axles)
+            .map(|i| C64::from_polar(1.0 + 0.1 * i as f64, -0.3 * omega * i as f64))
+            .collect()
     }
 
     #[test]
     fn structured_solve_matches_a_dense_complex_solve() {
-        let vehicle = Vehicle::thesis_optimum();
-        let model = model_of(&vehicle);
-        let mech = Mechanics::new(&vehicle);
-        for omega in [0.0, 0.3, 8.6, 57.0, 63.0, 400.0] {
-            let q = wheels(omega);
-            let got = model.response_to_wheels(omega, &q).unwrap();
-            assert_close(
-                &got,
-                &dense_response(&mech, omega, &q),
-                &format!("ω {omega}"),
-            );
+        for vehicle in layouts() {
+            let model = model_of(&vehicle);
+            let mech = Mechanics::new(&vehicle);
+            for omega in [0.0, 0.3, 8.6, 57.0, 63.0, 400.0] {
+                let q = wheels(omega, mech.axles());
+                let got = model.response_to_wheels(omega, &q).unwrap();
+                assert_close(
+                    &got,
+                    &dense_response(&mech, omega, &q),
+                    &format!("{} axles, ω {omega}", mech.axles()),
+                );
+            }
         }
     }
 
@@ -650,7 +820,7 @@ mod tests {
             model.factor(hop * (1.0 + 1e-6)).unwrap(),
             Factored::Structured { .. }
         ));
-        let q = wheels(hop);
+        let q = wheels(hop, mech.axles());
         let at = model.response_to_wheels(hop, &q).unwrap();
         assert!(at.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
         assert_close(&at, &dense_response(&mech, hop, &q), "at the hop frequency");
@@ -661,7 +831,7 @@ mod tests {
                 "variable {v}: {a} vs {n}"
             );
         }
-        let mut psd = [0.0; VARIABLE_COUNT];
+        let mut psd = vec![0.0; model.variable_count()];
         model.psd_at(hop / std::f64::consts::TAU, &mut psd).unwrap();
         assert!(psd.iter().all(|p| p.is_finite() && *p >= 0.0));
     }

@@ -16,6 +16,8 @@
 //!   static state, which a suspension without stiffness cannot hold (a static deflection of
 //!   load / 0). Dampers may be zero: an undamped vehicle has a static state and is reported as
 //!   not asymptotically stable;
+//! - an axle or the fifth wheel more than 50 m from its body's CG is longer than any road
+//!   vehicle (the layout rules of [`crate::model::layout`] then check order and spacing);
 //! - a fifth wheel softer than 10⁵ N/m (1/200 of both presets' 2·10⁷ N/m) no longer couples
 //!   the semitrailer to the tractor.
 
@@ -23,6 +25,8 @@
 pub const BODY_MASS_KG: (f64, f64) = (100.0, 1e6);
 /// Pitch inertia of the tractor or the semitrailer about its centre of gravity, kg·m².
 pub const PITCH_INERTIA_KGM2: (f64, f64) = (10.0, 1e8);
+/// Position of an axle or the fifth wheel ahead of its body's CG (behind it negative), m.
+pub const AXLE_POSITION_M: (f64, f64) = (-50.0, 50.0);
 /// Unsprung mass of an axle, kg.
 pub const UNSPRUNG_MASS_KG: (f64, f64) = (10.0, 1e5);
 /// Tire stiffness, N/m.

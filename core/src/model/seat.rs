@@ -25,15 +25,18 @@ pub const SEAT_WEIGHTINGS: [(&str, Weighting); 3] = [
     (TRACTOR_PITCH_KEY, Weighting::We),
 ];
 
-/// Index of each weighted signal's variable, in the order of [`SEAT_WEIGHTINGS`].
-pub fn seat_variable_indices() -> [usize; 3] {
-    SEAT_WEIGHTINGS.map(|(key, _)| variable_index(key).expect("the seat variables exist"))
+/// Index of each weighted signal's variable of a vehicle with `axles` axles, in the order of
+/// [`SEAT_WEIGHTINGS`]: the seat's two after the 4 + 4N per-axle variables, the pitch the
+/// second.
+pub fn seat_variable_indices(axles: usize) -> [usize; 3] {
+    SEAT_WEIGHTINGS.map(|(key, _)| variable_index(axles, key).expect("the seat variables exist"))
 }
 
-/// The three weightings as (output row, filter realisation) of a system whose first outputs
-/// are the response variables ([`crate::linalg::system::LinearSystem::with_output_filters`]).
-pub fn seat_filters() -> Vec<(usize, SisoStateSpace)> {
-    seat_variable_indices()
+/// The three weightings as (output row, filter realisation) of the system of a vehicle with
+/// `axles` axles whose first outputs are the response variables
+/// ([`crate::linalg::system::LinearSystem::with_output_filters`]).
+pub fn seat_filters(axles: usize) -> Vec<(usize, SisoStateSpace)> {
+    seat_variable_indices(axles)
         .iter()
         .zip(SEAT_WEIGHTINGS)
         .map(|(&row, (_, w))| (row, w.cascade().state_space()))
@@ -162,7 +165,8 @@ mod tests {
     fn default_sits_over_the_steer_axle() {
         let v = Vehicle::thesis_optimum();
         let seat = DriverSeat::default_for(&v);
-        assert_eq!(seat.x_m, v.geometry_m.A1);
+        assert_eq!(seat.x_m, v.axles[0].x_m);
+        assert_eq!(seat.x_m, 1.5);
         assert_eq!(seat.height_m, 1.0);
         seat.validate(&v).unwrap();
     }

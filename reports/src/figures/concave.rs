@@ -8,7 +8,6 @@ use truckride::analysis::studies::concave::{
     concave_validation, MeasuredMark, AXLE_BAND_HZ, BODY_BAND_HZ,
 };
 use truckride::model::frequency::psd_peaks_hz;
-use truckride::model::variables::variable_infos;
 
 use truckride_chart::palette;
 
@@ -29,7 +28,7 @@ pub fn section(ctx: &Context) -> Result<Section, ReportError> {
     .map_err(ReportError::analysis("CONCAVE validation"))?;
     let a = &validation.analysis;
     let marks = &validation.measured;
-    let infos = variable_infos();
+    let infos = a.variable_infos();
     let panels = &validation.resonances;
     let mut vars: Vec<usize> = panels.iter().map(|p| p.variable).collect();
     let user: Option<&MeasuredCurve> = ctx.measured;

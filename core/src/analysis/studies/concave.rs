@@ -177,7 +177,8 @@ pub fn concave_validation(inputs: InputModel, gravity_m_per_s2: f64) -> Result<C
         .zip(marks)
         .map(
             |((what, key, coordinate, band_hz), (measured, thesis_model_hz))| {
-                let variable = variable_index(key).expect("validation variables exist");
+                let variable =
+                    variable_index(analysis.axles(), key).expect("validation variables exist");
                 ResonanceComparison {
                     what,
                     key,

@@ -12,8 +12,6 @@ use crate::control::{
     design_order_sweep, ControlKind, ControlSpec, DesignOrderSweep, Measurements, WeightSource,
 };
 use crate::error::Result;
-use crate::model::variables::PERFORMANCE_COUNT;
-use crate::model::vehicle::AXLES;
 use crate::parallel::par_map;
 
 /// Padé orders of the design models.
@@ -30,15 +28,16 @@ pub struct LabelledDesignOrderSweep {
     pub sweep: DesignOrderSweep,
 }
 
-/// The H2 controller measuring `measurements` with weights `mu`, ρ = 1e-8 and v = 1e-6.
-pub fn h2_spec(measurements: Measurements, mu: [f64; PERFORMANCE_COUNT]) -> ControlSpec {
+/// The H2 controller of a vehicle with `axles` axles measuring `measurements` with the 4 + 2N
+/// weights `mu`, ρ = 1e-8 and v = 1e-6.
+pub fn h2_spec(measurements: Measurements, mu: &[f64], axles: usize) -> ControlSpec {
     ControlSpec {
         kind: ControlKind::H2 {
             measurements,
             sensor_noise: DEFAULT_SENSOR_NOISE,
         },
-        weights: WeightSource::Values(mu),
-        rho: [DEFAULT_RHO; AXLES],
+        weights: WeightSource::Values(mu.to_vec()),
+        rho: vec![DEFAULT_RHO; axles],
         tune: None,
         design_inputs: None,
         design_order_sweep: Vec::new(),
@@ -50,7 +49,7 @@ pub fn h2_spec(measurements: Measurements, mu: [f64; PERFORMANCE_COUNT]) -> Cont
 /// vehicle of `analysis` at its speed on its road with exact delays.
 pub fn design_order_study(
     analysis: &Analysis,
-    mu: [f64; PERFORMANCE_COUNT],
+    mu: &[f64],
 ) -> Result<Vec<LabelledDesignOrderSweep>> {
     par_map(&DESIGN_ORDER_SETS, |&measurements| {
         Ok(LabelledDesignOrderSweep {
@@ -59,7 +58,7 @@ pub fn design_order_study(
                 &analysis.scenario.vehicle,
                 analysis.input.road,
                 analysis.input.speed_m_per_s,
-                &h2_spec(measurements, mu),
+                &h2_spec(measurements, mu, analysis.axles()),
                 &DESIGN_ORDERS,
             )?,
         })
@@ -80,7 +79,7 @@ mod tests {
     fn study_sweeps_each_set_over_every_order() {
         let a = analyze(&Scenario::default()).unwrap();
         let mu = preset_mu("table-4.1", "weights").unwrap();
-        let study = design_order_study(&a, mu).unwrap();
+        let study = design_order_study(&a, &mu).unwrap();
         let labels: Vec<&str> = study.iter().map(|s| s.label.as_str()).collect();
         assert_eq!(labels, ["H2, LSM1", "H2, LSM2"]);
         for (s, set) in study.iter().zip(DESIGN_ORDER_SETS) {
@@ -96,7 +95,7 @@ mod tests {
             &a.scenario.vehicle,
             a.input.road,
             a.input.speed_m_per_s,
-            &h2_spec(Measurements::Lsm2, mu),
+            &h2_spec(Measurements::Lsm2, &mu, 5),
             &DESIGN_ORDERS,
         )
         .unwrap();

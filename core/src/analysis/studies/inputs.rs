@@ -9,7 +9,9 @@ use crate::analysis::sweep::{pade_error_table, PadeErrorTable};
 use crate::analysis::Analysis;
 use crate::error::Result;
 use crate::model::inputs::{InputModel, MAX_PADE_ORDER};
-use crate::model::variables::variable_infos;
+use crate::model::variables::{
+    axles_of_variables, suspension_deflections, tire_deflections, variable_infos,
+};
 
 /// The input models whose PSDs are compared.
 pub const COMPARED_MODELS: [InputModel; 3] = [
@@ -67,7 +69,7 @@ pub fn input_model_psds(analysis: &Analysis) -> Result<Vec<Vec<Vec<f64>>>> {
 
 /// The Padé orders 1..=10 and the curves of the error figure read off `table`: the four
 /// sprung-mass accelerations, then the largest error over the suspension deflections and over
-/// the tire deflections (rows of `table` beyond the ten Padé orders are not used).
+/// the tire deflections of all N axles (rows of `table` beyond the ten Padé orders are not used).
 pub fn error_curves(table: &PadeErrorTable) -> (Vec<f64>, Vec<ErrorCurve>) {
     let pade_rows = &table.rows[..MAX_PADE_ORDER.min(table.rows.len())];
     let percent = |error: &dyn Fn(&[f64]) -> f64| -> Vec<f64> {
@@ -79,7 +81,8 @@ pub fn error_curves(table: &PadeErrorTable) -> (Vec<f64>, Vec<ErrorCurve>) {
     let largest = |range: std::ops::Range<usize>| {
         move |e: &[f64]| e[range.clone()].iter().fold(0.0f64, |m, x| m.max(x.abs()))
     };
-    let infos = variable_infos();
+    let axles = axles_of_variables(table.exact.len());
+    let infos = variable_infos(axles);
     let mut curves: Vec<ErrorCurve> = (0..4)
         .map(|v| ErrorCurve {
             label: infos[v].name.clone(),
@@ -88,11 +91,11 @@ pub fn error_curves(table: &PadeErrorTable) -> (Vec<f64>, Vec<ErrorCurve>) {
         .collect();
     curves.push(ErrorCurve {
         label: "largest, suspension deflections".into(),
-        error_percent: percent(&largest(4..9)),
+        error_percent: percent(&largest(suspension_deflections(axles))),
     });
     curves.push(ErrorCurve {
         label: "largest, tire deflections".into(),
-        error_percent: percent(&largest(9..14)),
+        error_percent: percent(&largest(tire_deflections(axles))),
     });
     let orders = (1..=pade_rows.len()).map(|n| n as f64).collect();
     (orders, curves)
