@@ -179,9 +179,11 @@ test('"Optimise suspension" runs in the worker with progress, stops, and applies
   await andSettle(page, () => page.selectOption('#inputs', 'pade1'));
   await page.selectOption('#design-suspensions', 'tandems');
   await page.selectOption('#design-starts', '2');
+  await page.selectOption('#design-objective', 'driver_a_v');
   await page.click('#optimise');
   await page.waitForSelector('#design-box[data-state="done"]', { timeout: 180_000 });
-  const r = await native({ design: { suspensions: 'tandems', starts: 2 } });
+  const r = await native({ design: { objective: 'driver_a_v', suspensions: 'tandems', starts: 2 } });
+  assert.equal(r.design.objective.name, 'driver_a_v');
   const optimum = await page.$$eval('#design-table td.optimum', (tds) => tds.map((td) => Number(td.dataset.value)));
   assert.equal(optimum.length, 2 * r.design.stiffness_n_per_m.length);
   // The same optimum: the objective to rounding, the springs and dampers to the optimiser's
@@ -193,6 +195,8 @@ test('"Optimise suspension" runs in the worker with progress, stops, and applies
   });
   assert.match(await page.textContent('#design-summary'), /every limit holds/);
   await andSettle(page, () => page.click('#design-apply'));
+  // The applied suspensions give the optimum's a_v in the comfort panel.
+  close(await value('#comfort-av'), r.design.objective.value, 1e-6, 'a_v of the applied optimum');
   for (let i = 1; i <= r.design.stiffness_n_per_m.length; i++) {
     close(Number(await page.inputValue(`#k${i}-value`)) * 1000, optimum[2 * i - 2], 1e-11, `slider k${i}`);
     close(Number(await page.inputValue(`#c${i}-value`)) * 1000, optimum[2 * i - 1], 1e-11, `slider c${i}`);

@@ -21,6 +21,8 @@ export function setupDesign(context) {
   ctx = context;
   const objective = $('design-objective');
   html('option', { value: '' }, 'the four body accelerations (relative to the current suspensions)', objective);
+  const av = ctx.catalog.quantities.find((q) => q.key === 'driver_a_v');
+  if (av) html('option', { value: av.key }, av.name, objective);
   ctx.catalog.variables.slice(0, ctx.catalog.performance_count).forEach((v) => {
     html('option', { value: v.key }, `mean square of ${v.name}`, objective);
   });
