@@ -6,11 +6,9 @@
 use serde::Serialize;
 
 use crate::analysis::sweep::{GridMinimum, SuspensionGrid};
-use crate::design::quarter_vehicle::{
-    QuarterVehicle, ROAD_FRIENDLY_MAX_FREQUENCY_HZ, ROAD_FRIENDLY_MIN_DAMPING_RATIO,
-};
 use crate::design::spec::Limits;
 use crate::error::Result;
+use crate::model::pavement::QuarterVehicle;
 use crate::model::statics::static_state;
 use crate::model::variables::{variable_index, variable_infos};
 use crate::model::vehicle::Vehicle;
@@ -54,16 +52,9 @@ pub fn constrained_map(
                 }
                 if limits.road_friendly {
                     let a = &v.axles[i];
-                    let mode = QuarterVehicle {
-                        sprung_mass_kg: statics.suspension_load_n[i] / gravity_m_per_s2,
-                        unsprung_mass_kg: a.unsprung_mass_kg,
-                        stiffness_n_per_m: a.suspension_stiffness_n_per_m,
-                        damping_ns_per_m: a.suspension_damping_ns_per_m,
-                        tire_stiffness_n_per_m: a.tire_stiffness_n_per_m,
-                    }
-                    .lower_mode()?;
-                    ok &= mode.frequency_hz <= ROAD_FRIENDLY_MAX_FREQUENCY_HZ
-                        && mode.damping_ratio >= ROAD_FRIENDLY_MIN_DAMPING_RATIO;
+                    ok &= QuarterVehicle::of_axle(statics.tire_load_n[i], gravity_m_per_s2, a)
+                        .lower_mode()?
+                        .road_friendly();
                 }
             }
             feasible[ik][ic] = ok;

@@ -24,9 +24,6 @@
 
 use crate::analysis::scenario::Scenario;
 use crate::analysis::{mean_squares, mean_squares_with_seat};
-use crate::design::quarter_vehicle::{
-    QuarterVehicle, ROAD_FRIENDLY_MAX_FREQUENCY_HZ, ROAD_FRIENDLY_MIN_DAMPING_RATIO,
-};
 use crate::design::spec::{DesignSpec, Limits, ObjectiveSpec, Suspensions};
 use crate::error::Result;
 use crate::linalg::sensitivity::{MeanSquareSensitivity, SystemDerivative};
@@ -34,6 +31,9 @@ use crate::linalg::sqp::{Nlp, NlpPoint};
 use crate::model::inputs::{InputModel, RoadInput};
 use crate::model::layout::groups as load_sharing_groups;
 use crate::model::mechanics::Mechanics;
+use crate::model::pavement::{
+    QuarterVehicle, ROAD_FRIENDLY_MAX_FREQUENCY_HZ, ROAD_FRIENDLY_MIN_DAMPING_RATIO,
+};
 use crate::model::seat::{seat_filters, DriverSeat};
 use crate::model::state_space::{state_space, suspension_derivatives};
 use crate::model::statics::{static_state, StaticState};
@@ -522,14 +522,9 @@ impl DesignProblem {
         if self.limits.road_friendly {
             for i in 0..axles {
                 let a = &vehicle.axles[i];
-                let mode = QuarterVehicle {
-                    sprung_mass_kg: self.statics.suspension_load_n[i] / self.gravity_m_per_s2,
-                    unsprung_mass_kg: a.unsprung_mass_kg,
-                    stiffness_n_per_m: a.suspension_stiffness_n_per_m,
-                    damping_ns_per_m: a.suspension_damping_ns_per_m,
-                    tire_stiffness_n_per_m: a.tire_stiffness_n_per_m,
-                }
-                .lower_mode()?;
+                let mode =
+                    QuarterVehicle::of_axle(self.statics.tire_load_n[i], self.gravity_m_per_s2, a)
+                        .lower_mode_with_gradients()?;
                 for (kind, value, limit, grad) in [
                     (
                         ConstraintKind::RoadFriendlyFrequency,

@@ -1,6 +1,6 @@
 //! The EU road-friendly check of one axle (Directive 96/53/EC, Annex II) as a design constraint:
-//! the lower mode of the axle's quarter vehicle and its exact derivatives with respect to the
-//! suspension's k and c (docs/model.md §13, §15).
+//! the lower mode of the axle's quarter vehicle ([`QuarterVehicle`], docs/model.md §13) and its
+//! exact derivatives with respect to the suspension's k and c (docs/model.md §15).
 //!
 //! Sprung mass m = (static suspension load)/g on the suspension (k, c), over the unsprung mass
 //! m_u on the tire k_t. The characteristic polynomial of the 2-DOF system is
@@ -15,26 +15,11 @@
 //! ∂p/∂c = (m + m_u) λ³ + k_t λ; then d|λ| = Re(λ̄ dλ)/|λ| and
 //! dζ = −Re dλ/|λ| + Re λ · Re(λ̄ dλ)/|λ|³.
 
-use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use crate::error::Result;
 use crate::linalg::eigen::eigenvalues;
-
-/// Highest natural frequency of a road-friendly suspension's lower mode, Hz.
-pub const ROAD_FRIENDLY_MAX_FREQUENCY_HZ: f64 = 2.0;
-/// Lowest damping ratio of a road-friendly suspension's lower mode.
-pub const ROAD_FRIENDLY_MIN_DAMPING_RATIO: f64 = 0.20;
-
-/// One axle's quarter vehicle.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct QuarterVehicle {
-    pub sprung_mass_kg: f64,
-    pub unsprung_mass_kg: f64,
-    pub stiffness_n_per_m: f64,
-    pub damping_ns_per_m: f64,
-    pub tire_stiffness_n_per_m: f64,
-}
+use crate::model::pavement::QuarterVehicle;
 
 /// The lower mode's f and ζ with their derivatives with respect to (k, c).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,30 +33,12 @@ pub struct LowerMode {
 }
 
 impl QuarterVehicle {
-    /// State matrix of [ẋ_s, ẋ_u, x_s, x_u].
-    fn state_matrix(&self) -> DMatrix<f64> {
-        let (m, mu) = (self.sprung_mass_kg, self.unsprung_mass_kg);
-        let (k, c, kt) = (
-            self.stiffness_n_per_m,
-            self.damping_ns_per_m,
-            self.tire_stiffness_n_per_m,
-        );
-        #[rustfmt::skip]
-        let a = DMatrix::from_row_slice(4, 4, &[
-            -c / m, c / m, -k / m, k / m,
-            c / mu, -c / mu, k / mu, -(k + kt) / mu,
-            1.0, 0.0, 0.0, 0.0,
-            0.0, 1.0, 0.0, 0.0,
-        ]);
-        a
-    }
-
     /// The lower mode and its derivatives (module doc).
-    pub fn lower_mode(&self) -> Result<LowerMode> {
+    pub fn lower_mode_with_gradients(&self) -> Result<LowerMode> {
         let (m, mu) = (self.sprung_mass_kg, self.unsprung_mass_kg);
         let (k, c, kt) = (
-            self.stiffness_n_per_m,
-            self.damping_ns_per_m,
+            self.suspension_stiffness_n_per_m,
+            self.suspension_damping_ns_per_m,
             self.tire_stiffness_n_per_m,
         );
         let eig = eigenvalues(&self.state_matrix())?;
@@ -115,8 +82,8 @@ mod tests {
         QuarterVehicle {
             sprung_mass_kg: 2300.0,
             unsprung_mass_kg: 270.0,
-            stiffness_n_per_m: k,
-            damping_ns_per_m: c,
+            suspension_stiffness_n_per_m: k,
+            suspension_damping_ns_per_m: c,
             tire_stiffness_n_per_m: 788_000.0,
         }
     }
@@ -125,13 +92,13 @@ mod tests {
     #[test]
     fn derivatives_match_central_differences() {
         for (k, c) in [(180e3, 11e3), (50e3, 5e3), (400e3, 30e3)] {
-            let mode = steer(k, c).lower_mode().unwrap();
+            let mode = steer(k, c).lower_mode_with_gradients().unwrap();
             for (j, h) in [(0, 1.0), (1, 0.1)] {
                 let (kp, cp) = if j == 0 { (k + h, c) } else { (k, c + h) };
                 let (km, cm) = if j == 0 { (k - h, c) } else { (k, c - h) };
                 let (up, down) = (
-                    steer(kp, cp).lower_mode().unwrap(),
-                    steer(km, cm).lower_mode().unwrap(),
+                    steer(kp, cp).lower_mode_with_gradients().unwrap(),
+                    steer(km, cm).lower_mode_with_gradients().unwrap(),
                 );
                 let df = (up.frequency_hz - down.frequency_hz) / (2.0 * h);
                 let dz = (up.damping_ratio - down.damping_ratio) / (2.0 * h);
@@ -155,7 +122,7 @@ mod tests {
             tire_stiffness_n_per_m: 1e12,
             ..steer(100e3, 2e3)
         };
-        let mode = q.lower_mode().unwrap();
+        let mode = q.lower_mode_with_gradients().unwrap();
         let f = (100e3f64 / 2300.0).sqrt() / std::f64::consts::TAU;
         assert!((mode.frequency_hz / f - 1.0).abs() < 1e-6);
         let zeta = 2e3 / (2.0 * (100e3f64 * 2300.0).sqrt());

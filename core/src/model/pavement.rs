@@ -98,7 +98,7 @@ impl QuarterVehicle {
 
     /// State matrix of \[ẋ_s, ẋ_u, x_s, x_u\]:
     /// m ẍ_s = −k(x_s − x_u) − c(ẋ_s − ẋ_u), m_u ẍ_u = k(x_s − x_u) + c(ẋ_s − ẋ_u) − k_t x_u.
-    fn state_matrix(&self) -> DMatrix<f64> {
+    pub(crate) fn state_matrix(&self) -> DMatrix<f64> {
         let (m, mu) = (self.sprung_mass_kg, self.unsprung_mass_kg);
         let (k, c, kt) = (
             self.suspension_stiffness_n_per_m,
