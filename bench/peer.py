@@ -61,11 +61,23 @@ N_DOF = 9
 N_STATES = 23
 
 
+def thesis_distances(data):
+    """The thesis' A1, B1, B2, B5, A2, B3, B4 of a five-axle vehicle given by axle positions
+    (three tractor axles, then two semitrailer axles; docs/model.md §1.6)."""
+    x = [a["x_m"] for a in data["axles"]]
+    bodies = [a["body"] for a in data["axles"]]
+    if len(x) != 5 or bodies != ["tractor"] * 3 + ["semitrailer"] * 2:
+        raise ValueError("the peer models the thesis layout: 3 tractor + 2 semitrailer axles")
+    fifth = data["fifth_wheel"]
+    return {"A1": x[0], "B1": -x[1], "B2": -x[2], "B3": -x[3], "B4": -x[4],
+            "B5": -fifth["x_on_tractor_m"], "A2": fifth["x_on_semitrailer_m"]}
+
+
 def load_vehicle(path=VEHICLE_JSON):
     """Parameters of a vehicle preset as numpy arrays (SI)."""
     data = json.loads(path.read_text())
     axles = data["axles"]
-    geometry = data["geometry_m"]
+    geometry = data.get("geometry_m") or thesis_distances(data)
     return {
         "mass": np.array([
             data["tractor"]["mass_kg"], data["tractor"]["pitch_inertia_kgm2"],
