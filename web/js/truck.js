@@ -125,7 +125,8 @@ export class TruckView {
       svgText(g, this.px(a.x_m), ground + 16, String(i + 1), { 'text-anchor': 'middle', 'font-size': 12, fill: '#222' });
       return { ...a, spring, wheel, hub };
     });
-    this.draw(new Float64Array(9), null);
+    // 4 + N coordinates: bounce and pitch of the two bodies, then each axle's displacement.
+    this.draw(new Float64Array(4 + v.axles.length), null);
   }
 
   rideScale() {
@@ -228,10 +229,11 @@ export class TruckView {
     const k = Math.min(n - 2, Math.floor(tt / dt));
     const f = tt / dt - k;
     const gain = this.rideScale();
-    const r = new Float64Array(9);
-    for (let j = 0; j < 9; j++) {
-      const a = ride.coordinates[k * 9 + j];
-      const b = ride.coordinates[(k + 1) * 9 + j];
+    const m = ride.coordinates.length / n; // coordinates per sample, 4 + N
+    const r = new Float64Array(m);
+    for (let j = 0; j < m; j++) {
+      const a = ride.coordinates[k * m + j];
+      const b = ride.coordinates[(k + 1) * m + j];
       r[j] = gain * (a + f * (b - a));
     }
     // The road under the drawing: wheel 1 is at distance v t on the profile, drawn at x = 0.
