@@ -301,6 +301,52 @@ test('a bad imported scenario shows an error and changes nothing; a good one is 
   await matchesNative('imported');
 });
 
+test('an imported six-axle vehicle gets its own sliders, variables, tables and choices; a preset brings the five-axle ones back', async () => {
+  const file = join(HERE, '..', '..', 'examples', 'tractor-3-semitrailer-3.json');
+  const native = nativeResults(file);
+  const six = await openDashboard(session.context, baseUrl());
+  const p = six.page;
+  try {
+    await settled(p, 0);
+    await settle(p, () => p.setInputFiles('#import-file', file));
+    assert.ok(await p.isHidden('#error-box'));
+    const sliders = await p.$$eval('#axle-controls input[type="range"]', (els) => els.map((e) => e.id));
+    assert.deepEqual(sliders, ['k1', 'c1', 'k2', 'c2', 'k3', 'c3', 'k4', 'c4', 'k5', 'c5', 'k6', 'c6'], 'six slider pairs');
+    const t = await tables(p);
+    assert.deepEqual(t.ms.map((r) => r.key), native.variables.map((v) => v.key), 'a mean-square row per variable of the layout');
+    const tire6 = native.variables.find((v) => v.key === 'tire_6_deflection');
+    assert.ok(tire6, 'the native report has tire_6_deflection');
+    const row = t.ms.find((r) => r.key === 'tire_6_deflection');
+    close(row.ms.value, tire6.mean_square, NUMERIC_REL, 'mean square of tire_6_deflection');
+    assert.equal(row.ms.text, tire6.mean_square.toExponential(3));
+    close(row.rms.value, tire6.rms, NUMERIC_REL, 'RMS of tire_6_deflection');
+    assert.equal(t.modes.length, native.modes.length, 'a row per mode');
+    native.modes.forEach((m, i) => assert.equal(t.modes[i].label, m.label));
+    assert.equal(await p.locator('#truck-view [data-part="axle 6"]').count(), 1, 'the truck has its sixth axle');
+    const boxes = await p.$$eval('#psd-vars input', (els) => els.map((e) => e.value));
+    assert.deepEqual(boxes, native.variables.map((v) => v.key), 'a PSD checkbox per variable');
+    const map = await p.$$eval('#contour-var option', (els) => els.map((e) => e.value));
+    assert.ok(map.includes('tire_6_deflection') && map.includes('driver_a_v'), 'the map offers the sixth axle');
+    const objectives = await p.$$eval('#design-objective option', (els) => els.map((e) => e.value));
+    assert.ok(objectives.includes('suspension_6_deflection'), 'the design objectives include the sixth suspension');
+    // A variable of the sixth axle is drawn and named in the key numbers.
+    await p.click('#psd-vars-box summary');
+    await p.check('#psd-var-tire_6_deflection');
+    await p.waitForSelector('#key-numbers li[data-key="tire_6_deflection"]');
+    const shown = Number(await p.getAttribute('#key-numbers li[data-key="tire_6_deflection"] .value', 'data-value'));
+    close(shown, tire6.rms, NUMERIC_REL, 'key number of tire_6_deflection');
+    await settle(p, () => p.selectOption('#vehicle', 'thesis-optimum'));
+    const five = await tables(p);
+    assert.equal(five.ms.length, native.variables.length - 4, 'the five-axle layout has four variables fewer');
+    assert.ok(!five.ms.some((r) => r.key === 'tire_6_deflection'));
+    assert.equal(await p.locator('#k6').count(), 0, 'five slider pairs again');
+    assert.equal(await p.locator('#psd-var-tire_6_deflection').count(), 0);
+    assert.deepEqual(six.errors, []);
+  } finally {
+    await p.close();
+  }
+});
+
 test('exports: results JSON, PSD CSV and plot SVG', async () => {
   const results = JSON.parse(await downloadText('#export-results'));
   const t = await tables();

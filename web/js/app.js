@@ -16,7 +16,7 @@
 // data-mode and data-state ("mode", "ride").
 
 import { buildComfortLegend, renderComfort, renderComfortLine, renderPavement, renderRoadClass } from './assessment.js';
-import { designCheck, setupDesign } from './design.js';
+import { designCheck, setDesignLayout, setupDesign } from './design.js';
 import { download, html } from './dom.js';
 import { clearFieldErrors, controlOf, fromKilo, showFieldError, toKilo } from './fields.js';
 import {
@@ -29,6 +29,7 @@ import { drawLogLog, drawPoles, enableReadout, forgetPlotWidths, PALETTE } from 
 import {
   clone, controlFromLabel, controlLabel, decodeState, DEFAULT_VIEW, encodeState, GRID_SIZES, inputsLabel, inputsValue, presetOf, roadLabel,
 } from './state.js';
+import { buildAxleControls, buildLayoutChoices, fitView, vehicleLayout } from './layout.js';
 import { TruckView } from './truck.js';
 import { concaveRows, controlRows, keyNumbers, MeanSquareTable, ModesTable, StaticsTable } from './views.js';
 import { loadWasm } from './wasm.js';
@@ -42,6 +43,9 @@ const PLOTS = ['psd-plot', 'comfort-plot', 'pole-map', 'contour-plot', 'pade-plo
 
 let wasm;
 let catalog;
+let layout; // the vehicle's layout from core (vehicle_info): variables, performance_count, coordinates, quantities
+let layoutKey = null; // what the layout-dependent controls and tables were built for
+let layoutVehicle = null; // the baseline vehicle the layout was asked for
 let variableIndex; // key → index
 let state; // { scenario, preset, baselineVehicle, view }
 let lastGood; // the state of the last successful update
@@ -76,7 +80,6 @@ loadWasm().then(({ bindings, module }) => {
 function start(bindings) {
   wasm = bindings;
   catalog = JSON.parse(wasm.catalog());
-  variableIndex = Object.fromEntries(catalog.variables.map((v, i) => [v.key, i]));
   truck = new TruckView($('truck-view'), $('truck-status'));
   buildComfortLegend(catalog);
   setContext({
@@ -84,19 +87,14 @@ function start(bindings) {
     get lastGood() { return lastGood; },
     get ranges() { return ranges; },
     get pins() { return pins; },
-    catalog,
-    variableIndex,
+    get layout() { return layout; },
+    get variableIndex() { return variableIndex; },
     truck,
     shownIndices,
   });
   buildControls();
-  tables = {
-    ms: new MeanSquareTable($('ms-table'), catalog.variables, catalog.performance_count),
-    modes: new ModesTable($('modes-table'), catalog.coordinates, selectMode),
-    statics: new StaticsTable($('statics-table'), []),
-  };
+  tables = { statics: new StaticsTable($('statics-table'), []) };
   setupDesign({
-    catalog,
     scenario: () => passiveScenario(lastGood.scenario),
     apply: (stiffness, damping) => change(CURRENT, null, (s) => {
       s.scenario.vehicle.axles.forEach((a, i) => {
@@ -224,24 +222,7 @@ function buildControls() {
     });
   }));
 
-  const vars = $('psd-vars');
-  catalog.variables.forEach((v) => {
-    const label = html('label', {}, null, vars);
-    const box = html('input', { type: 'checkbox', id: `psd-var-${v.key}`, value: v.key }, null, label);
-    label.append(` ${v.name}`);
-    box.addEventListener('change', () => {
-      const chosen = catalog.variables.map((x) => x.key).filter((k) => $(`psd-var-${k}`).checked);
-      if (chosen.length === 0) { box.checked = true; return; }
-      state.view.psd = chosen;
-      lastGood.view.psd = chosen;
-      renderPsd();
-      drawPade();
-      scheduleDeferred();
-    });
-  });
-
   const mapVar = $('contour-var');
-  for (const q of catalog.quantities) option(mapVar, q.key, q.name);
   mapVar.addEventListener('change', () => { state.view.map = mapVar.value; lastGood.view.map = mapVar.value; drawContour(); scheduleDeferred(); });
   $('contour-axles').addEventListener('change', () => { state.view.sweep = $('contour-axles').value; lastGood.view.sweep = state.view.sweep; contourCheck(); scheduleDeferred(); });
   $('contour-n').addEventListener('change', () => { state.view.grid = Number($('contour-n').value); lastGood.view.grid = state.view.grid; contourCheck(); scheduleDeferred(); });
@@ -300,25 +281,41 @@ function buildControls() {
   });
 }
 
-/** The stiffness and damping rows of every axle of the vehicle (k1…kN, c1…cN), in kN/m and kN·s/m. */
-function buildAxleControls(count) {
-  if (count === axleCount) return;
-  axleCount = count;
-  const box = $('axle-controls');
-  box.replaceChildren();
-  for (let i = 1; i <= count; i++) {
-    const group = html('div', { class: 'axle', role: 'group', 'aria-labelledby': `axle${i}-title` }, null, box);
-    html('h3', { id: `axle${i}-title` }, `Axle ${i}`, group);
-    for (const [q, what, unit, step] of [['k', 'stiffness', 'kN/m', 1], ['c', 'damping', 'kN·s/m', 0.1]]) {
-      const row = html('div', { class: 'row slider' }, null, group);
-      html('label', { for: `${q}${i}` }, `${q}${i}, ${what}, ${unit}`, row);
-      const range = html('input', { type: 'range', id: `${q}${i}`, step }, null, row);
-      html('label', { for: `${q}${i}-value`, class: 'visually-hidden' }, `${q}${i}, ${what}, ${unit}, typed`, row);
-      const typed = html('input', { type: 'number', id: `${q}${i}-value`, step: 'any', min: 0, inputmode: 'decimal' }, null, row);
-      range.addEventListener('input', () => setSuspension(i - 1, q, fromKilo(Number(range.value)), range.id));
-      typed.addEventListener('change', () => setSuspension(i - 1, q, fromKilo(Number(typed.value)), typed.id));
-    }
+/**
+ * Asks core for the layout of the state's vehicle and, when it differs from the one shown,
+ * rebuilds what depends on it: the PSD choices, the map quantities, the mean-square and modes
+ * tables and the design objectives.
+ */
+function refreshLayout() {
+  layoutVehicle = state.baselineVehicle;
+  const next = vehicleLayout(wasm, state.scenario.vehicle);
+  if (!next) return; // an invalid vehicle is reported by the update; the last layout stays
+  for (const view of [state.view, lastGood?.view].filter(Boolean)) fitView(view, next.layout);
+  if (next.key === layoutKey) return;
+  const rebuilt = layoutKey !== null;
+  ({ layout, key: layoutKey } = next);
+  variableIndex = Object.fromEntries(layout.variables.map((v, i) => [v.key, i]));
+  buildLayoutChoices(layout, (chosen) => {
+    state.view.psd = chosen;
+    lastGood.view.psd = chosen;
+    renderPsd();
+    renderKeyNumbers();
+    drawPade();
+    scheduleDeferred();
+  });
+  tables.ms = new MeanSquareTable($('ms-table'), layout.variables, layout.performance_count);
+  tables.modes = new ModesTable($('modes-table'), layout.coordinates, selectMode);
+  setDesignLayout(layout);
+  if (rebuilt && pins.length) {
+    // Pins of another layout have other variables: they are let go.
+    pins = [];
+    pinListChanged();
   }
+}
+
+/** True when the current analysis has the variables of the layout (not of a vehicle still being analysed). */
+function drawable() {
+  return Boolean(current) && current.summary.variables.length === layout.variables.length;
 }
 
 /** The active-suspension controls: kind, weights, ρ, sensor noise, tuning. */
@@ -405,7 +402,11 @@ function syncCombinations() {
 /** Puts the state into every control. */
 function syncControls() {
   const s = state.scenario;
-  buildAxleControls(s.vehicle.axles.length);
+  if (state.baselineVehicle !== layoutVehicle) refreshLayout();
+  if (s.vehicle.axles.length !== axleCount) {
+    axleCount = s.vehicle.axles.length;
+    buildAxleControls(axleCount, (axle, q, kilo, id) => setSuspension(axle, q, fromKilo(kilo), id));
+  }
   const vehicle = $('vehicle');
   const custom = vehicle.querySelector('option[value="custom"]');
   custom.disabled = state.preset !== 'custom';
@@ -458,7 +459,7 @@ function syncControls() {
     }
   });
   $('link-axles').checked = state.view.link;
-  for (const v of catalog.variables) $(`psd-var-${v.key}`).checked = state.view.psd.includes(v.key);
+  for (const v of layout.variables) $(`psd-var-${v.key}`).checked = state.view.psd.includes(v.key);
   $('contour-var').value = state.view.map;
   $('contour-n').value = String(GRID_SIZES.includes(state.view.grid) ? state.view.grid : DEFAULT_VIEW.grid);
   syncCombinations();
@@ -723,12 +724,13 @@ function show(next, nextBase, t0, where) {
  * spends its frames on what is seen).
  */
 function render(everything = false) {
+  if (!drawable()) return;
   const summary = current.summary;
   const mode = Math.min(state.view.mode ?? 0, summary.modes.length - 1);
   renderPsd();
   renderRoadClass(summary);
   renderComfortLine(catalog, summary);
-  keyNumbers($('key-numbers'), shownIndices(), catalog.variables, summary, baseline.summary, pins);
+  renderKeyNumbers();
   syncContourAxles(current.sideView);
   truck.setVehicle(current.sideView);
   truck.setMode(summary.modes[mode], mode);
@@ -760,6 +762,7 @@ function watchDetails() {
 
 /** The tables, the pole map and the panels of the views below the results column. */
 function renderDetails(settledNow = false) {
+  if (!drawable()) return;
   detailsDirty = false;
   const summary = current.summary;
   const base = baseline.summary;
@@ -787,6 +790,12 @@ function renderDetails(settledNow = false) {
   placeContourPoint();
 }
 
+/** The shown variables' RMS and change beside the PSD plot. */
+function renderKeyNumbers() {
+  if (!drawable()) return;
+  keyNumbers($('key-numbers'), shownIndices(), layout.variables, current.summary, baseline.summary, pins);
+}
+
 function selectMode(i) {
   state.view.mode = i;
   if (lastGood) lastGood.view.mode = i;
@@ -811,7 +820,7 @@ function renderControl() {
   const tuning = c.tuning ? ` Tuning: ${c.tuning.message} (${c.tuning.steps.length} designs).` : '';
   $('control-summary').textContent = `${kind}; ρ = ${rho}. Relative residuals: control Riccati ${c.control_riccati.relative_residual.toExponential(1)}${filter}, closed-loop covariance ${c.covariance_residual.toExponential(1)}.${tuning} The PSD plot, the key numbers, the mean-square table below and this table show the closed loop; the modes, the map and the Padé comparison are the passive vehicle's.`;
   const pinned = pins.filter((p) => p.summary.control);
-  controlRows($('control-table'), $('actuator-table'), c, summary, catalog.variables, pinned);
+  controlRows($('control-table'), $('actuator-table'), c, summary, layout.variables, pinned);
 }
 
 function measuredMarks() {
@@ -835,11 +844,11 @@ function sameGrid(a, b) {
 
 /** PSD panels of the chosen variables, one panel per PSD unit, with the baseline and the pins. */
 function renderPsd() {
-  if (!current) return;
+  if (!drawable()) return;
   const groups = new Map();
   state.view.psd.forEach((key, n) => {
     const i = variableIndex[key];
-    const info = catalog.variables[i];
+    const info = layout.variables[i];
     if (!groups.has(info.psd_unit)) groups.set(info.psd_unit, []);
     const color = PALETTE[n % PALETTE.length];
     const series = groups.get(info.psd_unit);
@@ -875,9 +884,9 @@ function status(text) {
 
 /** Puts the key numbers into the live region (on request, or once an update settles). */
 function announce() {
-  if (!current) return;
+  if (!drawable()) return;
   const parts = shownIndices().map((i) => {
-    const v = catalog.variables[i];
+    const v = layout.variables[i];
     return `${v.name} RMS ${sig4(current.summary.variables[i].rms)} ${v.unit}`;
   });
   status(`Updated: ${parts.join('; ')}.`);
@@ -927,7 +936,7 @@ function pinLabel(s) {
 let pinIds = 0;
 
 function pinScenario() {
-  if (!current || pins.length >= PIN_LETTERS.length) return;
+  if (!drawable() || pins.length >= PIN_LETTERS.length) return;
   const letter = PIN_LETTERS.find((l) => !pins.some((p) => p.letter === l));
   pins.push({
     id: ++pinIds,
@@ -936,12 +945,19 @@ function pinScenario() {
     scenario: clone(lastGood.scenario),
     summary: current.summary,
     frequency: Float64Array.from(current.frequency),
-    psd: catalog.variables.map((_, i) => Float64Array.from(current.psd(i))),
+    psd: layout.variables.map((_, i) => Float64Array.from(current.psd(i))),
   });
   pinsChanged();
 }
 
 function pinsChanged() {
+  pinListChanged();
+  if (current) render(true);
+  drawContour();
+}
+
+/** The pin buttons and the pin and unpin controls. */
+function pinListChanged() {
   const list = $('pin-list');
   list.replaceChildren();
   for (const pin of pins) {
@@ -951,8 +967,6 @@ function pinsChanged() {
   $('pin-scenario').disabled = pins.length >= PIN_LETTERS.length;
   $('pin-scenario').title = pins.length >= PIN_LETTERS.length ? 'At most three scenarios can be pinned; remove one first.' : '';
   $('unpin-all').hidden = pins.length === 0;
-  if (current) render(true);
-  drawContour();
 }
 
 // ---------- deferred work: the URL, the suspension map, the Padé comparison, the ride ----------

@@ -13,7 +13,7 @@ import { padeTable } from './views.js';
 const $ = (id) => document.getElementById(id);
 export const RIDE = { duration: 20, rate: 100, seed: 1 };
 
-/** { state, lastGood, catalog, variableIndex, ranges, pins, truck, shownIndices }, set by app.js. */
+/** { state, lastGood, layout (the vehicle's, see vehicle_info), variableIndex, ranges, pins, truck, shownIndices }, set by app.js. */
 let ctx = null;
 
 export function setContext(context) {
@@ -106,7 +106,7 @@ export function startContour() {
   if (contour) return;
   const n = GRID_SIZES.includes(ctx.state.view.grid) ? ctx.state.view.grid : DEFAULT_VIEW.grid;
   const key = contourKey();
-  const quantities = ctx.catalog.quantities.map((q) => q.key);
+  const quantities = ctx.layout.quantities.map((q) => q.key);
   const job = { key, n, k: null, c: null, values: quantities.map(() => new Float64Array(n * n)), done: 0, total: n, minima: null, t0: performance.now() };
   contour = job;
   $('contour-plot').dataset.state = 'running';
@@ -153,9 +153,10 @@ function contourPoint() {
 export function drawContour() {
   if (!contour?.k) return;
   // A variable's mean square (its mean-square unit), or the driver's a_v (m/s²).
-  const i = Math.max(0, ctx.catalog.quantities.findIndex((q) => q.key === ctx.state.view.map));
-  const q = ctx.catalog.quantities[i];
-  const variable = ctx.catalog.variables[ctx.variableIndex[q.key]];
+  const i = Math.max(0, ctx.layout.quantities.findIndex((q) => q.key === ctx.state.view.map));
+  if (!contour.values[i] || contour.values.length !== ctx.layout.quantities.length) return; // a map of another vehicle
+  const q = ctx.layout.quantities[i];
+  const variable = ctx.layout.variables[ctx.variableIndex[q.key]];
   const info = variable ? { name: `${variable.name} mean square`, unit: variable.mean_square_unit } : { name: q.name, unit: q.unit };
   const { done, total, n } = contour;
   const minimum = contour.minima?.[i] ?? null;
@@ -231,11 +232,11 @@ export function startPade() {
 /** Padé-1 and exact-delay PSDs of every variable shown, one panel per unit, and the error table. */
 export function drawPade() {
   const r = pade?.result;
-  if (!r) return;
+  if (!r || r.pade1.length !== ctx.layout.variables.length) return; // none yet, or of another vehicle
   const shown = ctx.shownIndices();
   const groups = new Map();
   shown.forEach((i, n) => {
-    const info = ctx.catalog.variables[i];
+    const info = ctx.layout.variables[i];
     if (!groups.has(info.psd_unit)) groups.set(info.psd_unit, []);
     const color = PALETTE[n % PALETTE.length];
     groups.get(info.psd_unit).push(
@@ -247,7 +248,7 @@ export function drawPade() {
     title: 'Padé-1 against exact delays', x: r.frequency,
     panels: [...groups].map(([unit, series]) => ({ yLabel: `PSD, ${unit}`, series })),
   });
-  padeTable($('pade-table'), r.table, ctx.catalog.variables, shown);
+  padeTable($('pade-table'), r.table, ctx.layout.variables, shown);
   const passive = ctx.state.scenario.control ? ' of the passive vehicle' : '';
   $('pade-status').textContent = `Relative error of the mean squares${passive} against exact delays, for the variables shown above (computed in ${(pade.ms / 1000).toFixed(2)} s).`;
   $('pade-plot').dataset.state = 'done';

@@ -12,20 +12,13 @@ import { clone } from './state.js';
 
 const $ = (id) => document.getElementById(id);
 
-/** { catalog, scenario() (the passive scenario shown), apply(stiffness, damping) }, set by app.js. */
+/** { scenario() (the passive scenario shown), apply(stiffness, damping) }, set by app.js. */
 let ctx = null;
 let result = null; // the last finished design: { result, key (see designKey) }
 
 /** Fills the design controls and wires the buttons. */
 export function setupDesign(context) {
   ctx = context;
-  const objective = $('design-objective');
-  html('option', { value: '' }, 'the four body accelerations (relative to the current suspensions)', objective);
-  const av = ctx.catalog.quantities.find((q) => q.key === 'driver_a_v');
-  if (av) html('option', { value: av.key }, av.name, objective);
-  ctx.catalog.variables.slice(0, ctx.catalog.performance_count).forEach((v) => {
-    html('option', { value: v.key }, `mean square of ${v.name}`, objective);
-  });
   $('optimise').addEventListener('click', start);
   $('design-cancel').addEventListener('click', () => {
     jobs.cancel('design');
@@ -34,6 +27,20 @@ export function setupDesign(context) {
   $('design-apply').addEventListener('click', () => {
     if (result) ctx.apply(result.result.stiffness_n_per_m, result.result.damping_ns_per_m);
   });
+}
+
+/** The objective choices of the vehicle's layout (vehicle_info): its performance variables and the driver's a_v. */
+export function setDesignLayout(layout) {
+  const objective = $('design-objective');
+  const chosen = objective.value;
+  objective.replaceChildren();
+  html('option', { value: '' }, 'the four body accelerations (relative to the current suspensions)', objective);
+  const av = layout.quantities.find((q) => q.key === 'driver_a_v');
+  if (av) html('option', { value: av.key }, av.name, objective);
+  layout.variables.slice(0, layout.performance_count).forEach((v) => {
+    html('option', { value: v.key }, `mean square of ${v.name}`, objective);
+  });
+  if ([...objective.options].some((o) => o.value === chosen)) objective.value = chosen;
 }
 
 /** What a design depends on: the scenario without its design and its suspensions' values. */

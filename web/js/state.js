@@ -319,13 +319,14 @@ export function decodeState(hash, catalog) {
     }
     scenario.control = control;
   }
-  const keys = new Set(catalog.variables.map((v) => v.key));
+  // Variable and quantity keys depend on the vehicle's axles: the page keeps those its vehicle has.
+  const isKey = (k) => /^[a-z0-9_]{1,64}$/.test(k);
   const view = { ...DEFAULT_VIEW, psd: [...DEFAULT_VIEW.psd] };
   if (p.has('psd')) {
-    const psd = p.get('psd').split(',').filter((k) => keys.has(k));
+    const psd = p.get('psd').split(',').filter(isKey);
     if (psd.length) view.psd = psd;
   }
-  if (catalog.quantities.some((q) => q.key === p.get('map'))) view.map = p.get('map');
+  if (isKey(p.get('map') ?? '')) view.map = p.get('map');
   if (p.has('sweep') && /^\d{1,2}(,\d{1,2})*$/.test(p.get('sweep'))) view.sweep = p.get('sweep');
   if (GRID_SIZES.includes(Number(p.get('grid')))) view.grid = Number(p.get('grid'));
   view.link = p.get('link') === '1';
