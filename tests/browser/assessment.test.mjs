@@ -194,13 +194,27 @@ test('"Optimise suspension" runs in the worker with progress, stops, and applies
     close(optimum[2 * i + 1], r.design.damping_ns_per_m[i], 1e-4, `optimum c${i + 1}`);
   });
   assert.match(await page.textContent('#design-summary'), /every limit holds/);
+  const sliders = () => page.$$eval('#axle-controls input[type="number"]', (els) => els.map((e) => [e.id, e.value]));
+  const beforeApply = await sliders();
+  const avBefore = await value('#comfort-av');
+  assert.ok(await page.isHidden('#undo-optimum'), 'nothing to undo before the optimum is applied');
   await andSettle(page, () => page.click('#design-apply'));
+  assert.ok(await page.isVisible('#undo-optimum'));
   // The applied suspensions give the optimum's a_v in the comfort panel.
   close(await value('#comfort-av'), r.design.objective.value, 1e-6, 'a_v of the applied optimum');
   for (let i = 1; i <= r.design.stiffness_n_per_m.length; i++) {
     close(Number(await page.inputValue(`#k${i}-value`)) * 1000, optimum[2 * i - 2], 1e-11, `slider k${i}`);
     close(Number(await page.inputValue(`#c${i}-value`)) * 1000, optimum[2 * i - 1], 1e-11, `slider c${i}`);
   }
+  // Undo puts back the suspensions the optimum replaced, and the a_v they give.
+  const applied = await sliders();
+  assert.notDeepEqual(applied, beforeApply, 'the optimum moved the sliders');
+  await andSettle(page, () => page.click('#undo-optimum'));
+  assert.deepEqual(await sliders(), beforeApply, 'the sliders from before the optimum');
+  assert.equal(await value('#comfort-av'), avBefore, 'the a_v from before the optimum');
+  assert.ok(await page.isHidden('#undo-optimum'), 'one undo');
+  await andSettle(page, () => page.click('#design-apply'));
+  assert.deepEqual(await sliders(), applied, 'the optimum applies again');
   // The optimum of one road is not offered for another.
   await andSettle(page, () => page.selectOption('#road', 'medium'));
   assert.ok(await page.isHidden('#design-apply'));

@@ -7,7 +7,7 @@
 // Test hooks (stable): ids k1…kN, c1…cN (from the vehicle's axles), speed, road, inputs,
 // vehicle, control, psd-plot, modes-table, ms-table, truck-view, ride-view, pin-scenario,
 // driver-x, driver-height, exposure-hours, comfort-panel (comfort-av, comfort-a8, comfort-eu,
-// comfort-plot), road-damage-table, warnings, optimise, design-box data-state; body
+// comfort-plot), road-damage-table, warnings, optimise, undo-optimum, design-box data-state; body
 // data-ready="1" after start-up; body data-update-ms (compute and render time of the last
 // update, ms), data-compute-ms (its analysis alone, on the page or in the worker),
 // data-update-count and data-update-where ("page" or "worker") after each update;

@@ -1,6 +1,7 @@
 // "Optimise suspension": core's passive suspension design (docs/model.md §15) for the scenario
 // shown, run in its own worker lane ('design') a few SQP iterations per step, with progress and
-// a Stop button; the optimum can be applied to the sliders. The objective, the suspensions set
+// a Stop button; the optimum can be applied to the sliders, and "Undo" puts back the suspensions
+// it replaced. The objective, the suspensions set
 // free and the number of starts are chosen here; bounds, limits and conditions take core's
 // defaults for the scenario (its speed and road).
 
@@ -15,6 +16,7 @@ const $ = (id) => document.getElementById(id);
 /** { scenario() (the passive scenario shown), apply(stiffness, damping) }, set by app.js. */
 let ctx = null;
 let result = null; // the last finished design: { result, key (see designKey) }
+let before = null; // the suspensions the optimum replaced: { stiffness, damping }, N/m and N·s/m
 
 /** Fills the design controls and wires the buttons. */
 export function setupDesign(context) {
@@ -25,7 +27,17 @@ export function setupDesign(context) {
     finish('Stopped; press “Optimise suspension” to start again.');
   });
   $('design-apply').addEventListener('click', () => {
-    if (result) ctx.apply(result.result.stiffness_n_per_m, result.result.damping_ns_per_m);
+    if (!result) return;
+    const axles = ctx.scenario().vehicle.axles;
+    before = { stiffness: axles.map((a) => a.suspension_stiffness_n_per_m), damping: axles.map((a) => a.suspension_damping_ns_per_m) };
+    $('undo-optimum').hidden = false;
+    ctx.apply(result.result.stiffness_n_per_m, result.result.damping_ns_per_m);
+  });
+  $('undo-optimum').addEventListener('click', () => {
+    if (!before) return;
+    const { stiffness, damping } = before;
+    forgetUndo();
+    ctx.apply(stiffness, damping);
   });
 }
 
@@ -43,6 +55,11 @@ export function setDesignLayout(layout) {
   if ([...objective.options].some((o) => o.value === chosen)) objective.value = chosen;
 }
 
+function forgetUndo() {
+  before = null;
+  $('undo-optimum').hidden = true;
+}
+
 /** What a design depends on: the scenario without its design and its suspensions' values. */
 function designKey(scenario) {
   const s = clone(scenario);
@@ -56,6 +73,8 @@ function designKey(scenario) {
 
 /** After an update: the optimum applies only to the scenario it was computed for. */
 export function designCheck() {
+  // The suspensions before the optimum fit only a vehicle with as many axles.
+  if (before && before.stiffness.length !== ctx.scenario().vehicle.axles.length) forgetUndo();
   if (!result) return;
   const stale = designKey(ctx.scenario()) !== result.key;
   $('design-apply').hidden = stale;
@@ -77,6 +96,7 @@ function finish(text) {
 }
 
 function start() {
+  forgetUndo();
   const scenario = { ...ctx.scenario(), design: designSpec() };
   $('design-box').dataset.state = 'running';
   $('optimise').disabled = true;
