@@ -74,14 +74,7 @@ pub struct ControlSpec {
 }
 
 const FIELD: &str = "control";
-const LQG_FIELDS: [&str; 6] = [
-    "kind",
-    "weights",
-    "rho",
-    "tune",
-    "design_inputs",
-    "design_order_sweep",
-];
+/// The fields of an H2 design; an LQG design has all but the last two (`LQG_FIELD_COUNT`).
 const H2_FIELDS: [&str; 8] = [
     "kind",
     "weights",
@@ -92,6 +85,7 @@ const H2_FIELDS: [&str; 8] = [
     "measurements",
     "sensor_noise",
 ];
+const LQG_FIELD_COUNT: usize = 6;
 /// Most orders in `design_order_sweep`.
 pub const MAX_DESIGN_ORDERS: usize = MAX_PADE_ORDER;
 
@@ -199,7 +193,7 @@ impl ControlSpec {
             }
         };
         let allowed: &[&str] = match kind_name {
-            "lqg" => &LQG_FIELDS,
+            "lqg" => &H2_FIELDS[..LQG_FIELD_COUNT],
             "h2" => &H2_FIELDS,
             other => {
                 return Err(Error::invalid(

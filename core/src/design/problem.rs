@@ -112,6 +112,28 @@ pub struct Evaluation {
     pub mean_squares: Vec<Vec<f64>>,
 }
 
+impl Evaluation {
+    /// Adds a constraint of axle `axle` that holds in every condition, with its gradient when
+    /// gradients are computed.
+    fn push_axle_constraint(
+        &mut self,
+        kind: ConstraintKind,
+        axle: usize,
+        value: f64,
+        limit: f64,
+        gradient: Option<Vec<f64>>,
+    ) {
+        self.constraints.push(ConstraintValue {
+            kind,
+            axle,
+            condition: None,
+            value,
+            limit,
+        });
+        self.constraint_gradients.extend(gradient);
+    }
+}
+
 /// One operating condition, ready to evaluate.
 #[derive(Debug, Clone)]
 struct PreparedCondition {
@@ -502,21 +524,15 @@ impl DesignProblem {
             for i in 0..axles {
                 let value = self.statics.suspension_load_n[i]
                     / vehicle.axles[i].suspension_stiffness_n_per_m;
-                e.constraints.push(ConstraintValue {
-                    kind: ConstraintKind::StaticDeflection,
-                    axle: i,
-                    condition: None,
-                    value,
-                    limit,
-                });
-                if gradients.is_some() {
+                let gradient = gradients.is_some().then(|| {
                     let mut g = vec![0.0; n];
                     if let Some(group) = group_of(i) {
                         let span = self.log_stiffness[1] - self.log_stiffness[0];
                         g[2 * group] = -value * span / limit;
                     }
-                    e.constraint_gradients.push(g);
-                }
+                    g
+                });
+                e.push_axle_constraint(ConstraintKind::StaticDeflection, i, value, limit, gradient);
             }
         }
         if self.limits.road_friendly {
@@ -539,21 +555,15 @@ impl DesignProblem {
                         mode.damping_gradient.map(|d| -d),
                     ),
                 ] {
-                    e.constraints.push(ConstraintValue {
-                        kind,
-                        axle: i,
-                        condition: None,
-                        value,
-                        limit,
-                    });
-                    if gradients.is_some() {
+                    let gradient = gradients.is_some().then(|| {
                         let mut g = vec![0.0; n];
                         if let Some(group) = group_of(i) {
                             g[2 * group] = grad[0] * dp_dy[2 * group] / limit;
                             g[2 * group + 1] = grad[1] * dp_dy[2 * group + 1] / limit;
                         }
-                        e.constraint_gradients.push(g);
-                    }
+                        g
+                    });
+                    e.push_axle_constraint(kind, i, value, limit, gradient);
                 }
             }
         }

@@ -34,3 +34,5 @@ pub mod sections;
 pub mod sensitivity;
 pub mod sqp;
 pub mod system;
+#[cfg(test)]
+mod test_rng;

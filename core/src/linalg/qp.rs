@@ -185,16 +185,7 @@ mod tests {
         assert_eq!(&s.multipliers[1..], &[0.0, 0.0]);
     }
 
-    struct Lcg(u64);
-    impl Lcg {
-        fn next(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        }
-    }
+    use crate::linalg::test_rng::Lcg;
 
     /// Random programmes against a second method: every active set enumerated, the KKT system
     /// of each solved, the one that is primal and dual feasible taken.

@@ -657,27 +657,7 @@ mod tests {
     use crate::model::state_space::state_space;
     use crate::model::vehicle::Vehicle;
 
-    /// Deterministic uniform numbers in [−1, 1) (Knuth's MMIX LCG, top 53 bits).
-    struct Lcg(u64);
-
-    impl Lcg {
-        fn next(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (self.0 >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-        }
-
-        fn matrix(&mut self, n: usize) -> DMatrix<f64> {
-            DMatrix::from_fn(n, n, |_, _| self.next())
-        }
-
-        /// A random orthogonal matrix (Q of a QR factorisation).
-        fn orthogonal(&mut self, n: usize) -> DMatrix<f64> {
-            self.matrix(n).qr().q()
-        }
-    }
+    use crate::linalg::test_rng::Lcg;
 
     /// Checks A = U T Uᵀ, UᵀU = I and the block structure of T; returns the decomposition.
     fn check_decomposition(a: &DMatrix<f64>) -> RealSchur {
@@ -780,7 +760,7 @@ mod tests {
         let mut rng = Lcg(12345);
         for n in (1..=40).chain([46, 60]) {
             for _ in 0..3 {
-                let a = rng.matrix(n);
+                let a = rng.matrix(n, n);
                 check_against_nalgebra(&a, 1e-9, a.norm());
             }
         }
@@ -790,7 +770,7 @@ mod tests {
     fn widely_scaled_matrices() {
         let mut rng = Lcg(7);
         for scale in [1e-150, 1e-20, 1e20, 1e150] {
-            let a = rng.matrix(12) * scale;
+            let a = rng.matrix(12, 12) * scale;
             check_against_nalgebra(&a, 1e-9, a.norm());
         }
     }
@@ -891,9 +871,9 @@ mod tests {
     fn block_triangular_matrices() {
         let mut rng = Lcg(31);
         let (p, q) = (7, 9);
-        let a11 = rng.matrix(p);
-        let a22 = rng.matrix(q);
-        let mut a = rng.matrix(p + q);
+        let a11 = rng.matrix(p, p);
+        let a22 = rng.matrix(q, q);
+        let mut a = rng.matrix(p + q, p + q);
         a.view_mut((0, 0), (p, p)).copy_from(&a11);
         a.view_mut((p, p), (q, q)).copy_from(&a22);
         a.view_mut((p, 0), (q, p)).fill(0.0);
@@ -907,7 +887,7 @@ mod tests {
     #[test]
     fn triangular_zero_and_tiny_matrices() {
         let mut rng = Lcg(5);
-        let mut a = rng.matrix(8);
+        let mut a = rng.matrix(8, 8);
         for j in 0..8 {
             for i in j + 1..8 {
                 a[(i, j)] = 0.0;

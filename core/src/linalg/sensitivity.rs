@@ -229,19 +229,7 @@ mod tests {
     use super::*;
     use crate::linalg::lyapunov::solve_lyapunov;
 
-    struct Lcg(u64);
-    impl Lcg {
-        fn next(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        }
-        fn matrix(&mut self, r: usize, c: usize, scale: f64) -> DMatrix<f64> {
-            DMatrix::from_fn(r, c, |_, _| scale * self.next())
-        }
-    }
+    use crate::linalg::test_rng::Lcg;
 
     /// A(p) = A₀ + Σ p_j A_j, B(p), C(p) likewise: a stable random system with 7 states,
     /// 2 noises, 4 outputs and 3 parameters, and its derivatives.
@@ -255,16 +243,16 @@ mod tests {
         fn new(seed: u64) -> Family {
             let mut rng = Lcg(seed);
             let n = 7;
-            let mut a0 = rng.matrix(n, n, 1.0);
+            let mut a0 = rng.matrix(n, n);
             for i in 0..n {
                 a0[(i, i)] -= 4.0;
             }
             Family {
                 a: std::iter::once(a0)
-                    .chain((0..3).map(|_| rng.matrix(n, n, 0.3)))
+                    .chain((0..3).map(|_| rng.matrix(n, n) * 0.3))
                     .collect(),
-                b: (0..4).map(|_| rng.matrix(n, 2, 1.0)).collect(),
-                c: (0..4).map(|_| rng.matrix(4, n, 1.0)).collect(),
+                b: (0..4).map(|_| rng.matrix(n, 2)).collect(),
+                c: (0..4).map(|_| rng.matrix(4, n)).collect(),
             }
         }
         fn at(&self, p: &[f64]) -> LinearSystem {
