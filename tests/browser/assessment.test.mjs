@@ -9,7 +9,7 @@ import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { andSettle, downloadText, nativeResults, startDashboard } from './harness.mjs';
+import { andSettle, downloadText, nativeResults, openDashboard, startDashboard } from './harness.mjs';
 
 /** Relative agreement of page and native numbers (wasm and native libm differ in the last bits). */
 const REL = 1e-7;
@@ -167,7 +167,7 @@ test('"Optimise suspension" runs in the worker with progress, stops, and applies
   // A long run to stop: every suspension free, four starts, on Padé-10 inputs (seconds).
   await andSettle(page, () => page.selectOption('#inputs', 'pade10'));
   await page.selectOption('#design-suspensions', 'all');
-  await page.selectOption('#design-starts', '4');
+  await page.fill('#design-starts', '4');
   await page.click('#optimise');
   await page.waitForFunction(() => /optimising/.test(document.getElementById('design-status').textContent));
   assert.equal(await page.getAttribute('#design-box', 'data-state'), 'running');
@@ -178,7 +178,7 @@ test('"Optimise suspension" runs in the worker with progress, stops, and applies
   assert.match(await page.textContent('#design-status'), /Stopped/);
   await andSettle(page, () => page.selectOption('#inputs', 'pade1'));
   await page.selectOption('#design-suspensions', 'tandems');
-  await page.selectOption('#design-starts', '2');
+  await page.fill('#design-starts', '2');
   await page.selectOption('#design-objective', 'driver_a_v');
   await page.click('#optimise');
   await page.waitForSelector('#design-box[data-state="done"]', { timeout: 180_000 });
@@ -221,6 +221,119 @@ test('"Optimise suspension" runs in the worker with progress, stops, and applies
   assert.ok(await page.isVisible('#design-stale'));
   await andSettle(page, () => page.selectOption('#road', 'smooth'));
   assert.ok(await page.isVisible('#design-apply'));
+  assert.deepEqual(errors, []);
+});
+
+/** Types `text` into design field `selector` and leaves it (a change event, no analysis). */
+async function setField(selector, text) {
+  await page.fill(selector, text);
+  await page.dispatchEvent(selector, 'change');
+}
+
+test('the design panel\'s bounds, limits, conditions and Pareto front give the native optimum, travel in the link, and bad settings are named at their field', async () => {
+  await page.click('#design-reset');
+  // Bad settings: core names the field, the message sits next to its input and nothing runs.
+  for (const [selector, text, field] of [
+    ['#design-k-min', '600', /design\.bounds\.stiffness_n_per_m.*reversed/],
+    ['#design-dlc', '-1', /design\.constraints\.dlc/],
+    ['#design-starts', '99', /design\.starts/],
+  ]) {
+    await setField(selector, text);
+    assert.match(await page.textContent(`${selector}-error`), field, selector);
+    assert.equal(await page.getAttribute(selector, 'aria-invalid'), 'true');
+    await page.click('#optimise');
+    assert.notEqual(await page.getAttribute('#design-box', 'data-state'), 'running', `${selector}: no run with a bad setting`);
+    await setField(selector, '');
+    assert.equal(await page.locator('#design-box .field-error').count(), 0, `${selector}: the message goes when the field is mended`);
+  }
+  // A list of free axles: none ticked is refused; the ticked ones travel as axle numbers.
+  await page.selectOption('#design-suspensions', 'list');
+  assert.ok(await page.isVisible('#design-axle-5'));
+  assert.match(await page.textContent('#design-suspensions-error'), /design\.suspensions.*non-empty list/);
+  await page.check('#design-axle-1');
+  await page.check('#design-axle-4');
+  assert.equal(await page.locator('#design-box .field-error').count(), 0);
+  await page.waitForFunction(() => /design=[^&]*suspensions/.test(decodeURIComponent(location.hash)));
+  assert.deepEqual(await page.evaluate(() => JSON.parse(new URLSearchParams(location.hash.slice(1)).get('design')).suspensions), [1, 4]);
+  await page.selectOption('#design-suspensions', 'tandems');
+  assert.ok(await page.isHidden('#design-axles'));
+  await page.click('#design-add-condition');
+  await setField('#design-conditions tbody tr:nth-child(1) input.speed', '5');
+  assert.match(await page.textContent('#design-box .field-error'), /design\.conditions\[0\]\.speed_kmh/);
+  await setField('#design-conditions tbody tr:nth-child(1) input.speed', '60');
+  await page.selectOption('#design-conditions tbody tr:nth-child(1) select', 'smooth');
+  await page.click('#design-add-condition');
+  await setField('#design-conditions tbody tr:nth-child(2) input.speed', '90');
+  await page.selectOption('#design-conditions tbody tr:nth-child(2) select', 'iso8608-B');
+  await setField('#design-conditions tbody tr:nth-child(2) input.weight', '2');
+  await page.selectOption('#design-objective', 'driver_a_v');
+  await setField('#design-starts', '2');
+  await setField('#design-k-min', '50');
+  await setField('#design-k-max', '400');
+  await setField('#design-rms', '4');
+  await setField('#design-dlc', '0.15');
+  await page.check('#design-road-friendly');
+  await page.dispatchEvent('#design-road-friendly', 'change');
+  await page.selectOption('#design-pareto', 'rms_suspension_deflection_m');
+  await setField('#design-pareto-points', '4');
+  assert.equal(await page.locator('#design-box .field-error').count(), 0, await page.textContent('#design-box'));
+  // What these settings mean, written out independently of the page.
+  const design = {
+    objective: 'driver_a_v',
+    starts: 2,
+    bounds: { stiffness_n_per_m: [50000, 400000] },
+    constraints: { rms_suspension_deflection_m: 0.004, dlc: 0.15, static_deflection_m: 0.15, road_friendly: true },
+    conditions: [{ speed_kmh: 60, road: 'smooth' }, { speed_kmh: 90, road: { iso8608: 'B' }, weight: 2 }],
+    pareto: { constraint: 'rms_suspension_deflection_m', points: 4 },
+  };
+  await page.click('#optimise');
+  await page.waitForSelector('#design-box[data-state="done"]', { timeout: 180_000 });
+  const r = await native({ design });
+  close(Number(await page.getAttribute('#design-summary', 'data-objective')), r.design.objective.value, 1e-8, 'objective');
+  const optimum = await page.$$eval('#design-table td.optimum', (tds) => tds.map((td) => Number(td.dataset.value)));
+  r.design.stiffness_n_per_m.forEach((k, i) => {
+    close(optimum[2 * i], k, 1e-4, `optimum k${i + 1}`);
+    assert.ok(optimum[2 * i] >= 50000 * (1 - 1e-12) && optimum[2 * i] <= 400000 * (1 + 1e-12), `k${i + 1} within the bounds`);
+  });
+  // The active limits include the RMS deflection the front varies.
+  assert.match(await page.textContent('#design-summary'), /rms_suspension_deflection_m of suspension \d in condition \d/);
+  // The Pareto front: the native points, drawn with the current vehicle and the optimum marked.
+  assert.equal(r.design.pareto.length, 4);
+  const rows = await page.$$eval('#pareto-table tbody tr', (trs) => trs.map((tr) => [Number(tr.dataset.limit), Number(tr.dataset.objective)]));
+  assert.equal(rows.length, 4);
+  r.design.pareto.forEach((p, i) => {
+    close(rows[i][0], p.limit, 1e-12, `Pareto limit ${i + 1}`);
+    close(rows[i][1], p.objective, 1e-6, `Pareto objective ${i + 1}`);
+  });
+  assert.equal(await page.locator('#pareto-plot circle.front').count(), 4);
+  assert.equal(await page.locator('#pareto-plot path.mark').count(), 2);
+  assert.match(await page.textContent('#pareto-plot'), /limit on RMS suspension deflection, mm/);
+  // A looser limit never gives a worse optimum (the front falls from left to right).
+  const feasible = r.design.pareto.filter((p) => p.feasible);
+  for (let i = 1; i < feasible.length; i++) assert.ok(feasible[i].objective <= feasible[i - 1].objective * (1 + 1e-6), 'the front does not rise');
+  // A point of the front applies to the sliders, and undo puts the suspensions back.
+  const k1 = await page.inputValue('#k1-value');
+  await andSettle(page, () => page.click('#pareto-table tbody tr:nth-child(3) button.apply-point'));
+  close(Number(await page.inputValue('#k1-value')) * 1000, r.design.pareto[2].stiffness_n_per_m[0], 1e-11, 'k1 of Pareto point 3');
+  await andSettle(page, () => page.click('#undo-optimum'));
+  assert.equal(await page.inputValue('#k1-value'), k1);
+  // The settings travel in the link: a new page opened on it shows the same settings.
+  await page.waitForFunction(() => /design=/.test(location.hash));
+  const linked = JSON.parse(new URLSearchParams(new URL(page.url()).hash.slice(1)).get('design'));
+  assert.deepEqual(linked, design);
+  const { page: other, errors: otherErrors } = await openDashboard(session.context, page.url());
+  await other.waitForSelector('#design-conditions tbody tr:nth-child(2)');
+  assert.equal(await other.inputValue('#design-rms'), '4');
+  assert.equal(await other.inputValue('#design-k-max'), '400');
+  assert.equal(await other.inputValue('#design-conditions tbody tr:nth-child(2) input.weight'), '2');
+  assert.equal(await other.inputValue('#design-conditions tbody tr:nth-child(2) select'), 'iso8608-B');
+  assert.equal(await other.inputValue('#design-pareto'), 'rms_suspension_deflection_m');
+  assert.ok(await other.isChecked('#design-road-friendly'));
+  await other.waitForFunction(() => document.getElementById('design-objective').value === 'driver_a_v');
+  await other.close();
+  assert.deepEqual(otherErrors, []);
+  await page.click('#design-reset');
+  await page.waitForFunction(() => !/design=/.test(location.hash));
   assert.deepEqual(errors, []);
 });
 

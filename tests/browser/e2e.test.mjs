@@ -329,6 +329,17 @@ test('an imported six-axle vehicle gets its own sliders, variables, tables and c
     assert.ok(map.includes('tire_6_deflection') && map.includes('driver_a_v'), 'the map offers the sixth axle');
     const objectives = await p.$$eval('#design-objective option', (els) => els.map((e) => e.value));
     assert.ok(objectives.includes('suspension_6_deflection'), 'the design objectives include the sixth suspension');
+    assert.equal(await p.locator('#design-axles input[type="checkbox"]').count(), 6, 'six axles to free in the design');
+    // The weight presets fit the layout: only the equal weights (the thesis' are for five axles),
+    // and the active suspensions are offered with them.
+    const presets = await p.$$eval('#control-weights option:not([value="custom"])', (els) => els.map((e) => e.value));
+    assert.deepEqual(presets, ['equal']);
+    assert.equal(await p.getAttribute('#control option[value="lqg"]', 'disabled'), null, 'LQG is available for six axles');
+    await settle(p, () => p.selectOption('#control', 'lqg'));
+    assert.equal(await p.inputValue('#control-weights'), 'equal');
+    assert.ok(await p.isHidden('#error-box'));
+    assert.equal(await p.locator('.field-error').count(), 0, 'the six-axle LQG is analysed');
+    await settle(p, () => p.selectOption('#control', 'passive'));
     // A variable of the sixth axle is drawn and named in the key numbers.
     await p.click('#psd-vars-box summary');
     await p.check('#psd-var-tire_6_deflection');
@@ -341,6 +352,8 @@ test('an imported six-axle vehicle gets its own sliders, variables, tables and c
     assert.ok(!five.ms.some((r) => r.key === 'tire_6_deflection'));
     assert.equal(await p.locator('#k6').count(), 0, 'five slider pairs again');
     assert.equal(await p.locator('#psd-var-tire_6_deflection').count(), 0);
+    const fivePresets = await p.$$eval('#control-weights option:not([value="custom"])', (els) => els.map((e) => e.value));
+    assert.deepEqual(fivePresets, ['table-4.1', 'AS1', 'AS2', 'AS3', 'AS4', 'AS5', 'equal']);
     assert.deepEqual(six.errors, []);
   } finally {
     await p.close();

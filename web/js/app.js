@@ -16,7 +16,7 @@
 // data-mode and data-state ("mode", "ride").
 
 import { buildComfortLegend, renderComfort, renderComfortLine, renderPavement, renderRoadClass } from './assessment.js';
-import { designCheck, setDesignLayout, setupDesign } from './design.js';
+import { designCheck, designSettings, setDesignLayout, setDesignSettings, setupDesign } from './design.js';
 import { download, html } from './dom.js';
 import { clearFieldErrors, controlOf, fromKilo, showFieldError, toKilo } from './fields.js';
 import {
@@ -30,6 +30,7 @@ import {
   clone, controlFromLabel, controlLabel, decodeState, DEFAULT_VIEW, encodeState, GRID_SIZES, inputsLabel, inputsValue, presetOf, roadLabel,
 } from './state.js';
 import { buildAxleControls, buildLayoutChoices, fitView, vehicleLayout } from './layout.js';
+import { forgetPins, pinned, setupPins } from './pins.js';
 import { TruckView } from './truck.js';
 import { concaveRows, controlRows, keyNumbers, MeanSquareTable, ModesTable, StaticsTable } from './views.js';
 import { loadWasm } from './wasm.js';
@@ -38,7 +39,6 @@ const $ = (id) => document.getElementById(id);
 const DEFER_MS = 200; // quiet time before the URL, the map, the Padé view and the ride follow
 const SYNC_MS = 30; // analyses measured faster than this run on the page's thread
 const CONTROL_LABELS = ['passive', 'lqg', 'h2-full', 'h2-lsm1', 'h2-lsm2'];
-const PIN_LETTERS = ['A', 'B', 'C'];
 const PLOTS = ['psd-plot', 'comfort-plot', 'pole-map', 'contour-plot', 'pade-plot'];
 
 let wasm;
@@ -63,7 +63,6 @@ let truck;
 let axleCount = 0;
 let lastEdited = null; // id of the control changed last (analysis errors are shown there)
 let writtenHash = null;
-let pins = [];
 const cost = new Map(); // cost class → last analysis time, ms
 const BASELINE = 1;
 const CURRENT = 2;
@@ -86,7 +85,7 @@ function start(bindings) {
     get state() { return state; },
     get lastGood() { return lastGood; },
     get ranges() { return ranges; },
-    get pins() { return pins; },
+    get pins() { return pinned(); },
     get layout() { return layout; },
     get variableIndex() { return variableIndex; },
     truck,
@@ -94,8 +93,19 @@ function start(bindings) {
   });
   buildControls();
   tables = { statics: new StaticsTable($('statics-table'), []) };
+  setupPins({
+    state: () => state,
+    lastGood: () => lastGood,
+    current: () => current,
+    layout: () => layout,
+    drawable,
+    redraw: () => { if (current) render(true); drawContour(); },
+  });
   setupDesign({
+    catalog,
     scenario: () => passiveScenario(lastGood.scenario),
+    validate: (scenario) => wasm.normalize_scenario(JSON.stringify(scenario)),
+    changed: writeUrl,
     apply: (stiffness, damping) => change(CURRENT, null, (s) => {
       s.scenario.vehicle.axles.forEach((a, i) => {
         a.suspension_stiffness_n_per_m = stiffness[i];
@@ -134,6 +144,10 @@ function defaultState() {
 
 /** Makes `next` the state (from a link, an import or the default) and updates everything. */
 function applyState(next) {
+  // The design settings live in the design panel, not in the analysed scenario.
+  setDesignSettings(next.design ?? {});
+  delete next.design;
+  delete next.scenario.design;
   state = next;
   if (state.preset !== 'custom') state.preset = presetOf(state.scenario.vehicle, catalog) ?? 'custom';
   lastGood = clone(state);
@@ -265,8 +279,6 @@ function buildControls() {
   });
   $('error-dismiss').addEventListener('click', hideError);
   $('announce').addEventListener('click', announce);
-  $('pin-scenario').addEventListener('click', pinScenario);
-  $('unpin-all').addEventListener('click', () => { pins = []; pinsChanged(); });
   $('ride-view').addEventListener('click', () => {
     const on = $('ride-view').getAttribute('aria-pressed') !== 'true';
     $('ride-view').setAttribute('aria-pressed', String(on));
@@ -306,11 +318,9 @@ function refreshLayout() {
   tables.ms = new MeanSquareTable($('ms-table'), layout.variables, layout.performance_count);
   tables.modes = new ModesTable($('modes-table'), layout.coordinates, selectMode);
   setDesignLayout(layout);
-  if (rebuilt && pins.length) {
-    // Pins of another layout have other variables: they are let go.
-    pins = [];
-    pinListChanged();
-  }
+  weightOptions(layout.weight_presets);
+  // Pins of another layout have other variables: they are let go.
+  if (rebuilt) forgetPins();
 }
 
 /** True when the current analysis has the variables of the layout (not of a vehicle still being analysed). */
@@ -322,13 +332,12 @@ function drawable() {
 function buildControlOptions() {
   const options = catalog.control;
   $('control').addEventListener('change', () => change(CURRENT, 'control', (s) => {
-    const control = controlFromLabel($('control').value, s.scenario.control, options);
+    const control = controlFromLabel($('control').value, s.scenario.control, controlOptions());
     if (control) s.scenario.control = control;
     else delete s.scenario.control;
   }));
   const weights = $('control-weights');
-  for (const name of options.weight_presets) option(weights, name, name === 'table-4.1' ? 'thesis Table 4.1' : name);
-  option(weights, 'custom', 'imported values', { disabled: '' });
+  weightOptions(options.weight_presets);
   weights.addEventListener('change', () => change(CURRENT, 'control-weights', (s) => { s.scenario.control.weights = weights.value; }));
   $('control-rho').addEventListener('change', () => {
     const values = $('control-rho').value.split(',').map((t) => (t.trim() === '' ? NaN : Number(t)));
@@ -346,6 +355,20 @@ function buildControlOptions() {
     if ($('control-tune').checked) s.scenario.control.tune = true;
     else delete s.scenario.control.tune;
   }));
+}
+
+/** The control options of the catalog with the weight presets of the vehicle's layout. */
+function controlOptions() {
+  if (!layout) return catalog.control;
+  return { ...catalog.control, layout_weight_presets: layout.weight_presets, default_weights: layout.default_weights };
+}
+
+/** The weight presets offered (those of the vehicle's layout) and "imported values". */
+function weightOptions(presets) {
+  const weights = $('control-weights');
+  weights.replaceChildren();
+  for (const name of presets) option(weights, name, name === 'table-4.1' ? 'thesis Table 4.1' : name);
+  option(weights, 'custom', 'imported values', { disabled: '' });
 }
 
 /** Slider ranges: the vehicle's design ranges, widened to hold its own suspensions (and a quarter more stiffness). */
@@ -378,7 +401,7 @@ function syncCombinations() {
   const inputs = [...$('inputs').options].map((o) => o.value);
   const candidates = [
     ...CONTROL_LABELS.map((label) => {
-      const c = controlFromLabel(label, s.control, catalog.control);
+      const c = controlFromLabel(label, s.control, controlOptions());
       const { control: _c, ...rest } = s;
       return c ? { ...rest, control: c } : rest;
     }),
@@ -522,8 +545,10 @@ async function importScenario() {
   }
   const text = await file.text();
   let scenario;
+  let design;
   try {
     scenario = JSON.parse(wasm.normalize_scenario(text));
+    design = JSON.parse(text.replace(/^\uFEFF/, '')).design; // as written, not as resolved
   } catch (e) {
     showError(`Import of “${file.name}” failed, nothing was changed: ${e.message}`);
     return;
@@ -535,6 +560,7 @@ async function importScenario() {
     preset: preset ?? 'custom',
     baselineVehicle: preset ? clone(catalog.vehicles.find((x) => x.name === preset)) : clone(scenario.vehicle),
     view: state.view,
+    design: design ?? designSettings(),
   });
 }
 
@@ -773,17 +799,17 @@ function renderDetails(settledNow = false) {
   if (plot) comfortPlotAt = now;
   renderComfort(catalog, summary, base, plot && { x: current.frequency, y: current.weighted, base: baseline.weighted, key: `baseline${baselineGeneration}` });
   renderPavement(catalog, summary, state.scenario.vehicle.axles.map((a) => a.name));
-  tables.ms.update(summary, base, pins);
+  tables.ms.update(summary, base, pinned());
   const method = {
     lyapunov: 'Lyapunov covariance analysis',
     'delayed-lyapunov': 'the closed-form covariance with exact delays',
     quadrature: 'integration of the PSD',
   }[summary.mean_square_method];
   $('ms-method').textContent = `Mean squares by ${method} (accuracy ${summary.mean_square_accuracy.toExponential(1)}); change of the mean square against the preset's suspensions on the same road, speed and inputs (+ is larger).`;
-  tables.modes.update(summary.modes, base.modes, pins);
-  drawPoles($('pole-map'), summary.modes, base.modes, pins.map((p) => ({ letter: p.letter, modes: p.summary.modes })));
+  tables.modes.update(summary.modes, base.modes, pinned());
+  drawPoles($('pole-map'), summary.modes, base.modes, pinned().map((p) => ({ letter: p.letter, modes: p.summary.modes })));
   tables.statics.setNames(state.scenario.vehicle.axles.map((a) => a.name));
-  tables.statics.update(summary, pins);
+  tables.statics.update(summary, pinned());
   tables.modes.select(Math.min(state.view.mode ?? 0, summary.modes.length - 1));
   renderConcave();
   renderControl();
@@ -793,7 +819,7 @@ function renderDetails(settledNow = false) {
 /** The shown variables' RMS and change beside the PSD plot. */
 function renderKeyNumbers() {
   if (!drawable()) return;
-  keyNumbers($('key-numbers'), shownIndices(), layout.variables, current.summary, baseline.summary, pins);
+  keyNumbers($('key-numbers'), shownIndices(), layout.variables, current.summary, baseline.summary, pinned());
 }
 
 function selectMode(i) {
@@ -819,8 +845,8 @@ function renderControl() {
   const filter = c.filter_riccati ? `, filter Riccati ${c.filter_riccati.relative_residual.toExponential(1)}` : '';
   const tuning = c.tuning ? ` Tuning: ${c.tuning.message} (${c.tuning.steps.length} designs).` : '';
   $('control-summary').textContent = `${kind}; ρ = ${rho}. Relative residuals: control Riccati ${c.control_riccati.relative_residual.toExponential(1)}${filter}, closed-loop covariance ${c.covariance_residual.toExponential(1)}.${tuning} The PSD plot, the key numbers, the mean-square table below and this table show the closed loop; the modes, the map and the Padé comparison are the passive vehicle's.`;
-  const pinned = pins.filter((p) => p.summary.control);
-  controlRows($('control-table'), $('actuator-table'), c, summary, layout.variables, pinned);
+  const controlled = pinned().filter((p) => p.summary.control);
+  controlRows($('control-table'), $('actuator-table'), c, summary, layout.variables, controlled);
 }
 
 function measuredMarks() {
@@ -854,7 +880,7 @@ function renderPsd() {
     const series = groups.get(info.psd_unit);
     series.push({ name: info.name, color, y: current.psd(i), width: 2.2 });
     series.push({ name: `${info.name}, baseline`, color, y: baseline.psd(i), width: 1.1, cacheKey: `baseline${baselineGeneration}:${i}` });
-    for (const pin of pins) {
+    for (const pin of pinned()) {
       if (sameGrid(pin.frequency, current.frequency)) {
         series.push({ name: `${info.name}, pinned ${pin.letter}`, color, y: pin.psd[i], width: 1.5, cacheKey: `pin${pin.letter}${pin.id}:${i}` });
       }
@@ -922,53 +948,6 @@ async function exportText(what, name, type) {
   }
 }
 
-// ---------- pins ----------
-
-function pinLabel(s) {
-  const changed = s.vehicle.axles
-    .map((a, i) => (a.suspension_stiffness_n_per_m !== state.baselineVehicle.axles[i]?.suspension_stiffness_n_per_m
-      || a.suspension_damping_ns_per_m !== state.baselineVehicle.axles[i]?.suspension_damping_ns_per_m ? i + 1 : null))
-    .filter((i) => i !== null);
-  const road = roadLabel(s.road);
-  return `${s.vehicle.name || 'imported'}, ${s.speed_kmh} km/h, ${road}, ${inputsLabel(s.inputs)}, ${controlLabel(s.control)}${changed.length ? `, suspensions of axle ${changed.join(', ')} changed` : ''}`;
-}
-
-let pinIds = 0;
-
-function pinScenario() {
-  if (!drawable() || pins.length >= PIN_LETTERS.length) return;
-  const letter = PIN_LETTERS.find((l) => !pins.some((p) => p.letter === l));
-  pins.push({
-    id: ++pinIds,
-    letter,
-    label: pinLabel(lastGood.scenario),
-    scenario: clone(lastGood.scenario),
-    summary: current.summary,
-    frequency: Float64Array.from(current.frequency),
-    psd: layout.variables.map((_, i) => Float64Array.from(current.psd(i))),
-  });
-  pinsChanged();
-}
-
-function pinsChanged() {
-  pinListChanged();
-  if (current) render(true);
-  drawContour();
-}
-
-/** The pin buttons and the pin and unpin controls. */
-function pinListChanged() {
-  const list = $('pin-list');
-  list.replaceChildren();
-  for (const pin of pins) {
-    const b = html('button', { type: 'button', class: 'unpin', 'data-letter': pin.letter, title: `Remove pin ${pin.letter}` }, `${pin.letter}: ${pin.label} ×`, list);
-    b.addEventListener('click', () => { pins = pins.filter((p) => p !== pin); pinsChanged(); });
-  }
-  $('pin-scenario').disabled = pins.length >= PIN_LETTERS.length;
-  $('pin-scenario').title = pins.length >= PIN_LETTERS.length ? 'At most three scenarios can be pinned; remove one first.' : '';
-  $('unpin-all').hidden = pins.length === 0;
-}
-
 // ---------- deferred work: the URL, the suspension map, the Padé comparison, the ride ----------
 
 function scheduleDeferred() {
@@ -986,7 +965,7 @@ function runDeferred() {
 }
 
 function writeUrl() {
-  const { hash, complete } = encodeState(lastGood, catalog);
+  const { hash, complete } = encodeState({ ...lastGood, design: designSettings() }, catalog);
   const target = hash ? `#${hash}` : '';
   if (location.hash !== target) history.replaceState(null, '', target || location.pathname + location.search);
   writtenHash = location.hash;

@@ -1,37 +1,66 @@
 // "Optimise suspension": core's passive suspension design (docs/model.md §15) for the scenario
 // shown, run in its own worker lane ('design') a few SQP iterations per step, with progress and
-// a Stop button; the optimum can be applied to the sliders, and "Undo" puts back the suspensions
-// it replaced. The objective, the suspensions set
-// free and the number of starts are chosen here; bounds, limits and conditions take core's
-// defaults for the scenario (its speed and road).
+// a Stop button. The panel sets every field of the scenario's `design`: the objective, the free
+// suspensions, the starts, the bounds, the limits, the operating conditions and a Pareto front
+// over one limit. Core validates the settings as they are typed (a bad one is named next to
+// its field) and they travel in the link. The optimum, or any point of the front, can be
+// applied to the sliders, and "Undo" puts back the suspensions it replaced.
 
 import { clear, html } from './dom.js';
 import { sig4 } from './format.js';
 import * as jobs from './jobs.js';
-import { toKilo } from './fields.js';
+import { fromKilo, showFieldError, toKilo } from './fields.js';
+import { drawPareto } from './plot.js';
 import { clone } from './state.js';
 
 const $ = (id) => document.getElementById(id);
 
-/** { scenario() (the passive scenario shown), apply(stiffness, damping) }, set by app.js. */
+/**
+ * { scenario() (the passive scenario shown), apply(stiffness, damping), validate(scenario)
+ * (core's normalisation; throws naming the field), changed() (the settings changed), catalog },
+ * set by app.js.
+ */
 let ctx = null;
 let result = null; // the last finished design: { result, key (see designKey) }
 let before = null; // the suspensions the optimum replaced: { stiffness, damping }, N/m and N·s/m
+let wantedObjective = ''; // the objective of the settings, kept until the layout offers it
+let wantedAxles = []; // the free axles (1-based) of a list of them, kept until the layout has them
+let conditionIds = 0;
+let unchecked = false; // settings put in from a link or an import, checked after the next update
+
+/** The limits' inputs: id, the `design.constraints` key, SI → shown factor, shown unit, name. */
+const LIMITS = [
+  { id: 'design-rms', key: 'rms_suspension_deflection_m', scale: 1000, unit: 'mm', name: 'RMS suspension deflection' },
+  { id: 'design-dlc', key: 'dlc', scale: 1, unit: '', name: 'dynamic load coefficient' },
+  { id: 'design-static', key: 'static_deflection_m', scale: 1000, unit: 'mm', name: 'static deflection' },
+];
+const BOUNDS = [
+  { ids: ['design-k-min', 'design-k-max'], key: 'stiffness_n_per_m', range: 'stiffness_n_per_m' },
+  { ids: ['design-c-min', 'design-c-max'], key: 'damping_ns_per_m', range: 'damping_ns_per_m' },
+];
+const TEXT_INPUTS = ['design-starts', 'design-pareto-points', ...LIMITS.map((l) => l.id), ...BOUNDS.flatMap((b) => b.ids)];
 
 /** Fills the design controls and wires the buttons. */
 export function setupDesign(context) {
   ctx = context;
+  const { design } = ctx.catalog;
+  $('design-starts').max = String(design.max_starts);
+  $('design-starts').placeholder = String(design.default_starts);
+  $('design-pareto-points').max = String(design.max_pareto_points);
+  $('design-pareto-points').placeholder = String(design.default_pareto_points);
+  for (const l of LIMITS) {
+    const d = design.limits.find((x) => x.key === l.key);
+    $(l.id).max = String(d.max * l.scale);
+    html('option', { value: l.key }, `${l.name}${l.unit ? `, ${l.unit}` : ''}`, $('design-pareto'));
+  }
+  setDesignSettings({});
   $('optimise').addEventListener('click', start);
   $('design-cancel').addEventListener('click', () => {
     jobs.cancel('design');
     finish('Stopped; press “Optimise suspension” to start again.');
   });
   $('design-apply').addEventListener('click', () => {
-    if (!result) return;
-    const axles = ctx.scenario().vehicle.axles;
-    before = { stiffness: axles.map((a) => a.suspension_stiffness_n_per_m), damping: axles.map((a) => a.suspension_damping_ns_per_m) };
-    $('undo-optimum').hidden = false;
-    ctx.apply(result.result.stiffness_n_per_m, result.result.damping_ns_per_m);
+    if (result) applyPoint(result.result.stiffness_n_per_m, result.result.damping_ns_per_m);
   });
   $('undo-optimum').addEventListener('click', () => {
     if (!before) return;
@@ -39,12 +68,24 @@ export function setupDesign(context) {
     forgetUndo();
     ctx.apply(stiffness, damping);
   });
+  $('design-add-condition').addEventListener('click', () => {
+    addCondition({ speed_kmh: ctx.scenario().speed_kmh, weight: 1 });
+    settingsChanged();
+  });
+  $('design-suspensions').addEventListener('change', () => { $('design-axles').hidden = $('design-suspensions').value !== 'list'; });
+  $('design-reset').addEventListener('click', () => {
+    setDesignSettings({});
+    settingsChanged();
+  });
+  for (const id of [...TEXT_INPUTS, 'design-objective', 'design-suspensions', 'design-road-friendly', 'design-pareto']) {
+    $(id).addEventListener('change', settingsChanged);
+  }
 }
 
 /** The objective choices of the vehicle's layout (vehicle_info): its performance variables and the driver's a_v. */
 export function setDesignLayout(layout) {
   const objective = $('design-objective');
-  const chosen = objective.value;
+  const chosen = objective.value || wantedObjective;
   objective.replaceChildren();
   html('option', { value: '' }, 'the four body accelerations (relative to the current suspensions)', objective);
   const av = layout.quantities.find((q) => q.key === 'driver_a_v');
@@ -53,11 +94,34 @@ export function setDesignLayout(layout) {
     html('option', { value: v.key }, `mean square of ${v.name}`, objective);
   });
   if ([...objective.options].some((o) => o.value === chosen)) objective.value = chosen;
+  const box = $('design-axles');
+  const ticked = box.children.length ? checkedAxles() : wantedAxles;
+  box.replaceChildren();
+  layout.axles.forEach((a, i) => {
+    const id = `design-axle-${i + 1}`;
+    const input = html('input', { type: 'checkbox', id }, null, box);
+    input.checked = ticked.includes(i + 1);
+    input.addEventListener('change', settingsChanged);
+    html('label', { for: id }, `${i + 1}${a.name ? ` (${a.name})` : ''}`, box);
+  });
+}
+
+/** The ticked axles of the free-suspension list, 1-based. */
+function checkedAxles() {
+  return [...$('design-axles').querySelectorAll('input')].flatMap((el, i) => (el.checked ? [i + 1] : []));
 }
 
 function forgetUndo() {
   before = null;
   $('undo-optimum').hidden = true;
+}
+
+/** Applies suspensions (N/m, N·s/m, one per axle) to the sliders, keeping the ones replaced for "Undo". */
+function applyPoint(stiffness, damping) {
+  const axles = ctx.scenario().vehicle.axles;
+  if (!before) before = { stiffness: axles.map((a) => a.suspension_stiffness_n_per_m), damping: axles.map((a) => a.suspension_damping_ns_per_m) };
+  $('undo-optimum').hidden = false;
+  ctx.apply(stiffness, damping);
 }
 
 /** What a design depends on: the scenario without its design and its suspensions' values. */
@@ -73,20 +137,193 @@ function designKey(scenario) {
 
 /** After an update: the optimum applies only to the scenario it was computed for. */
 export function designCheck() {
+  const scenario = ctx.scenario();
+  if (unchecked) {
+    unchecked = false;
+    validate();
+  }
   // The suspensions before the optimum fit only a vehicle with as many axles.
-  if (before && before.stiffness.length !== ctx.scenario().vehicle.axles.length) forgetUndo();
+  if (before && before.stiffness.length !== scenario.vehicle.axles.length) forgetUndo();
+  const ranges = scenario.vehicle.suspension_ranges ?? ctx.catalog.default_suspension_ranges;
+  for (const b of BOUNDS) b.ids.forEach((id, i) => { $(id).placeholder = String(toKilo(ranges[b.range][i])); });
   if (!result) return;
-  const stale = designKey(ctx.scenario()) !== result.key;
-  $('design-apply').hidden = stale;
+  const stale = designKey(scenario) !== result.key;
+  for (const b of [$('design-apply'), ...document.querySelectorAll('#pareto-table button')]) b.hidden = stale;
   $('design-stale').hidden = !stale;
 }
 
-/** The `design` field of the controls' choice. */
-function designSpec() {
-  const spec = { suspensions: $('design-suspensions').value, starts: Number($('design-starts').value) };
+// ---------- the settings ----------
+
+/** The shown value of input `id` as a number; '' when empty; NaN when not a number. */
+function typed(id) {
+  if ($(id).validity?.badInput) return NaN;
+  const t = $(id).value.trim();
+  return t === '' ? '' : Number(t);
+}
+
+/**
+ * The `design` field of the controls, with only the fields that differ from the defaults.
+ * Bad numbers are left for core to name: an input that is not a number is sent as text.
+ */
+export function designSettings() {
+  const spec = {};
+  const number = (id, convert = (x) => x) => {
+    const v = typed(id);
+    return Number.isFinite(v) ? convert(v) : $(id).value.trim() || 'not a number';
+  };
   if ($('design-objective').value) spec.objective = $('design-objective').value;
+  else if (wantedObjective && !$('design-objective').options.length) spec.objective = wantedObjective;
+  const free = $('design-suspensions').value;
+  if (free === 'list') spec.suspensions = $('design-axles').children.length ? checkedAxles() : wantedAxles;
+  else if (free !== 'tandems') spec.suspensions = free;
+  if (typed('design-starts') !== '') spec.starts = number('design-starts');
+  const ranges = ctx.scenario().vehicle.suspension_ranges ?? ctx.catalog.default_suspension_ranges;
+  for (const b of BOUNDS) {
+    if (b.ids.every((id) => typed(id) === '')) continue;
+    spec.bounds = spec.bounds ?? {};
+    spec.bounds[b.key] = b.ids.map((id, i) => (typed(id) === '' ? ranges[b.range][i] : number(id, fromKilo)));
+  }
+  const constraints = {};
+  for (const l of LIMITS) {
+    if (typed(l.id) !== '') constraints[l.key] = number(l.id, (v) => Number((v / l.scale).toPrecision(12)));
+  }
+  if ($('design-road-friendly').checked) constraints.road_friendly = true;
+  const defaults = Object.fromEntries(ctx.catalog.design.limits.filter((d) => d.default !== null).map((d) => [d.key, d.default]));
+  if (JSON.stringify(constraints) !== JSON.stringify(defaults)) spec.constraints = constraints;
+  const conditions = [...$('design-conditions').tBodies[0].rows].map((tr) => {
+    const c = {};
+    const speed = tr.querySelector('.speed');
+    if (typed(speed.id) !== '') c.speed_kmh = number(speed.id);
+    const road = tr.querySelector('select').value;
+    if (road) c.road = road.startsWith('iso8608-') ? { iso8608: road.slice(8) } : road;
+    const weight = tr.querySelector('.weight');
+    if (typed(weight.id) !== '' && typed(weight.id) !== 1) c.weight = number(weight.id);
+    return c;
+  });
+  if (conditions.length) spec.conditions = conditions;
+  if ($('design-pareto').value) {
+    spec.pareto = { constraint: $('design-pareto').value };
+    if (typed('design-pareto-points') !== '') spec.pareto.points = number('design-pareto-points');
+  }
   return spec;
 }
+
+/** Puts a `design` field (from a link or an imported scenario) into the controls; {} gives the defaults. */
+export function setDesignSettings(spec) {
+  wantedObjective = typeof spec.objective === 'string' ? spec.objective : '';
+  const objective = $('design-objective');
+  if ([...objective.options].some((o) => o.value === wantedObjective)) objective.value = wantedObjective;
+  wantedAxles = Array.isArray(spec.suspensions) ? spec.suspensions : [];
+  $('design-suspensions').value = Array.isArray(spec.suspensions) ? 'list' : spec.suspensions === 'all' ? 'all' : 'tandems';
+  for (const el of $('design-axles').querySelectorAll('input')) el.checked = wantedAxles.includes(Number(el.id.slice('design-axle-'.length)));
+  $('design-axles').hidden = $('design-suspensions').value !== 'list';
+  $('design-starts').value = spec.starts ?? '';
+  for (const b of BOUNDS) b.ids.forEach((id, i) => { $(id).value = spec.bounds?.[b.key] ? toKilo(spec.bounds[b.key][i]) : ''; });
+  const limits = spec.constraints ?? Object.fromEntries(ctx.catalog.design.limits.map((d) => [d.key, d.default]));
+  for (const l of LIMITS) $(l.id).value = typeof limits[l.key] === 'number' ? Number((limits[l.key] * l.scale).toPrecision(12)) : '';
+  $('design-road-friendly').checked = limits.road_friendly === true;
+  clear($('design-conditions').tBodies[0]);
+  for (const c of spec.conditions ?? []) addCondition(c);
+  conditionsChanged();
+  $('design-pareto').value = spec.pareto?.constraint ?? '';
+  $('design-pareto-points').value = spec.pareto?.points ?? '';
+  unchecked = true;
+}
+
+/** Adds a row of the conditions table for condition `c` ({ speed_kmh, road, weight }, each optional). */
+function addCondition(c) {
+  const body = $('design-conditions').tBodies[0];
+  if (body.rows.length >= ctx.catalog.design.max_conditions) return;
+  const n = ++conditionIds;
+  const tr = html('tr', {}, null, body);
+  html('th', { scope: 'row' }, '', tr);
+  const cell = () => html('td', {}, null, tr);
+  const speed = html('input', { id: `design-cond-${n}-speed`, class: 'speed', type: 'number', min: String(ctx.catalog.min_speed_kmh), max: String(ctx.catalog.max_speed_kmh), step: 'any', 'aria-label': 'speed, km/h' }, null, cell());
+  speed.value = c.speed_kmh ?? '';
+  speed.placeholder = 'scenario';
+  const road = html('select', { id: `design-cond-${n}-road`, 'aria-label': 'road' }, null, cell());
+  html('option', { value: '' }, 'the scenario’s road', road);
+  for (const r of ctx.catalog.roads) html('option', { value: r.key }, `${r.key} (ISO 8608 class ${r.iso8608_class})`, road);
+  for (const k of ctx.catalog.iso8608.classes) html('option', { value: `iso8608-${k.class}` }, `ISO 8608 class ${k.class}`, road);
+  const want = typeof c.road === 'string' ? c.road : c.road?.iso8608 && c.road.alpha_per_m === undefined ? `iso8608-${c.road.iso8608}` : '';
+  road.value = [...road.options].some((o) => o.value === want) ? want : '';
+  const weight = html('input', { id: `design-cond-${n}-weight`, class: 'weight', type: 'number', min: '0', step: 'any', 'aria-label': 'weight' }, null, cell());
+  weight.value = c.weight ?? '';
+  weight.placeholder = '1';
+  const remove = html('button', { type: 'button', class: 'remove', 'aria-label': 'remove this condition' }, '×', cell());
+  remove.addEventListener('click', () => { tr.remove(); conditionsChanged(); settingsChanged(); });
+  for (const el of [speed, road, weight]) el.addEventListener('change', settingsChanged);
+  conditionsChanged();
+}
+
+/** Numbers the condition rows (as core does, from 1) and shows the empty note. */
+function conditionsChanged() {
+  const rows = [...$('design-conditions').tBodies[0].rows];
+  rows.forEach((tr, i) => { tr.cells[0].textContent = String(i + 1); });
+  $('design-conditions-empty').hidden = rows.length > 0;
+  $('design-add-condition').disabled = rows.length >= ctx.catalog.design.max_conditions;
+}
+
+/** The control of core field `field` (`design.constraints.dlc`, `design.conditions[1].speed_kmh`…). */
+function designControlOf(field) {
+  const rows = [...$('design-conditions').tBodies[0].rows];
+  const cond = /^design\.conditions\[(\d+)\](?:\.(speed_kmh|road|weight))?/.exec(field);
+  if (cond) {
+    const tr = rows[Number(cond[1])];
+    if (!tr) return 'design-add-condition';
+    return tr.querySelector({ speed_kmh: '.speed', road: 'select', weight: '.weight' }[cond[2] ?? 'speed_kmh']).id;
+  }
+  if (field.startsWith('design.conditions')) return 'design-add-condition';
+  for (const b of BOUNDS) {
+    if (field.startsWith(`design.bounds.${b.key}`)) return field.endsWith('[1]') ? b.ids[1] : b.ids[0];
+  }
+  for (const l of LIMITS) if (field.startsWith(`design.constraints.${l.key}`)) return l.id;
+  if (field.startsWith('design.constraints.road_friendly')) return 'design-road-friendly';
+  if (field.startsWith('design.pareto.points')) return 'design-pareto-points';
+  if (field.startsWith('design.pareto')) return 'design-pareto';
+  if (field.startsWith('design.starts')) return 'design-starts';
+  if (field.startsWith('design.suspensions')) return 'design-suspensions';
+  if (field.startsWith('design.objective')) return 'design-objective';
+  return null;
+}
+
+/** Clears the design fields' messages; shows `message` (core's error) next to the field it names. */
+function showDesignError(message) {
+  for (const p of [...document.querySelectorAll('#design-box .field-error')]) p.remove();
+  for (const el of [...document.querySelectorAll('#design-box [aria-invalid]')]) {
+    el.removeAttribute('aria-invalid');
+    el.removeAttribute('aria-describedby');
+  }
+  $('design-box').dataset.invalid = message ? '1' : '';
+  if (!message) return;
+  const field = /^(?:invalid )?([\w.[\]]+): /.exec(message)?.[1] ?? '';
+  const id = designControlOf(field);
+  if (!id || !showFieldError(id, message)) $('design-status').textContent = message;
+}
+
+/** The scenario to optimise: the one shown with the panel's `design`. */
+function designScenario() {
+  return { ...ctx.scenario(), design: designSettings() };
+}
+
+/** Core checks the settings as they change; a bad one is named at its field and stops "Optimise". */
+function settingsChanged() {
+  validate();
+  ctx.changed();
+}
+
+function validate() {
+  try {
+    ctx.validate(designScenario());
+    showDesignError('');
+    return true;
+  } catch (e) {
+    showDesignError(e.message);
+    return false;
+  }
+}
+
+// ---------- the run ----------
 
 function finish(text) {
   $('design-status').textContent = text;
@@ -96,8 +333,8 @@ function finish(text) {
 }
 
 function start() {
-  forgetUndo();
-  const scenario = { ...ctx.scenario(), design: designSpec() };
+  if (!validate()) return;
+  const scenario = designScenario();
   $('design-box').dataset.state = 'running';
   $('optimise').disabled = true;
   $('design-cancel').hidden = false;
@@ -108,23 +345,35 @@ function start() {
     const runs = Math.max(p.runs_total, 1);
     $('design-progress').value = Math.min((p.runs_done + Math.min(p.iteration / 20, 0.9)) / runs, 1);
     const best = p.best_objective === null ? '' : `, best objective so far ${sig4(p.best_objective)}`;
-    $('design-status').textContent = `optimising: run ${Math.min(p.runs_done + 1, runs)} of ${runs} (${p.stage}), SQP iteration ${p.iteration}${best}`;
+    const what = p.stage === 'pareto' ? 'Pareto front' : 'starts';
+    $('design-status').textContent = `optimising: run ${Math.min(p.runs_done + 1, runs)} of ${runs} (${what}), SQP iteration ${p.iteration}${best}`;
   }).then((r) => {
+    forgetUndo();
     result = { result: r.result, key: designKey(scenario) };
     $('design-progress').value = 1;
+    const secs = (performance.now() - t0) / 1000;
+    $('design-box').dataset.seconds = secs.toFixed(3);
     finish('');
     $('design-box').dataset.state = 'done';
-    show(r.result, scenario, (performance.now() - t0) / 1000);
+    show(r.result, scenario, secs);
   }).catch((e) => {
-    if (!e.cancelled) finish(`The design could not be computed: ${e.message}`);
+    if (e.cancelled) return;
+    finish('');
+    showDesignError(`${e.message}`);
+    if (!$('design-status').textContent) $('design-status').textContent = 'The design could not be computed: see the field marked above.';
   });
 }
 
-/** The optimum beside the scenario's suspensions, the objective and the active limits. */
+/** A constraint's place in words: `of suspension 3 in condition 2`. */
+function where(c) {
+  return `${c.suspension ? ` of suspension ${c.suspension}` : ''}${c.axle ? ` of axle ${c.axle}` : ''}${c.condition ? ` in condition ${c.condition}` : ''}`;
+}
+
+/** The optimum beside the scenario's suspensions, the objective, the active limits and the front. */
 function show(d, scenario, secs) {
   const o = d.objective;
   const change = o.baseline_value ? ` (${((o.value / o.baseline_value - 1) * 100).toFixed(1)} % against the current suspensions, ${sig4(o.baseline_value)})` : '';
-  const active = d.constraints.filter((c) => c.active).map((c) => `${c.name}${c.suspension ? ` of suspension ${c.suspension}` : ''}${c.axle ? ` of axle ${c.axle}` : ''} = ${sig4(c.limit)}`);
+  const active = d.constraints.filter((c) => c.active).map((c) => `${c.name}${where(c)} = ${sig4(c.limit)}`);
   $('design-summary').dataset.objective = String(o.value);
   $('design-summary').textContent = `Objective ${o.name}: ${sig4(o.value)} ${o.unit}${change}; ${d.feasible ? 'every limit holds' : 'no point meets every limit: the least-violating one is shown'}; ${d.converged ? 'converged' : 'not converged'} after ${d.iterations} SQP iterations (${d.evaluations} evaluations, ${secs.toFixed(2)} s). Active limits: ${active.length ? active.join(', ') : 'none'}.`;
   const body = $('design-table').tBodies[0];
@@ -137,5 +386,63 @@ function show(d, scenario, secs) {
       html('td', { class: `num optimum${best !== now ? ' changed' : ''}`, 'data-value': String(best) }, sig4(toKilo(best)), tr);
     }
   });
+  const x = d.exact_delays;
+  $('design-exact').hidden = !x;
+  if (x) {
+    const broken = x.constraints.filter((c) => c.slack < 0).map((c) => `${c.name}${where(c)} ${sig4(c.value)} > ${sig4(c.limit)}`);
+    $('design-exact-summary').dataset.objective = String(x.objective);
+    $('design-exact-summary').textContent = `Optimised on ${d.inputs.pade ? `Padé-${d.inputs.pade}` : d.inputs} inputs; evaluated with exact delays the optimum gives ${sig4(x.objective)} ${o.unit} against ${sig4(x.baseline_objective)} for the current suspensions (${((x.objective / x.baseline_objective - 1) * 100).toFixed(1)} %); ${x.feasible ? 'every limit holds with exact delays too' : `with exact delays these limits are exceeded: ${broken.join(', ')}`}.`;
+  }
+  showPareto(d);
   designCheck();
+}
+
+/** The limit's shown scale and unit: mm for deflections. */
+function limitUnit(key) {
+  return LIMITS.find((l) => l.key === key) ?? { scale: 1, unit: '', name: key };
+}
+
+/** The Pareto chart and table: the objective at each limit, the current vehicle and the optimum marked. */
+function showPareto(d) {
+  const key = d.pareto_constraint;
+  $('design-pareto-box').hidden = !key || !d.pareto.length;
+  if (!key || !d.pareto.length) return;
+  const l = limitUnit(key);
+  const u = l.unit ? `, ${l.unit}` : '';
+  const ou = d.objective.unit && d.objective.unit !== '1' ? `, ${d.objective.unit}` : '';
+  const worst = (list) => Math.max(...list.filter((c) => c.name === key).map((c) => c.value));
+  const kn = (values) => values.map((v) => sig4(toKilo(v))).join(', ');
+  const front = d.pareto.map((p) => ({
+    x: p.limit * l.scale,
+    y: p.objective,
+    feasible: p.feasible,
+    lines: [`limit ${sig4(p.limit * l.scale)}${u}`, `${d.objective.name} ${sig4(p.objective)}${ou}`, p.feasible ? 'every limit holds' : 'infeasible: least-violating point'],
+  }));
+  const marks = [
+    { label: 'current suspensions', x: worst(d.baseline_constraints) * l.scale, y: d.objective.baseline_value },
+    { label: 'optimum', x: worst(d.constraints) * l.scale, y: d.objective.value },
+  ].map((m) => ({ ...m, lines: [m.label, `largest ${l.name} ${sig4(m.x)}${u}`, `${d.objective.name} ${sig4(m.y)}${ou}`] }));
+  drawPareto($('pareto-plot'), {
+    title: `Pareto front: ${d.objective.name} against the limit on ${l.name}`,
+    xLabel: `limit on ${l.name}${u}`,
+    yLabel: `${d.objective.name}${ou}`,
+    front,
+    marks,
+  });
+  const head = $('pareto-table').tHead.rows[0];
+  head.replaceChildren();
+  for (const h of [`limit${u}`, `objective${ou}`, 'against current, %', 'every limit holds', 'stiffness, kN/m', 'damping, kN·s/m', '']) html('th', { scope: 'col' }, h, head);
+  const body = $('pareto-table').tBodies[0];
+  clear(body);
+  d.pareto.forEach((p, i) => {
+    const tr = html('tr', { 'data-limit': String(p.limit), 'data-objective': String(p.objective), class: p.feasible ? '' : 'infeasible' }, null, body);
+    html('th', { scope: 'row' }, sig4(p.limit * l.scale), tr);
+    html('td', { class: `num${p.feasible ? '' : ' infeasible'}` }, sig4(p.objective), tr);
+    html('td', { class: 'num' }, ((p.objective / d.objective.baseline_value - 1) * 100).toFixed(1), tr);
+    html('td', {}, p.feasible ? 'yes' : 'no (least-violating point)', tr);
+    html('td', { class: 'num' }, kn(p.stiffness_n_per_m), tr);
+    html('td', { class: 'num' }, kn(p.damping_ns_per_m), tr);
+    const b = html('button', { type: 'button', class: 'apply-point', 'aria-label': `apply Pareto point ${i + 1} to the sliders` }, 'apply', html('td', {}, null, tr));
+    b.addEventListener('click', () => applyPoint(p.stiffness_n_per_m, p.damping_ns_per_m));
+  });
 }

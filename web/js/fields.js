@@ -52,9 +52,9 @@ export function showFieldError(id, message) {
   return true;
 }
 
-/** Removes every field message. */
+/** Removes every field message outside the panels that keep their own (`data-own-errors`). */
 export function clearFieldErrors() {
-  for (const p of [...document.querySelectorAll('.field-error')]) {
+  for (const p of [...document.querySelectorAll('.field-error')].filter((e) => !e.closest('[data-own-errors]'))) {
     const id = p.id.replace(/-error$/, '');
     const el = document.getElementById(id);
     if (el) {

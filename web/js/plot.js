@@ -1,7 +1,8 @@
-// SVG plots drawn from arrays the core computed: log-log PSD panels, the pole map and the
-// (k, c) heat map. Each plot is drawn at the pixel width of its container (so text keeps its
-// size on a phone), its legend sits outside the axes, every curve has its own dash pattern, and
-// a readout (hover, or the arrow keys on the focused plot) names the point under the cursor.
+// SVG plots drawn from arrays the core computed: log-log PSD panels, the pole map, the
+// (k, c) heat map and the design's Pareto front. Each plot is drawn at the pixel width of its
+// container (so text keeps its size on a phone), its legend sits outside the axes, every curve
+// has its own dash pattern, and a readout (hover, or the arrow keys on the focused plot) names
+// the point under the cursor.
 // Styles are SVG attributes, so an exported plot looks the same on its own.
 
 import { clear, svg, svgText } from './dom.js';
@@ -396,6 +397,17 @@ export function enableReadout(el) {
   });
 }
 
+/** The index of the point of `points` ({ px, py }) nearest to pixel (px, py). */
+function nearestPoint(points, px, py) {
+  let best = 0;
+  let dist = Infinity;
+  points.forEach((p, i) => {
+    const d = (p.px - px) ** 2 + (p.py - py) ** 2;
+    if (d < dist) { dist = d; best = i; }
+  });
+  return best;
+}
+
 /**
  * The eigenvalues of `modes` (filled), `baseline` (hollow) and pinned sets (letters) in the
  * upper complex half-plane. The real axis spans the complex poles; real poles further left sit
@@ -478,15 +490,73 @@ export function drawPoles(el, modes, baseline, pins = []) {
         lines: [`${p.what} ${p.md.label}`, `λ = ${re.toFixed(2)} ± ${im.toFixed(2)} j 1/s`, `${sig4(p.md.natural_frequency_hz)} Hz`, `ζ ${p.md.damping_ratio.toFixed(3)}`],
       };
     },
-    nearest(px, py) {
-      let best = 0;
-      let dist = Infinity;
-      points.forEach((p, i) => {
-        const d = (p.px - px) ** 2 + (p.py - py) ** 2;
-        if (d < dist) { dist = d; best = i; }
-      });
-      return best;
+    nearest: (px, py) => nearestPoint(points, px, py),
+  });
+}
+
+/**
+ * A Pareto front: the objective (y) against the limit it was optimised under (x), on linear
+ * axes. Feasible points are joined by the front's line and filled; infeasible ones are hollow.
+ * spec = { title, xLabel, yLabel, front: [{ x, y, feasible, lines }],
+ *          marks: [{ x, y, label, lines }] } (marks: the current vehicle, the optimum)
+ */
+export function drawPareto(el, spec) {
+  const width = plotWidth(el);
+  const m = margins(width);
+  const height = 300;
+  begin(el, width, height, spec.title);
+  const all = [...spec.front, ...spec.marks].filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
+  const pad = (lo, hi) => {
+    const span = hi - lo || Math.abs(hi) || 1;
+    return [lo - 0.08 * span, hi + 0.08 * span];
+  };
+  const [xLo, xHi] = pad(Math.min(...all.map((p) => p.x)), Math.max(...all.map((p) => p.x)));
+  const [yLo, yHi] = pad(Math.min(...all.map((p) => p.y)), Math.max(...all.map((p) => p.y)));
+  const [left, right, top, bottom] = [m.left, width - m.right, m.top, height - m.bottom - 18];
+  const sx = linScale(xLo, xHi, left, right);
+  const sy = linScale(yLo, yHi, bottom, top);
+  for (const v of linTicks(xLo, xHi)) {
+    svg('line', { x1: sx(v), x2: sx(v), y1: top, y2: bottom, stroke: GRID }, el);
+    svgText(el, sx(v), bottom + 15, tick(v), { 'text-anchor': 'middle', fill: INK });
+  }
+  for (const v of linTicks(yLo, yHi, 5)) {
+    svg('line', { x1: left, x2: right, y1: sy(v), y2: sy(v), stroke: GRID }, el);
+    svgText(el, left - 5, sy(v) + 4, tick(v), { 'text-anchor': 'end', fill: INK });
+  }
+  svg('rect', { x: left, y: top, width: right - left, height: bottom - top, fill: 'none', stroke: MUTED }, el);
+  const feasible = spec.front.filter((p) => p.feasible);
+  if (feasible.length > 1) {
+    svg('path', { d: feasible.map((p, i) => `${i ? 'L' : 'M'}${sx(p.x).toFixed(1)} ${sy(p.y).toFixed(1)}`).join(''), fill: 'none', stroke: PALETTE[0], 'stroke-width': 1.8 }, el);
+  }
+  const points = [];
+  for (const p of spec.front) {
+    const c = svg('circle', { cx: sx(p.x), cy: sy(p.y), r: 4, class: p.feasible ? 'front' : 'front infeasible', fill: p.feasible ? PALETTE[0] : '#fff', stroke: PALETTE[0], 'stroke-width': 1.5 }, el);
+    svg('title', {}, c).textContent = p.lines.join(', ');
+    points.push({ px: sx(p.x), py: sy(p.y), p });
+  }
+  const shapes = [
+    (x, y) => `M${x - 5} ${y - 5}h10v10h-10z`, // square
+    (x, y) => `M${x} ${y - 7}l7 7l-7 7l-7 -7z`, // diamond
+  ];
+  spec.marks.forEach((mk, i) => {
+    const color = PALETTE[1 + i];
+    const node = svg('path', { d: shapes[i % shapes.length](sx(mk.x), sy(mk.y)), class: 'mark', fill: 'none', stroke: color, 'stroke-width': 2 }, el);
+    svg('title', {}, node).textContent = mk.lines.join(', ');
+    points.push({ px: sx(mk.x), py: sy(mk.y), p: mk });
+  });
+  const legend = [`line and dots: front (hollow: no point meets every limit)`, ...spec.marks.map((mk, i) => `${i % 2 ? '◇' : '□'} ${mk.label}`)].join(' · ');
+  svgText(el, (left + right) / 2, height - 26, spec.xLabel, { 'text-anchor': 'middle', fill: INK });
+  svgText(el, (left + right) / 2, height - 8, legend, { 'text-anchor': 'middle', fill: INK });
+  svgText(el, 13, (top + bottom) / 2, spec.yLabel, { 'text-anchor': 'middle', transform: `rotate(-90 13 ${(top + bottom) / 2})`, fill: INK });
+  svg('g', { class: 'cursor' }, el);
+  points.sort((a, b) => a.px - b.px);
+  setReadout(el, {
+    count: points.length,
+    point(i) {
+      const q = points[i];
+      return { px: q.px, py: q.py, value: q.p.y, lines: q.p.lines };
     },
+    nearest: (px, py) => nearestPoint(points, px, py),
   });
 }
 

@@ -9,7 +9,8 @@
 // (always for an imported vehicle), the exposure `exposure=h`; a non-default frequency grid
 // `freq=min,max,points,spacing`, gravity `g`; an active suspension `control=lqg|h2-full|h2-lsm1|
 // h2-lsm2` with `weights` (a preset or 14 numbers), `rho` (one or five numbers), `noise` (H2)
-// and `tune` (`1`, or max_iterations,factor). A link longer than MAX_HASH (an imported vehicle
+// and `tune` (`1`, or max_iterations,factor); the design panel's settings `design` (the JSON of
+// the scenario's `design` field, only what differs from the panel's defaults). A link longer than MAX_HASH (an imported vehicle
 // with much text) leaves the vehicle out and says so. Scenarios decoded from a URL are
 // validated by the core before use.
 
@@ -52,13 +53,17 @@ export function controlLabel(control) {
 
 /**
  * The `control` field for a control select value, keeping the weights, ρ, sensor noise and
- * tuning of `previous`; null for passive.
+ * tuning of `previous`; null for passive. `options` is the catalog's `control`, optionally with
+ * the vehicle layout's `layout_weight_presets` and `default_weights` (a preset weight that does
+ * not fit the layout is replaced by the layout's default).
  */
 export function controlFromLabel(label, previous, options) {
   if (label === 'passive') return null;
+  const fits = options.layout_weight_presets ?? options.weight_presets;
+  const kept = typeof previous?.weights === 'string' && !fits.includes(previous.weights) ? undefined : previous?.weights;
   const control = {
     kind: label === 'lqg' ? 'lqg' : 'h2',
-    weights: previous?.weights ?? options.weight_presets[0],
+    weights: kept ?? options.default_weights ?? options.weight_presets[0],
     rho: previous?.rho ?? options.default_rho,
   };
   if (control.kind === 'h2') {
@@ -133,8 +138,8 @@ function nearestPreset(vehicle, catalog) {
 }
 
 /**
- * The hash (without '#') of `state` = { scenario, preset, baselineVehicle, view }, and whether
- * the vehicle had to be left out: { hash, complete }.
+ * The hash (without '#') of `state` = { scenario, preset, baselineVehicle, view, design }, and
+ * whether the vehicle had to be left out: { hash, complete }.
  */
 export function encodeState(state, catalog) {
   const s = state.scenario;
@@ -179,6 +184,7 @@ export function encodeState(state, catalog) {
     if (ctl.tune === true) p.set('tune', '1');
     else if (ctl.tune) p.set('tune', `${ctl.tune.max_iterations},${ctl.tune.factor}`);
   }
+  if (state.design && Object.keys(state.design).length) p.set('design', JSON.stringify(state.design));
   const v = state.view;
   if (v.psd.join(',') !== DEFAULT_VIEW.psd.join(',')) p.set('psd', v.psd.join(','));
   if (v.map !== DEFAULT_VIEW.map) p.set('map', v.map);
@@ -319,6 +325,15 @@ export function decodeState(hash, catalog) {
     }
     scenario.control = control;
   }
+  let design = {};
+  if (p.has('design')) {
+    try {
+      design = JSON.parse(p.get('design'));
+    } catch {
+      throw new Error('link parameter "design" is not a JSON object');
+    }
+    if (design === null || typeof design !== 'object' || Array.isArray(design)) throw new Error('link parameter "design" is not a JSON object');
+  }
   // Variable and quantity keys depend on the vehicle's axles: the page keeps those its vehicle has.
   const isKey = (k) => /^[a-z0-9_]{1,64}$/.test(k);
   const view = { ...DEFAULT_VIEW, psd: [...DEFAULT_VIEW.psd] };
@@ -332,5 +347,5 @@ export function decodeState(hash, catalog) {
   view.link = p.get('link') === '1';
   const mode = Number(p.get('mode'));
   if (Number.isInteger(mode) && mode >= 1 && mode <= 40) view.mode = mode - 1;
-  return { scenario, preset, baselineVehicle, view };
+  return { scenario, preset, baselineVehicle, view, design };
 }

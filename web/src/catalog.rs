@@ -12,12 +12,19 @@ use truckride::control::h2::SENSOR_NOISE_RANGE;
 use truckride::control::spec::{DEFAULT_RHO, DEFAULT_SENSOR_NOISE};
 use truckride::control::weights::{FIVE_AXLE_PRESETS, RHO_RANGE, WEIGHT_PRESETS};
 use truckride::control::Measurements;
+use truckride::design::spec::{
+    Limits, DEFAULT_PARETO_POINTS, DEFAULT_STARTS, LIMIT_KEYS, LIMIT_MAXIMA, MAX_CONDITIONS,
+    MAX_PARETO_POINTS, MAX_STARTS, MAX_WEIGHT,
+};
 use truckride::model::concave::{VALIDATION_ROAD, VALIDATION_SPEED_KMH};
 use truckride::model::inputs::{InputModel, MAX_PADE_ORDER};
 use truckride::model::iso8608::{
     RoadClass, RoadClassification, DEFAULT_ALPHA_PER_M, REFERENCE_WAVENUMBER_CYCLES_PER_M,
 };
 use truckride::model::mechanics::coordinate_names;
+use truckride::model::parameter_ranges::{
+    SUSPENSION_DAMPING_NS_PER_M, SUSPENSION_STIFFNESS_N_PER_M,
+};
 use truckride::model::pavement::{ROAD_FRIENDLY_MAX_FREQUENCY_HZ, ROAD_FRIENDLY_MIN_DAMPING_RATIO};
 use truckride::model::road::ROAD_PRESETS;
 use truckride::model::seat::{
@@ -87,6 +94,32 @@ struct ComfortBand {
     upper_m_per_s2: Option<f64>,
 }
 
+/// One limit of the design panel: its `design.constraints` key, what it is, its unit (SI) and
+/// the largest accepted value.
+#[derive(Serialize)]
+struct DesignLimit {
+    key: &'static str,
+    unit: &'static str,
+    max: f64,
+    /// The value core takes without a `constraints` field; `None`: not constrained.
+    default: Option<f64>,
+}
+
+/// What the design panel needs to bound and fill its inputs (docs/model.md §15).
+#[derive(Serialize)]
+struct DesignOptions {
+    default_starts: usize,
+    max_starts: usize,
+    max_conditions: usize,
+    max_pareto_points: usize,
+    default_pareto_points: usize,
+    limits: Vec<DesignLimit>,
+    /// The accepted range of the stiffness and damping bounds, N/m and N·s/m.
+    stiffness_range_n_per_m: (f64, f64),
+    damping_range_ns_per_m: (f64, f64),
+    max_condition_weight: f64,
+}
+
 /// What the comfort panel needs to colour, bound and label its inputs and values.
 #[derive(Serialize)]
 struct ComfortOptions {
@@ -130,6 +163,7 @@ struct Catalog {
     /// ISO 8608 classes for the road selector.
     iso8608: IsoRoads,
     comfort: ComfortOptions,
+    design: DesignOptions,
     /// What a sweep or (k, c) map of the default vehicle can show: every variable's mean
     /// square, then `driver_a_v` ([`crate::vehicle_info`] gives those of any vehicle).
     quantities: Vec<QuantityInfo>,
@@ -184,6 +218,26 @@ fn build() -> Catalog {
             default_drivers: vehicles.iter().map(DriverSeat::default_for).collect(),
             road_friendly_max_frequency_hz: ROAD_FRIENDLY_MAX_FREQUENCY_HZ,
             road_friendly_min_damping_ratio: ROAD_FRIENDLY_MIN_DAMPING_RATIO,
+        },
+        design: DesignOptions {
+            default_starts: DEFAULT_STARTS,
+            max_starts: MAX_STARTS,
+            max_conditions: MAX_CONDITIONS,
+            max_pareto_points: MAX_PARETO_POINTS,
+            default_pareto_points: DEFAULT_PARETO_POINTS,
+            limits: LIMIT_KEYS
+                .iter()
+                .zip(LIMIT_MAXIMA)
+                .map(|(&key, (max, unit))| DesignLimit {
+                    key,
+                    unit,
+                    max,
+                    default: Limits::default_design().get(key),
+                })
+                .collect(),
+            stiffness_range_n_per_m: SUSPENSION_STIFFNESS_N_PER_M,
+            damping_range_ns_per_m: SUSPENSION_DAMPING_NS_PER_M,
+            max_condition_weight: MAX_WEIGHT,
         },
         quantities: sweep_quantities(default_axles),
         vehicles,
@@ -277,6 +331,35 @@ mod tests {
             serde_json::Value::Null
         );
         assert_eq!(v["comfort"]["default_drivers"][0]["x_m"], 1.5);
+        // The design panel's limits: a design without `constraints` limits only the static
+        // deflection, as core resolves it.
+        let design = &v["design"];
+        let keys: Vec<&str> = design["limits"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|l| l["key"].as_str().unwrap())
+            .collect();
+        assert_eq!(keys, LIMIT_KEYS);
+        let resolved = truckride::design::spec::DesignSpec::from_value(
+            &serde_json::json!({}),
+            &Vehicle::thesis_optimum(),
+            90.0,
+            &truckride::analysis::scenario::RoadSpec::Preset("smooth".into()),
+        )
+        .unwrap();
+        for l in design["limits"].as_array().unwrap() {
+            let key = l["key"].as_str().unwrap();
+            assert_eq!(
+                l["default"].as_f64(),
+                resolved.constraints.get(key),
+                "{key}"
+            );
+        }
+        assert_eq!(
+            design["default_starts"].as_u64(),
+            Some(resolved.starts as u64)
+        );
         assert_eq!(
             v["quantities"].as_array().unwrap().last().unwrap()["key"],
             "driver_a_v"

@@ -38,6 +38,8 @@ pub const MAX_STARTS: usize = 32;
 pub const DEFAULT_STARTS: usize = 4;
 /// Most points of a Pareto front.
 pub const MAX_PARETO_POINTS: usize = 50;
+/// Points of a Pareto front that gives none.
+pub const DEFAULT_PARETO_POINTS: usize = 8;
 /// The input model optimised on when the scenario asks for exact delays.
 pub const DEFAULT_OPTIMISATION_INPUTS: InputModel = InputModel::Pade(4);
 /// The keys of the limits, in the order they are listed.
@@ -576,7 +578,7 @@ fn pareto(value: Option<&Value>, limits: &Limits) -> Result<Option<ParetoSpec>> 
             }
             n as usize
         }
-        None => 8,
+        None => DEFAULT_PARETO_POINTS,
     };
     let (max, unit) = limit_maximum(constraint);
     let range = match obj.get("range") {
