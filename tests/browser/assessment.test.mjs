@@ -257,6 +257,17 @@ test('the design panel\'s bounds, limits, conditions and Pareto front give the n
   assert.deepEqual(await page.evaluate(() => JSON.parse(new URLSearchParams(location.hash.slice(1)).get('design')).suspensions), [1, 4]);
   await page.selectOption('#design-suspensions', 'tandems');
   assert.ok(await page.isHidden('#design-axles'));
+  // Objectives: an RMS, and a weighted sum whose unknown key is named.
+  const linkedObjective = () => page.evaluate(() => JSON.parse(new URLSearchParams(location.hash.slice(1)).get('design') ?? '{}').objective);
+  await page.selectOption('#design-objective', 'rms:semitrailer_bounce_acc');
+  await page.waitForFunction(() => /rms/.test(decodeURIComponent(location.hash)));
+  assert.deepEqual(await linkedObjective(), { rms: 'semitrailer_bounce_acc' });
+  await page.selectOption('#design-objective', 'weights');
+  await setField('#design-weights', 'tractor_bounce_acc: 1, bogus_acc: 2');
+  assert.match(await page.textContent('#design-weights-error'), /design\.objective\.weights\.bogus_acc.*unknown objective/);
+  await setField('#design-weights', 'tractor_bounce_acc: 1, semitrailer_bounce_acc: 0.5');
+  assert.equal(await page.locator('#design-box .field-error').count(), 0);
+  assert.deepEqual(await linkedObjective(), { weights: { tractor_bounce_acc: 1, semitrailer_bounce_acc: 0.5 } });
   await page.click('#design-add-condition');
   await setField('#design-conditions tbody tr:nth-child(1) input.speed', '5');
   assert.match(await page.textContent('#design-box .field-error'), /design\.conditions\[0\]\.speed_kmh/);
@@ -295,6 +306,9 @@ test('the design panel\'s bounds, limits, conditions and Pareto front give the n
     close(optimum[2 * i], k, 1e-4, `optimum k${i + 1}`);
     assert.ok(optimum[2 * i] >= 50000 * (1 - 1e-12) && optimum[2 * i] <= 400000 * (1 + 1e-12), `k${i + 1} within the bounds`);
   });
+  // Every limit with its slack and multiplier, the active ones marked as core marks them.
+  assert.equal(await page.locator('#design-limits-table tbody tr').count(), r.design.constraints.length);
+  assert.equal(await page.locator('#design-limits-table tbody tr.active').count(), r.design.constraints.filter((c) => c.active).length);
   // The active limits include the RMS deflection the front varies.
   assert.match(await page.textContent('#design-summary'), /rms_suspension_deflection_m of suspension \d in condition \d/);
   // The Pareto front: the native points, drawn with the current vehicle and the optimum marked.

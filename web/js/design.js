@@ -77,7 +77,8 @@ export function setupDesign(context) {
     setDesignSettings({});
     settingsChanged();
   });
-  for (const id of [...TEXT_INPUTS, 'design-objective', 'design-suspensions', 'design-road-friendly', 'design-pareto']) {
+  $('design-objective').addEventListener('change', () => { $('design-weights-row').hidden = $('design-objective').value !== 'weights'; });
+  for (const id of [...TEXT_INPUTS, 'design-weights', 'design-objective', 'design-suspensions', 'design-road-friendly', 'design-pareto']) {
     $(id).addEventListener('change', settingsChanged);
   }
 }
@@ -90,10 +91,13 @@ export function setDesignLayout(layout) {
   html('option', { value: '' }, 'the four body accelerations (relative to the current suspensions)', objective);
   const av = layout.quantities.find((q) => q.key === 'driver_a_v');
   if (av) html('option', { value: av.key }, av.name, objective);
-  layout.variables.slice(0, layout.performance_count).forEach((v) => {
-    html('option', { value: v.key }, `mean square of ${v.name}`, objective);
-  });
+  const performance = layout.variables.slice(0, layout.performance_count);
+  for (const v of performance) html('option', { value: v.key }, `mean square of ${v.name}`, objective);
+  for (const v of performance) html('option', { value: `rms:${v.key}` }, `RMS of ${v.name}`, objective);
+  html('option', { value: 'weights' }, 'weighted sum of mean squares, each relative to the current suspensions', objective);
+  $('design-weights-row').hidden = objective.value !== 'weights';
   if ([...objective.options].some((o) => o.value === chosen)) objective.value = chosen;
+  $('design-weights-row').hidden = objective.value !== 'weights';
   const box = $('design-axles');
   const ticked = box.children.length ? checkedAxles() : wantedAxles;
   box.replaceChildren();
@@ -171,8 +175,10 @@ export function designSettings() {
     const v = typed(id);
     return Number.isFinite(v) ? convert(v) : $(id).value.trim() || 'not a number';
   };
-  if ($('design-objective').value) spec.objective = $('design-objective').value;
-  else if (wantedObjective && !$('design-objective').options.length) spec.objective = wantedObjective;
+  const objective = $('design-objective').value || (!$('design-objective').options.length ? wantedObjective : '');
+  if (objective === 'weights') spec.objective = { weights: typedWeights() };
+  else if (objective.startsWith('rms:')) spec.objective = { rms: objective.slice(4) };
+  else if (objective) spec.objective = objective;
   const free = $('design-suspensions').value;
   if (free === 'list') spec.suspensions = $('design-axles').children.length ? checkedAxles() : wantedAxles;
   else if (free !== 'tandems') spec.suspensions = free;
@@ -208,9 +214,34 @@ export function designSettings() {
   return spec;
 }
 
+/**
+ * The weights typed as `key: w, key: w` as an object; an entry without a number keeps its text
+ * (core names it).
+ */
+function typedWeights() {
+  const out = {};
+  for (const part of $('design-weights').value.split(',')) {
+    if (!part.trim()) continue;
+    const [key, w = ''] = part.split(':').map((t) => t.trim());
+    out[key] = w !== '' && Number.isFinite(Number(w)) ? Number(w) : w || 'missing';
+  }
+  return out;
+}
+
+/** The objective select's value of a `design.objective`. */
+function objectiveValue(objective) {
+  if (typeof objective === 'string') return objective;
+  if (typeof objective?.rms === 'string') return `rms:${objective.rms}`;
+  if (objective?.weights) return 'weights';
+  return '';
+}
+
 /** Puts a `design` field (from a link or an imported scenario) into the controls; {} gives the defaults. */
 export function setDesignSettings(spec) {
-  wantedObjective = typeof spec.objective === 'string' ? spec.objective : '';
+  wantedObjective = objectiveValue(spec.objective);
+  const w = spec.objective?.weights;
+  $('design-weights').value = w && typeof w === 'object' ? Object.entries(w).map(([k, x]) => `${k}: ${x}`).join(', ') : '';
+  $('design-weights-row').hidden = wantedObjective !== 'weights';
   const objective = $('design-objective');
   if ([...objective.options].some((o) => o.value === wantedObjective)) objective.value = wantedObjective;
   wantedAxles = Array.isArray(spec.suspensions) ? spec.suspensions : [];
@@ -283,6 +314,7 @@ function designControlOf(field) {
   if (field.startsWith('design.pareto')) return 'design-pareto';
   if (field.startsWith('design.starts')) return 'design-starts';
   if (field.startsWith('design.suspensions')) return 'design-suspensions';
+  if (field.startsWith('design.objective.weights')) return 'design-weights';
   if (field.startsWith('design.objective')) return 'design-objective';
   return null;
 }
@@ -296,7 +328,7 @@ function showDesignError(message) {
   }
   $('design-box').dataset.invalid = message ? '1' : '';
   if (!message) return;
-  const field = /^(?:invalid )?([\w.[\]]+): /.exec(message)?.[1] ?? '';
+  const field = /^(?:invalid )?(design[^:]*): /.exec(message)?.[1] ?? '';
   const id = designControlOf(field);
   if (!id || !showFieldError(id, message)) $('design-status').textContent = message;
 }
@@ -386,6 +418,7 @@ function show(d, scenario, secs) {
       html('td', { class: `num optimum${best !== now ? ' changed' : ''}`, 'data-value': String(best) }, sig4(toKilo(best)), tr);
     }
   });
+  showLimits(d);
   const x = d.exact_delays;
   $('design-exact').hidden = !x;
   if (x) {
@@ -395,6 +428,21 @@ function show(d, scenario, secs) {
   }
   showPareto(d);
   designCheck();
+}
+
+/** Every constraint at the optimum: value, limit, slack, multiplier (objective per relative relaxation). */
+function showLimits(d) {
+  $('design-limits-box').hidden = d.constraints.length === 0;
+  const body = $('design-limits-table').tBodies[0];
+  clear(body);
+  for (const c of d.constraints) {
+    const tr = html('tr', { class: c.active ? 'active' : '' }, null, body);
+    html('th', { scope: 'row' }, c.name, tr);
+    html('td', {}, c.suspension ? `suspension ${c.suspension}` : `axle ${c.axle}`, tr);
+    html('td', {}, c.condition ? String(c.condition) : 'all', tr);
+    for (const v of [c.value, c.limit, c.slack, c.multiplier]) html('td', { class: 'num' }, sig4(v), tr);
+    html('td', {}, c.active ? 'yes' : '', tr);
+  }
 }
 
 /** The limit's shown scale and unit: mm for deflections. */
