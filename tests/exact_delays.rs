@@ -5,7 +5,7 @@
 
 use nalgebra::DMatrix;
 use truckride::analysis::{
-    analyze, mean_squares, mean_squares_by, MeanSquareMethod, EXACT_REL_TOL,
+    analyze, mean_squares, mean_squares_by, MeanSquareMethod, VariableMeanSquares, EXACT_REL_TOL,
 };
 use truckride::linalg::delayed::{delayed_covariance, DelayedInputs};
 use truckride::linalg::lyapunov::solve_lyapunov;
@@ -48,10 +48,16 @@ fn random_vehicles(count: usize) -> Vec<Vehicle> {
 fn check_against_quadrature(vehicle: &Vehicle, road: &str, kmh: f64) {
     let mech = Mechanics::new(vehicle);
     let exact = input(vehicle, InputModel::Exact, road, kmh);
-    let (closed, method, residual) = mean_squares(&mech, &exact).unwrap();
+    let VariableMeanSquares {
+        values: closed,
+        method,
+        accuracy: residual,
+    } = mean_squares(&mech, &exact).unwrap();
     assert_eq!(method, MeanSquareMethod::DelayedLyapunov);
     assert!(residual < 1e-14, "residual {residual:e}");
-    let (quadrature, _, _) = mean_squares_by(&mech, &exact, MeanSquareMethod::Quadrature).unwrap();
+    let quadrature = mean_squares_by(&mech, &exact, MeanSquareMethod::Quadrature)
+        .unwrap()
+        .values;
     for (info, (c, q)) in variable_infos(5).iter().zip(closed.iter().zip(&quadrature)) {
         assert!(
             (q / c - 1.0).abs() <= EXACT_REL_TOL,
@@ -97,7 +103,7 @@ fn pade_n_approaches_the_closed_form() {
             let ms = |m| {
                 mean_squares(&mech, &input(&vehicle, m, road, kmh))
                     .unwrap()
-                    .0
+                    .values
             };
             let exact = ms(InputModel::Exact);
             let errors: Vec<Vec<f64>> = [1, 4, 10]
@@ -313,7 +319,9 @@ fn agrees_with_the_independent_scipy_closed_form() {
             _ => Vehicle::thesis_optimum(),
         };
         let exact = input(&vehicle, InputModel::Exact, road, kmh);
-        let (got, _, _) = mean_squares(&Mechanics::new(&vehicle), &exact).unwrap();
+        let got = mean_squares(&Mechanics::new(&vehicle), &exact)
+            .unwrap()
+            .values;
         for (info, (g, w)) in variable_infos(5).iter().zip(got.iter().zip(&want)) {
             assert!(
                 (g / w - 1.0).abs() < 1e-8,
@@ -343,7 +351,7 @@ fn results_name_the_method_and_mismatches_are_refused() {
     let exact = input(&vehicle, InputModel::Exact, "smooth", 90.0);
     let quadrature = mean_squares_by(&mech, &pade, MeanSquareMethod::Quadrature).unwrap();
     assert_eq!(
-        serde_json::to_value(quadrature.1).unwrap(),
+        serde_json::to_value(quadrature.method).unwrap(),
         serde_json::json!("quadrature")
     );
     for (road, method) in [

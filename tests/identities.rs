@@ -100,7 +100,7 @@ proptest! {
         let input = RoadInput::new(InputModel::Exact, smooth(), speed, &v);
         let psd = FrequencyModel::new(&mech, &input).psd(&[0.1, 1.0, 1.8, 9.6, 30.0]).unwrap();
         prop_assert!(psd.iter().flatten().all(|p| p.is_finite() && *p >= 0.0));
-        let (ms, _, _) = mean_squares(&mech, &input).unwrap();
+        let ms = mean_squares(&mech, &input).unwrap().values;
         prop_assert!(ms.iter().all(|m| m.is_finite() && *m > 0.0));
     }
 }

@@ -263,7 +263,7 @@ fn psd_integrates_to_lyapunov_for_random_layouts() {
         }
         // Exact delays: the closed-form delayed covariance against the quadrature of the PSD.
         let exact = RoadInput::new(InputModel::Exact, smooth(), 25.0, &v);
-        let (closed, _, _) = mean_squares(&mech, &exact).unwrap();
+        let closed = mean_squares(&mech, &exact).unwrap().values;
         let quadrature = integrate_psd(&FrequencyModel::new(&mech, &exact), 1e-4).unwrap();
         for (info, (c, q)) in variable_infos(n)
             .iter()
@@ -442,8 +442,8 @@ fn a_tandem_moved_together_is_one_axle_of_doubled_parameters() {
                 }
             }
             if model == InputModel::Pade(1) {
-                let (ms_pair, _, _) = mean_squares(&mp, &ip).unwrap();
-                let (ms_one, _, _) = mean_squares(&m1, &i1).unwrap();
+                let ms_pair = mean_squares(&mp, &ip).unwrap().values;
+                let ms_one = mean_squares(&m1, &i1).unwrap().values;
                 for body in 0..4 {
                     let (a, b) = (ms_pair[body], ms_one[body]);
                     assert!((a / b - 1.0).abs() < 1e-9, "{pair:?} z{body}: {a} vs {b}");

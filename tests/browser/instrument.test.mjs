@@ -384,11 +384,19 @@ test('pinned scenarios are overlaid on the plots and tables (three at most)', as
   const now = Number(await p.getAttribute('#ms-table tbody tr[data-key="tractor_bounce_acc"] td.ms', 'data-value'));
   assert.notEqual(pinned, now, 'the pin keeps its own numbers');
   assert.ok(await p.$$eval('#pole-map text', (ts) => ts.some((t) => t.textContent === 'A')), 'pinned poles');
+  // The comfort panel lists the pin's a_v and pavement loading: those of the scenario pinned.
+  await p.$eval('#comfort-panel', (e) => e.scrollIntoView());
+  await p.waitForSelector('#comfort-pins tbody tr[data-letter="A"]');
+  const pinAv = Number(await p.getAttribute('#comfort-pins tr[data-letter="A"] td.av', 'data-value'));
+  const nowAv = Number(await p.getAttribute('#comfort-av', 'data-value'));
+  assert.ok(pinAv > 0 && pinAv !== nowAv, `the pin keeps its a_v (${pinAv} against ${nowAv} now)`);
+  assert.match(await p.textContent('#comfort-pins tr[data-letter="A"] td.friendly'), /^\d of 5$/);
   await p.click('#pin-scenario');
   await p.click('#pin-scenario');
   assert.equal(await p.isDisabled('#pin-scenario'), true, 'at most three pins');
   await p.click('#unpin-all');
   assert.equal(await p.locator('#ms-table thead th.pin').count(), 0);
+  assert.ok(await p.isHidden('#comfort-pins-box'));
   await andSettle(p, () => p.click('#reset-suspensions'));
 });
 

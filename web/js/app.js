@@ -15,7 +15,9 @@
 // pade-plot data-state ("running", "done"); truck-view data-frame (animation frames drawn),
 // data-mode and data-state ("mode", "ride").
 
-import { buildComfortLegend, renderComfort, renderComfortLine, renderPavement, renderRoadClass } from './assessment.js';
+import {
+  buildComfortLegend, renderComfort, renderComfortLine, renderPavement, renderPinnedAssessment, renderRoadClass,
+} from './assessment.js';
 import { designCheck, designSettings, setDesignLayout, setDesignSettings, setupDesign } from './design.js';
 import { download, html } from './dom.js';
 import { clearFieldErrors, controlOf, fromKilo, showFieldError, toKilo } from './fields.js';
@@ -799,6 +801,7 @@ function renderDetails(settledNow = false) {
   if (plot) comfortPlotAt = now;
   renderComfort(catalog, summary, base, plot && { x: current.frequency, y: current.weighted, base: baseline.weighted, key: `baseline${baselineGeneration}` });
   renderPavement(catalog, summary, state.scenario.vehicle.axles.map((a) => a.name));
+  renderPinnedAssessment(catalog, pinned());
   tables.ms.update(summary, base, pinned());
   const method = {
     lyapunov: 'Lyapunov covariance analysis',

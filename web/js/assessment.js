@@ -107,6 +107,32 @@ export function renderComfort(catalog, summary, base, psd) {
   });
 }
 
+/**
+ * The pinned scenarios' comfort and pavement loading beside the current ones: a_v and its
+ * band, A(8) and its EU status, the largest DLC, the wear factor and the road-friendly axles
+ * (pins = [{ letter, summary }]).
+ */
+export function renderPinnedAssessment(catalog, pins) {
+  $('comfort-pins-box').hidden = pins.length === 0;
+  const body = $('comfort-pins').tBodies[0];
+  rebuild(body, pins.map((p) => `${p.letter}${p.id}`).join('|'), () => {
+    for (const pin of pins) {
+      const c = pin.summary.comfort;
+      const roads = pin.summary.road_damage;
+      const tr = html('tr', { 'data-letter': pin.letter }, null, body);
+      html('th', { scope: 'row', title: pin.label }, pin.letter, tr);
+      html('td', { class: 'num av', 'data-value': String(c.a_v_m_per_s2) }, sig4(c.a_v_m_per_s2), tr);
+      bandChips(catalog, html('td', { class: 'bands' }, null, tr), c.comfort_bands);
+      html('td', { class: 'num a8', 'data-value': String(c.a8_m_per_s2) }, sig4(c.a8_m_per_s2), tr);
+      html('td', {}, c.eu_2002_44, tr);
+      const dlc = Math.max(...roads.map((a) => a.dlc));
+      html('td', { class: 'num dlc', 'data-value': String(dlc) }, fixed(dlc, 4), tr);
+      html('td', { class: 'num wear', 'data-value': String(pin.summary.pavement_wear_factor) }, fixed(pin.summary.pavement_wear_factor, 4), tr);
+      html('td', { class: 'num friendly' }, `${roads.filter((a) => a.road_friendly).length} of ${roads.length}`, tr);
+    }
+  });
+}
+
 /** The driver's a_v with its band(s) and A(8) with its EU status, beside the PSD plot (every update). */
 export function renderComfortLine(catalog, summary) {
   const c = summary.comfort;

@@ -16,5 +16,5 @@ pub mod warnings;
 
 pub use passive::{
     analyze, dynamic_load_coefficients, mean_squares, mean_squares_by, mean_squares_with_seat,
-    root_mean_squares, Analysis, MeanSquareMethod, MeanSquares, EXACT_REL_TOL,
+    root_mean_squares, Analysis, MeanSquareMethod, MeanSquares, VariableMeanSquares, EXACT_REL_TOL,
 };

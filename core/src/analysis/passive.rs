@@ -118,13 +118,19 @@ pub fn mean_squares_with_seat(mech: &Mechanics, input: &RoadInput) -> Result<Mea
     })
 }
 
+/// The mean squares of every variable, without the seat's weighted values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VariableMeanSquares {
+    /// E\[z²\] of every variable.
+    pub values: Vec<f64>,
+    pub method: MeanSquareMethod,
+    /// Lyapunov relative residual, or the largest relative error estimate of the integrals.
+    pub accuracy: f64,
+}
+
 /// Mean squares of `mech` under `input` by the default method: Lyapunov for finite
 /// realizations, the delayed-covariance closed form for exact delays.
-/// Returns (mean squares, method, accuracy).
-pub fn mean_squares(
-    mech: &Mechanics,
-    input: &RoadInput,
-) -> Result<(Vec<f64>, MeanSquareMethod, f64)> {
+pub fn mean_squares(mech: &Mechanics, input: &RoadInput) -> Result<VariableMeanSquares> {
     let method = match input.model {
         InputModel::Exact => MeanSquareMethod::DelayedLyapunov,
         _ => MeanSquareMethod::Lyapunov,
@@ -140,7 +146,7 @@ pub fn mean_squares_by(
     mech: &Mechanics,
     input: &RoadInput,
     method: MeanSquareMethod,
-) -> Result<(Vec<f64>, MeanSquareMethod, f64)> {
+) -> Result<VariableMeanSquares> {
     let exact = input.model == InputModel::Exact;
     let cov = match method {
         MeanSquareMethod::Quadrature => {
@@ -151,7 +157,11 @@ pub fn mean_squares_by(
                 .zip(&integral.error_estimates)
                 .map(|(v, e)| e / v.abs().max(f64::MIN_POSITIVE))
                 .fold(0.0, f64::max);
-            return Ok((integral.values, method, worst));
+            return Ok(VariableMeanSquares {
+                values: integral.values,
+                method,
+                accuracy: worst,
+            });
         }
         MeanSquareMethod::Lyapunov if !exact => state_space(mech, input)?.covariance()?,
         MeanSquareMethod::DelayedLyapunov if exact => {
@@ -168,7 +178,11 @@ pub fn mean_squares_by(
             ))
         }
     };
-    Ok((cov.mean_squares, method, cov.relative_residual))
+    Ok(VariableMeanSquares {
+        values: cov.mean_squares,
+        method,
+        accuracy: cov.relative_residual,
+    })
 }
 
 /// √E\[z²\] of every mean square: RMS values in the unit of each variable.
@@ -431,7 +445,7 @@ mod tests {
                 assert!((l / q - 1.0).abs() < 1e-6, "{model:?}: {l} vs {q}");
             }
             // The unweighted mean squares are those of the plain covariance.
-            let plain = mean_squares(&mech, &input).unwrap().0;
+            let plain = mean_squares(&mech, &input).unwrap().values;
             for (a, b) in lyapunov.values.iter().zip(&plain) {
                 assert!((a / b - 1.0).abs() < 1e-10);
             }
@@ -457,7 +471,7 @@ mod tests {
             assert!((e / q - 1.0).abs() < 1e-5, "{e} vs {q}");
         }
         // The unweighted values are those of the default exact-delay method.
-        let plain = mean_squares(&mech, &input).unwrap().0;
+        let plain = mean_squares(&mech, &input).unwrap().values;
         for (a, b) in exact.values.iter().zip(&plain) {
             assert!((a / b - 1.0).abs() < 1e-10);
         }

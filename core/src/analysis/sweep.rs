@@ -124,7 +124,7 @@ impl SweepBase {
     /// Mean squares of all variables of `vehicle` (a variant of the base vehicle).
     pub fn mean_squares_of(&self, vehicle: &Vehicle) -> Result<Vec<f64>> {
         let input = RoadInput::new(self.inputs, self.road, self.speed_m_per_s, vehicle);
-        Ok(mean_squares(&Mechanics::with_seat(vehicle, self.driver), &input)?.0)
+        Ok(mean_squares(&Mechanics::with_seat(vehicle, self.driver), &input)?.values)
     }
 
     /// Mean squares and seat values with suspensions `axles` set to (k, c).

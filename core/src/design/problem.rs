@@ -360,7 +360,7 @@ impl DesignProblem {
                     let m = mean_squares_with_seat(&mech, &input)?;
                     Ok(m.values.into_iter().chain(m.seat.to_array()).collect())
                 } else {
-                    Ok(mean_squares(&mech, &input)?.0)
+                    Ok(mean_squares(&mech, &input)?.values)
                 }
             })
             .collect()
