@@ -9,7 +9,7 @@ import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { andSettle, downloadText, nativeResults, openDashboard, startDashboard } from './harness.mjs';
+import { andSettle, baseUrl, downloadText, nativeResults, openDashboard, startDashboard } from './harness.mjs';
 
 /** Relative agreement of page and native numbers (wasm and native libm differ in the last bits). */
 const REL = 1e-7;
@@ -346,6 +346,22 @@ test('the design panel\'s bounds, limits, conditions and Pareto front give the n
   await other.waitForFunction(() => document.getElementById('design-objective').value === 'driver_a_v');
   await other.close();
   assert.deepEqual(otherErrors, []);
+  // A link with a bad design setting is refused by name, and the default view shown.
+  const bad = `${baseUrl()}#design=${encodeURIComponent(JSON.stringify({ starts: 99 }))}`;
+  const { page: refused } = await openDashboard(session.context, bad);
+  assert.match(await refused.textContent('#error-box'), /link could not be used.*design\.starts/);
+  assert.equal(await refused.inputValue('#design-starts'), '');
+  await refused.close();
+  // An imported scenario's `design` fills the panel as written.
+  const imported = { ...JSON.parse(await downloadText(page, '#export-scenario')), design: { objective: { rms: 'tractor_bounce_acc' }, suspensions: [2, 3], constraints: { dlc: 0.2 } } };
+  const file = join(work, 'with-design.json');
+  writeFileSync(file, JSON.stringify(imported));
+  await andSettle(page, () => page.setInputFiles('#import-file', file));
+  assert.equal(await page.inputValue('#design-objective'), 'rms:tractor_bounce_acc');
+  assert.equal(await page.inputValue('#design-suspensions'), 'list');
+  assert.deepEqual(await page.$$eval('#design-axles input:checked', (els) => els.map((e) => e.id)), ['design-axle-2', 'design-axle-3']);
+  assert.equal(await page.inputValue('#design-dlc'), '0.2');
+  assert.equal(await page.inputValue('#design-static'), '', 'a limit the file does not give is not set');
   await page.click('#design-reset');
   await page.waitForFunction(() => !/design=/.test(location.hash));
   assert.deepEqual(errors, []);

@@ -31,10 +31,10 @@ import { drawLogLog, drawPoles, enableReadout, forgetPlotWidths, PALETTE } from 
 import {
   clone, controlFromLabel, controlLabel, decodeState, DEFAULT_VIEW, encodeState, GRID_SIZES, inputsLabel, inputsValue, presetOf, roadLabel,
 } from './state.js';
-import { buildAxleControls, buildLayoutChoices, fitView, vehicleLayout } from './layout.js';
+import { buildAxleControls, buildLayoutChoices, fitView, sliderRanges, vehicleLayout } from './layout.js';
 import { forgetPins, pinned, setupPins } from './pins.js';
 import { TruckView } from './truck.js';
-import { concaveRows, controlRows, keyNumbers, MeanSquareTable, ModesTable, StaticsTable } from './views.js';
+import { concaveRows, controlRows, keyNumbers, MeanSquareTable, measuredMarks, ModesTable, StaticsTable } from './views.js';
 import { loadWasm } from './wasm.js';
 
 const $ = (id) => document.getElementById(id);
@@ -120,7 +120,7 @@ function start(bindings) {
   let initial;
   try {
     initial = location.hash.length > 1 ? decodeState(location.hash, catalog) : defaultState();
-    initial.scenario = JSON.parse(wasm.normalize_scenario(JSON.stringify(initial.scenario)));
+    initial.scenario = normalized(initial);
   } catch (e) {
     showError(`The link could not be used (${e.message}); showing the default scenario.`);
     initial = defaultState();
@@ -144,6 +144,12 @@ function defaultState() {
   return { scenario, preset: scenario.vehicle.name, baselineVehicle: clone(scenario.vehicle), view: clone(DEFAULT_VIEW) };
 }
 
+/** The scenario of a decoded link, validated by core with the link's design settings. */
+function normalized(decoded) {
+  if (decoded.design && Object.keys(decoded.design).length) wasm.normalize_scenario(JSON.stringify({ ...decoded.scenario, design: decoded.design }));
+  return JSON.parse(wasm.normalize_scenario(JSON.stringify(decoded.scenario)));
+}
+
 /** Makes `next` the state (from a link, an import or the default) and updates everything. */
 function applyState(next) {
   // The design settings live in the design panel, not in the analysed scenario.
@@ -164,7 +170,7 @@ function followUrl() {
   let next;
   try {
     next = location.hash.length > 1 ? decodeState(location.hash, catalog) : defaultState();
-    next.scenario = JSON.parse(wasm.normalize_scenario(JSON.stringify(next.scenario)));
+    next.scenario = normalized(next);
   } catch (e) {
     showError(`The link could not be used (${e.message}); the view was not changed.`);
     return;
@@ -373,19 +379,6 @@ function weightOptions(presets) {
   option(weights, 'custom', 'imported values', { disabled: '' });
 }
 
-/** Slider ranges: the vehicle's design ranges, widened to hold its own suspensions (and a quarter more stiffness). */
-function sliderRanges(vehicle) {
-  const r = vehicle.suspension_ranges ?? catalog.default_suspension_ranges;
-  const ks = vehicle.axles.map((a) => a.suspension_stiffness_n_per_m);
-  const cs = vehicle.axles.map((a) => a.suspension_damping_ns_per_m);
-  const up = (x, step) => Math.ceil(x / step) * step;
-  const down = (x, step) => Math.floor(x / step) * step;
-  return {
-    k: [Math.min(r.stiffness_n_per_m[0], down(Math.min(...ks), 1000)), Math.max(r.stiffness_n_per_m[1], up(1.25 * Math.max(...ks), 10_000))],
-    c: [Math.min(r.damping_ns_per_m[0], down(Math.min(...cs), 100)), Math.max(r.damping_ns_per_m[1], up(1.25 * Math.max(...cs), 1000))],
-  };
-}
-
 /** The road's α and σ: a preset's, an ISO class's (at its α, by default the catalog's), or its own. */
 function resolvedRoad() {
   const r = state.scenario.road;
@@ -471,7 +464,7 @@ function syncControls() {
   $('driver-height').max = String(cf.max_driver_height_m);
   $('exposure-hours').max = String(cf.max_exposure_hours);
   $('driver-hint').textContent = `The seat lies from the rearmost tractor axle to ${cf.max_driver_ahead_of_steer_axle_m} m ahead of the steer axle, 0 to ${cf.max_driver_height_m} m above the tractor's CG (a preset puts it ${cf.default_driver_height_m} m up, over the steer axle); exposure over 0 up to ${cf.max_exposure_hours} h a day (default ${cf.default_exposure_hours} h).`;
-  ranges = sliderRanges(state.baselineVehicle);
+  ranges = sliderRanges(state.baselineVehicle, catalog.default_suspension_ranges);
   s.vehicle.axles.forEach((a, i) => {
     const title = $(`axle${i + 1}-title`);
     title.textContent = a.name ? `Axle ${i + 1} (${a.name})` : `Axle ${i + 1}`;
@@ -852,21 +845,6 @@ function renderControl() {
   controlRows($('control-table'), $('actuator-table'), c, summary, layout.variables, controlled);
 }
 
-function measuredMarks() {
-  const m = state.scenario.vehicle.measured;
-  if (!m) return { markers: [], bands: [] };
-  const markers = [
-    { x: m.tractor_cab_floor_bounce_hz, label: `measured cab-floor bounce ${m.tractor_cab_floor_bounce_hz} Hz`, color: '#000', dash: '6 3' },
-    { x: m.tractor_cab_floor_pitch_hz, label: `measured cab-floor pitch ${m.tractor_cab_floor_pitch_hz} Hz`, color: '#000', dash: '6 3' },
-    ...m.other_cab_floor_peaks_hz.map((f) => ({ x: f, label: `measured cab-floor peak ${f} Hz`, color: '#555', dash: '2 3' })),
-    { x: m.thesis_model_tractor_bounce_hz, label: `thesis model tractor bounce ${m.thesis_model_tractor_bounce_hz} Hz`, color: '#666', dash: '1 2' },
-    { x: m.thesis_model_tractor_pitch_hz, label: `thesis model tractor pitch ${m.thesis_model_tractor_pitch_hz} Hz`, color: '#666', dash: '1 2' },
-    { x: m.thesis_model_front_axle_hz, label: `thesis model front axle ${m.thesis_model_front_axle_hz} Hz`, color: '#666', dash: '1 2' },
-  ];
-  const [b0, b1] = m.front_axle_resonance_band_hz;
-  return { markers, bands: [{ x0: b0, x1: b1, label: 'measured front-axle resonance band', color: '#ff7f0e' }] };
-}
-
 function sameGrid(a, b) {
   return a.length === b.length && a[0] === b[0] && a[a.length - 1] === b[b.length - 1];
 }
@@ -890,7 +868,7 @@ function renderPsd() {
     }
   });
   const panels = [...groups].map(([unit, series]) => ({ yLabel: `PSD, ${unit}`, series }));
-  const { markers, bands } = measuredMarks();
+  const { markers, bands } = measuredMarks(state.scenario.vehicle);
   drawLogLog($('psd-plot'), { title: 'Response PSDs', x: current.frequency, panels, markers, bands });
 }
 

@@ -27,6 +27,9 @@ let wantedObjective = ''; // the objective of the settings, kept until the layou
 let wantedAxles = []; // the free axles (1-based) of a list of them, kept until the layout has them
 let conditionIds = 0;
 let unchecked = false; // settings put in from a link or an import, checked after the next update
+// Fields of an imported `design` the panel has no control for (`optimisation_inputs`, the
+// Pareto `range`): kept as they were and sent with the rest until the defaults are restored.
+let kept = {};
 
 /** The limits' inputs: id, the `design.constraints` key, SI → shown factor, shown unit, name. */
 const LIMITS = [
@@ -210,7 +213,9 @@ export function designSettings() {
   if ($('design-pareto').value) {
     spec.pareto = { constraint: $('design-pareto').value };
     if (typed('design-pareto-points') !== '') spec.pareto.points = number('design-pareto-points');
+    if (kept.range !== undefined) spec.pareto.range = kept.range;
   }
+  if (kept.optimisation_inputs !== undefined) spec.optimisation_inputs = kept.optimisation_inputs;
   return spec;
 }
 
@@ -238,6 +243,7 @@ function objectiveValue(objective) {
 
 /** Puts a `design` field (from a link or an imported scenario) into the controls; {} gives the defaults. */
 export function setDesignSettings(spec) {
+  kept = { optimisation_inputs: spec.optimisation_inputs, range: spec.pareto?.range };
   wantedObjective = objectiveValue(spec.objective);
   const w = spec.objective?.weights;
   $('design-weights').value = w && typeof w === 'object' ? Object.entries(w).map(([k, x]) => `${k}: ${x}`).join(', ') : '';
@@ -249,12 +255,12 @@ export function setDesignSettings(spec) {
   for (const el of $('design-axles').querySelectorAll('input')) el.checked = wantedAxles.includes(Number(el.id.slice('design-axle-'.length)));
   $('design-axles').hidden = $('design-suspensions').value !== 'list';
   $('design-starts').value = spec.starts ?? '';
-  for (const b of BOUNDS) b.ids.forEach((id, i) => { $(id).value = spec.bounds?.[b.key] ? toKilo(spec.bounds[b.key][i]) : ''; });
+  for (const b of BOUNDS) b.ids.forEach((id, i) => { $(id).value = Array.isArray(spec.bounds?.[b.key]) ? toKilo(spec.bounds[b.key][i]) : ''; });
   const limits = spec.constraints ?? Object.fromEntries(ctx.catalog.design.limits.map((d) => [d.key, d.default]));
   for (const l of LIMITS) $(l.id).value = typeof limits[l.key] === 'number' ? Number((limits[l.key] * l.scale).toPrecision(12)) : '';
   $('design-road-friendly').checked = limits.road_friendly === true;
   clear($('design-conditions').tBodies[0]);
-  for (const c of spec.conditions ?? []) addCondition(c);
+  for (const c of Array.isArray(spec.conditions) ? spec.conditions : []) addCondition(c ?? {});
   conditionsChanged();
   $('design-pareto').value = spec.pareto?.constraint ?? '';
   $('design-pareto-points').value = spec.pareto?.points ?? '';

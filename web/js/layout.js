@@ -1,6 +1,7 @@
 // What the page's controls and tables take from the vehicle's axle layout: core's vehicle_info
 // (the response variables, 4 + 4N + 2 for N axles, the performance count, the coordinates and the
-// map quantities), the slider pair of every axle, the PSD choices and the map quantities.
+// map quantities), the slider pair of every axle and its ranges, the PSD choices and the map
+// quantities.
 
 import { html } from './dom.js';
 import { DEFAULT_VIEW } from './state.js';
@@ -72,4 +73,17 @@ export function buildAxleControls(count, onInput) {
       typed.addEventListener('change', () => onInput(i - 1, q, Number(typed.value), typed.id));
     }
   }
+}
+
+/** Slider ranges: the vehicle's design ranges (else `defaultRanges`), widened to hold its own suspensions (and a quarter more stiffness). */
+export function sliderRanges(vehicle, defaultRanges) {
+  const r = vehicle.suspension_ranges ?? defaultRanges;
+  const ks = vehicle.axles.map((a) => a.suspension_stiffness_n_per_m);
+  const cs = vehicle.axles.map((a) => a.suspension_damping_ns_per_m);
+  const up = (x, step) => Math.ceil(x / step) * step;
+  const down = (x, step) => Math.floor(x / step) * step;
+  return {
+    k: [Math.min(r.stiffness_n_per_m[0], down(Math.min(...ks), 1000)), Math.max(r.stiffness_n_per_m[1], up(1.25 * Math.max(...ks), 10_000))],
+    c: [Math.min(r.damping_ns_per_m[0], down(Math.min(...cs), 100)), Math.max(r.damping_ns_per_m[1], up(1.25 * Math.max(...cs), 1000))],
+  };
 }

@@ -2,6 +2,7 @@
 // with a number also carries it unrounded in data-value (for tests and copy-paste). Pinned
 // scenarios (letters A, B, C) add a column each. Every relative change is of the mean square,
 // (this / reference − 1), so "+" is always "larger" (worse for ride, rattle space and tire load).
+// Also the CONCAVE vehicle's measured resonances as markers of the PSD plot.
 
 import { clear, html } from './dom.js';
 import { change, eigenvalue, exp3, fixed, sig4 } from './format.js';
@@ -287,4 +288,20 @@ export function controlRows(table, actuatorTable, control, summary, variables, p
     cell(tr, 'num', exp3(ms), ms);
     cell(tr, 'num', sig4(Math.sqrt(ms)), Math.sqrt(ms));
   });
+}
+
+/** The CONCAVE measurements of `vehicle` as PSD-plot markers and bands (none without `measured`). */
+export function measuredMarks(vehicle) {
+  const m = vehicle.measured;
+  if (!m) return { markers: [], bands: [] };
+  const markers = [
+    { x: m.tractor_cab_floor_bounce_hz, label: `measured cab-floor bounce ${m.tractor_cab_floor_bounce_hz} Hz`, color: '#000', dash: '6 3' },
+    { x: m.tractor_cab_floor_pitch_hz, label: `measured cab-floor pitch ${m.tractor_cab_floor_pitch_hz} Hz`, color: '#000', dash: '6 3' },
+    ...m.other_cab_floor_peaks_hz.map((f) => ({ x: f, label: `measured cab-floor peak ${f} Hz`, color: '#555', dash: '2 3' })),
+    { x: m.thesis_model_tractor_bounce_hz, label: `thesis model tractor bounce ${m.thesis_model_tractor_bounce_hz} Hz`, color: '#666', dash: '1 2' },
+    { x: m.thesis_model_tractor_pitch_hz, label: `thesis model tractor pitch ${m.thesis_model_tractor_pitch_hz} Hz`, color: '#666', dash: '1 2' },
+    { x: m.thesis_model_front_axle_hz, label: `thesis model front axle ${m.thesis_model_front_axle_hz} Hz`, color: '#666', dash: '1 2' },
+  ];
+  const [b0, b1] = m.front_axle_resonance_band_hz;
+  return { markers, bands: [{ x0: b0, x1: b1, label: 'measured front-axle resonance band', color: '#ff7f0e' }] };
 }
