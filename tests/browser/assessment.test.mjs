@@ -383,3 +383,22 @@ test('an analysis made in the worker carries every variable of the layout, the d
   await andSettle(page, () => page.selectOption('#inputs', 'pade1'));
   assert.deepEqual(errors, []);
 });
+
+test('with exact delays the design is optimised on Padé-4 and its optimum re-evaluated with exact delays, as in the native report', async () => {
+  await page.click('#design-reset');
+  await andSettle(page, () => page.selectOption('#inputs', 'exact'));
+  await page.selectOption('#design-objective', 'driver_a_v');
+  await page.fill('#design-starts', '1');
+  await page.dispatchEvent('#design-starts', 'change');
+  await page.click('#optimise');
+  await page.waitForSelector('#design-box[data-state="done"]', { timeout: 180_000 });
+  const r = await native({ design: { objective: 'driver_a_v', starts: 1 } });
+  assert.deepEqual(r.design.inputs, { pade: 4 });
+  assert.ok(await page.isVisible('#design-exact'));
+  close(Number(await page.getAttribute('#design-summary', 'data-objective')), r.design.objective.value, 1e-8, 'objective on Padé-4');
+  close(Number(await page.getAttribute('#design-exact-summary', 'data-objective')), r.design.exact_delays.objective, 1e-6, 'objective with exact delays');
+  assert.match(await page.textContent('#design-exact-summary'), /Optimised on Padé-4 inputs; evaluated with exact delays/);
+  await page.click('#design-reset');
+  await andSettle(page, () => page.selectOption('#inputs', 'pade1'));
+  assert.deepEqual(errors, []);
+});
