@@ -503,7 +503,11 @@ export function drawPoles(el, modes, baseline, pins = []) {
 export function drawPareto(el, spec) {
   const width = plotWidth(el);
   const m = margins(width);
-  const height = 300;
+  // The legend: one line, or on a narrow plot one line for the front and one for the marks.
+  const marksText = spec.marks.map((mk, i) => `${i % 2 ? '◇' : '□'} ${mk.label}`).join(' · ');
+  const frontText = 'line and dots: front (hollow: no point meets every limit)';
+  const legend = width < 640 ? [frontText, marksText] : [`${frontText} · ${marksText}`];
+  const height = 282 + 18 * legend.length;
   begin(el, width, height, spec.title);
   const all = [...spec.front, ...spec.marks].filter((p) => Number.isFinite(p.x) && Number.isFinite(p.y));
   const pad = (lo, hi) => {
@@ -512,7 +516,7 @@ export function drawPareto(el, spec) {
   };
   const [xLo, xHi] = pad(Math.min(...all.map((p) => p.x)), Math.max(...all.map((p) => p.x)));
   const [yLo, yHi] = pad(Math.min(...all.map((p) => p.y)), Math.max(...all.map((p) => p.y)));
-  const [left, right, top, bottom] = [m.left, width - m.right, m.top, height - m.bottom - 18];
+  const [left, right, top, bottom] = [m.left, width - m.right, m.top, height - m.bottom - 18 * legend.length];
   const sx = linScale(xLo, xHi, left, right);
   const sy = linScale(yLo, yHi, bottom, top);
   for (const v of linTicks(xLo, xHi)) {
@@ -544,9 +548,8 @@ export function drawPareto(el, spec) {
     svg('title', {}, node).textContent = mk.lines.join(', ');
     points.push({ px: sx(mk.x), py: sy(mk.y), p: mk });
   });
-  const legend = [`line and dots: front (hollow: no point meets every limit)`, ...spec.marks.map((mk, i) => `${i % 2 ? '◇' : '□'} ${mk.label}`)].join(' · ');
-  svgText(el, (left + right) / 2, height - 26, spec.xLabel, { 'text-anchor': 'middle', fill: INK });
-  svgText(el, (left + right) / 2, height - 8, legend, { 'text-anchor': 'middle', fill: INK });
+  svgText(el, (left + right) / 2, bottom + 32, spec.xLabel, { 'text-anchor': 'middle', fill: INK });
+  legend.forEach((line, i) => svgText(el, (left + right) / 2, bottom + 50 + 18 * i, line, { 'text-anchor': 'middle', fill: INK }));
   svgText(el, 13, (top + bottom) / 2, spec.yLabel, { 'text-anchor': 'middle', transform: `rotate(-90 13 ${(top + bottom) / 2})`, fill: INK });
   svg('g', { class: 'cursor' }, el);
   points.sort((a, b) => a.px - b.px);
