@@ -1,16 +1,17 @@
 // The dashboard controller: reads the controls into a scenario, runs the core (WASM) on it and
 // redraws the views. All numbers come from the core; this file only moves and draws them.
-// Analyses known to take at most SYNC_MS run on the page's thread (one per animation frame,
-// so every input is drawn); slower ones, the suspension map, the Padé comparison and the ride
-// run in workers (jobs.js), cancellable, with progress.
+// Every analysis runs in a worker (jobs.js), at most one per animation frame, so the page's
+// thread only draws: a slider dragged one step per frame is drawn at the display's rate. The
+// suspension map, the Padé comparison, the design and the ride run in workers of their own,
+// cancellable, with progress.
 //
 // Test hooks (stable): ids k1…kN, c1…cN (from the vehicle's axles), speed, road, inputs,
 // vehicle, control, psd-plot, modes-table, ms-table, truck-view, ride-view, pin-scenario,
 // driver-x, driver-height, exposure-hours, comfort-panel (comfort-av, comfort-a8, comfort-eu,
 // comfort-plot), road-damage-table, warnings, optimise, undo-optimum, design-box data-state; body
-// data-ready="1" after start-up; body data-update-ms (compute and render time of the last
-// update, ms), data-compute-ms (its analysis alone, on the page or in the worker),
-// data-update-count and data-update-where ("page" or "worker") after each update;
+// data-ready="1" after start-up; body data-update-ms (from the request to the drawn views of
+// the last update, ms), data-compute-ms (its analysis alone, in the worker), data-update-count
+// and data-update-where ("worker") after each update;
 // body data-url-update (the update count the URL was last written for); contour-plot and
 // pade-plot data-state ("running", "done"); truck-view data-frame (animation frames drawn),
 // data-mode and data-state ("mode", "ride").
@@ -39,7 +40,7 @@ import { loadWasm } from './wasm.js';
 
 const $ = (id) => document.getElementById(id);
 const DEFER_MS = 200; // quiet time before the URL, the map, the Padé view and the ride follow
-const SYNC_MS = 30; // analyses measured faster than this run on the page's thread
+const STATUS_MS = 150; // an analysis running longer than this says so under the controls
 const CONTROL_LABELS = ['passive', 'lqg', 'h2-full', 'h2-lsm1', 'h2-lsm2'];
 const PLOTS = ['psd-plot', 'comfort-plot', 'pole-map', 'contour-plot', 'pade-plot'];
 
@@ -52,7 +53,7 @@ let variableIndex; // key → index
 let state; // { scenario, preset, baselineVehicle, view }
 let lastGood; // the state of the last successful update
 let ranges; // slider ranges, N/m and N·s/m: { k: [lo, hi], c: [lo, hi] }
-let current = null; // Analysis (see wrapView)
+let current = null; // Analysis (see wrapResult)
 let baseline = null;
 let baselineGeneration = 0;
 let pending = 0;
@@ -65,7 +66,6 @@ let truck;
 let axleCount = 0;
 let lastEdited = null; // id of the control changed last (analysis errors are shown there)
 let writtenHash = null;
-const cost = new Map(); // cost class → last analysis time, ms
 const BASELINE = 1;
 const CURRENT = 2;
 
@@ -575,36 +575,10 @@ function baselineScenario() {
   return { ...rest, vehicle: state.baselineVehicle };
 }
 
-/** What decides how long an analysis takes: input model, control, tuning, speed, grid size. */
-function costClass(s) {
-  const tune = s.control?.tune ? 'tune' : '';
-  return `${inputsLabel(s.inputs)}|${controlLabel(s.control)}|${tune}|${Math.round(Math.log2(s.speed_kmh))}|${s.frequency.points}`;
-}
-
-/** An analysis made on this thread: the summary parsed, PSDs fetched when drawn. */
-function wrapView(view) {
-  const cache = new Map();
-  return {
-    view,
-    summary: JSON.parse(view.summary()),
-    frequency: view.frequency_hz(),
-    sideView: JSON.parse(view.side_view()),
-    psd(i) {
-      if (!cache.has(i)) cache.set(i, view.psd(i));
-      return cache.get(i);
-    },
-    weighted(i) {
-      if (!cache.has(`w${i}`)) cache.set(`w${i}`, view.weighted_psd(i));
-      return cache.get(`w${i}`);
-    },
-    free() { view.free(); },
-  };
-}
-
 /** An analysis made in a worker. */
 function wrapResult(r) {
   return {
-    view: null, summary: JSON.parse(r.summary), frequency: r.frequency, sideView: JSON.parse(r.sideView), psd: (i) => r.psd[i], weighted: (i) => r.weighted[i], free() {},
+    summary: JSON.parse(r.summary), frequency: r.frequency, sideView: JSON.parse(r.sideView), psd: (i) => r.psd[i], weighted: (i) => r.weighted[i],
   };
 }
 
@@ -618,35 +592,7 @@ function runUpdate() {
     failed(problem.message, problem.field);
     return;
   }
-  const needBase = Boolean(kind & BASELINE) || !baseline;
-  const known = cost.get(costClass(state.scenario));
-  const guessCheap = known === undefined && !state.scenario.control && state.scenario.inputs !== 'exact';
-  if ((known !== undefined && known <= SYNC_MS) || guessCheap) updateHere(text, needBase);
-  else updateInWorker(text, needBase);
-}
-
-function updateHere(text, needBase) {
-  const t0 = performance.now();
-  let nextBase = null;
-  let next = null;
-  try {
-    if (needBase) nextBase = wrapView(new wasm.AnalysisView(JSON.stringify(baselineScenario())));
-    const t1 = performance.now();
-    next = wrapView(new wasm.AnalysisView(text));
-    const ms = performance.now() - t1;
-    cost.set(costClass(state.scenario), ms);
-    document.body.dataset.computeMs = ms.toFixed(2);
-  } catch (e) {
-    nextBase?.free();
-    failed(e.message, null);
-    return;
-  }
-  jobs.cancel('analysis');
-  workerJob = null;
-  workerNext = null;
-  computeStatus(null);
-  updateGeneration += 1;
-  show(next, nextBase, t0, 'page');
+  updateInWorker(text, Boolean(kind & BASELINE) || !baseline);
 }
 
 let workerJob = null; // { started } while an analysis runs in the worker
@@ -665,13 +611,12 @@ function updateInWorker(text, needBase) {
   }
   workerNext = null;
   const generation = ++updateGeneration;
-  const klass = costClass(state.scenario);
   const snapshot = clone(state);
   const t0 = performance.now();
-  const job = { started: t0 };
+  const job = { started: t0, status: setTimeout(() => computeStatus('Computing the analysis in the background…'), STATUS_MS) };
   workerJob = job;
-  computeStatus('Computing the analysis in the background…');
   const done = () => {
+    clearTimeout(job.status);
     if (workerJob === job) workerJob = null;
     if (workerNext && generation === updateGeneration) {
       const next = workerNext;
@@ -683,12 +628,11 @@ function updateInWorker(text, needBase) {
   };
   jobs.run('analysis', 'analysis', { scenario: text, baseline: needBase ? JSON.stringify(baselineScenario()) : null })
     .then((r) => {
-      cost.set(klass, r.ms);
       if (generation !== updateGeneration) return;
       document.body.dataset.computeMs = r.ms.toFixed(2);
       const latest = state;
       state = snapshot; // what was analysed
-      show(wrapResult(r.current), r.baseline ? wrapResult(r.baseline) : null, t0, 'worker');
+      show(wrapResult(r.current), r.baseline ? wrapResult(r.baseline) : null, t0);
       state = latest;
       done();
     })
@@ -716,14 +660,12 @@ function failed(message, field) {
   document.body.dataset.failed = String(Number(document.body.dataset.failed ?? 0) + 1);
 }
 
-function show(next, nextBase, t0, where) {
+function show(next, nextBase, t0) {
   clearFieldErrors();
   if (nextBase) {
-    baseline?.free();
     baseline = nextBase;
     baselineGeneration += 1;
   }
-  current?.free();
   current = next;
   lastGood = clone(state);
   render();
@@ -732,7 +674,7 @@ function show(next, nextBase, t0, where) {
   updateCount += 1;
   document.body.dataset.updateMs = ms.toFixed(2);
   document.body.dataset.updateCount = String(updateCount);
-  document.body.dataset.updateWhere = where;
+  document.body.dataset.updateWhere = 'worker';
   document.body.dataset.ready = '1';
   designCheck();
   contourCheck();
@@ -916,11 +858,6 @@ function computeStatus(text) {
 
 async function exportText(what, name, type) {
   if (!current) return;
-  if (current.view) {
-    const v = current.view;
-    download(name, type, what === 'scenario' ? v.scenario_json() : what === 'results' ? v.results_json() : v.psd_csv());
-    return;
-  }
   try {
     const r = await jobs.run('export', 'export', { scenario: JSON.stringify(lastGood.scenario), what });
     download(name, type, r.text);

@@ -1,7 +1,5 @@
-// The dashboard's worker: runs the heavy core computations (analyses that take more than a
-// frame, the suspension map, the Padé comparison, rides, the suspension design, exports of
-// worker-made analyses) off
-// the page's thread. The page sends {type: 'init', module} once (a compiled WebAssembly.Module),
+// The dashboard's worker: runs the core computations (every analysis, the suspension map, the
+// Padé comparison, rides, the suspension design, exports) off the page's thread. The page sends {type: 'init', module} once (a compiled WebAssembly.Module),
 // then {type: 'run', id, kind, args}; the worker answers {id, type: 'progress', done, total, …},
 // then {id, type: 'result', …} or {id, type: 'error', message}. A job is cancelled by
 // terminating the worker (the page then starts a new one).

@@ -1,5 +1,5 @@
-//! One analysis held on the WASM side: the page reads its small summary as JSON and only the
-//! PSDs it plots as `Float64Array`s, so a slider step moves no large JSON. With a `control` in
+//! One analysis held on the WASM side (in the page's analysis worker): the worker reads its
+//! small summary as JSON and the PSDs as `Float64Array`s, so a slider step moves no large JSON. With a `control` in
 //! the scenario the numbers are the closed loop's, exactly as in `results.json`. The summary
 //! carries the ISO 2631-1 comfort (without its PSD arrays, read by
 //! [`AnalysisView::weighted_psd`]), the road damage per axle and the warnings.
