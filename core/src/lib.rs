@@ -4,6 +4,16 @@
 //! The model, its equations and reference numbers are documented in `docs/model.md` (after F. Oueslati's 1995
 //! thesis, chapters 2 to 5). Everything here is pure computation: no I/O, no printing.
 //!
+//! The public surface: [`analyze`], [`Scenario`] and [`Results`] at the top; [`analysis`]
+//! (sweeps, studies, comfort, road damage, summaries), [`control`] (LQG, H2, exact-delay
+//! evaluation, sweeps), [`design`] (the suspension optimiser), [`model`] (vehicle, road, inputs,
+//! mechanics, state space, frequency response, modes) and [`linalg`] (the numerical kernel) for
+//! those who build on the pieces; [`Error`] is `#[non_exhaustive]`. Internals (the JSON input
+//! helpers, the passive analysis' module, closed-loop assembly and tuning, the design
+//! programme, the vehicle-file reader, the warnings' checks, the parallel map) are
+//! crate-private; what they produce is reached through the public types re-exported beside
+//! them.
+//!
 //! ```
 //! use truckride::{analyze, Scenario};
 //! let a = analyze(&Scenario::default()).unwrap();
@@ -19,7 +29,7 @@ pub mod design;
 pub mod error;
 pub mod linalg;
 pub mod model;
-pub mod parallel;
+pub(crate) mod parallel;
 
 pub use analysis::results::Results;
 pub use analysis::scenario::Scenario;

@@ -1,7 +1,7 @@
 //! What a set of mean squares and PSDs means for the driver and the road: the ISO 2631-1
 //! comfort at the seat ([`crate::analysis::comfort`]), the pavement loading of every axle
 //! ([`crate::analysis::road_damage`]) with the vehicle's wear factor, and the warnings where a
-//! linear-model assumption fails ([`crate::analysis::warnings`]). The passive vehicle and an
+//! linear-model assumption fails (`crate::analysis::warnings`). The passive vehicle and an
 //! active suspension's closed loop are assessed alike.
 
 use serde::Serialize;

@@ -3,8 +3,8 @@
 
 pub mod assessment;
 pub mod comfort;
-pub mod json_input;
-pub mod passive;
+pub(crate) mod json_input;
+pub(crate) mod passive;
 pub mod quantity;
 pub mod results;
 pub mod road_damage;
@@ -12,7 +12,8 @@ pub mod scenario;
 pub mod studies;
 pub mod summary;
 pub mod sweep;
-pub mod warnings;
+pub(crate) mod warnings;
+pub use warnings::{LIFT_OFF_WARNING_PROBABILITY, SUSPENSION_TRAVEL_M};
 
 pub use passive::{
     analyze, dynamic_load_coefficients, mean_squares, mean_squares_by, mean_squares_with_seat,

@@ -1,6 +1,6 @@
 //! The scenario file: which vehicle, at what speed, on which road, with which input model and
 //! frequency grid. Parsing names the JSON path of the offending value in every error; unknown
-//! fields and duplicate keys are errors (see [`crate::analysis::json_input`]).
+//! fields and duplicate keys are errors (see `crate::analysis::json_input`).
 //!
 //! ```json
 //! { "vehicle": "thesis-optimum", "speed_kmh": 90, "road": "smooth", "inputs": "pade1",

@@ -9,14 +9,14 @@
 //!   `equal` (any layout).
 //! - [`lqg`]: the full-state design (4.10–4.20) and its closed loop A − B_u K.
 //! - [`h2`]: measurement sets `full`, `lsm1`, `lsm2`, the Kalman filter and the 2n-state loop.
-//! - [`closed_loop`]: covariance, mean squares, variants, actuator forces, PSDs and modes of a
+//! - `closed_loop` (internal): covariance, mean squares, variants, actuator forces, PSDs and modes of a
 //!   closed loop.
 //! - [`exact`]: an H2 controller designed on a Padé-N road model driving the truck on the
-//!   exactly delayed road, and [`design_orders`]: how much of the promised improvement
+//!   exactly delayed road, and `design_orders` (internal): how much of the promised improvement
 //!   survives, for each design order.
-//! - [`iterate`]: the thesis' iterative weighting procedure (§4.5.2), automated.
+//! - `iterate` (internal): the thesis' iterative weighting procedure (§4.5.2), automated.
 //! - [`sweeps`]: results over sensor noise and ρ for each measurement set (Figures 5.1–5.12).
-//! - [`spec`], [`outcome`]: the scenario's `control` field and what `results.json` reports.
+//! - [`spec`], `outcome` (internal): the scenario's `control` field and what `results.json` reports.
 //!
 //! Control is designed on a finite state-space model. With `inputs: "exact"` the H2 controllers
 //! measuring LSM1 or LSM2 are designed on a Padé-N model of the road (`control.design_inputs`,
@@ -38,13 +38,13 @@
 //! assert_eq!(design.closed_loop.system.states(), 46);
 //! ```
 
-pub mod closed_loop;
-pub mod design_orders;
+pub(crate) mod closed_loop;
+pub(crate) mod design_orders;
 pub mod exact;
 pub mod h2;
-pub mod iterate;
+pub(crate) mod iterate;
 pub mod lqg;
-pub mod outcome;
+pub(crate) mod outcome;
 pub mod spec;
 pub mod sweeps;
 pub mod weights;
@@ -52,8 +52,11 @@ pub mod weights;
 pub use closed_loop::{ClosedLoop, Performance};
 pub use design_orders::{design_order_sweep, DesignOrderRow, DesignOrderSweep};
 pub use h2::{design_h2, H2Design, H2Spec, Measurements};
-pub use iterate::{TuneSpec, Tuning};
+pub use iterate::{TuneSpec, Tuning, TuningStep, MAX_TUNE_ITERATIONS};
 pub use lqg::{design_lqg, LqgDesign};
-pub use outcome::{evaluate_control, evaluate_control_exactly, ControlOutcome, ExactPlant};
+pub use outcome::{
+    evaluate_control, evaluate_control_exactly, ControlOutcome, DesignModelOutcome,
+    ExactEvaluation, ExactPlant,
+};
 pub use spec::{ControlKind, ControlSpec, WeightSource};
 pub use weights::ControlWeights;

@@ -4,7 +4,7 @@
 //! variables and the actuator mean-square forces. K does not depend on the sensors: the
 //! sensor-noise sweep solves the control Riccati equation once, the ρ sweep once per point; each
 //! point solves one filter equation per set. The points run in parallel
-//! ([`crate::parallel::par_map`]).
+//! (`crate::parallel::par_map`).
 
 use serde::Serialize;
 

@@ -3,23 +3,23 @@
 //! rattle-space, tire-load, static-deflection and road-friendliness limits.
 //!
 //! - [`spec`]: the scenario field `design` and its validation.
-//! - [`problem`]: the programme in scaled log variables with exact adjoint gradients.
-//! - [`quarter_vehicle`]: the road-friendly lower mode of an axle and its derivatives.
-//! - [`outcome`]: the `design` section of `results.json`.
+//! - `problem` (internal): the programme in scaled log variables with exact adjoint gradients.
+//! - `quarter_vehicle` (internal): the road-friendly lower mode of an axle and its derivatives.
+//! - `outcome` (internal): the `design` section of `results.json`.
 //! - [`map`]: the design limits over a (k, c) sweep, for the report's maps.
 //!
 //! The programme is solved by SQP ([`crate::linalg::sqp`]) from several starts (the scenario's
 //! own suspensions, the centre of the bounds, then Halton points), in parallel natively and
-//! one after the other on wasm32 ([`crate::parallel::par_map`]), and the best feasible end
+//! one after the other on wasm32 (`crate::parallel::par_map`), and the best feasible end
 //! point is the optimum (the least violating one if no start found a feasible point). A Pareto
 //! front re-solves the problem with the front's limit at each value, from the optimum.
 //! [`DesignRun`] advances all this one SQP iteration per call, for a caller that shows
 //! progress or may stop (the dashboard).
 
 pub mod map;
-pub mod outcome;
-pub mod problem;
-pub mod quarter_vehicle;
+pub(crate) mod outcome;
+pub(crate) mod problem;
+pub(crate) mod quarter_vehicle;
 pub mod spec;
 
 use serde::Serialize;
@@ -30,9 +30,10 @@ use crate::linalg::sqp::{Sqp, SqpOptions, SqpStatus};
 use crate::model::inputs::InputModel;
 use crate::parallel::par_map;
 
-pub use outcome::DesignOutcome;
-use outcome::{
-    suspensions_at, ConstraintResult, ExactCheck, ObjectiveResult, ParetoPoint, StartResult,
+use outcome::suspensions_at;
+pub use outcome::{
+    ConstraintResult, DesignOutcome, ExactCheck, ObjectiveResult, ParetoPoint, StartResult,
+    ACTIVE_TOLERANCE,
 };
 use problem::DesignProblem;
 pub use spec::DesignSpec;

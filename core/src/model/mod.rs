@@ -21,5 +21,5 @@ pub mod state_space;
 pub mod statics;
 pub mod variables;
 pub mod vehicle;
-pub mod vehicle_form;
+pub(crate) mod vehicle_form;
 pub mod weighting;

@@ -4,9 +4,9 @@
 //!
 //! A vehicle file gives its axles either one by one (`body`, `x_m`, `group` per axle, the fifth
 //! wheel's `x_on_tractor_m` and `x_on_semitrailer_m`), or in the thesis form (`geometry_m` with
-//! A1…B4 and exactly five axles), which [`crate::model::vehicle_form`] converts. The layout rules
-//! (axle counts, order, spacing, groups, the fifth wheel's place) are in
-//! [`crate::model::layout`]; a vehicle always serialises in the per-axle form.
+//! A1…B4 and exactly five axles), which the vehicle-file reader (`model::vehicle_form`)
+//! converts. The layout rules (axle counts, order, spacing, groups, the fifth wheel's place) are
+//! in [`crate::model::layout`]; a vehicle always serialises in the per-axle form.
 
 use serde::{Deserialize, Serialize};
 

@@ -3,7 +3,7 @@
 //! truck with exact delays (docs/model.md §14.6): for each measurement set, the improvement each
 //! design model promises and the improvement that survives, per variable and for the
 //! performance index J = Σ μ_i E\[z_i²\] ([`crate::control::design_order_sweep`]). The sets run
-//! in parallel ([`crate::parallel::par_map`]), and within each the orders.
+//! in parallel (`crate::parallel::par_map`), and within each the orders.
 
 use super::active::controller_label;
 use crate::analysis::Analysis;
