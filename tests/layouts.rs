@@ -21,29 +21,7 @@ use truckride::model::variables::{performance_count, variable_count, variable_in
 use truckride::model::vehicle::{Axle, BodyKind, Vehicle};
 
 /// The thesis vehicle in the thesis form: `geometry_m` and five axles without positions.
-const THESIS_FORM: &str = r#"{
-  "name": "thesis-optimum",
-  "description": "Half tractor-semitrailer of the thesis (Table 2.2) with its 'optimum' passive suspension (Table 3.3)",
-  "tractor": { "mass_kg": 2000.0, "pitch_inertia_kgm2": 10000.0 },
-  "semitrailer": { "mass_kg": 14000.0, "pitch_inertia_kgm2": 300000.0 },
-  "axles": [
-    { "name": "steer", "unsprung_mass_kg": 270.0, "tire_stiffness_n_per_m": 788000.0,
-      "suspension_stiffness_n_per_m": 180000.0, "suspension_damping_ns_per_m": 11000.0 },
-    { "name": "drive 1", "unsprung_mass_kg": 520.0, "tire_stiffness_n_per_m": 1576000.0,
-      "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 22000.0 },
-    { "name": "drive 2", "unsprung_mass_kg": 520.0, "tire_stiffness_n_per_m": 1576000.0,
-      "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 22000.0 },
-    { "name": "trailer 1", "unsprung_mass_kg": 340.0, "tire_stiffness_n_per_m": 1576000.0,
-      "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 33000.0 },
-    { "name": "trailer 2", "unsprung_mass_kg": 340.0, "tire_stiffness_n_per_m": 1576000.0,
-      "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 33000.0 }
-  ],
-  "fifth_wheel": { "stiffness_n_per_m": 20000000.0, "damping_ns_per_m": 200000.0 },
-  "geometry_m": { "A1": 1.5, "B1": 2.8, "B2": 4.5, "B5": 3.0, "A2": 6.0, "B3": 5.6, "B4": 6.8 },
-  "suspension_ranges": { "stiffness_n_per_m": [10000.0, 510000.0],
-                         "damping_ns_per_m": [9000.0, 59000.0] },
-  "source": "thesis Table 2.2 and Table 3.3"
-}"#;
+const THESIS_FORM: &str = include_str!("fixtures/thesis-form-vehicle.json");
 
 fn smooth() -> Road {
     Road::preset("smooth").unwrap()

@@ -16,25 +16,7 @@ fn variable_keys() -> String {
 
 /// The thesis vehicle in the file form with `geometry_m`.
 fn vehicle() -> Value {
-    json!({
-        "name": "thesis-optimum",
-        "tractor": {"mass_kg": 2000.0, "pitch_inertia_kgm2": 10000.0},
-        "semitrailer": {"mass_kg": 14000.0, "pitch_inertia_kgm2": 300000.0},
-        "axles": [
-            {"name": "steer", "unsprung_mass_kg": 270.0, "tire_stiffness_n_per_m": 788000.0,
-             "suspension_stiffness_n_per_m": 180000.0, "suspension_damping_ns_per_m": 11000.0},
-            {"name": "drive 1", "unsprung_mass_kg": 520.0, "tire_stiffness_n_per_m": 1576000.0,
-             "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 22000.0},
-            {"name": "drive 2", "unsprung_mass_kg": 520.0, "tire_stiffness_n_per_m": 1576000.0,
-             "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 22000.0},
-            {"name": "trailer 1", "unsprung_mass_kg": 340.0, "tire_stiffness_n_per_m": 1576000.0,
-             "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 33000.0},
-            {"name": "trailer 2", "unsprung_mass_kg": 340.0, "tire_stiffness_n_per_m": 1576000.0,
-             "suspension_stiffness_n_per_m": 300000.0, "suspension_damping_ns_per_m": 33000.0}
-        ],
-        "fifth_wheel": {"stiffness_n_per_m": 2.0e7, "damping_ns_per_m": 2.0e5},
-        "geometry_m": {"A1": 1.5, "B1": 2.8, "B2": 4.5, "B5": 3.0, "A2": 6.0, "B3": 5.6, "B4": 6.8}
-    })
+    serde_json::from_str(include_str!("fixtures/thesis-form-vehicle.json")).unwrap()
 }
 
 /// A scenario with the vehicle object changed by `edit`.

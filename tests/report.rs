@@ -371,15 +371,21 @@ fn bad_scenarios_fail_cleanly() {
     fs::remove_dir_all(&dir).unwrap();
 }
 
+/// The thesis vehicle (as JSON) with every suspension damper set to `damping` N·s/m.
+fn thesis_vehicle_with_dampers(damping: f64) -> serde_json::Value {
+    let mut vehicle =
+        serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
+    for axle in vehicle["axles"].as_array_mut().unwrap() {
+        axle["suspension_damping_ns_per_m"] = serde_json::json!(damping);
+    }
+    vehicle
+}
+
 #[test]
 fn an_unstable_vehicle_is_reported_as_such() {
     let dir = scratch("unstable");
-    let mut vehicle =
-        serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
     // No damper anywhere: a static state exists, but no steady state.
-    for axle in vehicle["axles"].as_array_mut().unwrap() {
-        axle["suspension_damping_ns_per_m"] = serde_json::json!(0.0);
-    }
+    let mut vehicle = thesis_vehicle_with_dampers(0.0);
     vehicle["fifth_wheel"]["damping_ns_per_m"] = serde_json::json!(0.0);
     let path = dir.join("scenario.json");
     fs::write(&path, serde_json::json!({ "vehicle": vehicle }).to_string()).unwrap();
@@ -495,16 +501,11 @@ fn a_byte_order_mark_is_accepted() {
     fs::remove_dir_all(&dir).unwrap();
 }
 
-/// An ISO 8608 road shows its class, α and σ in the resolved scenario, the results and the page.
-#[test]
-fn an_iso_road_shows_its_class() {
-    let dir = scratch("iso-road");
+/// Writes `scenario` into `dir`, runs the report into `dir/out` and returns its results.json
+/// and the output directory.
+fn report_of(dir: &Path, scenario: &serde_json::Value) -> (serde_json::Value, PathBuf) {
     let path = dir.join("scenario.json");
-    fs::write(
-        &path,
-        r#"{"vehicle": "thesis-optimum", "road": {"iso8608": "C"}, "exposure_hours": 4}"#,
-    )
-    .unwrap();
+    fs::write(&path, scenario.to_string()).unwrap();
     let out = dir.join("out");
     report(&[
         "--scenario",
@@ -513,8 +514,18 @@ fn an_iso_road_shows_its_class() {
         out.to_str().unwrap(),
     ])
     .unwrap();
-    let results: serde_json::Value =
-        serde_json::from_str(&fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let results = fs::read_to_string(out.join("results.json")).unwrap();
+    (serde_json::from_str(&results).unwrap(), out)
+}
+
+/// An ISO 8608 road shows its class, α and σ in the resolved scenario, the results and the page.
+#[test]
+fn an_iso_road_shows_its_class() {
+    let dir = scratch("iso-road");
+    let (results, out) = report_of(
+        &dir,
+        &serde_json::json!({"vehicle": "thesis-optimum", "road": {"iso8608": "C"}, "exposure_hours": 4}),
+    );
     assert_eq!(results["scenario"]["road"]["iso8608"], "C");
     assert_eq!(results["scenario"]["road"]["alpha_per_m"], 0.05);
     let sigma = results["scenario"]["road"]["sigma_m"].as_f64().unwrap();
@@ -532,23 +543,10 @@ fn an_iso_road_shows_its_class() {
 #[test]
 fn failed_linear_assumptions_are_warned_about() {
     let dir = scratch("warnings");
-    let mut vehicle =
-        serde_json::to_value(truckride::model::vehicle::Vehicle::thesis_optimum()).unwrap();
-    for axle in vehicle["axles"].as_array_mut().unwrap() {
-        axle["suspension_damping_ns_per_m"] = serde_json::json!(1.0);
-    }
-    let path = dir.join("scenario.json");
-    fs::write(&path, serde_json::json!({ "vehicle": vehicle }).to_string()).unwrap();
-    let out = dir.join("out");
-    report(&[
-        "--scenario",
-        path.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ])
-    .unwrap();
-    let results: serde_json::Value =
-        serde_json::from_str(&fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let (results, out) = report_of(
+        &dir,
+        &serde_json::json!({ "vehicle": thesis_vehicle_with_dampers(1.0) }),
+    );
     let warnings: Vec<&str> = results["warnings"]
         .as_array()
         .unwrap()

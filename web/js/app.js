@@ -144,10 +144,13 @@ function defaultState() {
   return { scenario, preset: scenario.vehicle.name, baselineVehicle: clone(scenario.vehicle), view: clone(DEFAULT_VIEW) };
 }
 
-/** The scenario of a decoded link, validated by core with the link's design settings. */
+/**
+ * The scenario of a decoded link, validated by core together with the link's design settings
+ * (applyState keeps the settings in the design panel, not in the scenario).
+ */
 function normalized(decoded) {
-  if (decoded.design && Object.keys(decoded.design).length) wasm.normalize_scenario(JSON.stringify({ ...decoded.scenario, design: decoded.design }));
-  return JSON.parse(wasm.normalize_scenario(JSON.stringify(decoded.scenario)));
+  const design = decoded.design && Object.keys(decoded.design).length ? { design: decoded.design } : {};
+  return JSON.parse(wasm.normalize_scenario(JSON.stringify({ ...decoded.scenario, ...design })));
 }
 
 /** Makes `next` the state (from a link, an import or the default) and updates everything. */

@@ -9,9 +9,9 @@
 import { clear, html } from './dom.js';
 import { sig4 } from './format.js';
 import * as jobs from './jobs.js';
-import { fromKilo, showFieldError, toKilo } from './fields.js';
+import { clearFieldErrors, fromKilo, showFieldError, toKilo } from './fields.js';
 import { drawPareto } from './plot.js';
-import { clone } from './state.js';
+import { withoutSuspensions } from './state.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -133,13 +133,8 @@ function applyPoint(stiffness, damping) {
 
 /** What a design depends on: the scenario without its design and its suspensions' values. */
 function designKey(scenario) {
-  const s = clone(scenario);
-  delete s.design;
-  for (const a of s.vehicle.axles) {
-    a.suspension_stiffness_n_per_m = 0;
-    a.suspension_damping_ns_per_m = 0;
-  }
-  return JSON.stringify(s);
+  const { design: _design, ...rest } = scenario;
+  return JSON.stringify({ ...rest, vehicle: withoutSuspensions(scenario.vehicle) });
 }
 
 /** After an update: the optimum applies only to the scenario it was computed for. */
@@ -327,11 +322,7 @@ function designControlOf(field) {
 
 /** Clears the design fields' messages; shows `message` (core's error) next to the field it names. */
 function showDesignError(message) {
-  for (const p of [...document.querySelectorAll('#design-box .field-error')]) p.remove();
-  for (const el of [...document.querySelectorAll('#design-box [aria-invalid]')]) {
-    el.removeAttribute('aria-invalid');
-    el.removeAttribute('aria-describedby');
-  }
+  clearFieldErrors($('design-box'));
   $('design-box').dataset.invalid = message ? '1' : '';
   if (!message) return;
   const field = /^(?:invalid )?(design[^:]*): /.exec(message)?.[1] ?? '';

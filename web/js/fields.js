@@ -52,9 +52,13 @@ export function showFieldError(id, message) {
   return true;
 }
 
-/** Removes every field message outside the panels that keep their own (`data-own-errors`). */
-export function clearFieldErrors() {
-  for (const p of [...document.querySelectorAll('.field-error')].filter((e) => !e.closest('[data-own-errors]'))) {
+/**
+ * Removes the field messages inside `scope`; without it, every one outside the panels that keep
+ * their own (`data-own-errors`).
+ */
+export function clearFieldErrors(scope = null) {
+  const messages = scope ? [...scope.querySelectorAll('.field-error')] : [...document.querySelectorAll('.field-error')].filter((e) => !e.closest('[data-own-errors]'));
+  for (const p of messages) {
     const id = p.id.replace(/-error$/, '');
     const el = document.getElementById(id);
     if (el) {

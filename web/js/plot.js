@@ -397,6 +397,18 @@ export function enableReadout(el) {
   });
 }
 
+/** Grid lines and tick labels of linear axes: ticks `xs` on scale `sx`, `ys` on `sy`, in the box [left, right, top, bottom]. */
+function linearGrid(el, xs, ys, sx, sy, [left, right, top, bottom]) {
+  for (const v of xs) {
+    svg('line', { x1: sx(v), x2: sx(v), y1: top, y2: bottom, stroke: GRID }, el);
+    svgText(el, sx(v), bottom + 15, tick(v), { 'text-anchor': 'middle', fill: INK });
+  }
+  for (const v of ys) {
+    svg('line', { x1: left, x2: right, y1: sy(v), y2: sy(v), stroke: GRID }, el);
+    svgText(el, left - 5, sy(v) + 4, tick(v), { 'text-anchor': 'end', fill: INK });
+  }
+}
+
 /** The index of the point of `points` ({ px, py }) nearest to pixel (px, py). */
 function nearestPoint(points, px, py) {
   let best = 0;
@@ -426,14 +438,7 @@ export function drawPoles(el, modes, baseline, pins = []) {
   const [left, right, top, bottom] = [m.left, width - m.right, m.top, height - m.bottom - 18];
   const sx = linScale(reMin, 0, left, right);
   const sy = linScale(0, imMax, bottom, top);
-  for (const v of linTicks(reMin, 0)) {
-    svg('line', { x1: sx(v), x2: sx(v), y1: top, y2: bottom, stroke: GRID }, el);
-    svgText(el, sx(v), bottom + 15, String(v), { 'text-anchor': 'middle', fill: INK });
-  }
-  for (const v of linTicks(0, imMax, 5)) {
-    svg('line', { x1: left, x2: right, y1: sy(v), y2: sy(v), stroke: GRID }, el);
-    svgText(el, left - 5, sy(v) + 4, String(v), { 'text-anchor': 'end', fill: INK });
-  }
+  linearGrid(el, linTicks(reMin, 0), linTicks(0, imMax, 5), sx, sy, [left, right, top, bottom]);
   // Lines of constant damping ratio ζ: Im λ = −Re λ · √(1 − ζ²)/ζ.
   for (const zeta of [0.1, 0.2, 0.4, 0.7]) {
     const slope = Math.sqrt(1 - zeta * zeta) / zeta;
@@ -519,14 +524,7 @@ export function drawPareto(el, spec) {
   const [left, right, top, bottom] = [m.left, width - m.right, m.top, height - m.bottom - 18 * legend.length];
   const sx = linScale(xLo, xHi, left, right);
   const sy = linScale(yLo, yHi, bottom, top);
-  for (const v of linTicks(xLo, xHi)) {
-    svg('line', { x1: sx(v), x2: sx(v), y1: top, y2: bottom, stroke: GRID }, el);
-    svgText(el, sx(v), bottom + 15, tick(v), { 'text-anchor': 'middle', fill: INK });
-  }
-  for (const v of linTicks(yLo, yHi, 5)) {
-    svg('line', { x1: left, x2: right, y1: sy(v), y2: sy(v), stroke: GRID }, el);
-    svgText(el, left - 5, sy(v) + 4, tick(v), { 'text-anchor': 'end', fill: INK });
-  }
+  linearGrid(el, linTicks(xLo, xHi), linTicks(yLo, yHi, 5), sx, sy, [left, right, top, bottom]);
   svg('rect', { x: left, y: top, width: right - left, height: bottom - top, fill: 'none', stroke: MUTED }, el);
   const feasible = spec.front.filter((p) => p.feasible);
   if (feasible.length > 1) {

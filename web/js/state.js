@@ -74,17 +74,19 @@ export function controlFromLabel(label, previous, options) {
   return control;
 }
 
+/** A copy of vehicle `v` with every suspension's stiffness and damping set to 0. */
+export function withoutSuspensions(v) {
+  const c = clone(v);
+  for (const axle of c.axles ?? []) {
+    axle.suspension_stiffness_n_per_m = 0;
+    axle.suspension_damping_ns_per_m = 0;
+  }
+  return c;
+}
+
 /** True when vehicles `a` and `b` differ at most in their suspension stiffness and damping. */
 export function sameExceptSuspensions(a, b) {
-  const strip = (v) => {
-    const c = clone(v);
-    for (const axle of c.axles ?? []) {
-      axle.suspension_stiffness_n_per_m = 0;
-      axle.suspension_damping_ns_per_m = 0;
-    }
-    return JSON.stringify(c);
-  };
-  return strip(a) === strip(b);
+  return JSON.stringify(withoutSuspensions(a)) === JSON.stringify(withoutSuspensions(b));
 }
 
 /** The preset whose vehicle `v` is, up to its suspensions, or null. */
